@@ -1,0 +1,129 @@
+"""python-fcl backend: robot geometry, attached object and obstacles as fcl collision objects.
+
+Transforms are set in place on reused objects; robot-vs-world uses two broadphase managers and stops
+at the first contact; self-collision pairs are pre-filtered by their world-aligned bounding boxes.
+"""
+
+from __future__ import annotations
+
+import fcl
+import numpy as np
+
+from ..geometry import Box, Capsule, Cylinder, Shape, Sphere, shape_extent
+from ..robot import Robot
+from ..scene import AttachedObject, Scene
+from .contact import Contact
+
+
+def fcl_geometry(shape: Shape) -> "fcl.CollisionGeometry":
+    """A fresh python-fcl geometry for a primitive shape."""
+    if isinstance(shape, Box):
+        return fcl.Box(*shape.size)
+    if isinstance(shape, Sphere):
+        return fcl.Sphere(shape.radius)
+    if isinstance(shape, Cylinder):
+        return fcl.Cylinder(shape.radius, shape.length)
+    if isinstance(shape, Capsule):
+        return fcl.Capsule(shape.radius, shape.length)
+    raise TypeError(f"unsupported shape {shape!r}")
+
+
+def _stop_at_first_contact(o1, o2, cdata) -> bool:
+    if fcl.collide(o1, o2, cdata.request, cdata.result):
+        cdata.done = True
+    return cdata.done
+
+
+class FclWorld:
+    """The robot's moving objects and the scene's static ones, posed by `set_poses`.
+
+    Moving objects are the robot's geometries in order, then the attached object (if any).
+    """
+
+    def __init__(self, robot: Robot, scene: Scene, attached: AttachedObject | None):
+        self.names = [g.link for g in robot.geometries]
+        shapes = [g.shape for g in robot.geometries]
+        pairs = [tuple(p) for p in robot.self_collision_pairs]
+        if attached is not None:
+            a = len(shapes)
+            self.names.append(attached.name)
+            shapes.append(attached.shape)
+            pairs += [(i, a) for i, g in enumerate(robot.geometries) if g.link not in attached.touch_links]
+        self.kinds = ["self"] * len(robot.geometries) + (["attached"] if attached is not None else [])
+        self.pairs = np.array(pairs, dtype=int).reshape(-1, 2)
+        self._pair_i, self._pair_j = self.pairs[:, 0], self.pairs[:, 1]
+        self._extent = np.array([shape_extent(s) for s in shapes])
+        self.moving = [fcl.CollisionObject(fcl_geometry(s), fcl.Transform()) for s in shapes]
+        self.obstacle_names = [o.name for o in scene]
+        self.static = [fcl.CollisionObject(fcl_geometry(o.shape), fcl.Transform(o.pose[:3, :3], o.pose[:3, 3]))
+                       for o in scene]
+        self._moving_manager = fcl.DynamicAABBTreeCollisionManager()
+        self._moving_manager.registerObjects(self.moving)
+        self._moving_manager.setup()
+        self._static_manager = fcl.DynamicAABBTreeCollisionManager()
+        if self.static:
+            self._static_manager.registerObjects(self.static)
+        self._static_manager.setup()
+        self._request = fcl.CollisionRequest()
+        self._half_world = np.zeros_like(self._extent)
+        self._centres = np.zeros_like(self._extent)
+
+    def set_poses(self, poses: np.ndarray) -> None:
+        """Place the moving objects: `poses` (M, 4, 4), robot geometries then the attached object."""
+        for obj, T in zip(self.moving, poses):
+            obj.setRotation(T[:3, :3])
+            obj.setTranslation(T[:3, 3])
+        self._moving_manager.update()
+        self._centres = poses[:, :3, 3]
+        self._half_world = (np.abs(poses[:, :3, :3]) @ self._extent[:, :, None])[:, :, 0]
+
+    def _candidate_pairs(self) -> np.ndarray:
+        if not len(self.pairs):
+            return self.pairs
+        i, j = self._pair_i, self._pair_j
+        gap = np.abs(self._centres[i] - self._centres[j]) - self._half_world[i] - self._half_world[j]
+        return self.pairs[(gap <= 0.0).all(axis=1)]
+
+    def in_collision(self) -> bool:
+        """True when any moving object touches an obstacle or a non-excluded pair touches itself."""
+        if self.static:
+            cdata = fcl.CollisionData(self._request)
+            self._moving_manager.collide(self._static_manager, cdata, _stop_at_first_contact)
+            if cdata.result.is_collision:
+                return True
+        for i, j in self._candidate_pairs():
+            if fcl.collide(self.moving[i], self.moving[j], self._request):
+                return True
+        return False
+
+    def contacts(self) -> list[Contact]:
+        """Every (moving, obstacle) and self pair in contact, by link / object / obstacle name."""
+        found: list[Contact] = []
+        seen: set[tuple[str, str]] = set()
+
+        def add(a: str, b: str, kind: str) -> None:
+            if (a, b) not in seen:
+                seen.add((a, b))
+                found.append(Contact(a, b, kind))
+
+        for m, obj in enumerate(self.moving):
+            for name, obstacle in zip(self.obstacle_names, self.static):
+                if fcl.collide(obj, obstacle, self._request):
+                    add(self.names[m], name, "attached" if self.kinds[m] == "attached" else "obstacle")
+        for i, j in self.pairs:
+            if fcl.collide(self.moving[i], self.moving[j], self._request):
+                add(self.names[i], self.names[j], "attached" if self.kinds[j] == "attached" else "self")
+        return found
+
+    def clearance(self) -> tuple[float, str, str]:
+        """(distance in metres, moving name, obstacle name) of the closest moving-obstacle pair; 0 in contact."""
+        best = (float("inf"), "", "")
+        request = fcl.DistanceRequest()
+        for m, obj in enumerate(self.moving):
+            for name, obstacle in zip(self.obstacle_names, self.static):
+                if fcl.collide(obj, obstacle, self._request):
+                    return 0.0, self.names[m], name
+                d = fcl.distance(obj, obstacle, request, fcl.DistanceResult())
+                if d < best[0]:
+                    best = (float(d), self.names[m], name)
+        return best

@@ -1,0 +1,15 @@
+"""Exception types: misuse and bad input raise these; planning outcomes never do."""
+
+from __future__ import annotations
+
+
+class HarvestBenchError(Exception):
+    """Base class of every error harvestbench raises on purpose."""
+
+
+class RobotModelError(HarvestBenchError):
+    """A robot folder, URDF or `config.yaml` is missing, malformed or unsupported."""
+
+
+class ScenarioError(HarvestBenchError):
+    """A scenario file is malformed: the message names the file, the field and what was expected."""

@@ -1,0 +1,60 @@
+# The 7-DOF retreat with the harvested fruit: from the grasp posture at the cucumber behind stem_4
+# to the storage crate on the vehicle. The 300 mm fruit now hangs from the gripper and is checked
+# against the scene and the arm. World frame and units as in harvest_approach.yaml.
+name: harvest_retreat
+description: "7-DOF retreat from the grasp to the crate, carrying a 300 mm cucumber"
+robot: rv_e2_slide
+resolution: {angle_rad: 0.02, distance_m: 0.01}
+assumptions:
+  row: "crop row (stem line) 0.60 m from the path centre; stems 0.4 m apart with +-4 cm jitter"
+  vehicle: "vehicle body 1.4 x 0.7 m, top 0.795 m above the rail; crate on the far side of the slide"
+  leaves: "thin boxes 4 mm thick; the fruit zone is de-leafed except three low leaves"
+configurations:
+  grasp: [0.1261, 1.1509, 0.5278, 1.9111, -0.5294, -0.9395, 0.3325]
+  crate: [0.1735, -0.9978, 0.5805, 0.7903, -3.1416, -1.7708, -0.9978]
+start: grasp
+goal: crate
+expected: {start_valid: true, goal_valid: true, solvable: true}
+# The cucumber held at 30 mm below its top: in the tool frame its axis is the tool x axis (down at
+# the grasp) and its centre 120 mm along it. The gripper (link flange) holds it.
+attached: {name: fruit_target, kind: fruit, shape: cylinder, radius: 0.021, length: 0.3, xyz: [0.12, 0, 0], rpy: [0, 1.5708, 0], touch_links: [flange]}
+obstacles:
+  # heating pipes: the rail (45-51 mm diameter, 500 mm gauge)
+  - {name: pipe_left, kind: pipe, shape: cylinder, radius: 0.025, length: 6, xyz: [0, -0.25, -0.025], rpy: [0, 1.5708, 0]}
+  - {name: pipe_right, kind: pipe, shape: cylinder, radius: 0.025, length: 6, xyz: [0, 0.25, -0.025], rpy: [0, 1.5708, 0]}
+  # the vehicle on the rail, its camera mast and the storage crate
+  - {name: vehicle_body, kind: vehicle, shape: box, size: [1.4, 0.7, 0.745], xyz: [0, 0, 0.4225]}
+  - {name: camera_mast, kind: camera, shape: box, size: [0.05, 0.05, 1.2], xyz: [-0.65, -0.28, 1.395]}
+  - {name: camera, kind: camera, shape: box, size: [0.1, 0.12, 0.08], xyz: [-0.62, -0.21, 1.9]}
+  - {name: crate, kind: crate, shape: box, size: [0.4, 0.3, 0.2], xyz: [0.45, -0.17, 0.895]}
+  # stems of the crop row, about 0.4 m apart, 12 mm diameter (assumption), 4 m high
+  - {name: stem_1, kind: stem, shape: cylinder, radius: 0.006, length: 4, xyz: [-0.99, 0.624, 2]}
+  - {name: stem_2, kind: stem, shape: cylinder, radius: 0.006, length: 4, xyz: [-0.578, 0.584, 2]}
+  - {name: stem_3, kind: stem, shape: cylinder, radius: 0.006, length: 4, xyz: [-0.216, 0.622, 2]}
+  - {name: stem_4, kind: stem, shape: cylinder, radius: 0.006, length: 4, xyz: [0.2, 0.6, 2]}
+  - {name: stem_5, kind: stem, shape: cylinder, radius: 0.006, length: 4, xyz: [0.56, 0.619, 2]}
+  - {name: stem_6, kind: stem, shape: cylinder, radius: 0.006, length: 4, xyz: [1.024, 0.598, 2]}
+  - {name: stem_7, kind: stem, shape: cylinder, radius: 0.006, length: 4, xyz: [1.384, 0.587, 2]}
+  # leaves 200-300 mm wide: a canopy above the de-leafed fruit zone, and a few left low
+  - {name: leaf_1, kind: leaf, shape: box, size: [0.25, 0.22, 0.004], xyz: [-0.86, 0.564, 1.95], rpy: [-0.044, 0.35, -0.294]}
+  - {name: leaf_2, kind: leaf, shape: box, size: [0.25, 0.22, 0.004], xyz: [-1.12, 0.564, 2.25], rpy: [0.043, 0.35, 0.005]}
+  - {name: leaf_3, kind: leaf, shape: box, size: [0.25, 0.22, 0.004], xyz: [-0.448, 0.524, 1.95], rpy: [0.234, 0.35, 0.595]}
+  - {name: leaf_4, kind: leaf, shape: box, size: [0.25, 0.22, 0.004], xyz: [-0.708, 0.524, 2.25], rpy: [0.391, 0.35, 0.147]}
+  - {name: leaf_5, kind: leaf, shape: box, size: [0.25, 0.22, 0.004], xyz: [-0.086, 0.562, 1.95], rpy: [-0.272, 0.35, -0.342]}
+  - {name: leaf_6, kind: leaf, shape: box, size: [0.25, 0.22, 0.004], xyz: [-0.346, 0.562, 2.25], rpy: [-0.365, 0.35, 0.135]}
+  - {name: leaf_7, kind: leaf, shape: box, size: [0.25, 0.22, 0.004], xyz: [0.33, 0.54, 1.95], rpy: [0.012, 0.35, -0.557]}
+  - {name: leaf_8, kind: leaf, shape: box, size: [0.25, 0.22, 0.004], xyz: [0.07, 0.54, 2.25], rpy: [0.334, 0.35, -0.041]}
+  - {name: leaf_9, kind: leaf, shape: box, size: [0.25, 0.22, 0.004], xyz: [0.69, 0.559, 1.95], rpy: [0.011, 0.35, 0.155]}
+  - {name: leaf_10, kind: leaf, shape: box, size: [0.25, 0.22, 0.004], xyz: [0.43, 0.559, 2.25], rpy: [-0.202, 0.35, -0.004]}
+  - {name: leaf_11, kind: leaf, shape: box, size: [0.25, 0.22, 0.004], xyz: [1.154, 0.538, 1.95], rpy: [-0.246, 0.35, -0.586]}
+  - {name: leaf_12, kind: leaf, shape: box, size: [0.25, 0.22, 0.004], xyz: [0.894, 0.538, 2.25], rpy: [-0.24, 0.35, 0.23]}
+  - {name: leaf_13, kind: leaf, shape: box, size: [0.25, 0.22, 0.004], xyz: [1.514, 0.527, 1.95], rpy: [-0.397, 0.35, -0.157]}
+  - {name: leaf_14, kind: leaf, shape: box, size: [0.25, 0.22, 0.004], xyz: [1.254, 0.527, 2.25], rpy: [-0.276, 0.35, 0.396]}
+  - {name: leaf_15, kind: leaf, shape: box, size: [0.22, 0.2, 0.004], xyz: [-0.698, 0.484, 1.45], rpy: [0.5, 0.2, 0.3]}
+  - {name: leaf_16, kind: leaf, shape: box, size: [0.22, 0.2, 0.004], xyz: [0.44, 0.519, 1.55], rpy: [0.5, 0.2, 0.3]}
+  - {name: leaf_17, kind: leaf, shape: box, size: [0.22, 0.2, 0.004], xyz: [0.904, 0.498, 0.95], rpy: [0.5, 0.2, 0.3]}
+  # fruits of neighbouring plants, 300 mm long, 42 mm diameter
+  - {name: fruit_1, kind: fruit, shape: cylinder, radius: 0.021, length: 0.3, xyz: [-0.528, 0.634, 1.1]}
+  - {name: fruit_2, kind: fruit, shape: cylinder, radius: 0.021, length: 0.3, xyz: [-0.266, 0.672, 0.8]}
+  - {name: fruit_3, kind: fruit, shape: cylinder, radius: 0.021, length: 0.3, xyz: [0.62, 0.669, 1.3]}
+  - {name: fruit_4, kind: fruit, shape: cylinder, radius: 0.021, length: 0.3, xyz: [0.964, 0.648, 0.7]}
