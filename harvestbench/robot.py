@@ -73,6 +73,7 @@ class Robot:
         self.home = np.asarray(home, dtype=float)
         self._lower_tol, self._upper_tol = self.lower - 1e-9, self.upper + 1e-9
         self.base_pose = np.eye(4) if base_pose is None else np.array(base_pose, dtype=float)
+        self._base_is_identity = bool(np.array_equal(self.base_pose, np.eye(4)))
         if not model.existFrame(tcp_frame):
             raise RobotModelError(f"{source}: field 'tcp_frame': no frame named '{tcp_frame}' in the URDF")
         self.tcp_frame = tcp_frame
@@ -137,7 +138,8 @@ class Robot:
     def joint_poses(self, q: np.ndarray) -> np.ndarray:
         """World poses (njoints, 4, 4) of the pinocchio joint frames (index 0: the URDF root)."""
         self._fk(q)
-        return self.base_pose @ np.array([M.homogeneous for M in self._data.oMi.tolist()])
+        poses = np.array([M.homogeneous for M in self._data.oMi.tolist()])
+        return poses if self._base_is_identity else self.base_pose @ poses
 
     def geometry_poses(self, q: np.ndarray) -> np.ndarray:
         """World poses (G, 4, 4) of every collision geometry at configuration `q` (dof,)."""

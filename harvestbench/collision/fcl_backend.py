@@ -1,7 +1,7 @@
 """python-fcl backend: robot geometry, attached object and obstacles as fcl collision objects.
 
 Transforms are set in place on reused objects; robot-vs-world uses two broadphase managers and stops
-at the first contact; self-collision pairs are pre-filtered by their world-aligned bounding boxes.
+at the first contact; self-collision pairs are pre-filtered by their bounding spheres.
 """
 
 from __future__ import annotations
@@ -52,8 +52,10 @@ class FclWorld:
         self.kinds = ["self"] * len(robot.geometries) + (["attached"] if attached is not None else [])
         self.pairs = np.array(pairs, dtype=int).reshape(-1, 2)
         self._pair_i, self._pair_j = self.pairs[:, 0], self.pairs[:, 1]
-        self._extent = np.array([shape_extent(s) for s in shapes])
+        radius = np.array([np.linalg.norm(shape_extent(s)) for s in shapes])
+        self._pair_reach2 = (radius[self._pair_i] + radius[self._pair_j]) ** 2
         self.moving = [fcl.CollisionObject(fcl_geometry(s), fcl.Transform()) for s in shapes]
+        self._pair_objects = [(self.moving[i], self.moving[j]) for i, j in pairs]
         self.obstacle_names = [o.name for o in scene]
         self.static = [fcl.CollisionObject(fcl_geometry(o.shape), fcl.Transform(o.pose[:3, :3], o.pose[:3, 3]))
                        for o in scene]
@@ -65,8 +67,7 @@ class FclWorld:
             self._static_manager.registerObjects(self.static)
         self._static_manager.setup()
         self._request = fcl.CollisionRequest()
-        self._half_world = np.zeros_like(self._extent)
-        self._centres = np.zeros_like(self._extent)
+        self._centres = np.zeros((len(self.moving), 3))
 
     def set_poses(self, poses: np.ndarray) -> None:
         """Place the moving objects: `poses` (M, 4, 4), robot geometries then the attached object."""
@@ -75,14 +76,13 @@ class FclWorld:
             obj.setTranslation(T[:3, 3])
         self._moving_manager.update()
         self._centres = poses[:, :3, 3]
-        self._half_world = (np.abs(poses[:, :3, :3]) @ self._extent[:, :, None])[:, :, 0]
 
     def _candidate_pairs(self) -> np.ndarray:
+        """Indices into `pairs` of the pairs whose bounding spheres overlap."""
         if not len(self.pairs):
-            return self.pairs
-        i, j = self._pair_i, self._pair_j
-        gap = np.abs(self._centres[i] - self._centres[j]) - self._half_world[i] - self._half_world[j]
-        return self.pairs[(gap <= 0.0).all(axis=1)]
+            return ()
+        d = self._centres[self._pair_i] - self._centres[self._pair_j]
+        return np.flatnonzero(np.einsum("ij,ij->i", d, d) <= self._pair_reach2).tolist()
 
     def in_collision(self) -> bool:
         """True when any moving object touches an obstacle or a non-excluded pair touches itself."""
@@ -91,8 +91,9 @@ class FclWorld:
             self._moving_manager.collide(self._static_manager, cdata, _stop_at_first_contact)
             if cdata.result.is_collision:
                 return True
-        for i, j in self._candidate_pairs():
-            if fcl.collide(self.moving[i], self.moving[j], self._request):
+        objects = self._pair_objects
+        for k in self._candidate_pairs():
+            if fcl.collide(objects[k][0], objects[k][1], self._request):
                 return True
         return False
 

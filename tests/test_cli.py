@@ -1,0 +1,47 @@
+"""The command line: show draws a PNG, check-speed prints figures, bad input exits with a message."""
+
+import numpy as np
+import pytest
+
+import harvestbench as hb
+from harvestbench.cli import main
+from harvestbench.render import shape_mesh
+
+
+def test_show_writes_a_png(tmp_path, capsys):
+    out = tmp_path / "scene.png"
+    assert main(["show", "harvest_retreat", "--config", "start,goal", "--out", str(out)]) == 0
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and out.stat().st_size > 10_000
+    assert "start:" in capsys.readouterr().out
+
+
+def test_check_speed_prints_throughput(capsys):
+    assert main(["check-speed", "paper_2dof", "--samples", "200", "--seed", "3"]) == 0
+    out = capsys.readouterr().out
+    assert "states/s" in out and "invalid" in out and "200 seeded" in out
+
+
+def test_scenarios_lists_every_shipped_file(capsys):
+    assert main(["scenarios"]) == 0
+    out = capsys.readouterr().out
+    for name in ("paper_2dof", "paper_6dof", "harvest_approach", "harvest_retreat", "no_path"):
+        assert name in out
+
+
+def test_unknown_configuration_is_a_clear_error(tmp_path, capsys):
+    assert main(["show", "paper_2dof", "--config", "pregrasp", "--out", str(tmp_path / "x.png")]) == 2
+    assert "no configuration 'pregrasp'" in capsys.readouterr().err
+
+
+def test_missing_scenario_is_a_clear_error(capsys):
+    assert main(["check-speed", "no_such_scenario"]) == 2
+    assert "no_such_scenario" in capsys.readouterr().err
+
+
+def test_meshes_enclose_their_shapes():
+    T = hb.pose([1.0, 2.0, 3.0])
+    for shape, extent in [(hb.Box((0.2, 0.4, 0.6)), [0.1, 0.2, 0.3]), (hb.Cylinder(0.1, 1.0), [0.1, 0.1, 0.5]),
+                          (hb.Sphere(0.2), [0.2, 0.2, 0.2]), (hb.Capsule(0.1, 0.4), [0.1, 0.1, 0.3])]:
+        verts, faces = shape_mesh(shape, T)
+        assert np.abs(verts - [1.0, 2.0, 3.0]).max(axis=0) == pytest.approx(extent, abs=1e-9)
+        assert all(max(f) < len(verts) for f in faces)

@@ -1,0 +1,130 @@
+"""Robot models: limits from URDF + config, and forward kinematics against hand computations."""
+
+import math
+import textwrap
+
+import numpy as np
+import pytest
+
+import harvestbench as hb
+from harvestbench.errors import RobotModelError
+
+D = math.radians
+
+
+@pytest.mark.parametrize("q_deg, tool_xy", [
+    ((0, 0), (0.9, 0.0)),
+    ((90, 0), (0.0, 0.9)),
+    ((0, 90), (0.5, 0.4)),
+    ((30, -30), (0.5 * math.cos(D(30)) + 0.4, 0.5 * math.sin(D(30)))),
+])
+def test_planar_fk_matches_hand_computation(planar, q_deg, tool_xy):
+    T = planar.tcp_pose(np.radians(q_deg))
+    assert T[:3, 3] == pytest.approx([*tool_xy, 0.0], abs=1e-9)
+
+
+def test_rv_e2_fk_matches_link_lengths(rv_e2):
+    # upright: base 0.15 + waist 0.145 (= 0.295 to J2) + upper arm 0.23 + forearm 0.27 + 0.07 flange
+    # + 0.12 tool-centre point, and the 50 mm elbow offset behind the arm.
+    assert rv_e2.tcp_pose(np.zeros(6))[:3, 3] == pytest.approx([-0.05, 0.0, 0.985], abs=1e-9)
+    # forearm horizontal (J3 = 90), wrist down (J5 = 90): tool 0.27 forward, 0.05 + 0.525 - 0.19 high
+    T = rv_e2.tcp_pose(np.radians([0, 0, 90, 0, 90, 0]))
+    assert T[:3, 3] == pytest.approx([0.27, 0.0, 0.385], abs=1e-9)
+    assert T[:3, 2] == pytest.approx([0, 0, -1], abs=1e-9)  # tool axis points down
+    # J1 turns the whole arm about the vertical axis
+    T = rv_e2.tcp_pose(np.radians([90, 0, 90, 0, 90, 0]))
+    assert T[:3, 3] == pytest.approx([0.0, 0.27, 0.385], abs=1e-9)
+
+
+def test_rv_e2_slide_carries_the_arm_along_the_rail(rv_e2_slide):
+    q = np.array([0.3, 0, 0, D(90), 0, D(90), 0])
+    # carriage at y = 0.15, arm base 0.85 m above the rail, slide 0.3 m along x
+    assert rv_e2_slide.tcp_pose(q)[:3, 3] == pytest.approx([0.57, 0.15, 1.235], abs=1e-9)
+    assert rv_e2_slide.dof == 7
+    assert rv_e2_slide.joint_types[0] == "prismatic"
+    assert rv_e2_slide.upper[0] - rv_e2_slide.lower[0] == pytest.approx(1.0)
+    assert rv_e2_slide.velocity[0] == pytest.approx(0.5)
+    assert np.degrees(rv_e2_slide.velocity[1:]) == pytest.approx([300, 150, 300, 450, 450, 720])
+    assert np.degrees(rv_e2_slide.upper[1:]) == pytest.approx([240, 120, 160, 200, 120, 360])
+    assert np.degrees(rv_e2_slide.lower[3]) == pytest.approx(0.0)
+    assert len(rv_e2_slide.geometries) == 8  # carriage, base, 5 arm links, end-effector
+    assert all(isinstance(g.shape, hb.Box) for g in rv_e2_slide.geometries)
+
+
+def test_panda_from_example_robot_data():
+    panda = hb.load_robot("panda")
+    assert panda.dof == 7
+    assert "panda_finger_joint1" not in panda.joint_names  # locked
+    # Franka DH at q = 0: x = a4 + a5 + a7 = 0.088; flange at 0.333 + 0.316 + 0.384 - 0.107 = 0.926
+    assert panda.frame_pose(np.zeros(7), "panda_link8")[:3, 3] == pytest.approx([0.088, 0, 0.926], abs=1e-9)
+    assert {type(g.shape) for g in panda.geometries} <= {hb.Sphere, hb.Cylinder}
+    assert panda.acceleration[0] == pytest.approx(15.0)
+
+
+def test_link_poses_and_random_configurations(rv_e2_slide, rng):
+    poses = rv_e2_slide.link_poses(rv_e2_slide.home)
+    assert {"carriage", "upper_arm", "flange", "tcp"} <= set(poses)
+    Q = rv_e2_slide.random_configurations(100, rng)
+    assert Q.shape == (100, 7)
+    assert all(rv_e2_slide.within_limits(q) for q in Q)
+
+
+def test_base_pose_moves_every_frame(planar):
+    moved = planar.with_base_pose(hb.pose([1.0, 2.0, 0.5]))
+    assert moved.tcp_pose(np.zeros(2))[:3, 3] == pytest.approx([1.9, 2.0, 0.5])
+    poses, tcp = moved.collision_poses(np.zeros(2))
+    assert tcp[:3, 3] == pytest.approx([1.9, 2.0, 0.5])
+    assert poses[0][:3, 3] == pytest.approx([1.25, 2.0, 0.5])
+
+
+def test_unknown_robot_names_the_shipped_ones():
+    with pytest.raises(RobotModelError, match="unknown robot 'ur5'.*rv_e2_slide"):
+        hb.load_robot("ur5")
+
+
+def _write_urdf(folder, joint_xml, geometry="<box size='0.1 0.1 0.1'/>"):
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / "arm.urdf").write_text(textwrap.dedent(f"""\
+        <robot name="arm">
+          <link name="base"/>
+          <link name="link1"><collision><geometry>{geometry}</geometry></collision></link>
+          {joint_xml}
+        </robot>"""))
+    return folder
+
+
+def test_bare_urdf_folder_loads_with_recorded_assumptions(tmp_path):
+    folder = _write_urdf(tmp_path / "arm", """<joint name="j" type="revolute"><parent link="base"/>
+        <child link="link1"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" velocity="2" effort="1"/></joint>""")
+    robot = hb.load_robot(folder)
+    assert robot.dof == 1 and robot.acceleration[0] == pytest.approx(4.0)
+    assert "acceleration" in robot.assumptions
+
+
+def test_continuous_joint_and_mesh_are_rejected_clearly(tmp_path):
+    folder = _write_urdf(tmp_path / "cont", """<joint name="spin" type="continuous"><parent link="base"/>
+        <child link="link1"/><axis xyz="0 0 1"/><limit velocity="2" effort="1"/></joint>""")
+    with pytest.raises(RobotModelError, match="joint 'spin'.*not supported"):
+        hb.load_robot(folder)
+
+
+def test_config_errors_name_the_field(tmp_path):
+    folder = _write_urdf(tmp_path / "cfg", """<joint name="j" type="revolute"><parent link="base"/>
+        <child link="link1"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" velocity="2" effort="1"/></joint>""")
+    (folder / "config.yaml").write_text("urdf: arm.urdf\nacceleration: {j: 1.0}\nhoem: [0]\n")
+    with pytest.raises(RobotModelError, match="'hoem'"):
+        hb.load_robot(folder)
+    (folder / "config.yaml").write_text("urdf: arm.urdf\nacceleration: {k: 1.0}\n")
+    with pytest.raises(RobotModelError, match="acceleration.j.*missing"):
+        hb.load_robot(folder)
+    (folder / "config.yaml").write_text("urdf: arm.urdf\ntcp_frame: nowhere\nacceleration: {j: 1.0}\n")
+    with pytest.raises(RobotModelError, match="tcp_frame"):
+        hb.load_robot(folder)
+
+
+def test_robot_survives_pickling(rv_e2_slide):
+    import pickle
+
+    clone = pickle.loads(pickle.dumps(rv_e2_slide))
+    q = rv_e2_slide.home
+    assert clone.tcp_pose(q) == pytest.approx(rv_e2_slide.tcp_pose(q))
