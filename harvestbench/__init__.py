@@ -9,6 +9,8 @@ import logging
 from .collision import CollisionChecker, Contact, MotionResolution
 from .errors import HarvestBenchError, RobotModelError, ScenarioError
 from .geometry import Box, Capsule, Cylinder, Sphere, pose
+from .planners import (PlannerOptionError, PlanResult, PlanStatus, available_planners, make_planner,
+                       register_planner)
 from .robot import LinkGeometry, Robot, load_robot
 from .scenario import Scenario, load_scenario
 from .scene import OBSTACLE_KINDS, AttachedObject, Obstacle, Scene
@@ -19,6 +21,7 @@ __version__ = "0.1.0"
 
 __all__ = [
     "AttachedObject", "Box", "Capsule", "CollisionChecker", "Contact", "Cylinder", "HarvestBenchError",
-    "LinkGeometry", "MotionResolution", "OBSTACLE_KINDS", "Obstacle", "Robot", "RobotModelError", "Scenario",
-    "ScenarioError", "Scene", "Sphere", "load_robot", "load_scenario", "pose", "__version__",
+    "LinkGeometry", "MotionResolution", "OBSTACLE_KINDS", "Obstacle", "PlanResult", "PlanStatus",
+    "PlannerOptionError", "Robot", "RobotModelError", "Scenario", "ScenarioError", "Scene", "Sphere",
+    "available_planners", "load_robot", "load_scenario", "make_planner", "pose", "register_planner", "__version__",
 ]

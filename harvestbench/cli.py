@@ -77,6 +77,83 @@ def cmd_scenarios(args: argparse.Namespace) -> int:
     return 0
 
 
+def _parse_options(pairs: list[str]) -> dict:
+    import yaml
+
+    options = {}
+    for pair in pairs:
+        key, sep, value = pair.partition("=")
+        if not sep or not key:
+            raise HarvestBenchError(f"--option expects KEY=VALUE, got '{pair}'")
+        options[key.strip()] = yaml.safe_load(value)
+    return options
+
+
+def _print_result(result) -> None:
+    print(f"status          : {result.status.value}")
+    print(f"message         : {result.message}")
+    print(f"planning time   : {result.planning_time_s:.3f} s")
+    print(f"states checked  : {result.states_checked}")
+    print(f"iterations      : {result.iterations}")
+    if len(result.path):
+        print(f"path            : {len(result.path)} waypoints, length {result.path_length:.3f} (joint space)")
+        print(f"re-validated    : {'passed' if result.revalidated else 'FAILED'} at a finer resolution")
+
+
+def cmd_plan(args: argparse.Namespace) -> int:
+    from .planners import make_planner
+    from .scenario import load_scenario
+
+    scenario = load_scenario(args.scenario)
+    checker = scenario.checker()
+    planner = make_planner(args.planner, scenario.robot, checker, **_parse_options(args.option))
+    print(f"{args.planner} on {scenario.name} ({scenario.robot.dof} DOF), time limit {args.time_limit} s, "
+          f"seed {args.seed}")
+    result = planner.plan(scenario.start, scenario.goal, time_limit_s=args.time_limit, seed=args.seed)
+    _print_result(result)
+    if args.out and len(result.path):
+        from .render import draw_scene
+
+        picks = np.linspace(0, len(result.path) - 1, min(6, len(result.path))).round().astype(int)
+        draw_scene(scenario.robot, scenario.scene, [result.path[i] for i in picks], args.out,
+                   attached=scenario.attached, title=f"{args.planner} on {scenario.name}",
+                   labels=[f"waypoint {i}" for i in picks])
+        print(f"wrote {args.out}")
+    return 0
+
+
+def cmd_planners(args: argparse.Namespace) -> int:
+    from .planners import available_planners
+
+    for name, info in available_planners().items():
+        print(f"{name}: {info['description']}")
+        for key, default in info["options"].items():
+            print(f"    {key} = {default!r}")
+    return 0
+
+
+def cmd_paper(args: argparse.Namespace) -> int:
+    from . import paper_examples
+
+    if args.example == "fig7":
+        fig = paper_examples.figure7(args.out, resolution_deg=args.resolution_deg)
+        print("Fig. 7 (paper_2dof, grid A* at {:g} deg)".format(args.resolution_deg))
+        print(f"{'search':10s} {'iterations':>10s} {'paper':>7s} {'states checked':>15s} {'path length [rad]':>18s}")
+        for name, result in (("forward", fig.forward), ("backward", fig.backward)):
+            print(f"{name:10s} {result.iterations:10d} {paper_examples.PAPER_ITERATIONS[name]:7d} "
+                  f"{result.states_checked:15d} {result.path_length:18.3f}")
+        ratio = fig.backward.iterations / fig.forward.iterations
+        print(f"backward / forward iterations: {ratio:.2f} here, "
+              f"{paper_examples.PAPER_ITERATIONS['backward'] / paper_examples.PAPER_ITERATIONS['forward']:.2f} in the paper")
+        for f in fig.files:
+            print(f"wrote {f}")
+    else:
+        print(f"grid A* on paper_6dof, {args.resolution_deg:g} deg grid, {args.direction} search, "
+              f"time limit {args.time_limit} s")
+        _print_result(paper_examples.example2(args.time_limit, args.resolution_deg, args.direction))
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="harvestbench", description=__doc__)
     parser.add_argument("-v", "--verbose", action="store_true", help="log debug messages")
@@ -98,6 +175,26 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("scenarios", help="list the shipped scenarios")
     p.set_defaults(func=cmd_scenarios)
+
+    p = sub.add_parser("plan", help="plan one scenario with one planner and print the result")
+    p.add_argument("scenario", help="scenario file or shipped scenario name")
+    p.add_argument("--planner", default="astar", help="registered planner name (see `harvestbench planners`)")
+    p.add_argument("--option", action="append", default=[], metavar="KEY=VALUE", help="planner option (repeatable)")
+    p.add_argument("--time-limit", type=float, default=10.0, help="planning time budget [s]")
+    p.add_argument("--seed", type=int, default=0, help="random seed")
+    p.add_argument("--out", type=Path, help="draw postures along the path into this PNG")
+    p.set_defaults(func=cmd_plan)
+
+    p = sub.add_parser("planners", help="list the registered planners and their options")
+    p.set_defaults(func=cmd_planners)
+
+    p = sub.add_parser("paper", help="reproduce the paper's examples")
+    p.add_argument("example", choices=("fig7", "example2"), help="fig7: the 2-DOF Fig. 7; example2: 6-DOF A*")
+    p.add_argument("--out", type=Path, default=Path("reports/paper_fig7"), help="folder for the Fig. 7 PNGs")
+    p.add_argument("--resolution-deg", type=float, default=5.0, help="A* grid step [deg]")
+    p.add_argument("--time-limit", type=float, default=10.0, help="example2: time budget [s]")
+    p.add_argument("--direction", choices=("forward", "backward"), default="forward", help="example2: search direction")
+    p.set_defaults(func=cmd_paper)
     return parser
 
 

@@ -7,7 +7,7 @@ name: paper_2dof
 description: "2-DOF planar arm from the path to a cucumber behind a square stem (paper Fig. 7)"
 robot: planar_2r
 joint_units: deg
-start: [10, -60]            # tool point in the path, at (0.75, -0.22) m
+start: [25, -20]            # tool point on the path side of the row, at (0.85, 0.25) m
 goal: [37.1, 71.7]          # tool point at the cucumber, (0.27, 0.68) m, behind stem_3
 expected: {start_valid: true, goal_valid: true, solvable: true, straight_line_valid: false}
 resolution: {angle_rad: 0.01, distance_m: 0.01}

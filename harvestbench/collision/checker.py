@@ -146,18 +146,19 @@ class CollisionChecker:
         delta = np.abs(np.asarray(q2, dtype=float) - np.asarray(q1, dtype=float))
         return max(1, int(math.ceil(float(np.max(delta / self._steps)) - 1e-9)))
 
-    def is_motion_valid(self, q1: np.ndarray, q2: np.ndarray) -> bool:
+    def is_motion_valid(self, q1: np.ndarray, q2: np.ndarray, check_end: bool = True) -> bool:
         """True when every state of the straight joint-space segment q1 -> q2 is valid.
 
-        States are checked at `motion_steps` equal steps (q2 included, q1 assumed already checked),
-        end first and then by bisection, so a collision is usually found after few checks.
+        States are checked at `motion_steps` equal steps (q1 assumed already checked; q2 too when
+        `check_end` is False), end first and then by bisection, so a collision shows after few checks.
         """
         q1, q2 = np.asarray(q1, dtype=float), np.asarray(q2, dtype=float)
         n = self.motion_steps(q1, q2)
         t0 = time.perf_counter()
         self.motions_checked += 1
+        order = _bisection_order(n) if check_end else _bisection_order(n)[1:]
         try:
-            return all(self._valid(q1 + (k / n) * (q2 - q1)) for k in _bisection_order(n))
+            return all(self._valid(q1 + (k / n) * (q2 - q1)) for k in order)
         finally:
             self.check_time_s += time.perf_counter() - t0
 
@@ -175,6 +176,10 @@ class CollisionChecker:
         finally:
             self.check_time_s += time.perf_counter() - t0
 
+    def with_resolution(self, resolution: MotionResolution) -> "CollisionChecker":
+        """A new checker for the same robot, scene and attached object at another motion resolution."""
+        return CollisionChecker(self.robot, self.scene, self.attached, resolution, self.backend)
+
     def is_path_valid(self, path: np.ndarray, resolution: MotionResolution | None = None) -> bool:
         """True when the first waypoint and every segment of `path` (N, dof) are valid.
 
@@ -183,8 +188,7 @@ class CollisionChecker:
         path = np.asarray(path, dtype=float).reshape(-1, self.robot.dof)
         if resolution is None:
             return self.is_valid(path[0]) and all(self.is_motion_valid(a, b) for a, b in zip(path[:-1], path[1:]))
-        fine = CollisionChecker(self.robot, self.scene, self.attached, resolution, self.backend)
-        return fine.is_path_valid(path)
+        return self.with_resolution(resolution).is_path_valid(path)
 
     # ----------------------------------------------------------------- diagnostics
     def limit_violations(self, q: np.ndarray) -> list[str]:
