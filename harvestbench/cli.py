@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import logging
+import os
 import platform
 import sys
 from pathlib import Path
@@ -111,6 +112,13 @@ def cmd_plan(args: argparse.Namespace) -> int:
           f"seed {args.seed}")
     result = planner.plan(scenario.start, scenario.goal, time_limit_s=args.time_limit, seed=args.seed)
     _print_result(result)
+    if args.simplify and result.success:
+        from .planners import simplify_path
+
+        simplified = simplify_path(checker, result.path, time_limit_s=args.simplify, seed=args.seed)
+        print(f"simplified      : length {simplified.raw_length:.3f} -> {simplified.length:.3f}, "
+              f"{len(result.path)} -> {len(simplified.path)} waypoints, {simplified.time_s:.3f} s, "
+              f"{simplified.states_checked} states, re-validation {'passed' if simplified.revalidated else 'FAILED'}")
     if args.out and len(result.path):
         from .render import draw_scene
 
@@ -182,6 +190,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--option", action="append", default=[], metavar="KEY=VALUE", help="planner option (repeatable)")
     p.add_argument("--time-limit", type=float, default=10.0, help="planning time budget [s]")
     p.add_argument("--seed", type=int, default=0, help="random seed")
+    p.add_argument("--simplify", type=float, default=0.0, metavar="SECONDS",
+                   help="then simplify the path with OMPL's simplifier for up to SECONDS (reported separately)")
     p.add_argument("--out", type=Path, help="draw postures along the path into this PNG")
     p.set_defaults(func=cmd_plan)
 
@@ -209,5 +219,24 @@ def main(argv: list[str] | None = None) -> int:
         return 2
 
 
+def run() -> None:
+    """Console-script entry point.
+
+    OMPL's BIT* binding leaks a few objects by design of its C++ graph, and nanobind then prints
+    leak warnings at interpreter exit; a command line that used OMPL therefore exits right after
+    flushing its output and OMPL's log.
+    """
+    code = main()
+    if "harvestbench.planners.ompl_adapter" in sys.modules:
+        from .planners.ompl_adapter import release_ompl_output
+
+        release_ompl_output()
+        sys.stdout.flush()
+        sys.stderr.flush()
+        logging.shutdown()
+        os._exit(code)
+    sys.exit(code)
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    run()

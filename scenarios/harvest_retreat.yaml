@@ -4,7 +4,7 @@
 name: harvest_retreat
 description: "7-DOF retreat from the grasp to the crate, carrying a 300 mm cucumber"
 robot: rv_e2_slide
-resolution: {angle_rad: 0.02, distance_m: 0.01}
+resolution: {angle_rad: 0.01, distance_m: 0.005}
 assumptions:
   row: "crop row (stem line) 0.60 m from the path centre; stems 0.4 m apart with +-4 cm jitter"
   vehicle: "vehicle body 1.4 x 0.7 m, top 0.795 m above the rail; crate on the far side of the slide"

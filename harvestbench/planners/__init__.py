@@ -2,14 +2,18 @@
 
 from .astar import AStarOptions, ConfigurationGrid, GridAStar
 from .base import BasePlanner, Planner, SolveOutcome
+from .ompl_planners import OMPL_PLANNERS, OmplPlanner, ompl_factory
 from .options import PlannerOptionError
 from .registry import available_planners, make_planner, planner_entry, register_planner, unregister_planner
 from .result import PlanResult, PlanStatus, path_length
+from .simplify import SimplifiedPath, simplify_path
 
 register_planner("astar", GridAStar, AStarOptions)
+for _spec in OMPL_PLANNERS:
+    register_planner(_spec.name, ompl_factory(_spec), _spec.options, f"{_spec.description} (OMPL {_spec.ompl_class})")
 
 __all__ = [
-    "AStarOptions", "BasePlanner", "ConfigurationGrid", "GridAStar", "PlanResult", "PlanStatus", "Planner",
+    "AStarOptions", "BasePlanner", "OMPL_PLANNERS", "OmplPlanner", "ConfigurationGrid", "GridAStar", "PlanResult", "PlanStatus", "Planner",
     "PlannerOptionError", "SolveOutcome", "available_planners", "make_planner", "path_length", "planner_entry",
-    "register_planner", "unregister_planner",
+    "register_planner", "unregister_planner", "SimplifiedPath", "simplify_path",
 ]
