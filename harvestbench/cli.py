@@ -162,6 +162,44 @@ def cmd_paper(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_bench(args: argparse.Namespace) -> int:
+    import json
+
+    from .benchmark import TrialSpec, format_table, rows_frame, run_trials, summarize
+    from .planners import planner_entry
+    from .planners.options import build_options
+    from .scenario import load_scenario, resolve_scenario_path
+
+    scenarios = [str(resolve_scenario_path(s)) for item in args.scenario for s in item.split(",") if s]
+    planners = [p for item in args.planner for p in item.split(",") if p]
+    options = _parse_options(args.option)
+    for path in scenarios:
+        load_scenario(path)  # fail before any trial runs
+    for name in planners:
+        entry = planner_entry(name)
+        build_options(entry.options, name, {k: v for k, v in options.items() if k in
+                                             {f for f in entry.options.__dataclass_fields__}})
+    specs = [TrialSpec(scenario=sc, planner=p, seed=args.seed + k, time_limit_s=args.time_limit,
+                       options={k: v for k, v in options.items() if k in planner_entry(p).options.__dataclass_fields__},
+                       simplify_s=args.simplify)
+             for sc in scenarios for p in planners for k in range(args.runs)]
+    rows = []
+    started = __import__("time").perf_counter()
+
+    def on_row(row):
+        rows.append(row)
+        print(f"[{len(rows):4d}/{len(specs)}] {row['scenario']:18s} {row['planner_label']:14s} seed {row['seed']:3d} "
+              f"{row['status']:13s} {row['planning_time_s'] or 0.0:8.3f} s", file=sys.stderr)
+        if args.out:
+            with open(args.out, "a") as fh:
+                fh.write(json.dumps(row) + "\n")
+
+    run_trials(specs, on_row, workers=args.workers)
+    print(format_table(summarize(rows_frame(rows))))
+    print(f"{len(rows)} trials in {__import__('time').perf_counter() - started:.1f} s wall time, {args.workers} worker(s)")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="harvestbench", description=__doc__)
     parser.add_argument("-v", "--verbose", action="store_true", help="log debug messages")
@@ -194,6 +232,19 @@ def build_parser() -> argparse.ArgumentParser:
                    help="then simplify the path with OMPL's simplifier for up to SECONDS (reported separately)")
     p.add_argument("--out", type=Path, help="draw postures along the path into this PNG")
     p.set_defaults(func=cmd_plan)
+
+    p = sub.add_parser("bench", help="run scenarios x planners x seeds, each trial in its own process")
+    p.add_argument("--scenario", action="append", required=True, help="scenario(s), comma-separated or repeated")
+    p.add_argument("--planner", action="append", required=True, help="planner(s), comma-separated or repeated")
+    p.add_argument("--option", action="append", default=[], metavar="KEY=VALUE",
+                   help="planner option, applied to the planners that have it")
+    p.add_argument("--runs", type=int, default=5, help="seeds per scenario x planner")
+    p.add_argument("--seed", type=int, default=0, help="first seed")
+    p.add_argument("--time-limit", type=float, default=10.0, help="planning time budget per trial [s]")
+    p.add_argument("--simplify", type=float, default=0.0, metavar="SECONDS", help="simplify solved paths")
+    p.add_argument("--workers", type=int, default=1, help="trials run in parallel")
+    p.add_argument("--out", type=Path, help="append each trial's row (JSON lines) to this file")
+    p.set_defaults(func=cmd_bench)
 
     p = sub.add_parser("planners", help="list the registered planners and their options")
     p.set_defaults(func=cmd_planners)

@@ -108,7 +108,7 @@ class BasePlanner:
         result = PlanResult(status=status, path=path, planning_time_s=planning_time, states_checked=states,
                             iterations=outcome.iterations, message=message, planner=self.name, seed=seed,
                             revalidated=revalidated, details=details)
-        log.info("%s", result)
+        log.debug("%s", result)
         return result
 
     def _revalidate(self, path: np.ndarray, start: np.ndarray, goal: np.ndarray) -> tuple[bool, str, float]:

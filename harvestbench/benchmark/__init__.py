@@ -1,0 +1,7 @@
+"""The benchmark: scenarios x planners x seeds, each trial in its own watched worker process."""
+
+from .runner import run_trials
+from .summary import format_table, rows_frame, summarize
+from .trial import ROW_COLUMNS, TrialSpec, run_trial
+
+__all__ = ["ROW_COLUMNS", "TrialSpec", "format_table", "rows_frame", "run_trial", "run_trials", "summarize"]
