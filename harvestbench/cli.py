@@ -165,7 +165,7 @@ def cmd_paper(args: argparse.Namespace) -> int:
 def cmd_bench(args: argparse.Namespace) -> int:
     import json
 
-    from .benchmark import TrialSpec, format_table, rows_frame, run_trials, summarize
+    from .benchmark import TrialSpec, format_table, harvest_cycle_table, rows_frame, run_trials, summarize
     from .planners import planner_entry
     from .planners.options import build_options
     from .scenario import load_scenario, resolve_scenario_path
@@ -179,10 +179,12 @@ def cmd_bench(args: argparse.Namespace) -> int:
         entry = planner_entry(name)
         build_options(entry.options, name, {k: v for k, v in options.items() if k in
                                              {f for f in entry.options.__dataclass_fields__}})
+    smoothing = {"no": [False], "yes": [True], "both": [False, True]}[args.smooth]
     specs = [TrialSpec(scenario=sc, planner=p, seed=args.seed + k, time_limit_s=args.time_limit,
-                       options={k: v for k, v in options.items() if k in planner_entry(p).options.__dataclass_fields__},
-                       simplify_s=args.simplify)
-             for sc in scenarios for p in planners for k in range(args.runs)]
+                       options={o: v for o, v in options.items() if o in planner_entry(p).options.__dataclass_fields__},
+                       simplify_s=args.simplify, trajectory=not args.no_trajectory, smooth=smooth,
+                       label=f"{p}+smooth" if smooth and args.smooth == "both" else p)
+             for sc in scenarios for p in planners for smooth in smoothing for k in range(args.runs)]
     rows = []
     started = __import__("time").perf_counter()
 
@@ -195,8 +197,52 @@ def cmd_bench(args: argparse.Namespace) -> int:
                 fh.write(json.dumps(row) + "\n")
 
     run_trials(specs, on_row, workers=args.workers)
-    print(format_table(summarize(rows_frame(rows))))
+    summary = summarize(rows_frame(rows))
+    print(format_table(summary))
+    cycle = harvest_cycle_table(summary)
+    if not cycle.empty:
+        print()
+        print(cycle.to_markdown(index=False))
     print(f"{len(rows)} trials in {__import__('time').perf_counter() - started:.1f} s wall time, {args.workers} worker(s)")
+    return 0
+
+
+def cmd_cycle(args: argparse.Namespace) -> int:
+    from .harvest import plan_leg
+    from .scenario import load_scenario
+
+    approach, retreat = load_scenario(args.approach), load_scenario(args.retreat)
+    planners = [p for item in args.planner for p in item.split(",") if p] or ["rrt_connect"]
+    retreat_scale = args.retreat_scale if args.retreat_scale is not None else retreat.speed_scale
+    budget = 10.0
+    print(f"approach {approach.name} + retreat {retreat.name} (retreat at {retreat_scale:g} of the limits), "
+          f"seed {args.seed}, planning limit {args.time_limit} s; cycle = planning + trajectory computation + motion")
+    header = (f"{'planner':12s} {'smoothing':9s} {'approach plan [s]':>17s} {'approach motion [s]':>19s} "
+              f"{'retreat plan [s]':>16s} {'retreat motion [s]':>18s} {'traj. compute [s]':>17s} "
+              f"{'cycle [s]':>9s} {'vs 10 s':>8s}")
+    print(header)
+    for planner in planners:
+        for smooth in (False, True):
+            legs = [plan_leg("approach", approach.robot, approach.checker(), approach.start, approach.goal, planner,
+                             time_limit_s=args.time_limit, seed=args.seed, smooth=smooth),
+                    plan_leg("retreat", retreat.robot, retreat.checker(), retreat.start, retreat.goal, planner,
+                             time_limit_s=args.time_limit, seed=args.seed, smooth=smooth,
+                             speed_scale=retreat_scale)]
+            if not all(leg.success for leg in legs):
+                failed = "; ".join(leg.message for leg in legs if not leg.success)
+                print(f"{planner:12s} {'yes' if smooth else 'no':9s} failed: {failed[:110]}")
+                continue
+            total = sum(leg.time_s for leg in legs)
+            print(f"{planner:12s} {'yes' if smooth else 'no':9s} {legs[0].planning_time_s:17.3f} "
+                  f"{legs[0].duration_s:19.3f} {legs[1].planning_time_s:16.3f} {legs[1].duration_s:18.3f} "
+                  f"{legs[0].compute_time_s + legs[1].compute_time_s:17.3f} {total:9.2f} "
+                  f"{'within' if total <= budget else 'OVER':>8s}")
+            if args.plot_dir:
+                from .trajectory import plot_trajectory
+
+                for leg in legs:
+                    out = Path(args.plot_dir) / f"trajectory_{planner}_{leg.name}_{'smooth' if smooth else 'raw'}.png"
+                    plot_trajectory(approach.robot, leg.trajectory, out)
     return 0
 
 
@@ -242,9 +288,23 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, default=0, help="first seed")
     p.add_argument("--time-limit", type=float, default=10.0, help="planning time budget per trial [s]")
     p.add_argument("--simplify", type=float, default=0.0, metavar="SECONDS", help="simplify solved paths")
+    p.add_argument("--smooth", choices=("no", "yes", "both"), default="no",
+                   help="shortcut paths in the trajectory stage (both: two labels per planner)")
+    p.add_argument("--no-trajectory", action="store_true", help="skip time parametrisation")
     p.add_argument("--workers", type=int, default=1, help="trials run in parallel")
     p.add_argument("--out", type=Path, help="append each trial's row (JSON lines) to this file")
     p.set_defaults(func=cmd_bench)
+
+    p = sub.add_parser("cycle", help="approach + retreat as executable trajectories, against the 10 s cycle")
+    p.add_argument("--planner", action="append", default=[], help="planner(s), comma-separated")
+    p.add_argument("--approach", default="harvest_approach", help="approach scenario")
+    p.add_argument("--retreat", default="harvest_retreat", help="retreat scenario (carrying the fruit)")
+    p.add_argument("--time-limit", type=float, default=10.0, help="planning budget per leg [s]")
+    p.add_argument("--seed", type=int, default=0, help="random seed")
+    p.add_argument("--retreat-scale", type=float, help="velocity/acceleration scale with the fruit "
+                   "(default: the retreat scenario's speed_scale)")
+    p.add_argument("--plot-dir", type=Path, help="write joint position/velocity figures here")
+    p.set_defaults(func=cmd_cycle)
 
     p = sub.add_parser("planners", help="list the registered planners and their options")
     p.set_defaults(func=cmd_planners)

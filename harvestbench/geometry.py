@@ -92,3 +92,18 @@ def shape_extent(shape: Shape) -> np.ndarray:
     if isinstance(shape, Cylinder):
         return np.array([shape.radius, shape.radius, shape.length / 2.0])
     return np.array([shape.radius, shape.radius, shape.length / 2.0 + shape.radius])
+
+
+def inflate(shape: Shape, margin: float) -> Shape:
+    """`shape` grown by `margin` metres on every side (a superset of its Minkowski sum with a ball)."""
+    if margin == 0:
+        return shape
+    if margin < 0:
+        raise ValueError(f"inflate: margin must be >= 0, got {margin}")
+    if isinstance(shape, Box):
+        return Box(tuple(v + 2 * margin for v in shape.size))
+    if isinstance(shape, Sphere):
+        return Sphere(shape.radius + margin)
+    if isinstance(shape, Cylinder):
+        return Cylinder(shape.radius + margin, shape.length + 2 * margin)
+    return Capsule(shape.radius + margin, shape.length)

@@ -27,7 +27,8 @@ class Scenario:
 
     `start`, `goal` and every entry of `configurations` are (dof,) arrays in radians (revolute) and
     metres (prismatic). `expected` records what the author designed (`start_valid`, `goal_valid`,
-    `solvable`), for tests and reports.
+    `solvable`), for tests and reports. `speed_scale` (0, 1] scales the velocity and acceleration
+    limits of this motion's trajectory (a retreat carrying fruit moves slower).
     """
 
     name: str
@@ -42,6 +43,7 @@ class Scenario:
     expected: dict[str, Any] = field(default_factory=dict)
     description: str = ""
     assumptions: dict[str, str] = field(default_factory=dict)
+    speed_scale: float = 1.0
 
     def checker(self, with_attached: bool = True) -> CollisionChecker:
         """A fresh shared collision checker for this scenario (carrying `attached` unless told not to)."""
@@ -134,13 +136,16 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
                     ef.fail(ef.path(key), f"expected true or false, got {value!r}")
                 expected[key] = value
         ef.finish()
+    speed_scale = f.number("speed_scale", default=1.0, positive=True)
+    if speed_scale > 1.0:
+        f.fail("speed_scale", f"expected a fraction of the limits in (0, 1], got {speed_scale}")
     assumptions = f.raw("assumptions", default={}) or {}
     if not isinstance(assumptions, dict):
         f.fail("assumptions", "expected a mapping of topic: text")
     f.finish()
     return Scenario(name=name, path=path, robot=robot, scene=Scene(obstacles), start=start, goal=goal,
                     attached=attached, resolution=resolution, configurations=configurations,
-                    expected=expected, description=description,
+                    expected=expected, description=description, speed_scale=speed_scale,
                     assumptions={str(k): str(v) for k, v in assumptions.items()})
 
 

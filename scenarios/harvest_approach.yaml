@@ -8,7 +8,7 @@ robot: rv_e2_slide
 resolution: {angle_rad: 0.01, distance_m: 0.005}
 assumptions:
   row: "crop row (stem line) 0.60 m from the path centre; stems 0.4 m apart with +-4 cm jitter"
-  vehicle: "vehicle body 1.4 x 0.7 m, top 0.795 m above the rail; crate on the far side of the slide"
+  vehicle: "vehicle body 1.4 x 0.7 m, top 0.78 m above the rail (20 mm below the carriage); crate on the far side of the slide"
   leaves: "thin boxes 4 mm thick; the fruit zone is de-leafed except three low leaves"
 configurations:
   pregrasp: [0.1142, 0.941, 0.2506, 2.3077, -0.7178, -1.1096, 0.3707]
@@ -21,7 +21,7 @@ obstacles:
   - {name: pipe_left, kind: pipe, shape: cylinder, radius: 0.025, length: 6, xyz: [0, -0.25, -0.025], rpy: [0, 1.5708, 0]}
   - {name: pipe_right, kind: pipe, shape: cylinder, radius: 0.025, length: 6, xyz: [0, 0.25, -0.025], rpy: [0, 1.5708, 0]}
   # the vehicle on the rail, its camera mast and the storage crate
-  - {name: vehicle_body, kind: vehicle, shape: box, size: [1.4, 0.7, 0.745], xyz: [0, 0, 0.4225]}
+  - {name: vehicle_body, kind: vehicle, shape: box, size: [1.4, 0.7, 0.73], xyz: [0, 0, 0.415]}
   - {name: camera_mast, kind: camera, shape: box, size: [0.05, 0.05, 1.2], xyz: [-0.65, -0.28, 1.395]}
   - {name: camera, kind: camera, shape: box, size: [0.1, 0.12, 0.08], xyz: [-0.62, -0.21, 1.9]}
   - {name: crate, kind: crate, shape: box, size: [0.4, 0.3, 0.2], xyz: [0.45, -0.17, 0.895]}

@@ -7,7 +7,7 @@ robot: rv_e2_slide
 resolution: {angle_rad: 0.01, distance_m: 0.005}
 assumptions:
   row: "crop row (stem line) 0.60 m from the path centre; stems 0.4 m apart with +-4 cm jitter"
-  vehicle: "vehicle body 1.4 x 0.7 m, top 0.795 m above the rail; crate on the far side of the slide"
+  vehicle: "vehicle body 1.4 x 0.7 m, top 0.78 m above the rail (20 mm below the carriage); crate on the far side of the slide"
   leaves: "thin boxes 4 mm thick; the fruit zone is de-leafed except three low leaves"
 configurations:
   grasp: [0.1261, 1.1509, 0.5278, 1.9111, -0.5294, -0.9395, 0.3325]
@@ -15,6 +15,8 @@ configurations:
 start: grasp
 goal: crate
 expected: {start_valid: true, goal_valid: true, solvable: true}
+# The fruit is carried at half the velocity and acceleration limits (fruit quality; an assumption).
+speed_scale: 0.5
 # The cucumber held at 30 mm below its top: in the tool frame its axis is the tool x axis (down at
 # the grasp) and its centre 120 mm along it. The gripper (link flange) holds it.
 attached: {name: fruit_target, kind: fruit, shape: cylinder, radius: 0.021, length: 0.3, xyz: [0.12, 0, 0], rpy: [0, 1.5708, 0], touch_links: [flange]}
@@ -23,7 +25,7 @@ obstacles:
   - {name: pipe_left, kind: pipe, shape: cylinder, radius: 0.025, length: 6, xyz: [0, -0.25, -0.025], rpy: [0, 1.5708, 0]}
   - {name: pipe_right, kind: pipe, shape: cylinder, radius: 0.025, length: 6, xyz: [0, 0.25, -0.025], rpy: [0, 1.5708, 0]}
   # the vehicle on the rail, its camera mast and the storage crate
-  - {name: vehicle_body, kind: vehicle, shape: box, size: [1.4, 0.7, 0.745], xyz: [0, 0, 0.4225]}
+  - {name: vehicle_body, kind: vehicle, shape: box, size: [1.4, 0.7, 0.73], xyz: [0, 0, 0.415]}
   - {name: camera_mast, kind: camera, shape: box, size: [0.05, 0.05, 1.2], xyz: [-0.65, -0.28, 1.395]}
   - {name: camera, kind: camera, shape: box, size: [0.1, 0.12, 0.08], xyz: [-0.62, -0.21, 1.9]}
   - {name: crate, kind: crate, shape: box, size: [0.4, 0.3, 0.2], xyz: [0.45, -0.17, 0.895]}

@@ -34,6 +34,9 @@ def summarize(trials: pd.DataFrame) -> pd.DataFrame:
         states_checked_median=("states_checked", "median"),
         path_length_raw_median=("path_length_raw", "median"),
         path_length_simplified_median=("path_length_simplified", "median"),
+        trajectory_duration_median_s=("trajectory_duration_s", "median"),
+        trajectory_compute_median_s=("trajectory_compute_time_s", "median"),
+        cycle_time_median_s=("cycle_time_s", "median"),
     )
     out["success_rate"] = out["solved"] / out["runs"]
     out["censored"] = out["runs"] - out["solved"]
@@ -43,7 +46,8 @@ def summarize(trials: pd.DataFrame) -> pd.DataFrame:
         out["revalidation_failures"] = groups["revalidated"].agg(lambda s: int((s == False).sum()))  # noqa: E712
     order = ["runs", "solved", "success_rate", "planning_time_median_s", "planning_time_q1_s", "planning_time_q3_s",
              "planning_time_p95_s", "censored", "states_checked_median", "path_length_raw_median",
-             "path_length_simplified_median", "revalidation_failures", "statuses"]
+             "path_length_simplified_median", "trajectory_duration_median_s", "trajectory_compute_median_s",
+             "cycle_time_median_s", "revalidation_failures", "statuses"]
     return out[[c for c in order if c in out]].reset_index()
 
 
@@ -61,6 +65,8 @@ def format_table(summary: pd.DataFrame) -> str:
         "states median": summary["states_checked_median"].map(lambda v: "-" if pd.isna(v) else f"{v:.0f}"),
         "length raw": summary["path_length_raw_median"].map(lambda v: "-" if pd.isna(v) else f"{v:.2f}"),
         "length simpl.": summary["path_length_simplified_median"].map(lambda v: "-" if pd.isna(v) else f"{v:.2f}"),
+        "motion [s]": summary["trajectory_duration_median_s"].map(lambda v: "-" if pd.isna(v) else f"{v:.2f}"),
+        "leg time [s]": summary["cycle_time_median_s"].map(lambda v: "-" if pd.isna(v) else f"{v:.2f}"),
         "statuses": summary["statuses"],
     })
     return view.to_markdown(index=False) if _has_tabulate() else view.to_string(index=False)
@@ -72,3 +78,33 @@ def _has_tabulate() -> bool:
     except ImportError:
         return False
     return True
+
+
+#: The paper's requirement for one harvest (detect, approach, grip, cut, store, home) [s].
+HARVEST_CYCLE_BUDGET_S = 10.0
+
+
+def harvest_cycle_table(summary: pd.DataFrame, approach: str = "harvest_approach",
+                        retreat: str = "harvest_retreat") -> pd.DataFrame:
+    """Per planner label: median leg times of the approach and the retreat and their sum against 10 s.
+
+    A leg's time is planning + simplification + trajectory computation + motion (medians over the
+    solved trials). Empty when the summary lacks either scenario.
+    """
+    if summary.empty or not {approach, retreat} <= set(summary["scenario"]):
+        return pd.DataFrame()
+    rows = []
+    for label, group in summary.groupby("planner_label", sort=False):
+        legs = group.set_index("scenario")
+        if approach not in legs.index or retreat not in legs.index:
+            continue
+        a, r = legs.loc[approach], legs.loc[retreat]
+        total = a["cycle_time_median_s"] + r["cycle_time_median_s"]
+        rows.append({
+            "planner": label, "approach success": f"{a['solved']}/{a['runs']}", "retreat success": f"{r['solved']}/{r['runs']}",
+            "approach motion [s]": a["trajectory_duration_median_s"], "retreat motion [s]": r["trajectory_duration_median_s"],
+            "approach leg [s]": a["cycle_time_median_s"], "retreat leg [s]": r["cycle_time_median_s"],
+            "approach + retreat [s]": total,
+            "vs 10 s": "-" if pd.isna(total) else ("within" if total <= HARVEST_CYCLE_BUDGET_S else "over"),
+        })
+    return pd.DataFrame(rows).round(3)

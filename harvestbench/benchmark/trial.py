@@ -14,13 +14,16 @@ from typing import Any
 
 from ..planners import PlanStatus, make_planner, simplify_path
 from ..scenario import load_scenario
+from ..trajectory import time_parametrize
 
 #: Columns every row has, in order (a row may carry more).
 ROW_COLUMNS = (
     "trial_id", "scenario", "planner_label", "planner", "options", "seed", "time_limit_s", "status", "success",
     "planning_time_s", "states_checked", "iterations", "check_time_s", "path_waypoints", "path_length_raw",
     "path_length_simplified", "simplify_time_s", "simplify_states_checked", "revalidated",
-    "simplified_revalidated", "backend", "message", "wall_time_s", "path",
+    "simplified_revalidated", "trajectory_status", "trajectory_method", "trajectory_duration_s",
+    "trajectory_compute_time_s", "max_velocity_fraction", "max_acceleration_fraction", "trajectory_collision_free",
+    "cycle_time_s", "backend", "message", "wall_time_s", "path",
 )
 
 
@@ -31,6 +34,8 @@ class TrialSpec:
     scenario : scenario file (path string); planner : registry name; label : the planner's name in
     tables (defaults to `planner`); options : planner options; seed : random seed;
     time_limit_s : planning budget; simplify_s : simplification budget in seconds (0: no simplification).
+    trajectory : time-parametrise a solved path (at the scenario's `speed_scale`); smooth : shortcut
+    it first (the trajectory stage's smoothing).
     """
 
     scenario: str
@@ -40,6 +45,8 @@ class TrialSpec:
     options: dict[str, Any] = field(default_factory=dict)
     label: str = ""
     simplify_s: float = 0.0
+    trajectory: bool = True
+    smooth: bool = False
 
     @property
     def planner_label(self) -> str:
@@ -69,6 +76,9 @@ def base_row(spec: TrialSpec) -> dict[str, Any]:
         "states_checked": None, "iterations": None, "check_time_s": None, "path_waypoints": 0,
         "path_length_raw": None, "path_length_simplified": None, "simplify_time_s": None,
         "simplify_states_checked": None, "revalidated": None, "simplified_revalidated": None,
+        "trajectory_status": None, "trajectory_method": None, "trajectory_duration_s": None,
+        "trajectory_compute_time_s": None, "max_velocity_fraction": None, "max_acceleration_fraction": None,
+        "trajectory_collision_free": None, "cycle_time_s": None,
         "backend": None, "message": "", "wall_time_s": None, "path": None,
     }
 
@@ -93,6 +103,19 @@ def run_trial(spec: TrialSpec) -> dict[str, Any]:
         row.update(path_length_simplified=simplified.length, simplify_time_s=simplified.time_s,
                    simplify_states_checked=simplified.states_checked,
                    simplified_revalidated=simplified.revalidated, path=simplified.path.tolist())
+    if result.status is PlanStatus.SOLVED and spec.trajectory:
+        path = row["path"]
+        trajectory = time_parametrize(scenario.robot, path, checker, velocity_scale=scenario.speed_scale,
+                                      acceleration_scale=scenario.speed_scale, smooth=spec.smooth, seed=spec.seed)
+        row.update(trajectory_status=trajectory.status.value, trajectory_method=trajectory.method,
+                   trajectory_duration_s=trajectory.duration, trajectory_compute_time_s=trajectory.compute_time_s,
+                   max_velocity_fraction=trajectory.max_velocity_fraction,
+                   max_acceleration_fraction=trajectory.max_acceleration_fraction,
+                   trajectory_collision_free=trajectory.collision_free)
+        if trajectory.success:
+            # the robot waits for its plan: planning, simplification and parametrisation, then the motion
+            row["cycle_time_s"] = (result.planning_time_s + (row["simplify_time_s"] or 0.0)
+                                   + trajectory.compute_time_s + trajectory.duration)
     row["wall_time_s"] = time.perf_counter() - t0
     row["host"] = platform.node()
     return row

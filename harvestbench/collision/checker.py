@@ -80,10 +80,12 @@ class CollisionChecker:
     attached : an object held by the tool (checked against obstacles and links), or None.
     resolution : step between checked states of a motion (`MotionResolution`).
     backend : 'fcl' (python-fcl, the reference).
+    padding_m : grow every obstacle by this margin in metres (0: exact geometry). A padded checker
+        keeps paths that far from obstacles (self-collision is not padded).
     """
 
     def __init__(self, robot: Robot, scene: Scene, attached: AttachedObject | None = None,
-                 resolution: MotionResolution | None = None, backend: str = "fcl"):
+                 resolution: MotionResolution | None = None, backend: str = "fcl", padding_m: float = 0.0):
         if backend not in BACKENDS:
             raise ValueError(f"CollisionChecker: backend '{backend}' is not one of {', '.join(BACKENDS)}")
         self.robot = robot
@@ -91,8 +93,11 @@ class CollisionChecker:
         self.attached = attached
         self.backend = backend
         self.resolution = resolution or MotionResolution()
+        if not padding_m >= 0:
+            raise ValueError(f"CollisionChecker: padding_m must be >= 0, got {padding_m}")
+        self.padding_m = float(padding_m)
         self._steps = self.resolution.joint_steps(robot)
-        self._world = FclWorld(robot, scene, attached)
+        self._world = FclWorld(robot, scene, attached, self.padding_m)
         self.states_checked = 0
         self.motions_checked = 0
         self.check_time_s = 0.0
@@ -177,8 +182,12 @@ class CollisionChecker:
             self.check_time_s += time.perf_counter() - t0
 
     def with_resolution(self, resolution: MotionResolution) -> "CollisionChecker":
-        """A new checker for the same robot, scene and attached object at another motion resolution."""
-        return CollisionChecker(self.robot, self.scene, self.attached, resolution, self.backend)
+        """A new checker for the same robot, scene, attached object and padding at another motion resolution."""
+        return CollisionChecker(self.robot, self.scene, self.attached, resolution, self.backend, self.padding_m)
+
+    def with_padding(self, padding_m: float) -> "CollisionChecker":
+        """A new checker like this one whose obstacles are grown by `padding_m` metres."""
+        return CollisionChecker(self.robot, self.scene, self.attached, self.resolution, self.backend, padding_m)
 
     def is_path_valid(self, path: np.ndarray, resolution: MotionResolution | None = None) -> bool:
         """True when the first waypoint and every segment of `path` (N, dof) are valid.
@@ -225,5 +234,6 @@ class CollisionChecker:
         return self._world.clearance()
 
     def __repr__(self) -> str:
+        padding = f", padding {self.padding_m:g} m" if self.padding_m else ""
         return (f"CollisionChecker({self.robot.name}, {len(self.scene)} obstacles, "
-                f"attached={self.attached.name if self.attached else None}, backend={self.backend})")
+                f"attached={self.attached.name if self.attached else None}, backend={self.backend}{padding})")

@@ -9,7 +9,7 @@ from __future__ import annotations
 import fcl
 import numpy as np
 
-from ..geometry import Box, Capsule, Cylinder, Shape, Sphere, shape_extent
+from ..geometry import Box, Capsule, Cylinder, Shape, Sphere, inflate, shape_extent
 from ..robot import Robot
 from ..scene import AttachedObject, Scene
 from .contact import Contact
@@ -38,9 +38,10 @@ class FclWorld:
     """The robot's moving objects and the scene's static ones, posed by `set_poses`.
 
     Moving objects are the robot's geometries in order, then the attached object (if any).
+    Obstacles are grown by `padding_m` on every side.
     """
 
-    def __init__(self, robot: Robot, scene: Scene, attached: AttachedObject | None):
+    def __init__(self, robot: Robot, scene: Scene, attached: AttachedObject | None, padding_m: float = 0.0):
         self.names = [g.link for g in robot.geometries]
         shapes = [g.shape for g in robot.geometries]
         pairs = [tuple(p) for p in robot.self_collision_pairs]
@@ -57,8 +58,8 @@ class FclWorld:
         self.moving = [fcl.CollisionObject(fcl_geometry(s), fcl.Transform()) for s in shapes]
         self._pair_objects = [(self.moving[i], self.moving[j]) for i, j in pairs]
         self.obstacle_names = [o.name for o in scene]
-        self.static = [fcl.CollisionObject(fcl_geometry(o.shape), fcl.Transform(o.pose[:3, :3], o.pose[:3, 3]))
-                       for o in scene]
+        self.static = [fcl.CollisionObject(fcl_geometry(inflate(o.shape, padding_m)),
+                                           fcl.Transform(o.pose[:3, :3], o.pose[:3, 3])) for o in scene]
         self._moving_manager = fcl.DynamicAABBTreeCollisionManager()
         self._moving_manager.registerObjects(self.moving)
         self._moving_manager.setup()

@@ -84,12 +84,16 @@ def forward_ompl_log() -> None:
 def seed_process(seed: int) -> bool:
     """Seed OMPL's global random source with `seed` if it has not been seeded in this process yet.
 
+    OMPL itself is given `seed + 1`, since it refuses 0 (seed 0 is a seed here, distinct from 1).
+
     Returns True when OMPL runs with `seed` (now or from an earlier call), False when the process
     was already seeded with another value (then the seed cannot take effect: use a fresh process).
     """
     _, _, ou = ompl_modules()
+    if int(seed) < 0:
+        raise ValueError(f"seeds are non-negative integers, got {seed}")
     if _state["process_seed"] is None:
-        ou.RNG.setSeed(int(seed))
+        ou.RNG.setSeed(int(seed) + 1)  # OMPL refuses 0 (it would silently use 1): seed k -> OMPL k + 1
         _state["process_seed"] = int(seed)
         forward_ompl_log()
     return _state["process_seed"] == int(seed)

@@ -21,6 +21,9 @@ from .result import path_length
 #: re-validation resolution itself, because shortcuts end up touching C-obstacle boundaries and
 #: graze them between checked states at any coarser step.
 SHORTCUT_FACTOR = REVALIDATION_FACTOR
+#: ... and against obstacles grown by this margin [m], so that a shortcut which touches a padded
+#: obstacle keeps this clearance from the real one, whatever resolution re-checks it later.
+SHORTCUT_CLEARANCE_M = 0.005
 
 
 @dataclass(frozen=True, eq=False)
@@ -45,7 +48,8 @@ def simplify_path(checker: CollisionChecker, path: np.ndarray, time_limit_s: flo
     """Shortcut and reduce `path` (N, dof) with OMPL's simplifier, keeping its start and goal.
 
     Every shortcut it tries is checked with `checker`'s robot and scene at the re-validation
-    resolution (`SHORTCUT_FACTOR`); `time_limit_s` bounds the simplifier itself. A result that fails the finer
+    resolution (`SHORTCUT_FACTOR`), with obstacles grown by `SHORTCUT_CLEARANCE_M`;
+    `time_limit_s` bounds the simplifier itself. A result that fails the finer
     re-validation is discarded (the input path is returned with `revalidated=False`).
     """
     path = np.asarray(path, dtype=float)
@@ -55,7 +59,8 @@ def simplify_path(checker: CollisionChecker, path: np.ndarray, time_limit_s: flo
         return SimplifiedPath(path.copy(), raw, raw, time.perf_counter() - t0, 0, True)
     _, og, _ = ompl_modules()
     seed_process(seed)
-    shortcut_checker = checker.with_resolution(checker.resolution.finer(SHORTCUT_FACTOR))
+    shortcut_checker = checker.with_resolution(checker.resolution.finer(SHORTCUT_FACTOR)).with_padding(
+        max(checker.padding_m, SHORTCUT_CLEARANCE_M))
     problem = OmplProblem(shortcut_checker)
     ompl_path = problem.to_ompl_path(path)
     og.PathSimplifier(problem.si).simplify(ompl_path, float(time_limit_s))
