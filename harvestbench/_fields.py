@@ -13,6 +13,24 @@ from .errors import HarvestBenchError
 _MISSING = object()
 
 
+class _DuplicateKey(yaml.YAMLError):
+    pass
+
+
+class _StrictLoader(yaml.SafeLoader):
+    """A safe loader that rejects a key given twice in one mapping (YAML would keep the last silently)."""
+
+    def construct_mapping(self, node, deep=False):
+        seen = set()
+        for key_node, _ in node.value:
+            key = self.construct_object(key_node, deep=deep)
+            if key in seen:
+                line = key_node.start_mark.line + 1
+                raise _DuplicateKey(f"field '{key}' is given twice (line {line}); give each field once")
+            seen.add(key)
+        return super().construct_mapping(node, deep=deep)
+
+
 def load_yaml_mapping(path: Path, error: type[HarvestBenchError]) -> dict[str, Any]:
     """Read `path` as a YAML mapping, raising `error` (naming the file) when it is not one."""
     try:
@@ -20,7 +38,9 @@ def load_yaml_mapping(path: Path, error: type[HarvestBenchError]) -> dict[str, A
     except OSError as exc:
         raise error(f"{path}: cannot read file ({exc.strerror})") from None
     try:
-        data = yaml.safe_load(text)
+        data = yaml.load(text, Loader=_StrictLoader)
+    except _DuplicateKey as exc:
+        raise error(f"{path}: {exc}") from None
     except yaml.YAMLError as exc:
         raise error(f"{path}: not valid YAML ({exc})") from None
     if not isinstance(data, dict):

@@ -28,7 +28,9 @@ class Scenario:
     `start`, `goal` and every entry of `configurations` are (dof,) arrays in radians (revolute) and
     metres (prismatic). `expected` records what the author designed (`start_valid`, `goal_valid`,
     `solvable`), for tests and reports. `speed_scale` (0, 1] scales the velocity and acceleration
-    limits of this motion's trajectory (a retreat carrying fruit moves slower).
+    limits of this motion's trajectory (a retreat carrying fruit moves slower). `padding_m` is the
+    clearance every planner keeps: its checker grows the obstacles by it, while re-validation checks
+    the exact geometry at a finer resolution.
     """
 
     name: str
@@ -44,11 +46,13 @@ class Scenario:
     description: str = ""
     assumptions: dict[str, str] = field(default_factory=dict)
     speed_scale: float = 1.0
+    padding_m: float = 0.0
 
     def checker(self, with_attached: bool = True) -> CollisionChecker:
-        """A fresh shared collision checker for this scenario (carrying `attached` unless told not to)."""
+        """A fresh shared collision checker for this scenario (carrying `attached` unless told not to),
+        with its obstacles grown by `padding_m`."""
         return CollisionChecker(self.robot, self.scene, self.attached if with_attached else None,
-                                resolution=self.resolution)
+                                resolution=self.resolution, padding_m=self.padding_m)
 
     def configuration(self, name: str) -> np.ndarray:
         """A named configuration: 'start', 'goal', 'home' or one listed under `configurations`."""
@@ -136,6 +140,9 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
                     ef.fail(ef.path(key), f"expected true or false, got {value!r}")
                 expected[key] = value
         ef.finish()
+    padding = f.number("padding_m", default=0.0)
+    if padding < 0:
+        f.fail("padding_m", f"expected a clearance >= 0 in metres, got {padding}")
     speed_scale = f.number("speed_scale", default=1.0, positive=True)
     if speed_scale > 1.0:
         f.fail("speed_scale", f"expected a fraction of the limits in (0, 1], got {speed_scale}")
@@ -145,7 +152,7 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
     f.finish()
     return Scenario(name=name, path=path, robot=robot, scene=Scene(obstacles), start=start, goal=goal,
                     attached=attached, resolution=resolution, configurations=configurations,
-                    expected=expected, description=description, speed_scale=speed_scale,
+                    expected=expected, description=description, speed_scale=speed_scale, padding_m=padding,
                     assumptions={str(k): str(v) for k, v in assumptions.items()})
 
 

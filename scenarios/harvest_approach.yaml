@@ -5,6 +5,8 @@
 name: harvest_approach
 description: "7-DOF approach from home to pre-grasp at a cucumber behind a stem"
 robot: rv_e2_slide
+# Planners keep 5 mm from every obstacle; paths are re-validated against the exact geometry.
+padding_m: 0.005
 resolution: {angle_rad: 0.01, distance_m: 0.005}
 assumptions:
   row: "crop row (stem line) 0.60 m from the path centre; stems 0.4 m apart with +-4 cm jitter"

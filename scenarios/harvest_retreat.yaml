@@ -4,6 +4,8 @@
 name: harvest_retreat
 description: "7-DOF retreat from the grasp to the crate, carrying a 300 mm cucumber"
 robot: rv_e2_slide
+# Planners keep 5 mm from every obstacle; paths are re-validated against the exact geometry.
+padding_m: 0.005
 resolution: {angle_rad: 0.01, distance_m: 0.005}
 assumptions:
   row: "crop row (stem line) 0.60 m from the path centre; stems 0.4 m apart with +-4 cm jitter"

@@ -10,6 +10,8 @@ joint_units: deg
 start: [-60, 30]
 goal: [45, 30]
 expected: {start_valid: true, goal_valid: true, solvable: false}
+# Planners keep 5 mm from every obstacle; paths are re-validated against the exact geometry.
+padding_m: 0.005
 resolution: {angle_rad: 0.01, distance_m: 0.01}
 assumptions:
   stems: "square stems 40 x 40 mm, 0.25 m from the arm base"

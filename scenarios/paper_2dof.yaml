@@ -7,9 +7,11 @@ name: paper_2dof
 description: "2-DOF planar arm from the path to a cucumber behind a square stem (paper Fig. 7)"
 robot: planar_2r
 joint_units: deg
-start: [25, -20]            # tool point on the path side of the row, at (0.85, 0.25) m
+start: [20, -10]            # tool point on the path side of the row, at (0.86, 0.24) m
 goal: [37.1, 71.7]          # tool point at the cucumber, (0.27, 0.68) m, behind stem_3
 expected: {start_valid: true, goal_valid: true, solvable: true, straight_line_valid: false}
+# Planners keep 5 mm from every obstacle; paths are re-validated against the exact geometry.
+padding_m: 0.005
 resolution: {angle_rad: 0.01, distance_m: 0.01}
 assumptions:
   stems: "square stems 40 x 40 mm, 0.30 m apart in a row 0.55 m from the arm base (the paper gives no dimensions)"

@@ -9,6 +9,8 @@ joint_units: deg
 start: [143.7, -20.9, 134.0, -106.0, 57.0, 117.9]   # tool at (-0.15, 0.30, 0.45) m, pointing at the row
 goal: [66.8, -4.1, 131.5, -35.2, -43.1, 27.2]       # tool at (0.09, 0.40, 0.40) m, in front of the fruit
 expected: {start_valid: true, goal_valid: true, solvable: true, straight_line_valid: false}
+# Planners keep 5 mm from every obstacle; paths are re-validated against the exact geometry.
+padding_m: 0.005
 resolution: {angle_rad: 0.02, distance_m: 0.01}
 assumptions:
   posts: "three stems 16 mm diameter, 0.30 m apart, 0.42 m in front of the arm base (the paper gives no dimensions)"

@@ -124,3 +124,24 @@ def test_scene_rejects_duplicate_names_and_unknown_kinds():
         hb.Scene([hb.Obstacle("a", "stem", CUBE), hb.Obstacle("a", "leaf", CUBE)])
     with pytest.raises(ValueError, match="kind 'tree'"):
         hb.Obstacle("a", "tree", CUBE)
+
+
+def test_padding_keeps_a_clearance(planar):
+    q = np.zeros(2)
+    near = _cube_at(0.02 + 0.01 + 0.003)  # 3 mm from link2
+    assert hb.CollisionChecker(planar, near).is_valid(q)
+    padded = hb.CollisionChecker(planar, near, padding_m=0.005)
+    assert not padded.is_valid(q)
+    assert padded.with_padding(0.0).is_valid(q)
+    assert padded.with_resolution(hb.MotionResolution(0.001)).padding_m == 0.005
+    with pytest.raises(ValueError, match="padding_m"):
+        hb.CollisionChecker(planar, near, padding_m=-1.0)
+
+
+def test_inflated_shapes_contain_the_original():
+    from harvestbench.geometry import inflate
+
+    assert inflate(hb.Box((0.1, 0.2, 0.3)), 0.01).size == pytest.approx((0.12, 0.22, 0.32))
+    assert inflate(hb.Cylinder(0.1, 1.0), 0.01) == hb.Cylinder(0.11, 1.02)
+    assert inflate(hb.Sphere(0.1), 0.01) == hb.Sphere(0.11)
+    assert inflate(hb.Capsule(0.1, 0.5), 0.01) == hb.Capsule(0.11, 0.5)

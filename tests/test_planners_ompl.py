@@ -32,7 +32,7 @@ def test_main_planners_solve_the_harvest_and_paper_problems(scenarios, planner, 
     assert result.path[0] == pytest.approx(s.start) and result.path[-1] == pytest.approx(s.goal)
     assert result.revalidated is True
     # an independent re-check, five times finer than planning, with the fruit when it is carried
-    assert s.checker().with_resolution(s.resolution.finer(5)).is_path_valid(result.path)
+    assert s.checker().with_resolution(s.resolution.finer(5)).with_padding(0.0).is_path_valid(result.path)
     assert result.states_checked > 0
     if name == "harvest_retreat":
         assert checker.attached is not None and checker.attached.name == "fruit_target"
@@ -108,7 +108,7 @@ def test_simplification_is_a_separate_reported_step():
     assert simplified.length <= simplified.raw_length == pytest.approx(result.path_length)
     assert simplified.path[0] == pytest.approx(s.start) and simplified.path[-1] == pytest.approx(s.goal)
     assert simplified.time_s > 0 and simplified.states_checked > 0
-    assert checker.with_resolution(s.resolution.finer(10)).is_path_valid(simplified.path)
+    assert checker.with_resolution(s.resolution.finer(10)).with_padding(0.0).is_path_valid(simplified.path)
 
 
 _CHILD = """

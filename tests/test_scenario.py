@@ -102,6 +102,9 @@ def test_minimal_scenario_loads(tmp_path):
     (lambda t: t + "attached: {name: f, shape: sphere, radius: 0.02, touch_links: [hand]}\n",
      "attached.touch_links[0]"),
     (lambda t: t + "  - {name: post, kind: stem, shape: sphere, radius: 0.1}\n", "obstacles[1].name"),
+    (lambda t: t + "start: [0.1, 0.1]\n", "'start' is given twice"),
+    (lambda t: t + "padding_m: -0.01\n", "'padding_m'"),
+    (lambda t: t + "speed_scale: 1.5\n", "'speed_scale'"),
 ])
 def test_bad_input_names_the_file_and_field(tmp_path, edit, field):
     path = _write(tmp_path, edit(textwrap.dedent(GOOD)))

@@ -24,6 +24,12 @@ log = logging.getLogger(__name__)
 REVALIDATION_FACTOR = 4.0
 
 
+def revalidation_checker(checker: CollisionChecker) -> CollisionChecker:
+    """The checker that re-validates paths: exact geometry (no padding) at `REVALIDATION_FACTOR` x
+    the planning resolution."""
+    return checker.with_resolution(checker.resolution.finer(REVALIDATION_FACTOR)).with_padding(0.0)
+
+
 @runtime_checkable
 class Planner(Protocol):
     """What every planner offers: `plan(start, goal, time_limit_s, seed) -> PlanResult`."""
@@ -115,7 +121,7 @@ class BasePlanner:
         """(passed, problem, seconds): ends at start and goal, every segment valid at a finer resolution."""
         t0 = time.perf_counter()
         if self._fine_checker is None:
-            self._fine_checker = self.checker.with_resolution(self.checker.resolution.finer(REVALIDATION_FACTOR))
+            self._fine_checker = revalidation_checker(self.checker)
         problem = ""
         if not np.allclose(path[0], start, atol=1e-9):
             problem = "the path does not begin at the start"

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..collision import CollisionChecker
-from .base import REVALIDATION_FACTOR
+from .base import REVALIDATION_FACTOR, revalidation_checker
 from .ompl_adapter import OmplProblem, forward_ompl_log, ompl_modules, seed_process
 from .result import path_length
 
@@ -21,8 +21,9 @@ from .result import path_length
 #: re-validation resolution itself, because shortcuts end up touching C-obstacle boundaries and
 #: graze them between checked states at any coarser step.
 SHORTCUT_FACTOR = REVALIDATION_FACTOR
-#: ... and against obstacles grown by this margin [m], so that a shortcut which touches a padded
-#: obstacle keeps this clearance from the real one, whatever resolution re-checks it later.
+#: ... and against obstacles grown by this margin [m] beyond the checker's own padding, so that a
+#: shortcut which touches a grown obstacle keeps this clearance from the checker's obstacles, whatever
+#: resolution re-checks it later.
 SHORTCUT_CLEARANCE_M = 0.005
 
 
@@ -48,7 +49,7 @@ def simplify_path(checker: CollisionChecker, path: np.ndarray, time_limit_s: flo
     """Shortcut and reduce `path` (N, dof) with OMPL's simplifier, keeping its start and goal.
 
     Every shortcut it tries is checked with `checker`'s robot and scene at the re-validation
-    resolution (`SHORTCUT_FACTOR`), with obstacles grown by `SHORTCUT_CLEARANCE_M`;
+    resolution (`SHORTCUT_FACTOR`), with obstacles grown by a further `SHORTCUT_CLEARANCE_M`;
     `time_limit_s` bounds the simplifier itself. A result that fails the finer
     re-validation is discarded (the input path is returned with `revalidated=False`).
     """
@@ -60,7 +61,7 @@ def simplify_path(checker: CollisionChecker, path: np.ndarray, time_limit_s: flo
     _, og, _ = ompl_modules()
     seed_process(seed)
     shortcut_checker = checker.with_resolution(checker.resolution.finer(SHORTCUT_FACTOR)).with_padding(
-        max(checker.padding_m, SHORTCUT_CLEARANCE_M))
+        checker.padding_m + SHORTCUT_CLEARANCE_M)
     problem = OmplProblem(shortcut_checker)
     ompl_path = problem.to_ompl_path(path)
     og.PathSimplifier(problem.si).simplify(ompl_path, float(time_limit_s))
@@ -69,8 +70,7 @@ def simplify_path(checker: CollisionChecker, path: np.ndarray, time_limit_s: flo
     elapsed = time.perf_counter() - t0
     states = shortcut_checker.states_checked
     simplified[0], simplified[-1] = path[0], path[-1]
-    fine = checker.with_resolution(checker.resolution.finer(REVALIDATION_FACTOR))
-    ok = fine.is_path_valid(simplified) and path_length(simplified) <= raw + 1e-9
+    ok = revalidation_checker(checker).is_path_valid(simplified) and path_length(simplified) <= raw + 1e-9
     if not ok:
         return SimplifiedPath(path.copy(), raw, raw, elapsed, states, False)
     return SimplifiedPath(simplified, raw, path_length(simplified), elapsed, states, True)

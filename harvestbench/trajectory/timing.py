@@ -7,8 +7,8 @@ trajectory must stay on it closely enough to stay collision-free, so:
 2. the polyline is densified (a waypoint every `densify_step` of joint-space length) and a cubic
    spline through the dense points is parametrised with TOPPRA; dense knots keep the spline within
    a small fraction of the spacing of the polyline, corners included;
-3. the result is re-checked: limits on a fine time grid, collisions of the sampled motion at 4x
-   the planning resolution. A spline that fails is retried with half the spacing (and a stricter
+3. the result is re-checked: limits on a fine time grid, collisions of the sampled motion against
+   the exact geometry at 4x the planning resolution (`revalidation_checker`). A spline that fails is retried with half the spacing (and a stricter
    limit margin), and as a last resort the polyline itself is followed exactly, stopping at every
    corner (`method='polyline'`: time-optimal trapezoidal profiles per straight segment);
 4. whatever is returned says what it passed: a trajectory that collides or exceeds its limits is
@@ -27,7 +27,7 @@ import numpy as np
 
 from ..collision import CollisionChecker
 from ..errors import HarvestBenchError
-from ..planners.base import REVALIDATION_FACTOR
+from ..planners.base import revalidation_checker
 from ..planners.result import path_length
 from ..robot import Robot
 from .trajectory import Trajectory, TrajectoryStatus
@@ -161,7 +161,7 @@ def time_parametrize(robot: Robot, path: np.ndarray, checker: CollisionChecker |
         details.update(smoothing_time_s=simplified.time_s, smoothing_accepted=simplified.revalidated)
         path = _clean_path(robot, simplified.path)
     details["path_length"] = path_length(path)
-    fine = checker.with_resolution(checker.resolution.finer(REVALIDATION_FACTOR)) if checker else None
+    fine = revalidation_checker(checker) if checker else None
 
     if len(path) == 1:
         q = path[:1]
