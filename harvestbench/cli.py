@@ -246,6 +246,54 @@ def cmd_cycle(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_harvest_row(args: argparse.Namespace) -> int:
+    from .harvest import CycleSettings, generate_row, simulate_row
+    from .harvest.cycle import PAPER_FIELD_CYCLE_S, PAPER_FIELD_SUCCESS, REQUIRED_CYCLE_S
+    from .harvest.figures import draw_pick_cycle, draw_row
+    from .planners import planner_entry
+    from .planners.options import build_options
+    from .robot import load_robot
+
+    options = _parse_options(args.option)
+    build_options(planner_entry(args.planner).options, args.planner, options)
+    row = generate_row(args.seed, length_m=args.length)
+    settings = CycleSettings(planner=args.planner, options=options, time_limit_s=args.time_limit, seed=args.seed,
+                             smooth=args.smooth)
+    print(f"row seed {args.seed}: {args.length} m, {len(row.fruits)} fruits, {len(row.stops)} vehicle stops; "
+          f"planner {args.planner}, {args.time_limit} s per leg")
+
+    def progress(i, n, pick):
+        print(f"  [{i}/{n}] {pick.fruit:9s} {pick.category:12s} {pick.outcome:17s} {pick.cycle_time_s:6.1f} s "
+              f"{pick.reason[:70]}", file=sys.stderr)
+
+    result = simulate_row(load_robot("rv_e2_slide"), row, settings, progress)
+    table = result.table()
+    cols = [c for c in ("fruit", "category", "outcome", "ik_time_s", "planning_time_s", "trajectory_duration_s",
+                        "cycle_time_s", "reason") if c in table]
+    print(table[cols].round(3).to_markdown(index=False))
+    s = result.summary()
+    print()
+    print(f"| measure | harvestbench (simulated) | IMAG field test 2001 | requirement |")
+    print(f"|---|---|---|---|")
+    print(f"| harvest success | {100 * s['success_rate']:.0f} % ({s['harvested']}/{s['fruits']}) | "
+          f"{100 * PAPER_FIELD_SUCCESS:.0f} % | |")
+    print(f"| cycle time per harvested fruit, mean / median | {s['cycle_time_mean_s']:.1f} / "
+          f"{s['cycle_time_median_s']:.1f} s | {PAPER_FIELD_CYCLE_S:.0f} s | {REQUIRED_CYCLE_S:.0f} s |")
+    print(f"| fruits per hour (all attempts counted) | {s['fruits_per_hour']:.0f} | "
+          f"{3600 * PAPER_FIELD_SUCCESS / PAPER_FIELD_CYCLE_S:.0f} | |")
+    if args.out:
+        out = Path(args.out)
+        out.mkdir(parents=True, exist_ok=True)
+        table.to_csv(out / "fruits.csv", index=False)
+        print(f"wrote {out / 'fruits.csv'}")
+        print(f"wrote {draw_row(result, out / 'row.png')}")
+        first = next((p for p in result.picks if p.success), None)
+        if first is not None:
+            stop = next(f.stop for f in row.fruits if f.fruit.name == first.fruit)
+            print(f"wrote {draw_pick_cycle(load_robot('rv_e2_slide'), row, first, stop, out / 'pick_cycle.png')}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="harvestbench", description=__doc__)
     parser.add_argument("-v", "--verbose", action="store_true", help="log debug messages")
@@ -306,6 +354,16 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--plot-dir", type=Path, help="write joint position/velocity figures here")
     p.set_defaults(func=cmd_cycle)
 
+    p = sub.add_parser("harvest-row", help="harvest a seeded greenhouse row, fruit by fruit")
+    p.add_argument("--seed", type=int, default=0, help="row and planner seed")
+    p.add_argument("--length", type=float, default=3.2, help="row length [m]")
+    p.add_argument("--planner", default="rrt_connect", help="planner of every planned leg")
+    p.add_argument("--option", action="append", default=[], metavar="KEY=VALUE", help="planner option")
+    p.add_argument("--time-limit", type=float, default=5.0, help="planning budget per leg [s]")
+    p.add_argument("--smooth", action="store_true", help="shortcut planned paths before parametrisation")
+    p.add_argument("--out", type=Path, help="folder for fruits.csv, row.png and pick_cycle.png")
+    p.set_defaults(func=cmd_harvest_row)
+
     p = sub.add_parser("planners", help="list the registered planners and their options")
     p.set_defaults(func=cmd_planners)
 
@@ -323,6 +381,9 @@ def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     logging.basicConfig(level=logging.DEBUG if args.verbose else logging.INFO,
                         format="%(levelname)s %(name)s: %(message)s")
+    if not args.verbose:
+        for chatty in ("toppra", "matplotlib"):
+            logging.getLogger(chatty).setLevel(logging.WARNING)
     try:
         return args.func(args)
     except HarvestBenchError as exc:

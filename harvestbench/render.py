@@ -62,6 +62,74 @@ def _robot_parts(robot: Robot, q: np.ndarray, attached: AttachedObject | None):
     return parts
 
 
+def _draw_shape(shape, T, colour, alpha, edge, lo, hi, top=None, persp=None) -> None:
+    """One shape: its convex outline in the top view, its faces (clipped to the box lo..hi) in 3-D."""
+    from matplotlib.patches import Polygon
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+    from scipy.spatial import ConvexHull
+
+    verts, faces = shape_mesh(shape, T)
+    if top is not None:
+        xy = verts[:, :2]
+        try:
+            hull = xy[ConvexHull(xy).vertices]
+        except Exception:  # degenerate in the top view (e.g. a flat vertical leaf)
+            hull = xy
+        top.add_patch(Polygon(hull, closed=True, facecolor=colour, edgecolor=edge, alpha=alpha, lw=0.6))
+    if persp is not None:
+        clipped = np.clip(verts, lo, hi)
+        persp.add_collection3d(Poly3DCollection([clipped[f] for f in faces], facecolor=colour, edgecolor=edge,
+                                                linewidths=0.2, alpha=alpha), autolim=False)
+
+
+def _view_box(parts_list) -> tuple[np.ndarray, np.ndarray]:
+    points = np.vstack([shape_mesh(s, T)[0] for parts in parts_list for s, T, _ in parts] or [np.zeros((1, 3))])
+    lo, hi = points.min(axis=0) - 0.45, points.max(axis=0) + 0.45
+    lo[2], hi[2] = min(lo[2], 0.0), max(hi[2], lo[2] + 0.5)
+    return lo, hi
+
+
+def _set_3d(persp, lo, hi) -> None:
+    persp.set_xlim(lo[0], hi[0])
+    persp.set_ylim(lo[1], hi[1])
+    persp.set_zlim(lo[2], hi[2])
+    persp.set_box_aspect(hi - lo)
+    persp.view_init(elev=22, azim=-60)
+
+
+def draw_snapshots(robot: Robot, scene: Scene, configurations: Sequence[np.ndarray], labels: Sequence[str],
+                   out: str | Path, attached: Sequence[AttachedObject | None] | None = None, title: str = "") -> Path:
+    """One perspective panel per configuration (like the paper's Fig. 8 snapshots) into the PNG `out`.
+
+    attached : per configuration, the object held by the tool (or None).
+    """
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    attached = list(attached) if attached is not None else [None] * len(configurations)
+    parts = [_robot_parts(robot, np.asarray(q, dtype=float), a) for q, a in zip(configurations, attached)]
+    lo, hi = _view_box(parts)
+    n = len(configurations)
+    fig = plt.figure(figsize=(4.2 * n, 4.6))
+    for k, (robot_parts, label) in enumerate(zip(parts, labels)):
+        ax = fig.add_subplot(1, n, k + 1, projection="3d")
+        for o in scene:
+            _draw_shape(o.shape, o.pose, KIND_COLOURS.get(o.kind, "#aaaaaa"), 0.5, "k", lo, hi, persp=ax)
+        for shape, T, colour in robot_parts:
+            _draw_shape(shape, T, colour, 0.9, "#5a2a10", lo, hi, persp=ax)
+        _set_3d(ax, lo, hi)
+        ax.set_title(f"({k + 1}) {label}", fontsize=10)
+        ax.tick_params(labelsize=6)
+    fig.suptitle(title)
+    fig.tight_layout()
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=90)
+    plt.close(fig)
+    return out
+
+
 def draw_scene(robot: Robot, scene: Scene, configurations: Sequence[np.ndarray], out: str | Path,
                attached: AttachedObject | None = None, title: str = "", labels: Sequence[str] = ()) -> Path:
     """Draw `scene` and the robot at each configuration (top view + perspective) into the PNG `out`.
@@ -73,39 +141,20 @@ def draw_scene(robot: Robot, scene: Scene, configurations: Sequence[np.ndarray],
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    from matplotlib.patches import Patch, Polygon
-    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
-    from scipy.spatial import ConvexHull
+    from matplotlib.patches import Patch
 
     robot_parts = [_robot_parts(robot, np.asarray(q, dtype=float), attached) for q in configurations]
-    points = np.vstack([shape_mesh(s, T)[0] for parts in robot_parts for s, T, _ in parts]
-                       or [np.zeros((1, 3))])
-    lo, hi = points.min(axis=0) - 0.45, points.max(axis=0) + 0.45
-    lo[2], hi[2] = min(lo[2], 0.0), max(hi[2], lo[2] + 0.5)
-
+    lo, hi = _view_box(robot_parts)
     fig = plt.figure(figsize=(13, 6))
     top = fig.add_subplot(1, 2, 1)
     persp = fig.add_subplot(1, 2, 2, projection="3d")
-
-    def draw(shape, T, colour, alpha, edge):
-        verts, faces = shape_mesh(shape, T)
-        xy = verts[:, :2]
-        try:
-            hull = xy[ConvexHull(xy).vertices]
-        except Exception:  # degenerate in the top view (e.g. a flat vertical leaf)
-            hull = xy
-        top.add_patch(Polygon(hull, closed=True, facecolor=colour, edgecolor=edge, alpha=alpha, lw=0.6))
-        clipped = np.clip(verts, lo, hi)
-        persp.add_collection3d(Poly3DCollection([clipped[f] for f in faces], facecolor=colour,
-                                                edgecolor=edge, linewidths=0.2, alpha=alpha), autolim=False)
-
     for o in scene:
-        draw(o.shape, o.pose, KIND_COLOURS.get(o.kind, "#aaaaaa"), 0.55, "k")
+        _draw_shape(o.shape, o.pose, KIND_COLOURS.get(o.kind, "#aaaaaa"), 0.55, "k", lo, hi, top, persp)
     n = len(robot_parts)
     for k, parts in enumerate(robot_parts):
         alpha = 0.35 + 0.6 * (k + 1) / n if n > 1 else 0.9
         for shape, T, colour in parts:
-            draw(shape, T, colour, alpha, "#5a2a10")
+            _draw_shape(shape, T, colour, alpha, "#5a2a10", lo, hi, top, persp)
 
     top.set_xlim(lo[0], hi[0])
     top.set_ylim(lo[1], hi[1])
@@ -114,14 +163,10 @@ def draw_scene(robot: Robot, scene: Scene, configurations: Sequence[np.ndarray],
     top.set_ylabel("y toward the crop [m]")
     top.set_title("top view")
     top.grid(alpha=0.3)
-    persp.set_xlim(lo[0], hi[0])
-    persp.set_ylim(lo[1], hi[1])
-    persp.set_zlim(lo[2], hi[2])
-    persp.set_box_aspect(hi - lo)
+    _set_3d(persp, lo, hi)
     persp.set_xlabel("x [m]")
     persp.set_ylabel("y [m]")
     persp.set_zlabel("z [m]")
-    persp.view_init(elev=22, azim=-60)
     persp.set_title("perspective")
     kinds = sorted({o.kind for o in scene})
     handles = [Patch(color=KIND_COLOURS.get(k, "#aaaaaa"), label=k) for k in kinds]

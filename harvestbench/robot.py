@@ -163,6 +163,12 @@ class Robot:
         self._fk(q)
         return self.base_pose @ pin.updateFramePlacement(self._model, self._data, self._tcp_id).homogeneous
 
+    def tcp_jacobian(self, q: np.ndarray) -> np.ndarray:
+        """Jacobian (6, dof) of the tool-centre point in its own frame (rows: linear, then angular velocity)."""
+        q = np.asarray(q, dtype=float)
+        self._fk(q)
+        return pin.computeFrameJacobian(self._model, self._data, q, self._tcp_id, pin.LOCAL)
+
     def link_poses(self, q: np.ndarray) -> dict[str, np.ndarray]:
         """World pose (4, 4) of every URDF link at `q`, by link name."""
         self._fk(q)

@@ -91,7 +91,8 @@ def harvest_cycle_table(summary: pd.DataFrame, approach: str = "harvest_approach
     A leg's time is planning + simplification + trajectory computation + motion (medians over the
     solved trials). Empty when the summary lacks either scenario.
     """
-    if summary.empty or not {approach, retreat} <= set(summary["scenario"]):
+    if summary.empty or not {approach, retreat} <= set(summary["scenario"]) \
+            or summary["cycle_time_median_s"].isna().all():
         return pd.DataFrame()
     rows = []
     for label, group in summary.groupby("planner_label", sort=False):

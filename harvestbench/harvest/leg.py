@@ -19,7 +19,8 @@ FRUIT_CARRY_SCALE = 0.5
 
 @dataclass(frozen=True, eq=False)
 class Leg:
-    """A leg: its plan (None for a straight Cartesian move) and its trajectory (None when unplanned).
+    """A leg: its plan (None for a straight Cartesian move), its trajectory (None when unplanned) and
+    the checker it was planned and checked with (its scene and carried object).
 
     planning_time_s : the planner's time; compute_time_s : smoothing + parametrisation + checks;
     duration_s : the trajectory's duration; time_s : all three in sequence (the robot waits for its
@@ -30,6 +31,7 @@ class Leg:
     plan: PlanResult | None
     trajectory: Trajectory | None
     message: str = ""
+    checker: CollisionChecker | None = None
 
     @property
     def success(self) -> bool:
@@ -73,7 +75,7 @@ def plan_leg(name: str, robot: Robot, checker: CollisionChecker, start: np.ndarr
     result = make_planner(planner, robot, checker, **(options or {})).plan(start, goal, time_limit_s=time_limit_s,
                                                                             seed=seed)
     if not result.success:
-        return Leg(name, result, None, f"{name}: {result.status.value}: {result.message}")
+        return Leg(name, result, None, f"{name}: {result.status.value}: {result.message}", checker)
     trajectory = time_parametrize(robot, result.path, checker, velocity_scale=speed_scale,
                                   acceleration_scale=speed_scale, smooth=smooth, seed=seed)
-    return Leg(name, result, trajectory, f"{name}: {trajectory.status.value}: {trajectory.message}")
+    return Leg(name, result, trajectory, f"{name}: {trajectory.status.value}: {trajectory.message}", checker)
