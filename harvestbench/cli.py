@@ -163,47 +163,74 @@ def cmd_paper(args: argparse.Namespace) -> int:
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
-    import json
+    import time
 
-    from .benchmark import TrialSpec, format_table, harvest_cycle_table, rows_frame, run_trials, summarize
-    from .planners import planner_entry
-    from .planners.options import build_options
-    from .scenario import load_scenario, resolve_scenario_path
+    from .benchmark import build_report, default_spec, load_spec, run_benchmark, spec_from_mapping
+    from .benchmark.run import default_out_dir
+    from .benchmark.spec import DEFAULT_SUITE
 
-    scenarios = [str(resolve_scenario_path(s)) for item in args.scenario for s in item.split(",") if s]
-    planners = [p for item in args.planner for p in item.split(",") if p]
-    options = _parse_options(args.option)
-    for path in scenarios:
-        load_scenario(path)  # fail before any trial runs
-    for name in planners:
-        entry = planner_entry(name)
-        build_options(entry.options, name, {k: v for k, v in options.items() if k in
-                                             {f for f in entry.options.__dataclass_fields__}})
-    smoothing = {"no": [False], "yes": [True], "both": [False, True]}[args.smooth]
-    specs = [TrialSpec(scenario=sc, planner=p, seed=args.seed + k, time_limit_s=args.time_limit,
-                       options={o: v for o, v in options.items() if o in planner_entry(p).options.__dataclass_fields__},
-                       simplify_s=args.simplify, trajectory=not args.no_trajectory, smooth=smooth,
-                       label=f"{p}+smooth" if smooth and args.smooth == "both" else p)
-             for sc in scenarios for p in planners for smooth in smoothing for k in range(args.runs)]
-    rows = []
-    started = __import__("time").perf_counter()
+    if args.spec:
+        spec = load_spec(args.spec)
+        data = spec.to_dict()
+        data["planners"] = [{k: v for k, v in p.items() if v is not None} for p in data["planners"]]
+        data["scenarios"] = [s for s in spec.scenarios if not s.startswith("row:")]
+        data["families"] = [{k: v for k, v in f.items() if k != "members"} for f in spec.families]
+    elif args.scenario or args.planner or args.option:
+        data = dict(DEFAULT_SUITE, name="bench")
+    else:
+        data = None
+    overrides = {"runs": args.runs, "seed": args.seed, "time_limit_s": args.time_limit, "workers": args.workers,
+                 "simplify_s": args.simplify}
+    if data is not None or any(v is not None for v in overrides.values()) or args.smooth or args.no_trajectory:
+        data = data or dict(DEFAULT_SUITE)
+        if args.scenario:
+            data["scenarios"] = [s for item in args.scenario for s in item.split(",") if s]
+        if args.planner or args.option:
+            names = [p for item in (args.planner or []) for p in item.split(",") if p] or \
+                [p if isinstance(p, str) else p["planner"] for p in data["planners"]]
+            options = _parse_options(args.option)
+            from .planners import planner_entry
 
-    def on_row(row):
-        rows.append(row)
-        print(f"[{len(rows):4d}/{len(specs)}] {row['scenario']:18s} {row['planner_label']:14s} seed {row['seed']:3d} "
-              f"{row['status']:13s} {row['planning_time_s'] or 0.0:8.3f} s", file=sys.stderr)
-        if args.out:
-            with open(args.out, "a") as fh:
-                fh.write(json.dumps(row) + "\n")
+            data["planners"] = [{"planner": n, "options": {k: v for k, v in options.items()
+                                                           if k in planner_entry(n).options.__dataclass_fields__}}
+                                for n in names]
+        if args.smooth == "both":
+            data["planners"] = [dict(p if isinstance(p, dict) else {"planner": p}, **extra)
+                                for p in data["planners"]
+                                for extra in ({"smooth": False},
+                                              {"smooth": True, "label": (p if isinstance(p, str) else
+                                                                         p.get("label", p["planner"])) + "+smooth"})]
+        elif args.smooth == "yes":
+            data["smooth"] = True
+        if args.no_trajectory:
+            data["trajectory"] = False
+        data.update({k: v for k, v in overrides.items() if v is not None})
+        spec = spec_from_mapping(data, args.spec or "<flags>")
+    else:
+        spec = default_spec()
+    out = args.out or default_out_dir(spec)
+    trials = spec.trials()
+    print(f"benchmark '{spec.name}': {len(spec.scenarios)} scenarios x {len(spec.planners)} planners x "
+          f"{spec.runs} runs = {len(trials)} trials, {spec.time_limit_s:g} s limit, "
+          f"{args.workers or spec.workers} worker(s) -> {out}")
+    started = time.perf_counter()
+    run_benchmark(spec, out, workers=args.workers, resume=args.resume, progress=sys.stderr)
+    wall = time.perf_counter() - started
+    if not args.no_report:
+        report = build_report(out)
+        print(report.markdown)
+        print(f"report: {', '.join(str(f) for f in report.files if f.suffix in ('.md', '.png', '.db'))}")
+    print(f"{len(trials)} trials, {wall:.1f} s wall time with {args.workers or spec.workers} worker(s)")
+    return 0
 
-    run_trials(specs, on_row, workers=args.workers)
-    summary = summarize(rows_frame(rows))
-    print(format_table(summary))
-    cycle = harvest_cycle_table(summary)
-    if not cycle.empty:
-        print()
-        print(cycle.to_markdown(index=False))
-    print(f"{len(rows)} trials in {__import__('time').perf_counter() - started:.1f} s wall time, {args.workers} worker(s)")
+
+def cmd_report(args: argparse.Namespace) -> int:
+    from .benchmark import build_report
+
+    report = build_report(args.run_dir, figures=not args.no_figures, arena=not args.no_arena)
+    print(report.markdown)
+    for f in report.files:
+        print(f"wrote {f}")
     return 0
 
 
@@ -327,21 +354,30 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", type=Path, help="draw postures along the path into this PNG")
     p.set_defaults(func=cmd_plan)
 
-    p = sub.add_parser("bench", help="run scenarios x planners x seeds, each trial in its own process")
-    p.add_argument("--scenario", action="append", required=True, help="scenario(s), comma-separated or repeated")
-    p.add_argument("--planner", action="append", required=True, help="planner(s), comma-separated or repeated")
+    p = sub.add_parser("bench", help="run scenarios x planners x seeds (no arguments: the default suite)")
+    p.add_argument("spec", nargs="?", help="benchmark spec (YAML); flags below override it")
+    p.add_argument("--scenario", action="append", help="scenario(s), comma-separated or repeated")
+    p.add_argument("--planner", action="append", help="planner(s), comma-separated or repeated")
     p.add_argument("--option", action="append", default=[], metavar="KEY=VALUE",
                    help="planner option, applied to the planners that have it")
-    p.add_argument("--runs", type=int, default=5, help="seeds per scenario x planner")
-    p.add_argument("--seed", type=int, default=0, help="first seed")
-    p.add_argument("--time-limit", type=float, default=10.0, help="planning time budget per trial [s]")
-    p.add_argument("--simplify", type=float, default=0.0, metavar="SECONDS", help="simplify solved paths")
-    p.add_argument("--smooth", choices=("no", "yes", "both"), default="no",
-                   help="shortcut paths in the trajectory stage (both: two labels per planner)")
+    p.add_argument("--runs", type=int, help="seeds per scenario x planner")
+    p.add_argument("--seed", type=int, help="first seed")
+    p.add_argument("--time-limit", type=float, help="planning time budget per trial [s]")
+    p.add_argument("--simplify", type=float, metavar="SECONDS", help="simplify solved paths")
+    p.add_argument("--smooth", choices=("yes", "both"), help="shortcut paths in the trajectory stage "
+                   "(both: each planner with and without, under two labels)")
     p.add_argument("--no-trajectory", action="store_true", help="skip time parametrisation")
-    p.add_argument("--workers", type=int, default=1, help="trials run in parallel")
-    p.add_argument("--out", type=Path, help="append each trial's row (JSON lines) to this file")
+    p.add_argument("--workers", type=int, help="trials run in parallel, each in its own process")
+    p.add_argument("--out", type=Path, help="run folder (default reports/runs/NAME-DATE-TIME)")
+    p.add_argument("--resume", action="store_true", help="continue the run in --out, skipping finished trials")
+    p.add_argument("--no-report", action="store_true", help="do not build the report at the end")
     p.set_defaults(func=cmd_bench)
+
+    p = sub.add_parser("report", help="tables, figures and the Planner Arena database of a run folder")
+    p.add_argument("run_dir", type=Path, help="a folder written by `harvestbench bench`")
+    p.add_argument("--no-figures", action="store_true", help="skip the figures")
+    p.add_argument("--no-arena", action="store_true", help="skip the Planner Arena export")
+    p.set_defaults(func=cmd_report)
 
     p = sub.add_parser("cycle", help="approach + retreat as executable trajectories, against the 10 s cycle")
     p.add_argument("--planner", action="append", default=[], help="planner(s), comma-separated")

@@ -1,7 +1,16 @@
-"""The benchmark: scenarios x planners x seeds, each trial in its own watched worker process."""
+"""The benchmark: scenarios x planners x seeds, each trial in its own watched worker process.
 
+spec (YAML or flags) -> trials -> rows appended to a run folder -> summary tables, figures, Planner Arena.
+"""
+
+from .report import Report, build_report
+from .run import run_benchmark
 from .runner import run_trials
+from .spec import BenchSpec, BenchSpecError, PlannerConfig, default_spec, load_spec, spec_from_mapping
+from .store import RunStore
 from .summary import HARVEST_CYCLE_BUDGET_S, format_table, harvest_cycle_table, rows_frame, summarize
 from .trial import ROW_COLUMNS, TrialSpec, run_trial
 
-__all__ = ["HARVEST_CYCLE_BUDGET_S", "ROW_COLUMNS", "harvest_cycle_table", "TrialSpec", "format_table", "rows_frame", "run_trial", "run_trials", "summarize"]
+__all__ = ["BenchSpec", "BenchSpecError", "HARVEST_CYCLE_BUDGET_S", "PlannerConfig", "ROW_COLUMNS", "Report",
+           "RunStore", "TrialSpec", "build_report", "default_spec", "format_table", "harvest_cycle_table",
+           "load_spec", "rows_frame", "run_benchmark", "run_trial", "run_trials", "spec_from_mapping", "summarize"]

@@ -13,7 +13,7 @@ from dataclasses import asdict, dataclass, field
 from typing import Any
 
 from ..planners import PlanStatus, make_planner, simplify_path
-from ..scenario import load_scenario
+from .families import reference_name, resolve_scenario
 from ..trajectory import time_parametrize
 
 #: Columns every row has, in order (a row may carry more).
@@ -31,7 +31,7 @@ ROW_COLUMNS = (
 class TrialSpec:
     """What one trial runs.
 
-    scenario : scenario file (path string); planner : registry name; label : the planner's name in
+    scenario : scenario file (path string) or a generated family reference (`families`); planner : registry name; label : the planner's name in
     tables (defaults to `planner`); options : planner options; seed : random seed;
     time_limit_s : planning budget; simplify_s : simplification budget in seconds (0: no simplification).
     trajectory : time-parametrise a solved path (at the scenario's `speed_scale`); smooth : shortcut
@@ -59,9 +59,7 @@ class TrialSpec:
 
     @property
     def scenario_name(self) -> str:
-        from pathlib import Path
-
-        return Path(self.scenario).stem
+        return reference_name(self.scenario)
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)
@@ -87,7 +85,7 @@ def run_trial(spec: TrialSpec) -> dict[str, Any]:
     """Run one trial in this process and return its row (planning outcomes are statuses, not exceptions)."""
     t0 = time.perf_counter()
     row = base_row(spec)
-    scenario = load_scenario(spec.scenario)
+    scenario = resolve_scenario(spec.scenario)
     checker = scenario.checker()
     planner = make_planner(spec.planner, scenario.robot, checker, **spec.options)
     result = planner.plan(scenario.start, scenario.goal, time_limit_s=spec.time_limit_s, seed=spec.seed)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import inspect
 from dataclasses import dataclass
 from typing import Any, Callable
@@ -37,8 +38,9 @@ def register_planner(name: str, factory: PlannerFactory, options: type | None = 
     if name in _REGISTRY and not replace:
         raise ValueError(f"a planner named '{name}' is already registered (pass replace=True to override)")
     options = options if options is not None else getattr(factory, "Options", None)
-    if options is None:
-        raise ValueError(f"planner '{name}': give its options dataclass (or set `Options` on the class)")
+    if options is None or not dataclasses.is_dataclass(options):
+        raise ValueError(f"planner '{name}': its options must be a dataclass (give `options=` or set `Options` "
+                         "on the class; an empty @dataclass works for a planner without options)")
     doc = description or (inspect.getdoc(factory) or "").split("\n")[0]
     _REGISTRY[name] = PlannerEntry(name, factory, options, doc)
 

@@ -1,0 +1,177 @@
+"""The benchmark: end to end on a tiny spec, a watchdog for hanging and crashing planners, resume,
+and bad specs rejected before any trial runs."""
+
+import json
+import os
+import signal
+import sqlite3
+import subprocess
+import sys
+import textwrap
+import time
+from dataclasses import dataclass
+
+import pytest
+
+import harvestbench as hb
+from harvestbench.benchmark import (BenchSpecError, RunStore, build_report, load_spec, run_benchmark,
+                                    spec_from_mapping)
+from harvestbench.planners import BasePlanner, PlanStatus, SolveOutcome, register_planner, unregister_planner
+
+TINY = {"name": "tiny", "scenarios": ["paper_2dof", "paper_6dof"], "planners": ["astar", "rrt_connect"],
+        "runs": 2, "time_limit_s": 2.0}
+
+
+def test_tiny_spec_end_to_end(tmp_path):
+    spec = spec_from_mapping(dict(TINY))
+    trials = run_benchmark(spec, tmp_path / "run", workers=2)
+    assert len(trials) == 8 and trials["trial_id"].is_unique
+    for column in ("scenario", "planner_label", "options", "seed", "status", "planning_time_s", "states_checked",
+                   "iterations", "path_length_raw", "revalidated", "trajectory_duration_s", "cycle_time_s"):
+        assert column in trials
+    assert set(trials["seed"]) == {0, 1}
+    solved = trials[trials["scenario"] == "paper_2dof"]
+    assert solved["success"].all() and (solved["trajectory_status"] == "ok").all()
+    astar_6d = trials[(trials["scenario"] == "paper_6dof") & (trials["planner_label"] == "astar")]
+    assert (astar_6d["status"] == "timeout").all()
+
+    report = build_report(tmp_path / "run")
+    assert len(report.summary) == 4
+    assert {"success_rate", "planning_time_median_s", "planning_time_p95_s", "censored"} <= set(report.summary)
+    assert report.summary.set_index(["scenario", "planner_label"]).loc[("paper_6dof", "astar"), "censored"] == 2
+    for name in ("summary.md", "summary.csv", "summary.tex", "planning_time.png", "success_rate.png",
+                 "time_to_solution.png"):
+        assert (tmp_path / "run" / name).stat().st_size > 0
+    db = sqlite3.connect(tmp_path / "run" / "arena" / "benchmark.db")
+    assert db.execute("select count(*) from runs").fetchone()[0] == 8
+    assert db.execute("select count(*) from experiments").fetchone()[0] == 2
+    assert {r[0] for r in db.execute("select name from plannerConfigs")} == {"geometric_astar", "geometric_rrt_connect"}
+    columns = {r[1] for r in db.execute("pragma table_info(runs)")}
+    assert {"time", "solved", "status", "solution_length", "states_checked"} <= columns
+    meta = json.loads((tmp_path / "run" / "meta.json").read_text())
+    assert {"spec", "versions", "git_commit", "host", "cpu", "started", "fingerprint"} <= set(meta)
+    assert meta["versions"]["ompl"] != "not installed"
+
+
+@dataclass(frozen=True)
+class _NoOptions:
+    pass
+
+
+class _Hang(BasePlanner):
+    """Ignores its deadline: sleeps far beyond any time limit."""
+
+    name = "test_hang"
+    Options = _NoOptions
+
+    def _solve(self, start, goal, deadline, seed):
+        time.sleep(3600)
+        return SolveOutcome(PlanStatus.TIMEOUT)
+
+
+class _Crash(BasePlanner):
+    """Takes its worker process down."""
+
+    name = "test_crash"
+    Options = _NoOptions
+
+    def _solve(self, start, goal, deadline, seed):
+        os._exit(3)
+
+
+@pytest.fixture
+def misbehaving_planners():
+    register_planner("test_hang", _Hang, _Hang.Options)
+    register_planner("test_crash", _Crash, _Crash.Options)
+    yield
+    unregister_planner("test_hang")
+    unregister_planner("test_crash")
+
+
+def test_hanging_and_crashing_planners_are_recorded_and_the_sweep_goes_on(tmp_path, misbehaving_planners):
+    spec = spec_from_mapping({"scenarios": ["paper_2dof"], "planners": ["test_hang", "test_crash", "astar"],
+                              "runs": 1, "time_limit_s": 0.5, "trajectory": False})
+    started = time.perf_counter()
+    trials = run_benchmark(spec, tmp_path / "run", workers=2, grace_s=1.0).set_index("planner_label")
+    assert time.perf_counter() - started < 60
+    assert trials.loc["test_hang", "status"] == "timeout" and "watchdog" in trials.loc["test_hang", "message"]
+    assert trials.loc["test_crash", "status"] == "crash" and "exit code 3" in trials.loc["test_crash", "message"]
+    assert trials.loc["astar", "status"] == "solved"
+
+
+def _spec_file(tmp_path):
+    path = tmp_path / "spec.yaml"
+    path.write_text(textwrap.dedent("""\
+        name: resumable
+        scenarios: [paper_2dof]
+        planners: [astar, rrt_connect, {planner: rrt_connect, label: rrtc_short, options: {range: 0.3}}]
+        runs: 2
+        time_limit_s: 2.0
+        trajectory: false
+        """))
+    return path
+
+
+def test_an_interrupted_sweep_resumes_to_the_same_table(tmp_path):
+    spec_path = _spec_file(tmp_path)
+    cmd = [sys.executable, "-m", "harvestbench.cli", "bench", str(spec_path), "--workers", "1", "--no-report"]
+    full = subprocess.run(cmd + ["--out", str(tmp_path / "full")], capture_output=True, text=True, timeout=300)
+    assert full.returncode == 0, full.stderr
+    cut = tmp_path / "cut"
+    proc = subprocess.Popen(cmd + ["--out", str(cut)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            start_new_session=True)
+    deadline = time.time() + 120
+    while time.time() < deadline and len(RunStore(cut).rows()) < 2:
+        time.sleep(0.05)
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    interrupted = RunStore(cut).rows()
+    assert 2 <= len(interrupted) < 6
+    resumed = subprocess.run(cmd + ["--out", str(cut), "--resume"], capture_output=True, text=True, timeout=300)
+    assert resumed.returncode == 0, resumed.stderr
+    a = {r["trial_id"]: r for r in RunStore(tmp_path / "full").rows()}
+    b_rows = RunStore(cut).rows()
+    b = {r["trial_id"]: r for r in b_rows}
+    assert len(b_rows) == len(b) == len(a) == 6  # nothing lost, nothing run twice
+    for key in a:
+        assert (a[key]["status"], a[key]["path"]) == (b[key]["status"], b[key]["path"])
+
+
+def test_a_new_run_never_overwrites_a_finished_one(tmp_path):
+    spec = spec_from_mapping({"scenarios": ["paper_2dof"], "planners": ["astar"], "runs": 1, "trajectory": False})
+    run_benchmark(spec, tmp_path / "run")
+    with pytest.raises(hb.HarvestBenchError, match="--resume"):
+        run_benchmark(spec, tmp_path / "run")
+    other = spec_from_mapping({"scenarios": ["paper_2dof"], "planners": ["astar"], "runs": 2, "trajectory": False})
+    with pytest.raises(hb.HarvestBenchError, match="another spec"):
+        run_benchmark(other, tmp_path / "run", resume=True)
+    assert len(RunStore(tmp_path / "run").rows()) == 1
+
+
+@pytest.mark.parametrize("change, message", [
+    ({"planners": ["astar", "rrt_magic"]}, "unknown planner 'rrt_magic'"),
+    ({"planners": [{"planner": "rrt_connect", "options": {"rnage": 1.0}}]}, "rnage"),
+    ({"scenarios": ["paper_2dof", "no_such_file.yaml"]}, "no_such_file.yaml"),
+    ({"time_limt_s": 3}, "time_limt_s"),
+    ({"planners": ["astar", {"planner": "astar"}]}, "label 'astar' is used twice"),
+])
+def test_bad_specs_fail_before_any_trial_runs(tmp_path, change, message):
+    with pytest.raises(BenchSpecError, match=message):
+        spec_from_mapping({**TINY, **change})
+    path = tmp_path / "bad.yaml"
+    path.write_text(json.dumps({**TINY, **change}))  # JSON is YAML
+    from harvestbench.cli import main
+
+    assert main(["bench", str(path), "--out", str(tmp_path / "never")]) == 2  # an error, not a traceback
+    assert not (tmp_path / "never").exists()
+
+
+def test_spec_file_with_a_generated_row_family(tmp_path):
+    path = tmp_path / "rows.yaml"
+    path.write_text("planners: [rrt_connect]\nfamilies: [{type: greenhouse_row, seed: 5, length_m: 1.6}]\n"
+                    "runs: 1\n")
+    spec = load_spec(path)
+    assert spec.scenarios and all(s.startswith("row:5:") for s in spec.scenarios)
+    trials = run_benchmark(spec, tmp_path / "run", workers=2)
+    assert len(trials) == len(spec.scenarios) and trials["success"].all()
+    assert any(name.endswith("retreat") for name in trials["scenario"])
