@@ -125,7 +125,7 @@ def draw_snapshots(robot: Robot, scene: Scene, configurations: Sequence[np.ndarr
     fig.tight_layout()
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=90)
+    fig.savefig(out, dpi=70)
     plt.close(fig)
     return out
 
