@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from .planners import PlanResult, make_planner
+from .render import save_figure
 from .scenario import Scenario, load_scenario
 
 log = logging.getLogger(__name__)
@@ -103,14 +104,8 @@ def figure7(out_dir: str | Path, scenario: str | Path = "paper_2dof", resolution
             cspace(a, title)
             draw(a)
             a.legend(loc="upper left", fontsize=7, framealpha=0.85)
-        fig.tight_layout()
-        fig.savefig(out / name, dpi=100)
-        plt.close(fig)
-        files.append(out / name)
-    combined.tight_layout()
-    combined.savefig(out / "fig7_cspace_panels.png", dpi=80)
-    plt.close(combined)
-    files.append(out / "fig7_cspace_panels.png")
+        files.append(save_figure(fig, out / name, dpi=100))
+    files.append(save_figure(combined, out / "fig7_cspace_panels.png", dpi=80))
     files.append(_snapshots(s, results["forward"], out / "fig7e_snapshots.png"))
     log.info("figure 7 written to %s", out)
     return Figure7(results["forward"], results["backward"], occupied, axes, files)
@@ -141,10 +136,7 @@ def _snapshots(s: Scenario, result: PlanResult, path: Path, count: int = 6) -> P
         ax.set_title(f"({k + 1}) waypoint {i}/{len(result.path) - 1}", fontsize=9)
         ax.tick_params(labelsize=7)
     fig.suptitle("(e) workspace snapshots (top view); the star is the cucumber")
-    fig.tight_layout()
-    fig.savefig(path, dpi=90)
-    plt.close(fig)
-    return path
+    return save_figure(fig, path)
 
 
 def example2(time_limit_s: float = 10.0, resolution_deg: float = 5.0, direction: str = "forward") -> PlanResult:

@@ -27,6 +27,19 @@ ROBOT_COLOUR = "#e0662b"
 ATTACHED_COLOUR = "#f2d43a"
 
 
+def save_figure(fig, out: str | Path, dpi: int = 90) -> Path:
+    """Lay out `fig`, write it as a PNG to `out` (creating folders), close it and return the path."""
+    import matplotlib.pyplot as plt
+
+    fig.tight_layout()
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=dpi)
+    plt.close(fig)
+    log.debug("wrote %s", out)
+    return out
+
+
 def shape_mesh(shape: Shape, pose: np.ndarray, segments: int = 16) -> tuple[np.ndarray, list[list[int]]]:
     """Vertices (V, 3) in the world and faces (lists of vertex indices) approximating `shape` at `pose`."""
     if isinstance(shape, Box):
@@ -122,12 +135,7 @@ def draw_snapshots(robot: Robot, scene: Scene, configurations: Sequence[np.ndarr
         ax.set_title(f"({k + 1}) {label}", fontsize=10)
         ax.tick_params(labelsize=6)
     fig.suptitle(title)
-    fig.tight_layout()
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=70)
-    plt.close(fig)
-    return out
+    return save_figure(fig, out, dpi=70)
 
 
 def draw_scene(robot: Robot, scene: Scene, configurations: Sequence[np.ndarray], out: str | Path,
@@ -175,10 +183,4 @@ def draw_scene(robot: Robot, scene: Scene, configurations: Sequence[np.ndarray],
         handles.append(Patch(color=ATTACHED_COLOUR, label=f"carried: {attached.name}"))
     top.legend(handles=handles, loc="upper left", fontsize=8, framealpha=0.8)
     fig.suptitle(title)
-    fig.tight_layout()
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
-    log.info("wrote %s", out)
-    return out
+    return save_figure(fig, out, dpi=110)

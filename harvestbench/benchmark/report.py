@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from ..render import save_figure
 from .arena import build_database, write_logs
 from .store import RunStore
 from .summary import format_table, harvest_cycle_table, summarize
@@ -79,10 +80,7 @@ def _figures(trials: pd.DataFrame, folder: Path) -> list[Path]:
         ax.set_ylabel("planning time [s]")
         ax.grid(alpha=0.3, which="both")
     fig.suptitle("planning time per planner (log scale; red x: failures, counted at the time limit)")
-    fig.tight_layout()
-    files.append(folder / "planning_time.png")
-    fig.savefig(files[-1], dpi=90)
-    plt.close(fig)
+    files.append(save_figure(fig, folder / "planning_time.png"))
 
     fig, axes = plt.subplots(1, n, figsize=(4.5 * n, 3.8), squeeze=False)
     for ax, scenario in zip(axes[0], scenarios):
@@ -94,10 +92,7 @@ def _figures(trials: pd.DataFrame, folder: Path) -> list[Path]:
         ax.set_ylim(0, 105)
         ax.set_ylabel("success [%]")
         ax.set_title(scenario, fontsize=10)
-    fig.tight_layout()
-    files.append(folder / "success_rate.png")
-    fig.savefig(files[-1], dpi=90)
-    plt.close(fig)
+    files.append(save_figure(fig, folder / "success_rate.png"))
 
     fig, axes = plt.subplots(1, n, figsize=(4.5 * n, 3.8), squeeze=False)
     for ax, scenario in zip(axes[0], scenarios):
@@ -117,10 +112,7 @@ def _figures(trials: pd.DataFrame, folder: Path) -> list[Path]:
         ax.set_title(scenario, fontsize=10)
         ax.grid(alpha=0.3)
     axes[0][0].legend(fontsize=8)
-    fig.tight_layout()
-    files.append(folder / "time_to_solution.png")
-    fig.savefig(files[-1], dpi=90)
-    plt.close(fig)
+    files.append(save_figure(fig, folder / "time_to_solution.png"))
     return files
 
 

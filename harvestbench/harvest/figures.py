@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..render import draw_snapshots
+from ..render import draw_snapshots, save_figure
 from ..robot import Robot
 from .cycle import PickResult, RowResult, holding_links
 from .row import GreenhouseRow
@@ -69,9 +69,4 @@ def draw_row(result: RowResult, out: str | Path) -> Path:
     top.legend(handles=handles, loc="upper right", fontsize=7, ncol=3)
     for ax in (side, top):
         ax.grid(alpha=0.3)
-    fig.tight_layout()
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=90)
-    plt.close(fig)
-    return out
+    return save_figure(fig, out)

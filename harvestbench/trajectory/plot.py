@@ -6,6 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..render import save_figure
 from ..robot import Robot
 from .trajectory import Trajectory
 
@@ -41,9 +42,4 @@ def plot_trajectory(robot: Robot, trajectory: Trajectory, out: str | Path, title
     fig.suptitle(title or f"{trajectory.method}: {trajectory.duration:.2f} s, peak velocity "
                  f"{100 * trajectory.max_velocity_fraction:.0f} %, peak acceleration "
                  f"{100 * trajectory.max_acceleration_fraction:.0f} % of the limits (dashed: limits)")
-    fig.tight_layout()
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=90)
-    plt.close(fig)
-    return out
+    return save_figure(fig, out)
