@@ -49,21 +49,55 @@ def cmd_show(args: argparse.Namespace) -> int:
 
 
 def cmd_check_speed(args: argparse.Namespace) -> int:
-    from .collision.throughput import measure_throughput
+    from .collision.throughput import compare_backends, measure_throughput
     from .scenario import load_scenario
 
     scenario = load_scenario(args.scenario)
-    checker = scenario.checker()
-    stats = measure_throughput(checker, samples=args.samples, seed=args.seed)
     print(f"scenario {scenario.name}: robot {scenario.robot.name} ({scenario.robot.dof} DOF, "
-          f"{len(scenario.robot.geometries)} collision shapes), {len(scenario.scene)} obstacles, "
-          f"backend {checker.backend}")
-    print(f"machine: {platform.processor() or platform.machine()}, python {platform.python_version()}")
-    print(f"{stats['samples']} seeded random configurations (seed {args.seed})")
-    print(f"  single state : {stats['states_per_s_single']:10.0f} states/s  ({stats['us_per_state_single']:.1f} us/state)")
-    print(f"  batched      : {stats['states_per_s_batch']:10.0f} states/s")
-    print(f"  invalid      : {100 * stats['collision_fraction']:.1f} % of the samples")
+          f"{len(scenario.robot.geometries)} collision shapes), {len(scenario.scene)} obstacles")
+    print(f"machine: {platform.processor() or platform.machine()}, python {platform.python_version()}; "
+          f"{args.samples} seeded random configurations (seed {args.seed}), medians of {args.repeats} repeats")
+    stats = {}
+    for backend in args.backend.split(","):
+        stats[backend] = measure_throughput(scenario.checker(backend=backend), samples=args.samples,
+                                            seed=args.seed, repeats=args.repeats)
+        st = stats[backend]
+        print(f"  {backend:5s} single : {st['states_per_s_single']:10.0f} states/s ({st['us_per_state_single']:.1f} us)"
+              f"   batched : {st['states_per_s_batch']:10.0f} states/s   invalid {100 * st['collision_fraction']:.1f} %")
+    if {"fcl", "fast"} <= set(stats):
+        ratio = stats["fast"]["states_per_s_batch"] / stats["fcl"]["states_per_s_single"]
+        print(f"  fast batched / fcl single throughput: {ratio:.1f}x")
+        agreement = compare_backends(scenario.checker(), samples=args.samples, seed=args.seed)
+        print(f"  agreement: {agreement['agree']}/{agreement['samples']}, misses {agreement['misses']}, "
+              f"false positives {agreement['false_positives']} ({100 * agreement['false_positive_rate']:.3f} % "
+              f"of the valid ones)")
     return 0
+
+
+def cmd_speed(args: argparse.Namespace) -> int:
+    from .benchmark.speed import format_speed, speed_report
+
+    print(f"both checker backends, {args.runs} seeded runs each, on {platform.processor() or platform.machine()} "
+          f"({os.cpu_count()} cores)")
+    print(format_speed(speed_report(runs=args.runs, astar_limit_s=args.astar_limit)))
+    return 0
+
+
+def cmd_check_agreement(args: argparse.Namespace) -> int:
+    from .collision.throughput import compare_backends
+    from .scenario import load_scenario
+
+    print(f"fast backend against python-fcl, {args.samples} seeded random configurations per scenario (seed {args.seed})")
+    print(f"| scenario | agree | misses | false positives | false-positive rate | invalid |")
+    print(f"|---|---|---|---|---|---|")
+    worst = 0
+    for path in sorted(scenarios_dir().glob("*.yaml")):
+        s = load_scenario(path)
+        a = compare_backends(s.checker(), samples=args.samples, seed=args.seed)
+        worst = max(worst, a["misses"])
+        print(f"| {s.name} | {a['agree']}/{a['samples']} | {a['misses']} | {a['false_positives']} | "
+              f"{100 * a['false_positive_rate']:.3f} % | {100 * a['invalid_fraction']:.1f} % |")
+    return 1 if worst else 0
 
 
 def cmd_scenarios(args: argparse.Namespace) -> int:
@@ -180,7 +214,7 @@ def cmd_bench(args: argparse.Namespace) -> int:
     else:
         data = None
     overrides = {"runs": args.runs, "seed": args.seed, "time_limit_s": args.time_limit, "workers": args.workers,
-                 "simplify_s": args.simplify}
+                 "simplify_s": args.simplify, "backend": args.backend}
     if data is not None or any(v is not None for v in overrides.values()) or args.smooth or args.no_trajectory:
         data = data or dict(DEFAULT_SUITE)
         if args.scenario:
@@ -338,7 +372,19 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("scenario", help="scenario file or shipped scenario name")
     p.add_argument("--samples", type=int, default=5000, help="random configurations to check")
     p.add_argument("--seed", type=int, default=0, help="random seed")
+    p.add_argument("--backend", default="fcl,fast", help="backends to measure, comma-separated")
+    p.add_argument("--repeats", type=int, default=3, help="repeats (medians are printed)")
     p.set_defaults(func=cmd_check_speed)
+
+    p = sub.add_parser("speed", help="both checker backends on the speed targets (throughput, RRT-Connect, A*)")
+    p.add_argument("--runs", type=int, default=20, help="seeded runs per measure")
+    p.add_argument("--astar-limit", type=float, default=10.0, help="A* budget on paper_6dof [s]")
+    p.set_defaults(func=cmd_speed)
+
+    p = sub.add_parser("check-agreement", help="fast backend vs python-fcl on every shipped scenario")
+    p.add_argument("--samples", type=int, default=10000, help="random configurations per scenario")
+    p.add_argument("--seed", type=int, default=0, help="random seed")
+    p.set_defaults(func=cmd_check_agreement)
 
     p = sub.add_parser("scenarios", help="list the shipped scenarios")
     p.set_defaults(func=cmd_scenarios)
@@ -367,6 +413,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--smooth", choices=("yes", "both"), help="shortcut paths in the trajectory stage "
                    "(both: each planner with and without, under two labels)")
     p.add_argument("--no-trajectory", action="store_true", help="skip time parametrisation")
+    p.add_argument("--backend", choices=("fcl", "fast"), help="collision checker backend (default fcl)")
     p.add_argument("--workers", type=int, help="trials run in parallel, each in its own process")
     p.add_argument("--out", type=Path, help="run folder (default reports/runs/NAME-DATE-TIME)")
     p.add_argument("--resume", action="store_true", help="continue the run in --out, skipping finished trials")

@@ -176,6 +176,33 @@ class Robot:
         return {f.name: self.base_pose @ self._data.oMf[i].homogeneous
                 for i, f in enumerate(self._model.frames) if f.type == pin.FrameType.BODY}
 
+    def kinematic_tree(self) -> dict[str, np.ndarray]:
+        """The chain as plain arrays (for compiled kinematics).
+
+        parents (J,), placements (J, 4, 4) of each joint in its parent, kinds (J,) 0 root / 1 revolute /
+        2 prismatic, axes (J, 3) unit axes, qidx (J,) configuration index; geom_joint (G,), geom_placement
+        (G, 4, 4); tcp_joint, tcp_placement (4, 4). Index 0 is the URDF root.
+        """
+        m = self._model
+        n = m.njoints
+        kinds, axes, qidx = np.zeros(n, dtype=np.int64), np.zeros((n, 3)), np.zeros(n, dtype=np.int64)
+        for j in range(1, n):
+            joint = m.joints[j]
+            kinds[j] = 2 if self.joint_types[j - 1] == "prismatic" else 1
+            short = joint.shortname()
+            if short[-1] in "XYZ" and "Unaligned" not in short:
+                axes[j]["XYZ".index(short[-1])] = 1.0
+            else:
+                axes[j] = np.asarray(joint.extract().axis if hasattr(joint, "extract") else joint.axis, dtype=float)
+            qidx[j] = joint.idx_q
+        return {
+            "parents": np.array([int(p) for p in m.parents], dtype=np.int64),
+            "placements": np.array([M.homogeneous for M in m.jointPlacements.tolist()]),
+            "kinds": kinds, "axes": axes, "qidx": qidx,
+            "geom_joint": self._geom_joint.astype(np.int64), "geom_placement": self._geom_placement.copy(),
+            "tcp_joint": self._tcp_joint, "tcp_placement": self._tcp_placement.copy(),
+        }
+
     def random_configurations(self, n: int, rng: np.random.Generator) -> np.ndarray:
         """`n` configurations (n, dof) drawn uniformly inside the joint limits from `rng`."""
         return rng.uniform(self.lower, self.upper, size=(n, self.dof))

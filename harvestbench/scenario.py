@@ -48,11 +48,11 @@ class Scenario:
     speed_scale: float = 1.0
     padding_m: float = 0.0
 
-    def checker(self, with_attached: bool = True) -> CollisionChecker:
+    def checker(self, with_attached: bool = True, backend: str = "fcl") -> CollisionChecker:
         """A fresh shared collision checker for this scenario (carrying `attached` unless told not to),
-        with its obstacles grown by `padding_m`."""
+        with its obstacles grown by `padding_m`, on `backend` ('fcl' or 'fast')."""
         return CollisionChecker(self.robot, self.scene, self.attached if with_attached else None,
-                                resolution=self.resolution, padding_m=self.padding_m)
+                                resolution=self.resolution, padding_m=self.padding_m, backend=backend)
 
     def configuration(self, name: str) -> np.ndarray:
         """A named configuration: 'start', 'goal', 'home' or one listed under `configurations`."""

@@ -3,7 +3,8 @@
 A spec (YAML) has: name, scenarios (files or shipped names, relative to the spec file), families
 (generated scenarios, e.g. `{type: greenhouse_row, seed: 0, length_m: 1.6, legs: [approach, retreat]}`),
 planners (names, or `{planner, label, options, smooth}` so one planner can appear twice), runs (seeds per
-scenario x planner), seed (the first), time_limit_s, simplify_s, trajectory, smooth, workers.
+scenario x planner), seed (the first), time_limit_s, simplify_s, trajectory, smooth, workers,
+backend ('fcl' or 'fast': the checker every trial uses).
 Everything is checked before any trial runs; an unknown key is an error that names it.
 """
 
@@ -53,12 +54,14 @@ class BenchSpec:
     smooth: bool = False
     workers: int = 1
     families: tuple[dict[str, Any], ...] = ()
+    backend: str = "fcl"
 
     def trials(self) -> list[TrialSpec]:
         """Every trial, scenario-major, in a fixed order."""
         return [TrialSpec(scenario=sc, planner=p.planner, seed=self.seed + k, time_limit_s=self.time_limit_s,
                           options=dict(p.options), label=p.label, simplify_s=self.simplify_s,
-                          trajectory=self.trajectory, smooth=self.smooth if p.smooth is None else p.smooth)
+                          trajectory=self.trajectory, smooth=self.smooth if p.smooth is None else p.smooth,
+                          backend=self.backend)
                 for sc in self.scenarios for p in self.planners for k in range(self.runs)]
 
     def to_dict(self) -> dict[str, Any]:
@@ -162,12 +165,13 @@ def spec_from_mapping(data: dict[str, Any], source: str = "<flags>", base: Path 
         if not isinstance(value, bool):
             f.fail(key, f"expected true or false, got {value!r}")
     workers = int(f.number("workers", default=1, positive=True))
+    backend = f.string("backend", default="fcl", choices=("fcl", "fast"))
     f.finish()
     if not scenarios and not family_refs:
         raise BenchSpecError(f"{source}: fields 'scenarios' / 'families': expected at least one scenario")
     return BenchSpec(name=name, scenarios=tuple(scenarios + family_refs), planners=planners, runs=runs, seed=seed,
                      time_limit_s=time_limit, simplify_s=simplify, trajectory=trajectory, smooth=smooth,
-                     workers=workers, families=families)
+                     workers=workers, families=families, backend=backend)
 
 
 def load_spec(path: str | Path) -> BenchSpec:

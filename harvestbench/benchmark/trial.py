@@ -35,7 +35,7 @@ class TrialSpec:
     tables (defaults to `planner`); options : planner options; seed : random seed;
     time_limit_s : planning budget; simplify_s : simplification budget in seconds (0: no simplification).
     trajectory : time-parametrise a solved path (at the scenario's `speed_scale`); smooth : shortcut
-    it first (the trajectory stage's smoothing).
+    it first (the trajectory stage's smoothing). backend : the checker backend ('fcl' or 'fast').
     """
 
     scenario: str
@@ -47,6 +47,7 @@ class TrialSpec:
     simplify_s: float = 0.0
     trajectory: bool = True
     smooth: bool = False
+    backend: str = "fcl"
 
     @property
     def planner_label(self) -> str:
@@ -86,7 +87,7 @@ def run_trial(spec: TrialSpec) -> dict[str, Any]:
     t0 = time.perf_counter()
     row = base_row(spec)
     scenario = resolve_scenario(spec.scenario)
-    checker = scenario.checker()
+    checker = scenario.checker(backend=spec.backend)
     planner = make_planner(spec.planner, scenario.robot, checker, **spec.options)
     result = planner.plan(scenario.start, scenario.goal, time_limit_s=spec.time_limit_s, seed=spec.seed)
     row.update(

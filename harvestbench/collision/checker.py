@@ -18,7 +18,7 @@ from ..scene import AttachedObject, Scene
 from .contact import Contact
 from .fcl_backend import FclWorld
 
-BACKENDS = ("fcl",)
+BACKENDS = ("fcl", "fast")
 
 
 @dataclass(frozen=True)
@@ -79,7 +79,9 @@ class CollisionChecker:
     robot, scene : the robot model and its static world.
     attached : an object held by the tool (checked against obstacles and links), or None.
     resolution : step between checked states of a motion (`MotionResolution`).
-    backend : 'fcl' (python-fcl, the reference).
+    backend : 'fcl' (python-fcl, the reference) or 'fast' (compiled kernels that evaluate many
+        configurations per call; see `fast_backend`). Diagnostics (`contacts`, `clearance`,
+        `explain`) always come from python-fcl.
     padding_m : grow every obstacle by this margin in metres (0: exact geometry). A padded checker
         keeps paths that far from obstacles (self-collision is not padded).
     """
@@ -97,7 +99,14 @@ class CollisionChecker:
             raise ValueError(f"CollisionChecker: padding_m must be >= 0, got {padding_m}")
         self.padding_m = float(padding_m)
         self._steps = self.resolution.joint_steps(robot)
-        self._world = FclWorld(robot, scene, attached, self.padding_m)
+        self._fcl: FclWorld | None = None
+        self._fast = None
+        if backend == "fast":
+            from .fast_backend import FastWorld
+
+            self._fast = FastWorld(robot, scene, attached, self.padding_m)
+        else:
+            self._fcl = FclWorld(robot, scene, attached, self.padding_m)
         self.states_checked = 0
         self.motions_checked = 0
         self.check_time_s = 0.0
@@ -115,6 +124,17 @@ class CollisionChecker:
                 "check_time_s": self.check_time_s}
 
     # ----------------------------------------------------------------- states
+    @property
+    def batched(self) -> bool:
+        """True when one call over many configurations is much cheaper than many calls (fast backend)."""
+        return self._fast is not None
+
+    @property
+    def _world(self) -> FclWorld:
+        if self._fcl is None:  # the fast backend asks python-fcl for diagnostics only
+            self._fcl = FclWorld(self.robot, self.scene, self.attached, self.padding_m)
+        return self._fcl
+
     def _pose(self, q: np.ndarray) -> None:
         poses, tcp = self.robot.collision_poses(q)
         if self.attached is not None:
@@ -122,11 +142,19 @@ class CollisionChecker:
         self._world.set_poses(poses)
 
     def _valid(self, q: np.ndarray) -> bool:
+        if self._fast is not None:
+            return bool(self._check(q[None], stop_at_first=True)[0][0])
         self.states_checked += 1
         if not self.robot.within_limits(q):
             return False
         self._pose(q)
         return not self._world.in_collision()
+
+    def _check(self, Q: np.ndarray, stop_at_first: bool) -> tuple[np.ndarray, int]:
+        """Fast backend: validity of the rows of Q and how many were evaluated (counted as checked)."""
+        valid, evaluated = self._fast.check(Q, stop_at_first)
+        self.states_checked += evaluated
+        return valid, evaluated
 
     def is_valid(self, q: np.ndarray) -> bool:
         """True when configuration `q` (dof,) is within limits and collision-free."""
@@ -141,6 +169,8 @@ class CollisionChecker:
         Q = np.asarray(Q, dtype=float).reshape(-1, self.robot.dof)
         t0 = time.perf_counter()
         try:
+            if self._fast is not None:
+                return self._check(Q, stop_at_first=False)[0]
             return np.array([self._valid(q) for q in Q], dtype=bool)
         finally:
             self.check_time_s += time.perf_counter() - t0
@@ -163,6 +193,12 @@ class CollisionChecker:
         self.motions_checked += 1
         order = _bisection_order(n) if check_end else _bisection_order(n)[1:]
         try:
+            if self._fast is not None:
+                if not order:
+                    return True
+                ts = np.array(order, dtype=float)[:, None] / n
+                valid, evaluated = self._check(q1 + ts * (q2 - q1), stop_at_first=True)
+                return bool(valid[evaluated - 1])
             return all(self._valid(q1 + (k / n) * (q2 - q1)) for k in order)
         finally:
             self.check_time_s += time.perf_counter() - t0
@@ -174,12 +210,26 @@ class CollisionChecker:
         t0 = time.perf_counter()
         self.motions_checked += 1
         try:
+            if self._fast is not None:
+                ts = np.arange(1, n + 1, dtype=float)[:, None] / n
+                valid, evaluated = self._check(q1 + ts * (q2 - q1), stop_at_first=True)
+                return (True, 1.0) if valid[evaluated - 1] else (False, (evaluated - 1) / n)
             for k in range(1, n + 1):
                 if not self._valid(q1 + (k / n) * (q2 - q1)):
                     return False, (k - 1) / n
             return True, 1.0
         finally:
             self.check_time_s += time.perf_counter() - t0
+
+    def motion_states(self, q1: np.ndarray, q2: np.ndarray) -> np.ndarray:
+        """The states strictly between q1 and q2 that `is_motion_valid` checks, (n - 1, dof)."""
+        n = self.motion_steps(q1, q2)
+        ts = np.arange(1, n, dtype=float)[:, None] / n
+        return np.asarray(q1, dtype=float) + ts * (np.asarray(q2, dtype=float) - np.asarray(q1, dtype=float))
+
+    def with_backend(self, backend: str) -> "CollisionChecker":
+        """A new checker like this one on another backend."""
+        return CollisionChecker(self.robot, self.scene, self.attached, self.resolution, backend, self.padding_m)
 
     def with_resolution(self, resolution: MotionResolution) -> "CollisionChecker":
         """A new checker for the same robot, scene, attached object and padding at another motion resolution."""

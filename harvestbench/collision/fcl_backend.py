@@ -34,6 +34,20 @@ def _stop_at_first_contact(o1, o2, cdata) -> bool:
     return cdata.done
 
 
+def moving_shapes(robot: Robot, attached: AttachedObject | None) -> tuple[list[str], list[Shape], list[tuple[int, int]]]:
+    """Names, shapes and checked pairs of the moving objects: the robot's geometries, then the attached
+    object (checked against every link except its `touch_links`)."""
+    names = [g.link for g in robot.geometries]
+    shapes = [g.shape for g in robot.geometries]
+    pairs = [tuple(int(v) for v in p) for p in robot.self_collision_pairs]
+    if attached is not None:
+        a = len(shapes)
+        names.append(attached.name)
+        shapes.append(attached.shape)
+        pairs += [(i, a) for i, g in enumerate(robot.geometries) if g.link not in attached.touch_links]
+    return names, shapes, pairs
+
+
 class FclWorld:
     """The robot's moving objects and the scene's static ones, posed by `set_poses`.
 
@@ -42,14 +56,7 @@ class FclWorld:
     """
 
     def __init__(self, robot: Robot, scene: Scene, attached: AttachedObject | None, padding_m: float = 0.0):
-        self.names = [g.link for g in robot.geometries]
-        shapes = [g.shape for g in robot.geometries]
-        pairs = [tuple(p) for p in robot.self_collision_pairs]
-        if attached is not None:
-            a = len(shapes)
-            self.names.append(attached.name)
-            shapes.append(attached.shape)
-            pairs += [(i, a) for i, g in enumerate(robot.geometries) if g.link not in attached.touch_links]
+        self.names, shapes, pairs = moving_shapes(robot, attached)
         self.kinds = ["self"] * len(robot.geometries) + (["attached"] if attached is not None else [])
         self.pairs = np.array(pairs, dtype=int).reshape(-1, 2)
         self._pair_i, self._pair_j = self.pairs[:, 0], self.pairs[:, 1]

@@ -39,7 +39,8 @@ class CycleSettings:
     smooth : shortcut planned paths before parametrisation. carry_scale : speed/acceleration scale with
     the fruit. cut_time_s, release_time_s : fixed task times [s] (assumptions: the paper gives none).
     approach_angles_deg : approach directions tried, turned about the vertical from +y (into the row).
-    grasp_steps : IK-tracked points of the straight final approach. padding_m, resolution : checker settings.
+    grasp_steps : IK-tracked points of the straight final approach. padding_m, resolution, backend :
+    checker settings.
     """
 
     planner: str = "rrt_connect"
@@ -54,6 +55,7 @@ class CycleSettings:
     grasp_steps: int = 12
     padding_m: float = 0.005
     resolution: MotionResolution = field(default_factory=lambda: MotionResolution(0.01, 0.005))
+    backend: str = "fcl"
 
 
 @dataclass(frozen=True, eq=False)
@@ -134,7 +136,8 @@ def pick_fruit(robot: Robot, row: GreenhouseRow, item: RowFruit, settings: Cycle
     s = settings
 
     def checker(scene, attached=None) -> CollisionChecker:
-        return CollisionChecker(robot, scene, attached, resolution=s.resolution, padding_m=s.padding_m)
+        return CollisionChecker(robot, scene, attached, resolution=s.resolution, padding_m=s.padding_m,
+                                backend=s.backend)
 
     full = checker(row.scene_at(item.stop))                         # the target is an obstacle too
     touch = checker(row.scene_at(item.stop, without=(fruit.name,)))  # the gripper may touch the target

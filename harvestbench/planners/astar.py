@@ -157,6 +157,31 @@ class GridAStar(BasePlanner):
                 return node, ""
         return None, "no valid grid node of its cell can be joined to it by a collision-free segment"
 
+    def _free_successors(self, q_n: np.ndarray, candidates: list[Node], valid_node, validity: dict[Node, bool],
+                         rejected: list[Node]) -> dict[Node, bool]:
+        """Whether each candidate successor and the edge to it are collision-free.
+
+        With a batched checker (the fast backend) every unchecked node and every edge state of the
+        expansion go into one call; otherwise each successor is checked on its own, stopping early.
+        """
+        grid, checker = self.grid, self.checker
+        if not checker.batched:
+            return {m: valid_node(m) and checker.is_motion_valid(q_n, grid.configuration(m), check_end=False)
+                    for m in candidates}
+        unknown = [m for m in candidates if m not in validity]
+        edges = [checker.motion_states(q_n, grid.configuration(m)) for m in candidates]
+        blocks = [grid.configuration(m)[None] for m in unknown] + edges
+        ok = checker.is_valid_batch(np.vstack(blocks)) if blocks else np.zeros(0, dtype=bool)
+        for i, m in enumerate(unknown):
+            validity[m] = bool(ok[i])
+            if not ok[i] and self.options.record_nodes:
+                rejected.append(m)
+        free, start = {}, len(unknown)
+        for m, edge in zip(candidates, edges):
+            free[m] = validity[m] and bool(ok[start:start + len(edge)].all())
+            start += len(edge)
+        return free
+
     def _solve(self, start: np.ndarray, goal: np.ndarray, deadline: float, seed: int) -> SolveOutcome:
         grid, checker, o = self.grid, self.checker, self.options
         validity: dict[Node, bool] = {}
@@ -221,11 +246,12 @@ class GridAStar(BasePlanner):
                 return finish(PlanStatus.SOLVED, f"grid path of {len(nodes)} nodes found after {iterations} "
                                                  f"iterations", np.array(path))
             q_n = grid.configuration(n)
-            for m in grid.successors(n):
-                new_g = g[n] + grid.unit
-                if m in g and new_g >= g[m] - eps:
-                    continue  # (b) keep the pointer of least g
-                if not valid_node(m) or not checker.is_motion_valid(q_n, grid.configuration(m), check_end=False):
+            new_g = g[n] + grid.unit
+            # (b) keep the pointer of least g: only successors it would improve are checked
+            candidates = [m for m in grid.successors(n) if not (m in g and new_g >= g[m] - eps)]
+            free = self._free_successors(q_n, candidates, valid_node, validity, rejected)
+            for m in candidates:
+                if not free[m]:
                     continue  # lazy collision checking: a colliding successor never enters OPEN
                 if m not in g:
                     generated += 1

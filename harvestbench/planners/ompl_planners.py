@@ -203,6 +203,7 @@ class OmplPlanner(BasePlanner):
         self.name = spec.name  # type: ignore[misc]
         self.Options = spec.options  # type: ignore[misc]
         super().__init__(robot, checker, options)
+        ompl_modules()  # import OMPL (about 20 ms) when the planner is made, not inside its first plan
 
     def _solve(self, start: np.ndarray, goal: np.ndarray, deadline: float, seed: int) -> SolveOutcome:
         ob, og, _ = ompl_modules()

@@ -1,0 +1,92 @@
+"""The fast backend against python-fcl: same kinematics, never a missed contact, same planning outcomes."""
+
+import numpy as np
+import pytest
+
+import harvestbench as hb
+from harvestbench.collision import fast_kernels as K
+from harvestbench.collision.throughput import compare_backends
+from harvestbench.resources import scenarios_dir
+
+SCENARIOS = sorted(p.stem for p in scenarios_dir().glob("*.yaml"))
+
+
+@pytest.mark.parametrize("name", ["rv_e2_slide", "rv_e2", "planar_2r", "panda"])
+def test_compiled_kinematics_match_pinocchio(name, rng):
+    robot = hb.load_robot(name, base_pose=hb.pose([0.3, -0.2, 0.1], [0.1, 0.0, 0.7]))
+    tree = robot.kinematic_tree()
+    out = np.empty((len(tree["parents"]), 4, 4))
+    for q in robot.random_configurations(20, rng):
+        K.forward_kinematics(q, tree["parents"], tree["placements"], tree["kinds"], tree["axes"], tree["qidx"],
+                             robot.base_pose, out)
+        assert np.abs(out - robot.joint_poses(q)).max() < 1e-12
+
+
+@pytest.mark.parametrize("name", SCENARIOS)
+def test_fast_backend_never_misses_a_contact(name):
+    s = hb.load_scenario(name)
+    result = compare_backends(s.checker(), samples=1500, seed=7)
+    assert result["misses"] == 0
+    assert result["false_positive_rate"] < 0.02  # cylinders as capsules: rare, documented
+
+
+def test_boxes_and_spheres_are_exact():
+    # paper_2dof and no_path have only boxes: the backends agree on every configuration
+    for name in ("paper_2dof", "no_path"):
+        s = hb.load_scenario(name)
+        assert compare_backends(s.checker(), samples=3000, seed=1)["agree"] == 3000
+    planar = hb.load_robot("planar_2r")
+    ball = hb.Scene([hb.Obstacle("ball", "fruit", hb.Sphere(0.05), hb.pose([0.7, 0.02 + 0.05 + 0.0005, 0.0]))])
+    for backend in ("fcl", "fast"):
+        assert hb.CollisionChecker(planar, ball, backend=backend).is_valid(np.zeros(2))
+        assert not hb.CollisionChecker(planar, ball, backend=backend, padding_m=0.001).is_valid(np.zeros(2))
+
+
+def test_constructed_cases_on_the_fast_backend(rv_e2):
+    checker = hb.CollisionChecker(rv_e2, hb.Scene(), backend="fast")
+    assert checker.is_valid(np.radians([0, 0, 90, 0, 90, 0]))
+    assert not checker.is_valid(np.radians([0, 0, 160, 0, 0, 0]))       # self-collision
+    assert not checker.is_valid(np.radians([0, 0, 90, 0, 130, 0]))      # beyond a joint limit
+    assert "upper_arm touches link forearm" in checker.explain(np.radians([0, 0, 160, 0, 0, 0]))
+    crate = hb.Scene([hb.Obstacle("crate", "crate", hb.Box((0.1, 0.1, 0.1)), hb.pose([0.27, 0, 0.10]))])
+    fruit = hb.AttachedObject("cucumber", hb.Cylinder(0.021, 0.30), hb.pose([0, 0, 0.15]), touch_links=("flange",))
+    q = np.radians([0, 0, 90, 0, 90, 0])
+    assert hb.CollisionChecker(rv_e2, crate, backend="fast").is_valid(q)
+    assert not hb.CollisionChecker(rv_e2, crate, fruit, backend="fast").is_valid(q)
+
+
+def test_motion_checks_and_counters_match(planar):
+    scene = hb.Scene([hb.Obstacle("cube", "other", hb.Box((0.02, 0.02, 0.02)), hb.pose([0.7, 0.0, 0.0]))])
+    fcl, fast = (hb.CollisionChecker(planar, scene, backend=b) for b in ("fcl", "fast"))
+    q1, q2 = np.radians([-30, 0]), np.radians([30, 0])
+    assert fcl.is_motion_valid(q1, q2) == fast.is_motion_valid(q1, q2) is False
+    assert fcl.last_valid_on_motion(q1, q2) == fast.last_valid_on_motion(q1, q2)
+    assert fcl.states_checked == fast.states_checked
+    free = np.radians([-30, -90])
+    assert fast.is_motion_valid(q1, free) and fast.is_path_valid(np.array([q1, free]))
+
+
+@pytest.mark.parametrize("name, planners", [
+    ("paper_2dof", ["astar", "rrt_connect", "prm", "bit_star"]),
+    ("no_path", ["astar", "rrt_connect"]),
+    ("paper_6dof", ["rrt_connect", "prm", "bit_star"]),
+    ("harvest_approach", ["rrt_connect", "prm", "bit_star"]),
+    ("harvest_retreat", ["rrt_connect", "prm", "bit_star"]),
+])
+def test_every_planner_has_the_same_outcome_on_both_backends(name, planners):
+    s = hb.load_scenario(name)
+    for planner in planners:
+        limit = 1.0 if name == "no_path" else 5.0
+        options = {"resolution_deg": 10.0} if planner == "astar" and name == "no_path" else {}
+        outcomes = [hb.make_planner(planner, s.robot, s.checker(backend=b), **options).plan(
+            s.start, s.goal, time_limit_s=limit, seed=1).success for b in ("fcl", "fast")]
+        assert outcomes[0] == outcomes[1] == s.expected.get("solvable", True), planner
+
+
+def test_astar_finds_the_same_optimal_cost_with_batched_expansion():
+    s = hb.load_scenario("paper_2dof")
+    results = [hb.make_planner("astar", s.robot, s.checker(backend=b), direction=d).plan(s.start, s.goal)
+               for b in ("fcl", "fast") for d in ("forward", "backward")]
+    assert all(r.success for r in results)
+    assert len({round(r.details["cost"], 9) for r in results}) == 1
+    assert results[0].iterations == results[2].iterations and results[1].iterations == results[3].iterations
