@@ -13,18 +13,18 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..collision import CollisionChecker
-from .base import REVALIDATION_FACTOR, revalidation_checker
+from .base import revalidation_checker
 from .ompl_adapter import OmplProblem, forward_ompl_log, ompl_modules, seed_process
 from .result import path_length
 
-#: The simplifier checks shortcuts at the planning resolution divided by this factor: at the
-#: re-validation resolution itself, because shortcuts end up touching C-obstacle boundaries and
-#: graze them between checked states at any coarser step.
-SHORTCUT_FACTOR = REVALIDATION_FACTOR
-#: ... and against obstacles grown by this margin [m] beyond the checker's own padding, so that a
-#: shortcut which touches a grown obstacle keeps this clearance from the checker's obstacles, whatever
-#: resolution re-checks it later.
+#: Shortcuts end up touching C-obstacle boundaries and would graze them between checked states, so
+#: the simplifier checks them against obstacles grown by this margin [m] beyond the checker's own
+#: padding: a shortcut that touches a grown obstacle keeps this clearance from the checker's
+#: obstacles, and the exact re-validation at 4x the resolution accepts it (measured: every simplified
+#: path of 15 seeds on paper_2dof and harvest_approach; without the margin about half failed).
 SHORTCUT_CLEARANCE_M = 0.005
+#: Shortcuts are checked at the planning resolution divided by this factor.
+SHORTCUT_FACTOR = 1.0
 
 
 @dataclass(frozen=True, eq=False)
@@ -45,12 +45,15 @@ class SimplifiedPath:
 
 
 def simplify_path(checker: CollisionChecker, path: np.ndarray, time_limit_s: float = 1.0,
-                  seed: int = 0) -> SimplifiedPath:
+                  seed: int = 0, method: str = "shortcut") -> SimplifiedPath:
     """Shortcut and reduce `path` (N, dof) with OMPL's simplifier, keeping its start and goal.
 
-    Every shortcut it tries is checked with `checker`'s robot and scene at the re-validation
-    resolution (`SHORTCUT_FACTOR`), with obstacles grown by a further `SHORTCUT_CLEARANCE_M`;
-    `time_limit_s` bounds the simplifier itself. A result that fails the finer
+    method : 'shortcut' (OMPL's reduceVertices, ropeShortcutPath, reduceVertices: fast, and shorter
+    paths than the full pipeline on the harvest scenes) or 'full' (OMPL's `simplify` with its
+    B-spline smoothing, bounded by `time_limit_s`).
+
+    Every shortcut it tries is checked with `checker`'s robot and scene, obstacles grown by a further
+    `SHORTCUT_CLEARANCE_M`. A result that fails the finer
     re-validation is discarded (the input path is returned with `revalidated=False`).
     """
     path = np.asarray(path, dtype=float)
@@ -64,7 +67,15 @@ def simplify_path(checker: CollisionChecker, path: np.ndarray, time_limit_s: flo
         checker.padding_m + SHORTCUT_CLEARANCE_M)
     problem = OmplProblem(shortcut_checker)
     ompl_path = problem.to_ompl_path(path)
-    og.PathSimplifier(problem.si).simplify(ompl_path, float(time_limit_s))
+    simplifier = og.PathSimplifier(problem.si)
+    if method == "full":
+        simplifier.simplify(ompl_path, float(time_limit_s))
+    elif method == "shortcut":
+        simplifier.reduceVertices(ompl_path)
+        simplifier.ropeShortcutPath(ompl_path)
+        simplifier.reduceVertices(ompl_path)
+    else:
+        raise ValueError(f"simplify_path: method must be 'shortcut' or 'full', got '{method}'")
     simplified = problem.to_array(ompl_path)
     forward_ompl_log()
     elapsed = time.perf_counter() - t0
