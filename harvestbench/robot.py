@@ -176,6 +176,11 @@ class Robot:
         return {f.name: self.base_pose @ self._data.oMf[i].homogeneous
                 for i, f in enumerate(self._model.frames) if f.type == pin.FrameType.BODY}
 
+    @property
+    def tool_links(self) -> tuple[str, ...]:
+        """Links rigidly attached to the tool-centre point (the gripper), sorted."""
+        return tuple(sorted({g.link for g, j in zip(self.geometries, self._geom_joint) if j == self._tcp_joint}))
+
     def kinematic_tree(self) -> dict[str, np.ndarray]:
         """The chain as plain arrays (for compiled kinematics).
 

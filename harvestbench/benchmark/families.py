@@ -67,7 +67,7 @@ def resolve_scenario(ref: str) -> Scenario:
 @lru_cache(maxsize=64)
 def _row_problem(ref: str) -> Scenario | None:
     from ..harvest import CycleSettings, generate_row, holding_links, solve_ik
-    from ..harvest.cycle import _turned  # the approach direction convention of the pick cycle
+    from ..harvest.fruit import approach_direction
     from ..collision import CollisionChecker
 
     try:
@@ -89,14 +89,14 @@ def _row_problem(ref: str) -> Scenario | None:
     held = fruit.held(holding_links(robot))
     carrying = CollisionChecker(robot, touchable, held, padding_m=settings.padding_m)
     rng = np.random.default_rng(seed)
-    pre = solve_ik(robot, full, fruit.pregrasp_pose(_turned(0.0)), robot.home, rng=rng)
+    pre = solve_ik(robot, full, fruit.pregrasp_pose(approach_direction(0.0)), robot.home, rng=rng)
     if not pre.success:
         return None
     common = dict(resolution=MotionResolution(0.01, 0.005), padding_m=settings.padding_m, path=None,
                   name=reference_name(ref), description=f"generated: row {seed}, {fruit_name}, {leg}")
     if leg == "approach":
         return Scenario(robot=robot, scene=row.scene_at(item.stop), start=robot.home, goal=pre.q, **common)
-    grasp = solve_ik(robot, carrying, fruit.grasp_pose(_turned(0.0)), pre.q, seeds=8, rng=rng)
+    grasp = solve_ik(robot, carrying, fruit.grasp_pose(approach_direction(0.0)), pre.q, seeds=8, rng=rng)
     if not grasp.success:
         return None
     drop = solve_ik(robot, carrying, row.drop_pose(item.stop), grasp.q, rng=rng)

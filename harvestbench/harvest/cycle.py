@@ -18,7 +18,7 @@ import numpy as np
 from ..collision import CollisionChecker, MotionResolution
 from ..robot import Robot
 from ..trajectory import time_parametrize
-from .fruit import Fruit
+from .fruit import Fruit, approach_direction
 from .ik import IKResult, solve_ik
 from .leg import FRUIT_CARRY_SCALE, Leg, plan_leg
 from .row import GreenhouseRow, RowFruit
@@ -99,14 +99,8 @@ class PickResult:
 
 
 def holding_links(robot: Robot) -> tuple[str, ...]:
-    """Links rigidly attached with the tool-centre point: the gripper that may touch a held fruit."""
-    joint = robot._tcp_joint  # noqa: SLF001 (the robot module's own bookkeeping)
-    return tuple(sorted({g.link for g, j in zip(robot.geometries, robot._geom_joint) if j == joint}))  # noqa: SLF001
-
-
-def _turned(angle_deg: float) -> np.ndarray:
-    a = np.radians(angle_deg)
-    return np.array([-np.sin(a), np.cos(a), 0.0])
+    """The gripper links that may touch a held fruit: those rigidly attached to the tool-centre point."""
+    return robot.tool_links
 
 
 def _cartesian_approach(robot: Robot, checker: CollisionChecker, q_start: np.ndarray, start: np.ndarray,
@@ -148,7 +142,7 @@ def pick_fruit(robot: Robot, row: GreenhouseRow, item: RowFruit, settings: Cycle
     t0 = time.perf_counter()
     reasons, pre, grasp = [], None, None
     for angle in s.approach_angles_deg:
-        approach = _turned(angle)
+        approach = approach_direction(angle)
         pre = solve_ik(robot, full, fruit.pregrasp_pose(approach), home, rng=rng)
         if not pre.success:
             reasons.append(("pre-grasp", angle, pre))
@@ -172,8 +166,8 @@ def pick_fruit(robot: Robot, row: GreenhouseRow, item: RowFruit, settings: Cycle
     legs.append(approach_leg)
     if not approach_leg.success:
         return _leg_failure(fruit, item, legs, ik_time, configs)
-    line = _cartesian_approach(robot, touch, pre.q, fruit.pregrasp_pose(_turned(angle)),
-                               fruit.grasp_pose(_turned(angle)), s.grasp_steps)
+    line = _cartesian_approach(robot, touch, pre.q, fruit.pregrasp_pose(approach_direction(angle)),
+                               fruit.grasp_pose(approach_direction(angle)), s.grasp_steps)
     if line is None:
         legs.append(Leg("grasp", None, None, "grasp: the straight final approach cannot be tracked collision-free",
                         touch))

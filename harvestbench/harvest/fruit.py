@@ -90,3 +90,9 @@ class Fruit:
         return AttachedObject(self.name, Cylinder(self.diameter / 2, self.length),
                               pose([self.length / 2 - GRASP_BELOW_PEDUNCLE_M, 0.0, 0.0], [0.0, np.pi / 2, 0.0]),
                               kind="fruit", touch_links=touch_links)
+
+
+def approach_direction(angle_deg: float) -> np.ndarray:
+    """Horizontal unit approach (3,): +y (from the path into the row) turned by `angle_deg` about z."""
+    a = np.radians(angle_deg)
+    return np.array([-np.sin(a), np.cos(a), 0.0])
