@@ -248,7 +248,8 @@ def cmd_bench(args: argparse.Namespace) -> int:
           f"{spec.runs} runs = {len(trials)} trials, {spec.time_limit_s:g} s limit, "
           f"{args.workers or spec.workers} worker(s) -> {out}")
     started = time.perf_counter()
-    run_benchmark(spec, out, workers=args.workers, resume=args.resume, progress=sys.stderr)
+    run_benchmark(spec, out, workers=args.workers, resume=args.resume, progress=sys.stderr,
+                  executor="dask" if args.scheduler else args.executor, scheduler=args.scheduler)
     wall = time.perf_counter() - started
     if not args.no_report:
         report = build_report(out)
@@ -415,6 +416,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--no-trajectory", action="store_true", help="skip time parametrisation")
     p.add_argument("--backend", choices=("fcl", "fast"), help="collision checker backend (default fcl)")
     p.add_argument("--workers", type=int, help="trials run in parallel, each in its own process")
+    p.add_argument("--executor", choices=("local", "dask"), default="local",
+                   help="local child processes (default) or Dask (a LocalCluster of --workers processes)")
+    p.add_argument("--scheduler", metavar="ADDRESS", help="run the trials on the Dask cluster at this address")
     p.add_argument("--out", type=Path, help="run folder (default reports/runs/NAME-DATE-TIME)")
     p.add_argument("--resume", action="store_true", help="continue the run in --out, skipping finished trials")
     p.add_argument("--no-report", action="store_true", help="do not build the report at the end")

@@ -42,11 +42,14 @@ class Progress:
 
 def run_benchmark(spec: BenchSpec, out_dir: str | Path, workers: int | None = None, resume: bool = False,
                   progress: TextIO | None = None, grace_s: float = 10.0,
-                  trial_fn: Callable[..., dict] = run_trial) -> pd.DataFrame:
+                  trial_fn: Callable[..., dict] = run_trial, executor: str = "local",
+                  scheduler: str | None = None) -> pd.DataFrame:
     """Run every trial of `spec` not yet in `out_dir` (see `RunStore`) and return all rows as a DataFrame.
 
     workers : trials in parallel (default: the spec's). progress : a stream for the progress line
-    (None: quiet). Each row is on disk the moment its trial ends.
+    (None: quiet). executor : 'local' (child processes of this one) or 'dask' (a Dask cluster at
+    `scheduler`, or a LocalCluster of `workers` processes when None). Each row is on disk the moment
+    its trial ends, whichever executor ran it.
     """
     store = RunStore(out_dir)
     done = store.start(spec, resume)
@@ -59,7 +62,15 @@ def run_benchmark(spec: BenchSpec, out_dir: str | Path, workers: int | None = No
         store.append(row)
         bar(row)
 
-    run_trials(todo, on_row, workers=workers or spec.workers, grace_s=grace_s, trial_fn=trial_fn)
+    if executor == "dask" or scheduler is not None:
+        from .dask_executor import run_trials_dask
+
+        run_trials_dask(todo, on_row, scheduler=scheduler, workers=workers or spec.workers, grace_s=grace_s,
+                        trial_fn=trial_fn)
+    elif executor == "local":
+        run_trials(todo, on_row, workers=workers or spec.workers, grace_s=grace_s, trial_fn=trial_fn)
+    else:
+        raise ValueError(f"run_benchmark: executor must be 'local' or 'dask', got '{executor}'")
     rows = {row["trial_id"]: row for row in store.rows()}
     order = [t.trial_id for t in spec.trials()]
     return pd.DataFrame([rows[i] for i in order if i in rows])
