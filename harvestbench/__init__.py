@@ -2,6 +2,10 @@
 
 Pipeline: robot model -> scene -> collision checker -> planners -> trajectory -> harvest task ->
 benchmark -> report. The library never prints; it logs to the 'harvestbench' logger.
+
+The public API is what this module exports (`__all__`), plus the `harvestbench.harvest` (fruit
+poses, IK, the pick cycle, greenhouse rows) and `harvestbench.benchmark` (specs, runs, reports)
+subpackages.
 """
 
 import logging
@@ -9,19 +13,23 @@ import logging
 from .collision import CollisionChecker, Contact, MotionResolution
 from .errors import HarvestBenchError, RobotModelError, ScenarioError
 from .geometry import Box, Capsule, Cylinder, Sphere, pose
-from .planners import (PlannerOptionError, PlanResult, PlanStatus, SimplifiedPath, available_planners,
-                       make_planner, register_planner, simplify_path)
+from .planners import (BasePlanner, Planner, PlannerOptionError, PlanResult, PlanStatus, SimplifiedPath,
+                       SolveOutcome, available_planners, make_planner, register_planner, simplify_path,
+                       unregister_planner)
 from .robot import LinkGeometry, Robot, load_robot
 from .scenario import Scenario, load_scenario
 from .scene import OBSTACLE_KINDS, AttachedObject, Obstacle, Scene
+from .trajectory import Trajectory, TrajectoryError, TrajectoryStatus, time_parametrize
 
 logging.getLogger(__name__).addHandler(logging.NullHandler())
 
 __version__ = "0.1.0"
 
 __all__ = [
-    "AttachedObject", "Box", "Capsule", "CollisionChecker", "Contact", "Cylinder", "HarvestBenchError",
-    "LinkGeometry", "MotionResolution", "OBSTACLE_KINDS", "Obstacle", "PlanResult", "PlanStatus",
-    "PlannerOptionError", "Robot", "RobotModelError", "Scenario", "ScenarioError", "Scene", "SimplifiedPath", "Sphere", "simplify_path",
-    "available_planners", "load_robot", "load_scenario", "make_planner", "pose", "register_planner", "__version__",
+    "AttachedObject", "BasePlanner", "Box", "Capsule", "CollisionChecker", "Contact", "Cylinder",
+    "HarvestBenchError", "LinkGeometry", "MotionResolution", "OBSTACLE_KINDS", "Obstacle", "PlanResult",
+    "PlanStatus", "Planner", "PlannerOptionError", "Robot", "RobotModelError", "Scenario", "ScenarioError", "Scene",
+    "SimplifiedPath", "SolveOutcome", "Sphere", "Trajectory", "TrajectoryError", "TrajectoryStatus",
+    "available_planners", "load_robot", "load_scenario", "make_planner", "pose", "register_planner",
+    "simplify_path", "time_parametrize", "unregister_planner", "__version__",
 ]

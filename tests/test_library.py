@@ -1,0 +1,111 @@
+"""harvestbench as a library: a planner from a test file joins the registry and the benchmark, a URDF
+from a temporary folder loads and plans, and every documented example runs as written."""
+
+import subprocess
+import sys
+import textwrap
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import harvestbench as hb
+from harvestbench.benchmark import run_benchmark, spec_from_mapping, summarize
+
+EXAMPLES = sorted((Path(__file__).resolve().parents[1] / "docs" / "examples").glob("*.py"))
+
+
+@dataclass(frozen=True)
+class _LineOptions:
+    steps: int = 1
+
+
+class _StraightLine(hb.BasePlanner):
+    """Only the straight joint-space line (fails when it collides)."""
+
+    name = "test_straight_line"
+    Options = _LineOptions
+
+    def _solve(self, start, goal, deadline, seed):
+        if self.checker.is_motion_valid(start, goal):
+            return hb.SolveOutcome(hb.PlanStatus.SOLVED, np.array([start, goal]), 1, "straight")
+        return hb.SolveOutcome(hb.PlanStatus.NO_SOLUTION, None, 1, "the straight line collides")
+
+
+@pytest.fixture
+def straight_line():
+    hb.register_planner("test_straight_line", _StraightLine)
+    yield
+    hb.unregister_planner("test_straight_line")
+
+
+def test_a_planner_from_a_test_file_runs_in_the_benchmark(tmp_path, straight_line):
+    assert "test_straight_line" in hb.available_planners()
+    spec = spec_from_mapping({"scenarios": ["paper_2dof", "paper_6dof"],
+                              "planners": ["test_straight_line", "rrt_connect"], "runs": 2, "time_limit_s": 3.0})
+    trials = run_benchmark(spec, tmp_path / "run", workers=2)
+    table = summarize(trials).set_index(["scenario", "planner_label"])
+    assert ("paper_2dof", "test_straight_line") in table.index and ("paper_6dof", "rrt_connect") in table.index
+    mine = trials[trials["planner_label"] == "test_straight_line"]
+    assert (mine["status"] == "no_solution").all()  # both straight lines collide, by design of the scenarios
+    assert mine["states_checked"].gt(0).all() and mine["revalidated"].isna().all()
+    with pytest.raises(ValueError, match="already registered"):
+        hb.register_planner("test_straight_line", _StraightLine)
+
+
+def test_a_user_planner_runs_in_the_harvest_task(straight_line):
+    from harvestbench.harvest import CycleSettings, generate_row, pick_fruit
+
+    row = generate_row(2, 1.6)
+    item = next(f for f in row.fruits if f.category == "easy")
+    pick = pick_fruit(hb.load_robot("rv_e2_slide"), row, item, CycleSettings(planner="test_straight_line"))
+    assert pick.legs and pick.legs[0].plan.planner == "test_straight_line"
+
+
+URDF = """\
+<robot name="tmp_arm">
+  <link name="base"><collision><geometry><box size="0.1 0.1 0.1"/></geometry></collision></link>
+  <link name="arm"><collision><origin xyz="0.25 0 0"/><geometry><box size="0.5 0.05 0.05"/></geometry></collision></link>
+  <link name="tip"><collision><geometry><sphere radius="0.03"/></geometry></collision></link>
+  <joint name="shoulder" type="revolute"><parent link="base"/><child link="arm"/><origin xyz="0 0 0.1"/>
+    <axis xyz="0 0 1"/><limit lower="-3" upper="3" velocity="1.5" effort="1"/></joint>
+  <joint name="tip_joint" type="fixed"><parent link="arm"/><child link="tip"/><origin xyz="0.5 0 0"/></joint>
+</robot>
+"""
+
+
+def test_a_urdf_from_a_temporary_folder_loads_and_plans(tmp_path):
+    (tmp_path / "tmp_arm.urdf").write_text(URDF)
+    robot = hb.load_robot(tmp_path)
+    assert robot.dof == 1 and robot.tcp_frame == "tip" and robot.tool_links == ("arm", "tip")
+    assert robot.tcp_pose(np.zeros(1))[:3, 3] == pytest.approx([0.5, 0.0, 0.1])
+    scene = hb.Scene([hb.Obstacle("post", "post", hb.Box((0.05, 0.05, 1.0)), hb.pose([0.0, 0.4, 0.5]))])
+    for backend in ("fcl", "fast"):
+        checker = hb.CollisionChecker(robot, scene, backend=backend)
+        blocked = hb.make_planner("astar", robot, checker).plan(np.array([0.0]), np.array([2.5]))
+        assert blocked.status is hb.PlanStatus.NO_SOLUTION  # the post at 90 degrees blocks the only way
+        free = hb.make_planner("rrt_connect", robot, checker).plan(np.array([0.0]), np.array([1.2]), time_limit_s=2.0)
+        assert free.success and free.revalidated
+
+
+def test_unsupported_urdf_content_is_a_clear_error(tmp_path):
+    (tmp_path / "mesh.urdf").write_text(textwrap.dedent("""\
+        <robot name="m"><link name="a"/><link name="b"><collision><geometry><mesh filename="b.stl"/></geometry>
+        </collision></link><joint name="j" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
+        <limit lower="-1" upper="1" velocity="1" effort="1"/></joint></robot>"""))
+    with pytest.raises(hb.RobotModelError, match="mesh|Mesh|cannot build|only box"):
+        hb.load_robot(tmp_path / "mesh.urdf")
+
+
+def test_the_public_api_is_typed_and_explicit():
+    assert (Path(hb.__file__).parent / "py.typed").exists()
+    for name in hb.__all__:
+        assert hasattr(hb, name), name
+
+
+@pytest.mark.parametrize("example", EXAMPLES, ids=lambda p: p.name)
+def test_every_documented_example_runs_as_written(example):
+    done = subprocess.run([sys.executable, str(example)], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert done.stdout.strip()
