@@ -7,17 +7,25 @@ import site
 import sys
 from pathlib import Path
 
-_REPO_ROOT = Path(__file__).resolve().parent.parent
+_PACKAGE = Path(__file__).resolve().parent
+
+
+def _data_dir(name: str, variable: str) -> Path:
+    """`$variable`, else the copy inside an installed wheel (harvestbench/NAME), else the checkout's NAME/."""
+    if variable in os.environ:
+        return Path(os.environ[variable])
+    installed = _PACKAGE / name
+    return installed if installed.is_dir() else _PACKAGE.parent / name
 
 
 def robots_dir() -> Path:
     """Folder of the shipped robot models (`$HARVESTBENCH_ROBOTS` overrides it)."""
-    return Path(os.environ.get("HARVESTBENCH_ROBOTS", _REPO_ROOT / "robots"))
+    return _data_dir("robots", "HARVESTBENCH_ROBOTS")
 
 
 def scenarios_dir() -> Path:
     """Folder of the shipped scenarios (`$HARVESTBENCH_SCENARIOS` overrides it)."""
-    return Path(os.environ.get("HARVESTBENCH_SCENARIOS", _REPO_ROOT / "scenarios"))
+    return _data_dir("scenarios", "HARVESTBENCH_SCENARIOS")
 
 
 def resolve_package_url(url: str) -> Path | None:
