@@ -88,8 +88,8 @@ def cmd_check_agreement(args: argparse.Namespace) -> int:
     from .scenario import load_scenario
 
     print(f"fast backend against python-fcl, {args.samples} seeded random configurations per scenario (seed {args.seed})")
-    print(f"| scenario | agree | misses | false positives | false-positive rate | invalid |")
-    print(f"|---|---|---|---|---|---|")
+    print("| scenario | agree | misses | false positives | false-positive rate | invalid |")
+    print("|---|---|---|---|---|---|")
     worst = 0
     for path in sorted(scenarios_dir().glob("*.yaml")):
         s = load_scenario(path)
@@ -335,8 +335,8 @@ def cmd_harvest_row(args: argparse.Namespace) -> int:
     print(table[cols].round(3).to_markdown(index=False))
     s = result.summary()
     print()
-    print(f"| measure | harvestbench (simulated) | IMAG field test 2001 | requirement |")
-    print(f"|---|---|---|---|")
+    print("| measure | harvestbench (simulated) | IMAG field test 2001 | requirement |")
+    print("|---|---|---|---|")
     print(f"| harvest success | {100 * s['success_rate']:.0f} % ({s['harvested']}/{s['fruits']}) | "
           f"{100 * PAPER_FIELD_SUCCESS:.0f} % | |")
     print(f"| cycle time per harvested fruit, mean / median | {s['cycle_time_mean_s']:.1f} / "

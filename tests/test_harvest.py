@@ -9,7 +9,7 @@ import pytest
 
 import harvestbench as hb
 from harvestbench.harvest import (CycleSettings, Fruit, IKStatus, generate_row, holding_links, pick_fruit,
-                                  simulate_row, solve_ik)
+                                  solve_ik)
 from harvestbench.harvest.ik import ORIENTATION_TOLERANCE_RAD, POSITION_TOLERANCE_M
 from harvestbench.planners.base import revalidation_checker
 

@@ -1,7 +1,6 @@
 """Load your own robot: a URDF with primitive collision shapes, plus an optional config.yaml."""
 
 import tempfile
-import textwrap
 from pathlib import Path
 
 import numpy as np

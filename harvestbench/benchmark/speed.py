@@ -11,7 +11,6 @@ from __future__ import annotations
 import tempfile
 from typing import Any
 
-import numpy as np
 
 from ..collision.throughput import measure_throughput
 from ..planners import make_planner

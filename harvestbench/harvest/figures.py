@@ -4,7 +4,6 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import numpy as np
 
 from ..render import draw_snapshots, save_figure
 from ..robot import Robot
