@@ -11,14 +11,14 @@ subpackages.
 import logging
 
 from .collision import CollisionChecker, Contact, MotionResolution
-from .errors import HarvestBenchError, RobotModelError, ScenarioError
-from .geometry import Box, Capsule, Cylinder, Sphere, pose
+from ._errors import HarvestBenchError, RobotModelError, ScenarioError
+from ._geometry import Box, Capsule, Cylinder, Sphere, pose
 from .planners import (BasePlanner, Planner, PlannerOptionError, PlanResult, PlanStatus, SimplifiedPath,
                        SolveOutcome, available_planners, make_planner, register_planner, simplify_path,
                        unregister_planner)
-from .robot import LinkGeometry, Robot, load_robot
-from .scenario import Scenario, load_scenario
-from .scene import OBSTACLE_KINDS, AttachedObject, Obstacle, Scene
+from ._robot import LinkGeometry, Robot, load_robot
+from ._scenario import Scenario, load_scenario
+from ._scene import OBSTACLE_KINDS, AttachedObject, Obstacle, Scene
 from .trajectory import Trajectory, TrajectoryError, TrajectoryStatus, time_parametrize
 
 logging.getLogger(__name__).addHandler(logging.NullHandler())

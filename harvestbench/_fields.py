@@ -8,7 +8,7 @@ from typing import Any
 import numpy as np
 import yaml
 
-from .errors import HarvestBenchError
+from ._errors import HarvestBenchError
 
 _MISSING = object()
 

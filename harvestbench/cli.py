@@ -11,8 +11,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import HarvestBenchError
-from .resources import scenarios_dir
+from ._errors import HarvestBenchError
+from ._resources import scenarios_dir
 
 log = logging.getLogger("harvestbench.cli")
 
@@ -32,8 +32,8 @@ def _parse_configs(scenario, spec: str) -> tuple[list[np.ndarray], list[str]]:
 
 
 def cmd_show(args: argparse.Namespace) -> int:
-    from .render import draw_scene
-    from .scenario import load_scenario
+    from ._render import draw_scene
+    from ._scenario import load_scenario
 
     scenario = load_scenario(args.scenario)
     configs, labels = _parse_configs(scenario, args.config)
@@ -49,8 +49,8 @@ def cmd_show(args: argparse.Namespace) -> int:
 
 
 def cmd_check_speed(args: argparse.Namespace) -> int:
-    from .collision.throughput import compare_backends, measure_throughput
-    from .scenario import load_scenario
+    from .collision._throughput import compare_backends, measure_throughput
+    from ._scenario import load_scenario
 
     scenario = load_scenario(args.scenario)
     print(f"scenario {scenario.name}: robot {scenario.robot.name} ({scenario.robot.dof} DOF, "
@@ -75,7 +75,7 @@ def cmd_check_speed(args: argparse.Namespace) -> int:
 
 
 def cmd_speed(args: argparse.Namespace) -> int:
-    from .benchmark.speed import format_speed, speed_report
+    from .benchmark._speed import format_speed, speed_report
 
     print(f"both checker backends, {args.runs} seeded runs each, on {platform.processor() or platform.machine()} "
           f"({os.cpu_count()} cores)")
@@ -84,8 +84,8 @@ def cmd_speed(args: argparse.Namespace) -> int:
 
 
 def cmd_check_agreement(args: argparse.Namespace) -> int:
-    from .collision.throughput import compare_backends
-    from .scenario import load_scenario
+    from .collision._throughput import compare_backends
+    from ._scenario import load_scenario
 
     print(f"fast backend against python-fcl, {args.samples} seeded random configurations per scenario (seed {args.seed})")
     print("| scenario | agree | misses | false positives | false-positive rate | invalid |")
@@ -101,7 +101,7 @@ def cmd_check_agreement(args: argparse.Namespace) -> int:
 
 
 def cmd_scenarios(args: argparse.Namespace) -> int:
-    from .scenario import load_scenario
+    from ._scenario import load_scenario
 
     for path in sorted(scenarios_dir().glob("*.yaml")):
         s = load_scenario(path)
@@ -137,7 +137,7 @@ def _print_result(result) -> None:
 
 def cmd_plan(args: argparse.Namespace) -> int:
     from .planners import make_planner
-    from .scenario import load_scenario
+    from ._scenario import load_scenario
 
     scenario = load_scenario(args.scenario)
     checker = scenario.checker()
@@ -154,7 +154,7 @@ def cmd_plan(args: argparse.Namespace) -> int:
               f"{len(result.path)} -> {len(simplified.path)} waypoints, {simplified.time_s:.3f} s, "
               f"{simplified.states_checked} states, re-validation {'passed' if simplified.revalidated else 'FAILED'}")
     if args.out and len(result.path):
-        from .render import draw_scene
+        from ._render import draw_scene
 
         picks = np.linspace(0, len(result.path) - 1, min(6, len(result.path))).round().astype(int)
         draw_scene(scenario.robot, scenario.scene, [result.path[i] for i in picks], args.out,
@@ -175,7 +175,7 @@ def cmd_planners(args: argparse.Namespace) -> int:
 
 
 def cmd_paper(args: argparse.Namespace) -> int:
-    from . import paper_examples
+    from . import _paper_examples as paper_examples
 
     if args.example == "fig7":
         fig = paper_examples.figure7(args.out, resolution_deg=args.resolution_deg)
@@ -200,8 +200,8 @@ def cmd_bench(args: argparse.Namespace) -> int:
     import time
 
     from .benchmark import build_report, default_spec, load_spec, run_benchmark, spec_from_mapping
-    from .benchmark.run import default_out_dir
-    from .benchmark.spec import DEFAULT_SUITE
+    from .benchmark._run import default_out_dir
+    from .benchmark._spec import DEFAULT_SUITE
 
     if args.spec:
         spec = load_spec(args.spec)
@@ -271,7 +271,7 @@ def cmd_report(args: argparse.Namespace) -> int:
 
 def cmd_cycle(args: argparse.Namespace) -> int:
     from .harvest import plan_leg
-    from .scenario import load_scenario
+    from ._scenario import load_scenario
 
     approach, retreat = load_scenario(args.approach), load_scenario(args.retreat)
     planners = [p for item in args.planner for p in item.split(",") if p] or ["rrt_connect"]
@@ -310,11 +310,11 @@ def cmd_cycle(args: argparse.Namespace) -> int:
 
 def cmd_harvest_row(args: argparse.Namespace) -> int:
     from .harvest import CycleSettings, generate_row, simulate_row
-    from .harvest.cycle import PAPER_FIELD_CYCLE_S, PAPER_FIELD_SUCCESS, REQUIRED_CYCLE_S
-    from .harvest.figures import draw_pick_cycle, draw_row
+    from .harvest._cycle import PAPER_FIELD_CYCLE_S, PAPER_FIELD_SUCCESS, REQUIRED_CYCLE_S
+    from .harvest._figures import draw_pick_cycle, draw_row
     from .planners import planner_entry
-    from .planners.options import build_options
-    from .robot import load_robot
+    from .planners._options import build_options
+    from ._robot import load_robot
 
     options = _parse_options(args.option)
     build_options(planner_entry(args.planner).options, args.planner, options)
@@ -486,8 +486,8 @@ def run() -> None:
     flushing its output and OMPL's log.
     """
     code = main()
-    if "harvestbench.planners.ompl_adapter" in sys.modules:
-        from .planners.ompl_adapter import release_ompl_output
+    if "harvestbench.planners._ompl_adapter" in sys.modules:
+        from .planners._ompl_adapter import release_ompl_output
 
         release_ompl_output()
         sys.stdout.flush()

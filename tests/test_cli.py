@@ -5,7 +5,7 @@ import pytest
 
 import harvestbench as hb
 from harvestbench.cli import main
-from harvestbench.render import shape_mesh
+from harvestbench._render import shape_mesh
 
 
 def test_show_writes_a_png(tmp_path, capsys):

@@ -139,7 +139,7 @@ def test_padding_keeps_a_clearance(planar):
 
 
 def test_inflated_shapes_contain_the_original():
-    from harvestbench.geometry import inflate
+    from harvestbench._geometry import inflate
 
     assert inflate(hb.Box((0.1, 0.2, 0.3)), 0.01).size == pytest.approx((0.12, 0.22, 0.32))
     assert inflate(hb.Cylinder(0.1, 1.0), 0.01) == hb.Cylinder(0.11, 1.02)

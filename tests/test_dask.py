@@ -27,7 +27,7 @@ def test_local_cluster_gives_the_same_table_as_the_local_executor(tmp_path):
 
 
 def test_a_worker_killed_mid_sweep_loses_no_finished_row(tmp_path):
-    from harvestbench.benchmark.dask_executor import run_trials_dask
+    from harvestbench.benchmark._dask import run_trials_dask
 
     spec = spec_from_mapping({"scenarios": ["no_path"], "planners": ["rrt_connect"], "runs": 6,
                               "time_limit_s": 1.5, "trajectory": False})

@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 
 import harvestbench as hb
-from harvestbench.collision import fast_kernels as K
-from harvestbench.collision.throughput import compare_backends
-from harvestbench.resources import scenarios_dir
+from harvestbench.collision import _kernels as K
+from harvestbench.collision._throughput import compare_backends
+from harvestbench._resources import scenarios_dir
 
 SCENARIOS = sorted(p.stem for p in scenarios_dir().glob("*.yaml"))
 

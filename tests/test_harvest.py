@@ -10,8 +10,8 @@ import pytest
 import harvestbench as hb
 from harvestbench.harvest import (CycleSettings, Fruit, IKStatus, generate_row, holding_links, pick_fruit,
                                   solve_ik)
-from harvestbench.harvest.ik import ORIENTATION_TOLERANCE_RAD, POSITION_TOLERANCE_M
-from harvestbench.planners.base import revalidation_checker
+from harvestbench.harvest._ik import ORIENTATION_TOLERANCE_RAD, POSITION_TOLERANCE_M
+from harvestbench.planners._base import revalidation_checker
 
 
 def test_grasp_and_pregrasp_poses():

@@ -11,7 +11,7 @@ import pytest
 
 import harvestbench as hb
 from harvestbench.planners import OMPL_PLANNERS, PlanStatus
-from harvestbench.planners.ompl_planners import classify_ompl_outcome
+from harvestbench.planners._ompl import classify_ompl_outcome
 
 SCENARIOS = ("harvest_approach", "harvest_retreat", "paper_6dof")
 

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import harvestbench as hb
-from harvestbench.errors import RobotModelError
+from harvestbench._errors import RobotModelError
 
 D = math.radians
 

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 import harvestbench as hb
-from harvestbench.errors import ScenarioError
-from harvestbench.resources import scenarios_dir
+from harvestbench._errors import ScenarioError
+from harvestbench._resources import scenarios_dir
 
 SHIPPED = sorted(p.stem for p in scenarios_dir().glob("*.yaml"))
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import harvestbench as hb
-from harvestbench.planners.result import path_length
+from harvestbench.planners._result import path_length
 from harvestbench.trajectory import (LIMIT_TOLERANCE, TrajectoryError, TrajectoryStatus, plot_trajectory,
                                      time_parametrize)
 

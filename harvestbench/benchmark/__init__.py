@@ -3,13 +3,13 @@
 spec (YAML or flags) -> trials -> rows appended to a run folder -> summary tables, figures, Planner Arena.
 """
 
-from .report import Report, build_report
-from .run import run_benchmark
-from .runner import run_trials
-from .spec import BenchSpec, BenchSpecError, PlannerConfig, default_spec, load_spec, spec_from_mapping
-from .store import RunStore
-from .summary import HARVEST_CYCLE_BUDGET_S, format_table, harvest_cycle_table, rows_frame, summarize
-from .trial import ROW_COLUMNS, TrialSpec, run_trial
+from ._report import Report, build_report
+from ._run import run_benchmark
+from ._runner import run_trials
+from ._spec import BenchSpec, BenchSpecError, PlannerConfig, default_spec, load_spec, spec_from_mapping
+from ._store import RunStore
+from ._summary import HARVEST_CYCLE_BUDGET_S, format_table, harvest_cycle_table, rows_frame, summarize
+from ._trial import ROW_COLUMNS, TrialSpec, run_trial
 
 __all__ = ["BenchSpec", "BenchSpecError", "HARVEST_CYCLE_BUDGET_S", "PlannerConfig", "ROW_COLUMNS", "Report",
            "RunStore", "TrialSpec", "build_report", "default_spec", "format_table", "harvest_cycle_table",

@@ -1,6 +1,6 @@
 """The one collision checker every planner shares (python-fcl backend)."""
 
-from .checker import CollisionChecker, MotionResolution
-from .contact import Contact
+from ._checker import CollisionChecker, MotionResolution
+from ._contact import Contact
 
 __all__ = ["CollisionChecker", "Contact", "MotionResolution"]

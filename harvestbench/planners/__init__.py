@@ -1,12 +1,12 @@
 """Planners behind one interface: `make_planner(name, robot, checker, **options).plan(start, goal)`."""
 
-from .astar import AStarOptions, ConfigurationGrid, GridAStar
-from .base import BasePlanner, Planner, SolveOutcome
-from .ompl_planners import OMPL_PLANNERS, OmplPlanner, ompl_factory
-from .options import PlannerOptionError
-from .registry import available_planners, make_planner, planner_entry, register_planner, unregister_planner
-from .result import PlanResult, PlanStatus, path_length
-from .simplify import SimplifiedPath, simplify_path
+from ._astar import AStarOptions, ConfigurationGrid, GridAStar
+from ._base import BasePlanner, Planner, SolveOutcome
+from ._ompl import OMPL_PLANNERS, OmplPlanner, ompl_factory
+from ._options import PlannerOptionError
+from ._registry import available_planners, make_planner, planner_entry, register_planner, unregister_planner
+from ._result import PlanResult, PlanStatus, path_length
+from ._simplify import SimplifiedPath, simplify_path
 
 register_planner("astar", GridAStar, AStarOptions)
 for _spec in OMPL_PLANNERS:

@@ -1,0 +1,399 @@
+"""Robot models: a URDF (kinematics, limits, primitive collision geometry) plus a `config.yaml`.
+
+Forward kinematics comes from pinocchio. Joint values are radians for revolute joints and metres
+for prismatic ones; velocity limits are rad/s or m/s, acceleration limits rad/s^2 or m/s^2.
+"""
+
+from __future__ import annotations
+
+import logging
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pinocchio as pin
+
+from ._fields import Fields, load_yaml_mapping
+from ._errors import RobotModelError
+from ._geometry import Box, Capsule, Cylinder, Shape, Sphere
+from ._resources import resolve_package_url, robots_dir
+
+log = logging.getLogger(__name__)
+
+JOINT_TYPES = ("revolute", "prismatic")
+
+
+@dataclass(frozen=True)
+class LinkGeometry:
+    """One primitive collision shape of a robot link.
+
+    `name` is unique in the robot (pinocchio's geometry name, e.g. 'upper_arm' or 'panda_link1_0');
+    `link` is the URDF link it belongs to.
+    """
+
+    name: str
+    link: str
+    shape: Shape
+
+
+class Robot:
+    """A serial robot: limits, forward kinematics and its collision geometry.
+
+    Built by `load_robot`. Attributes (all arrays have shape (dof,) unless stated):
+
+    - `name`, `dof`, `joint_names`, `joint_types` ('revolute' | 'prismatic')
+    - `lower`, `upper`: position limits [rad | m]; `velocity` [rad/s | m/s]; `acceleration` [rad/s^2 | m/s^2]
+    - `home`: the home configuration; `tcp_frame`: name of the tool-centre-point frame
+    - `base_pose`: (4, 4) placement of the URDF root in the world
+    - `geometries`: tuple of `LinkGeometry`; `self_collision_pairs`: (P, 2) int array of geometry
+      indices checked against each other (adjacent links and `allowed_collisions` excluded)
+    - `assumptions`: the config's notes on which values are assumed
+    """
+
+    def __init__(self, *, name: str, model: "pin.Model", geom_model: "pin.GeometryModel",
+                 tcp_frame: str, home: np.ndarray, acceleration: np.ndarray,
+                 allowed_links: set[frozenset[str]], base_pose: np.ndarray | None,
+                 source: str, description: str = "", assumptions: dict[str, str] | None = None):
+        self.name = name
+        self.description = description
+        self.source = source
+        self.assumptions = dict(assumptions or {})
+        self._model = model
+        self._data = model.createData()
+        self._geom_model = geom_model
+        self.dof = int(model.nq)
+        self.joint_names = tuple(model.names[j] for j in range(1, model.njoints))
+        self.joint_types = tuple(_joint_type(model, j, source) for j in range(1, model.njoints))
+        self.lower = np.array(model.lowerPositionLimit, dtype=float)
+        self.upper = np.array(model.upperPositionLimit, dtype=float)
+        self.velocity = np.array(model.velocityLimit, dtype=float)
+        self.acceleration = np.asarray(acceleration, dtype=float)
+        self.home = np.asarray(home, dtype=float)
+        self._lower_tol, self._upper_tol = self.lower - 1e-9, self.upper + 1e-9
+        self.base_pose = np.eye(4) if base_pose is None else np.array(base_pose, dtype=float)
+        self._base_is_identity = bool(np.array_equal(self.base_pose, np.eye(4)))
+        if not model.existFrame(tcp_frame):
+            raise RobotModelError(f"{source}: field 'tcp_frame': no frame named '{tcp_frame}' in the URDF")
+        self.tcp_frame = tcp_frame
+        self._tcp_id = model.getFrameId(tcp_frame)
+        tcp = model.frames[self._tcp_id]
+        self._tcp_joint = int(tcp.parentJoint)
+        self._tcp_placement = np.array(tcp.placement.homogeneous)
+        self._check_limits()
+
+        self.geometries = tuple(
+            LinkGeometry(g.name, model.frames[g.parentFrame].name, _shape_of(g, source))
+            for g in geom_model.geometryObjects)
+        self._geom_joint = np.array([g.parentJoint for g in geom_model.geometryObjects], dtype=int)
+        self._geom_placement = np.array([g.placement.homogeneous for g in geom_model.geometryObjects])
+        self.self_collision_pairs = self._self_collision_pairs(allowed_links)
+        self.link_names = tuple(f.name for f in model.frames if f.type == pin.FrameType.BODY)
+
+    # ----------------------------------------------------------------- set-up checks
+    def _check_limits(self) -> None:
+        for i, name in enumerate(self.joint_names):
+            lo, hi, v = self.lower[i], self.upper[i], self.velocity[i]
+            if not (np.isfinite(lo) and np.isfinite(hi) and lo < hi):
+                raise RobotModelError(f"{self.source}: joint '{name}': expected finite position limits "
+                                      f"lower < upper, got [{lo}, {hi}]")
+            if not (np.isfinite(v) and v > 0):
+                raise RobotModelError(f"{self.source}: joint '{name}': expected a positive velocity limit, got {v}")
+            if not (np.isfinite(self.acceleration[i]) and self.acceleration[i] > 0):
+                raise RobotModelError(f"{self.source}: joint '{name}': expected a positive acceleration "
+                                      f"limit, got {self.acceleration[i]}")
+        if self.home.shape != (self.dof,):
+            raise RobotModelError(f"{self.source}: field 'home': expected {self.dof} values, got {self.home.size}")
+        if not self.within_limits(self.home):
+            raise RobotModelError(f"{self.source}: field 'home': {self.home.tolist()} is outside the joint limits")
+
+    def _self_collision_pairs(self, allowed_links: set[frozenset[str]]) -> np.ndarray:
+        parents = [int(p) for p in self._model.parents]
+        pairs = []
+        for i in range(len(self.geometries)):
+            for j in range(i + 1, len(self.geometries)):
+                ji, jj = int(self._geom_joint[i]), int(self._geom_joint[j])
+                if ji == jj or parents[ji] == jj or parents[jj] == ji:
+                    continue  # same body or adjacent bodies
+                if frozenset((self.geometries[i].link, self.geometries[j].link)) in allowed_links:
+                    continue
+                pairs.append((i, j))
+        return np.array(pairs, dtype=int).reshape(-1, 2)
+
+    # ----------------------------------------------------------------- kinematics
+    def within_limits(self, q: np.ndarray, tol: float = 1e-9) -> bool:
+        """True when every joint of `q` (dof,) lies inside its position limits (with `tol`)."""
+        q = np.asarray(q, dtype=float)
+        if tol == 1e-9:
+            return bool((q >= self._lower_tol).all() and (q <= self._upper_tol).all())
+        return bool((q >= self.lower - tol).all() and (q <= self.upper + tol).all())
+
+    def _fk(self, q: np.ndarray) -> None:
+        q = np.asarray(q, dtype=float)
+        if q.shape != (self.dof,):
+            raise ValueError(f"robot '{self.name}': expected a configuration of shape ({self.dof},), got {q.shape}")
+        pin.forwardKinematics(self._model, self._data, q)
+
+    def joint_poses(self, q: np.ndarray) -> np.ndarray:
+        """World poses (njoints, 4, 4) of the pinocchio joint frames (index 0: the URDF root)."""
+        self._fk(q)
+        poses = np.array([M.homogeneous for M in self._data.oMi.tolist()])
+        return poses if self._base_is_identity else self.base_pose @ poses
+
+    def geometry_poses(self, q: np.ndarray) -> np.ndarray:
+        """World poses (G, 4, 4) of every collision geometry at configuration `q` (dof,)."""
+        return self.joint_poses(q)[self._geom_joint] @ self._geom_placement
+
+    def collision_poses(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """World poses of every collision geometry (G, 4, 4) and of the tool-centre point (4, 4), one FK pass."""
+        joints = self.joint_poses(q)
+        return joints[self._geom_joint] @ self._geom_placement, joints[self._tcp_joint] @ self._tcp_placement
+
+    def frame_pose(self, q: np.ndarray, frame: str) -> np.ndarray:
+        """World pose (4, 4) of a named URDF frame (link or joint) at `q`."""
+        if not self._model.existFrame(frame):
+            raise ValueError(f"robot '{self.name}': no frame named '{frame}'")
+        self._fk(q)
+        fid = self._model.getFrameId(frame)
+        return self.base_pose @ pin.updateFramePlacement(self._model, self._data, fid).homogeneous
+
+    def tcp_pose(self, q: np.ndarray) -> np.ndarray:
+        """World pose (4, 4) of the tool-centre point at `q`."""
+        self._fk(q)
+        return self.base_pose @ pin.updateFramePlacement(self._model, self._data, self._tcp_id).homogeneous
+
+    def tcp_jacobian(self, q: np.ndarray) -> np.ndarray:
+        """Jacobian (6, dof) of the tool-centre point in its own frame (rows: linear, then angular velocity)."""
+        q = np.asarray(q, dtype=float)
+        self._fk(q)
+        return pin.computeFrameJacobian(self._model, self._data, q, self._tcp_id, pin.LOCAL)
+
+    def link_poses(self, q: np.ndarray) -> dict[str, np.ndarray]:
+        """World pose (4, 4) of every URDF link at `q`, by link name."""
+        self._fk(q)
+        pin.updateFramePlacements(self._model, self._data)
+        return {f.name: self.base_pose @ self._data.oMf[i].homogeneous
+                for i, f in enumerate(self._model.frames) if f.type == pin.FrameType.BODY}
+
+    @property
+    def tool_links(self) -> tuple[str, ...]:
+        """Links rigidly attached to the tool-centre point (the gripper), sorted."""
+        return tuple(sorted({g.link for g, j in zip(self.geometries, self._geom_joint) if j == self._tcp_joint}))
+
+    def kinematic_tree(self) -> dict[str, np.ndarray]:
+        """The chain as plain arrays (for compiled kinematics).
+
+        parents (J,), placements (J, 4, 4) of each joint in its parent, kinds (J,) 0 root / 1 revolute /
+        2 prismatic, axes (J, 3) unit axes, qidx (J,) configuration index; geom_joint (G,), geom_placement
+        (G, 4, 4); tcp_joint, tcp_placement (4, 4). Index 0 is the URDF root.
+        """
+        m = self._model
+        n = m.njoints
+        kinds, axes, qidx = np.zeros(n, dtype=np.int64), np.zeros((n, 3)), np.zeros(n, dtype=np.int64)
+        for j in range(1, n):
+            joint = m.joints[j]
+            kinds[j] = 2 if self.joint_types[j - 1] == "prismatic" else 1
+            short = joint.shortname()
+            if short[-1] in "XYZ" and "Unaligned" not in short:
+                axes[j]["XYZ".index(short[-1])] = 1.0
+            else:
+                axes[j] = np.asarray(joint.extract().axis if hasattr(joint, "extract") else joint.axis, dtype=float)
+            qidx[j] = joint.idx_q
+        return {
+            "parents": np.array([int(p) for p in m.parents], dtype=np.int64),
+            "placements": np.array([M.homogeneous for M in m.jointPlacements.tolist()]),
+            "kinds": kinds, "axes": axes, "qidx": qidx,
+            "geom_joint": self._geom_joint.astype(np.int64), "geom_placement": self._geom_placement.copy(),
+            "tcp_joint": self._tcp_joint, "tcp_placement": self._tcp_placement.copy(),
+        }
+
+    def random_configurations(self, n: int, rng: np.random.Generator) -> np.ndarray:
+        """`n` configurations (n, dof) drawn uniformly inside the joint limits from `rng`."""
+        return rng.uniform(self.lower, self.upper, size=(n, self.dof))
+
+    def with_base_pose(self, base_pose: np.ndarray) -> "Robot":
+        """The same robot with its URDF root placed at `base_pose` (4, 4) in the world."""
+        return load_robot(self.source, base_pose=base_pose)
+
+    def __reduce__(self):  # worker processes rebuild the model from its files
+        return (load_robot, (self.source, self.base_pose))
+
+    def __repr__(self) -> str:
+        return f"Robot('{self.name}', dof={self.dof}, geometries={len(self.geometries)})"
+
+
+def _joint_type(model: "pin.Model", j: int, source: str) -> str:
+    joint = model.joints[j]
+    kind = joint.shortname()
+    name = model.names[j]
+    if joint.nq != 1 or joint.nv != 1:
+        raise RobotModelError(f"{source}: joint '{name}' ({kind}) is not supported: only revolute and "
+                              "prismatic joints with limits (one coordinate each); give continuous joints limits")
+    if "Prismatic" in kind or kind.startswith("JointModelP"):
+        return "prismatic"
+    if "Revolute" in kind or kind.startswith("JointModelR"):
+        return "revolute"
+    raise RobotModelError(f"{source}: joint '{name}' ({kind}) is not supported: only revolute and prismatic")
+
+
+def _shape_of(geometry_object: Any, source: str) -> Shape:
+    g = geometry_object.geometry
+    kind = type(g).__name__
+    if kind == "Box":
+        return Box(tuple(float(2 * h) for h in g.halfSide))
+    if kind == "Sphere":
+        return Sphere(float(g.radius))
+    if kind == "Cylinder":
+        return Cylinder(float(g.radius), float(2 * g.halfLength))
+    if kind == "Capsule":
+        return Capsule(float(g.radius), float(2 * g.halfLength))
+    raise RobotModelError(f"{source}: collision geometry '{geometry_object.name}' is a {kind}; only box, "
+                          "cylinder, capsule and sphere primitives are supported")
+
+
+# --------------------------------------------------------------------------- loading
+def _resolve_file(value: str, folder: Path, config: Path, field: str) -> Path:
+    if value.startswith("package://"):
+        path = resolve_package_url(value)
+        if path is None:
+            raise RobotModelError(f"{config}: field '{field}': '{value}' is not in any installed package "
+                                  "(is example-robot-data installed?)")
+        return path
+    path = (folder / value).resolve()
+    if not path.is_file():
+        raise RobotModelError(f"{config}: field '{field}': file '{path}' does not exist")
+    return path
+
+
+def _srdf_disabled_pairs(path: Path) -> set[frozenset[str]]:
+    try:
+        root = ET.parse(path).getroot()
+    except ET.ParseError as exc:
+        raise RobotModelError(f"{path}: not valid SRDF XML ({exc})") from None
+    return {frozenset((e.get("link1"), e.get("link2"))) for e in root.iter("disable_collisions")}
+
+
+def _per_joint(fields: Fields, key: str, joint_names: tuple[str, ...], default: np.ndarray | None) -> np.ndarray:
+    """A per-joint table (mapping joint -> value, every joint named) or the default."""
+    if not fields.has(key):
+        if default is None:
+            fields.fail(fields.path(key), "missing (required)")
+        return default
+    table = fields.mapping(key)
+    values = np.array([table.number(name, positive=True) for name in joint_names])
+    table.finish()
+    return values
+
+
+def _locate_config(name_or_path: str | Path) -> tuple[Path | None, Path | None]:
+    """(config.yaml, urdf) for a robot name, a folder, a config file or a bare URDF file."""
+    path = Path(name_or_path)
+    if path.suffix.lower() == ".urdf":
+        if not path.is_file():
+            raise RobotModelError(f"{path}: URDF file does not exist")
+        return None, path
+    if path.suffix.lower() in (".yaml", ".yml"):
+        if not path.is_file():
+            raise RobotModelError(f"{path}: robot config file does not exist")
+        return path, None
+    folder = path if (path.is_dir() and (len(path.parts) > 1 or path.is_absolute())) else robots_dir() / str(name_or_path)
+    if not folder.is_dir():
+        known = sorted(p.name for p in robots_dir().iterdir() if (p / "config.yaml").is_file()) \
+            if robots_dir().is_dir() else []
+        raise RobotModelError(f"unknown robot '{name_or_path}': not a folder, URDF or config file, and not one of "
+                              f"the shipped robots ({', '.join(known) or 'none found in ' + str(robots_dir())})")
+    if (folder / "config.yaml").is_file():
+        return folder / "config.yaml", None
+    urdfs = sorted(folder.glob("*.urdf"))
+    if len(urdfs) != 1:
+        raise RobotModelError(f"{folder}: expected a config.yaml or exactly one URDF file, found {len(urdfs)} URDFs")
+    return None, urdfs[0]
+
+
+def load_robot(name_or_path: str | Path, base_pose: np.ndarray | None = None) -> Robot:
+    """Load a robot by shipped name ('rv_e2_slide', 'rv_e2', 'planar_2r', 'panda'), folder, config or URDF.
+
+    A folder holds a URDF and an optional `config.yaml` (fields: name, description, urdf, srdf,
+    tcp_frame, home, acceleration, locked_joints, allowed_collisions, assumptions). Without a
+    config the tool-centre point is the last link, home is the middle of the limits and each joint's
+    acceleration limit is twice its velocity limit per second (an assumption recorded in
+    `robot.assumptions`).
+
+    Parameters
+    ----------
+    name_or_path : shipped robot name or a path.
+    base_pose : (4, 4) placement of the URDF root in the world; identity when None.
+    """
+    config_path, urdf_path = _locate_config(name_or_path)
+    if config_path is None:
+        return _build(urdf_path, None, {}, name=urdf_path.stem, base_pose=base_pose, source=str(urdf_path))
+    data = load_yaml_mapping(config_path, RobotModelError)
+    f = Fields(data, config_path, "", RobotModelError)
+    folder = config_path.parent
+    name = f.string("name", default=folder.name)
+    urdf = _resolve_file(f.string("urdf"), folder, config_path, "urdf")
+    allowed: set[frozenset[str]] = set()
+    if f.has("srdf"):
+        allowed |= _srdf_disabled_pairs(_resolve_file(f.string("srdf"), folder, config_path, "srdf"))
+    for i, pair in enumerate(f.items("allowed_collisions", default=[])):
+        if not (isinstance(pair, list) and len(pair) == 2 and all(isinstance(p, str) for p in pair)):
+            f.fail(f"allowed_collisions[{i}]", f"expected a pair of link names, got {pair!r}")
+        allowed.add(frozenset(pair))
+    locked: dict[str, float] = {}
+    if f.has("locked_joints"):
+        lf = f.mapping("locked_joints")
+        for key in lf.keys():
+            locked[key] = lf.number(key)
+        lf.finish()
+    options = dict(
+        description=f.string("description", default=""),
+        tcp_frame=f.string("tcp_frame", default=None),
+        home=f.raw("home", default=None),
+        acceleration_fields=f,
+        assumptions={str(k): str(v) for k, v in (f.raw("assumptions", default={}) or {}).items()},
+    )
+    robot = _build(urdf, config_path, locked, name=name, base_pose=base_pose, source=str(config_path),
+                   allowed=allowed, **options)
+    return robot
+
+
+def _build(urdf: Path, config_path: Path | None, locked: dict[str, float], *, name: str,
+           base_pose: np.ndarray | None, source: str, allowed: set[frozenset[str]] | None = None,
+           description: str = "", tcp_frame: str | None = None, home: Any = None,
+           acceleration_fields: Fields | None = None, assumptions: dict[str, str] | None = None) -> Robot:
+    try:
+        model = pin.buildModelFromUrdf(str(urdf))
+        geom_model = pin.buildGeomFromUrdf(model, str(urdf), pin.GeometryType.COLLISION)
+    except Exception as exc:  # pinocchio raises plain RuntimeError/ValueError with its own text
+        raise RobotModelError(f"{urdf}: cannot build the model ({exc})") from None
+    if locked:
+        q_ref = pin.neutral(model)
+        ids = []
+        for joint, value in locked.items():
+            if not model.existJointName(joint):
+                raise RobotModelError(f"{source}: field 'locked_joints.{joint}': no joint of that name in {urdf.name}")
+            jid = model.getJointId(joint)
+            q_ref[model.idx_qs[jid]] = value
+            ids.append(jid)
+        model, geom_model = pin.buildReducedModel(model, geom_model, ids, q_ref)
+    joint_names = tuple(model.names[j] for j in range(1, model.njoints))
+    assumptions = dict(assumptions or {})
+    velocity = np.array(model.velocityLimit, dtype=float)
+    if acceleration_fields is not None and acceleration_fields.has("acceleration"):
+        acceleration = _per_joint(acceleration_fields, "acceleration", joint_names, None)
+    else:
+        acceleration = 2.0 * velocity
+        assumptions.setdefault("acceleration", "not given: twice the velocity limit per second")
+    if home is None:
+        home_q = (np.array(model.lowerPositionLimit) + np.array(model.upperPositionLimit)) / 2.0
+    else:
+        probe = Fields({"home": home}, source, "", RobotModelError)
+        home_q = probe.vector("home", length=model.nq)
+    if acceleration_fields is not None:
+        acceleration_fields.finish()
+    if tcp_frame is None:
+        tcp_frame = model.frames[len(model.frames) - 1].name
+    return Robot(name=name, model=model, geom_model=geom_model, tcp_frame=tcp_frame, home=home_q,
+                 acceleration=acceleration, allowed_links=allowed or set(), base_pose=base_pose,
+                 source=source, description=description, assumptions=assumptions)

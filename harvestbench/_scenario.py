@@ -1,0 +1,211 @@
+"""Scenario files: one planning problem (robot, obstacles, start, goal, carried object, resolution).
+
+A scenario is YAML; see `scenarios/README.md` for the format. `load_scenario` validates every
+field strictly and raises `ScenarioError` naming the file, the field and what was expected.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ._fields import Fields, load_yaml_mapping
+from .collision import CollisionChecker, MotionResolution
+from ._errors import RobotModelError, ScenarioError
+from ._geometry import SHAPE_NAMES, Box, Capsule, Cylinder, Shape, Sphere, pose
+from ._resources import scenarios_dir
+from ._robot import Robot, load_robot
+from ._scene import OBSTACLE_KINDS, AttachedObject, Obstacle, Scene
+
+
+@dataclass(frozen=True, eq=False)
+class Scenario:
+    """A loaded planning problem.
+
+    `start`, `goal` and every entry of `configurations` are (dof,) arrays in radians (revolute) and
+    metres (prismatic). `expected` records what the author designed (`start_valid`, `goal_valid`,
+    `solvable`), for tests and reports. `speed_scale` (0, 1] scales the velocity and acceleration
+    limits of this motion's trajectory (a retreat carrying fruit moves slower). `padding_m` is the
+    clearance every planner keeps: its checker grows the obstacles by it, while re-validation checks
+    the exact geometry at a finer resolution.
+    """
+
+    name: str
+    path: Path | None
+    robot: Robot
+    scene: Scene
+    start: np.ndarray
+    goal: np.ndarray
+    attached: AttachedObject | None = None
+    resolution: MotionResolution = field(default_factory=MotionResolution)
+    configurations: dict[str, np.ndarray] = field(default_factory=dict)
+    expected: dict[str, Any] = field(default_factory=dict)
+    description: str = ""
+    assumptions: dict[str, str] = field(default_factory=dict)
+    speed_scale: float = 1.0
+    padding_m: float = 0.0
+
+    def checker(self, with_attached: bool = True, backend: str = "fcl") -> CollisionChecker:
+        """A fresh shared collision checker for this scenario (carrying `attached` unless told not to),
+        with its obstacles grown by `padding_m`, on `backend` ('fcl' or 'fast')."""
+        return CollisionChecker(self.robot, self.scene, self.attached if with_attached else None,
+                                resolution=self.resolution, padding_m=self.padding_m, backend=backend)
+
+    def configuration(self, name: str) -> np.ndarray:
+        """A named configuration: 'start', 'goal', 'home' or one listed under `configurations`."""
+        named = {"start": self.start, "goal": self.goal, "home": self.robot.home, **self.configurations}
+        if name not in named:
+            raise KeyError(f"scenario '{self.name}' has no configuration '{name}' (known: {', '.join(named)})")
+        return named[name]
+
+
+def resolve_scenario_path(name_or_path: str | Path) -> Path:
+    """A scenario file path from a path or a shipped scenario's name ('paper_2dof' or 'paper_2dof.yaml')."""
+    path = Path(name_or_path)
+    if path.is_file():
+        return path
+    for candidate in (scenarios_dir() / path.name, scenarios_dir() / f"{path.name}.yaml"):
+        if len(path.parts) == 1 and candidate.is_file():
+            return candidate
+    raise ScenarioError(f"{name_or_path}: scenario file does not exist (shipped scenarios are in {scenarios_dir()})")
+
+
+def load_scenario(name_or_path: str | Path) -> Scenario:
+    """Load and validate a scenario file (a path, or the name of a shipped scenario)."""
+    path = resolve_scenario_path(name_or_path)
+    f = Fields(load_yaml_mapping(path, ScenarioError), path, "", ScenarioError)
+    name = f.string("name", default=path.stem)
+    description = f.string("description", default="")
+    robot_ref = f.string("robot")
+    base = _base_pose(f)
+    robot = _load_robot_for(robot_ref, path, base)
+    units = f.string("joint_units", default="rad", choices=("rad", "deg"))
+
+    configurations: dict[str, np.ndarray] = {}
+    if f.has("configurations"):
+        cf = f.mapping("configurations")
+        for key in cf.keys():
+            configurations[key] = _configuration(cf, key, robot, units, configurations)
+        cf.finish()
+    start = _configuration(f, "start", robot, units, configurations)
+    goal = _configuration(f, "goal", robot, units, configurations)
+
+    obstacles = []
+    for i, item in enumerate(f.items("obstacles", default=[])):
+        of = Fields(item, path, f"obstacles[{i}]", ScenarioError)
+        obstacle_name = of.string("name")
+        kind = of.string("kind", choices=OBSTACLE_KINDS)
+        shape = _shape_fields(of)
+        T = _pose_fields(of)
+        of.finish()
+        obstacles.append(Obstacle(obstacle_name, kind, shape, T))
+    names = [o.name for o in obstacles]
+    for i, n in enumerate(names):
+        if n in names[:i]:
+            f.fail(f"obstacles[{i}].name", f"expected unique obstacle names; '{n}' is used twice")
+
+    attached = None
+    if f.has("attached"):
+        af = f.mapping("attached")
+        attached_name = af.string("name")
+        kind = af.string("kind", default="fruit", choices=OBSTACLE_KINDS)
+        shape = _shape_fields(af)
+        T = _pose_fields(af)
+        touch = af.items("touch_links", default=[])
+        for j, link in enumerate(touch):
+            if link not in robot.link_names:
+                af.fail(af.path(f"touch_links[{j}]"),
+                        f"expected a link of robot '{robot.name}' ({', '.join(robot.link_names)}); got {link!r}")
+        af.finish()
+        attached = AttachedObject(attached_name, shape, T, kind, tuple(touch))
+
+    resolution = MotionResolution()
+    if f.has("resolution"):
+        rf = f.mapping("resolution")
+        resolution = MotionResolution(angle_rad=rf.number("angle_rad", default=resolution.angle_rad, positive=True),
+                                      distance_m=rf.number("distance_m", default=resolution.distance_m,
+                                                           positive=True))
+        rf.finish()
+
+    expected: dict[str, Any] = {}
+    if f.has("expected"):
+        ef = f.mapping("expected")
+        for key in ("start_valid", "goal_valid", "solvable", "straight_line_valid"):
+            if ef.has(key):
+                value = ef.raw(key)
+                if not isinstance(value, bool):
+                    ef.fail(ef.path(key), f"expected true or false, got {value!r}")
+                expected[key] = value
+        ef.finish()
+    padding = f.number("padding_m", default=0.0)
+    if padding < 0:
+        f.fail("padding_m", f"expected a clearance >= 0 in metres, got {padding}")
+    speed_scale = f.number("speed_scale", default=1.0, positive=True)
+    if speed_scale > 1.0:
+        f.fail("speed_scale", f"expected a fraction of the limits in (0, 1], got {speed_scale}")
+    assumptions = f.raw("assumptions", default={}) or {}
+    if not isinstance(assumptions, dict):
+        f.fail("assumptions", "expected a mapping of topic: text")
+    f.finish()
+    return Scenario(name=name, path=path, robot=robot, scene=Scene(obstacles), start=start, goal=goal,
+                    attached=attached, resolution=resolution, configurations=configurations,
+                    expected=expected, description=description, speed_scale=speed_scale, padding_m=padding,
+                    assumptions={str(k): str(v) for k, v in assumptions.items()})
+
+
+def _load_robot_for(ref: str, scenario_path: Path, base: np.ndarray | None) -> Robot:
+    local = scenario_path.parent / ref
+    try:
+        return load_robot(local if (local.exists() and ref not in ("", ".")) else ref, base_pose=base)
+    except RobotModelError as exc:
+        raise ScenarioError(f"{scenario_path}: field 'robot': {exc}") from None
+
+
+def _configuration(f: Fields, key: str, robot: Robot, units: str, named: dict[str, np.ndarray]) -> np.ndarray:
+    value = f.raw(key)
+    field_name = f.path(key)
+    if isinstance(value, str):
+        if value == "home":
+            return robot.home.copy()
+        if value in named:
+            return named[value].copy()
+        f.fail(field_name, f"expected a list of {robot.dof} joint values or a configuration name "
+                           f"(home{''.join(', ' + n for n in named)}); got '{value}'")
+    q = f.check_vector(value, field_name, length=robot.dof)
+    if units == "deg":
+        revolute = np.array([t == "revolute" for t in robot.joint_types])
+        q = np.where(revolute, np.radians(q), q)
+    for i, joint in enumerate(robot.joint_names):
+        if not (robot.lower[i] - 1e-9 <= q[i] <= robot.upper[i] + 1e-9):
+            unit = "m" if robot.joint_types[i] == "prismatic" else "rad"
+            f.fail(f"{field_name}[{i}]", f"joint '{joint}' = {q[i]:.4f} {unit} is outside its limits "
+                                         f"[{robot.lower[i]:.4f}, {robot.upper[i]:.4f}] {unit}")
+    return q
+
+
+def _shape_fields(f: Fields) -> Shape:
+    kind = f.string("shape", choices=SHAPE_NAMES)
+    if kind == "box":
+        return Box(tuple(f.vector("size", length=3, positive=True)))
+    if kind == "sphere":
+        return Sphere(f.number("radius", positive=True))
+    radius, length = f.number("radius", positive=True), f.number("length", positive=True)
+    return Cylinder(radius, length) if kind == "cylinder" else Capsule(radius, length)
+
+
+def _pose_fields(f: Fields) -> np.ndarray:
+    xyz = f.vector("xyz", length=3, default=np.zeros(3))
+    rpy = f.vector("rpy", length=3, default=np.zeros(3))
+    return pose(xyz, rpy)
+
+
+def _base_pose(f: Fields) -> np.ndarray | None:
+    if not f.has("base_pose"):
+        return None
+    bf = f.mapping("base_pose")
+    T = _pose_fields(bf)
+    bf.finish()
+    return T

@@ -1,0 +1,96 @@
+"""The static world a robot moves in, and objects the tool carries.
+
+Poses are (4, 4) homogeneous transforms in metres. Scenes are plain immutable values: build them
+in code (`Scene([Obstacle(...), ...])`) or load them from a scenario file.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Iterable, Iterator
+
+import numpy as np
+
+from ._geometry import Shape
+
+OBSTACLE_KINDS = ("stem", "leaf", "fruit", "pipe", "vehicle", "camera", "crate", "construction",
+                  "floor", "post", "other")
+
+
+@dataclass(frozen=True, eq=False)
+class Obstacle:
+    """A named static obstacle: `kind` is one of `OBSTACLE_KINDS`, `pose` (4, 4) places the shape in the world."""
+
+    name: str
+    kind: str
+    shape: Shape
+    pose: np.ndarray = field(default_factory=lambda: np.eye(4))
+
+    def __post_init__(self) -> None:
+        if self.kind not in OBSTACLE_KINDS:
+            raise ValueError(f"obstacle '{self.name}': kind '{self.kind}' is not one of {', '.join(OBSTACLE_KINDS)}")
+        object.__setattr__(self, "pose", _checked_pose(self.pose, self.name))
+
+
+@dataclass(frozen=True, eq=False)
+class AttachedObject:
+    """An object rigidly held by the tool (the harvested fruit).
+
+    `pose` (4, 4) places the shape in the tool-centre-point frame. `touch_links` are robot links
+    allowed to touch it (the gripper holding it); it is checked against the world and every other link.
+    """
+
+    name: str
+    shape: Shape
+    pose: np.ndarray = field(default_factory=lambda: np.eye(4))
+    kind: str = "fruit"
+    touch_links: tuple[str, ...] = ()
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "pose", _checked_pose(self.pose, self.name))
+        object.__setattr__(self, "touch_links", tuple(self.touch_links))
+
+
+class Scene:
+    """An ordered collection of uniquely named obstacles."""
+
+    def __init__(self, obstacles: Iterable[Obstacle] = ()):
+        self.obstacles: tuple[Obstacle, ...] = tuple(obstacles)
+        names = [o.name for o in self.obstacles]
+        duplicates = sorted({n for n in names if names.count(n) > 1})
+        if duplicates:
+            raise ValueError(f"scene: obstacle names must be unique; repeated: {', '.join(duplicates)}")
+
+    def __iter__(self) -> Iterator[Obstacle]:
+        return iter(self.obstacles)
+
+    def __len__(self) -> int:
+        return len(self.obstacles)
+
+    def __getitem__(self, name: str) -> Obstacle:
+        for o in self.obstacles:
+            if o.name == name:
+                return o
+        raise KeyError(f"scene has no obstacle named '{name}'")
+
+    def with_obstacles(self, *extra: Obstacle) -> "Scene":
+        """A new scene with `extra` obstacles appended."""
+        return Scene(self.obstacles + tuple(extra))
+
+    def of_kind(self, kind: str) -> list[Obstacle]:
+        """The obstacles of one kind, in order."""
+        return [o for o in self.obstacles if o.kind == kind]
+
+    def __repr__(self) -> str:
+        return f"Scene({len(self.obstacles)} obstacles)"
+
+
+def _checked_pose(value: np.ndarray, name: str) -> np.ndarray:
+    T = np.array(value, dtype=float)
+    if T.shape != (4, 4) or not np.allclose(T[3], [0, 0, 0, 1]):
+        raise ValueError(f"'{name}': pose must be a (4, 4) homogeneous transform")
+    R = T[:3, :3]
+    if not np.allclose(R @ R.T, np.eye(3), atol=1e-6) or np.linalg.det(R) < 0:
+        raise ValueError(f"'{name}': pose rotation must be orthonormal and right-handed")
+    T.setflags(write=False)
+    return T

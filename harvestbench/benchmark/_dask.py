@@ -1,0 +1,79 @@
+"""Run trials on a Dask distributed cluster (optional: `pip install harvestbench[dask]`).
+
+Each trial is one Dask task. On its worker the task runs the trial exactly as the local executor
+does: in a child process under the same watchdog (a hung planner is killed and recorded, the worker
+survives). The client receives rows as tasks finish and hands each to `on_row` (which writes it), so
+a lost worker loses only its running trial: Dask retries it (`retries`), and a trial that still
+cannot finish is recorded as a crash.
+
+Workers must be allowed to start child processes: harvestbench's own LocalCluster sets this; for a
+cluster you start yourself, give the workers `DASK_DISTRIBUTED__WORKER__DAEMON=False`.
+"""
+
+from __future__ import annotations
+
+import logging
+import uuid
+from typing import Callable, Iterable
+
+from .._errors import HarvestBenchError
+from ..planners import PlanStatus
+from ._runner import run_trials
+from ._trial import TrialSpec, base_row, run_trial
+
+log = logging.getLogger(__name__)
+
+
+def _dask():
+    try:
+        import dask
+        from dask import distributed
+    except ImportError:
+        raise HarvestBenchError("the Dask executor needs the optional extra: pip install 'harvestbench[dask]'") from None
+    return dask, distributed
+
+
+def watched_trial(spec: TrialSpec, grace_s: float, trial_fn: Callable[[TrialSpec], dict] = run_trial) -> dict:
+    """Run one trial in a watched child process of this (worker) process and return its row."""
+    rows: list[dict] = []
+    run_trials([spec], rows.append, workers=1, grace_s=grace_s, trial_fn=trial_fn)
+    row = rows[0]
+    row["executor"] = "dask"
+    return row
+
+
+def run_trials_dask(specs: Iterable[TrialSpec], on_row: Callable[[dict], None], scheduler: str | None = None,
+                    workers: int = 2, grace_s: float = 10.0, retries: int = 1,
+                    trial_fn: Callable[[TrialSpec], dict] = run_trial) -> int:
+    """Send every trial to the cluster at `scheduler` (None: a LocalCluster of `workers` processes)."""
+    dask, distributed = _dask()
+    specs = list(specs)
+    if not specs:
+        return 0
+    cluster = None
+    with dask.config.set({"distributed.worker.daemon": False}):
+        if scheduler is None:
+            cluster = distributed.LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                                               dashboard_address=None)
+        client = distributed.Client(scheduler or cluster)
+    try:
+        run_id = uuid.uuid4().hex[:8]
+        futures = {client.submit(watched_trial, spec, grace_s, trial_fn, key=f"trial-{run_id}-{i}",
+                                 retries=retries, pure=False): spec for i, spec in enumerate(specs)}
+        produced = 0
+        for future in distributed.as_completed(futures):
+            spec = futures[future]
+            try:
+                row = future.result()
+            except Exception as exc:  # the task failed on every try (e.g. its workers kept dying)
+                log.warning("trial %s failed on the cluster: %s", spec.trial_id, exc)
+                row = base_row(spec)
+                row.update(status=PlanStatus.CRASH.value, executor="dask",
+                           message=f"the trial failed on the cluster after {retries + 1} tries: {type(exc).__name__}: {exc}")
+            on_row(row)
+            produced += 1
+        return produced
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()

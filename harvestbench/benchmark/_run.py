@@ -1,0 +1,83 @@
+"""Run a benchmark spec into a run folder, with a progress line, and hand back the trials as a DataFrame."""
+
+from __future__ import annotations
+
+import logging
+
+import time
+from pathlib import Path
+from typing import Callable, TextIO
+
+import pandas as pd
+
+from ._runner import run_trials
+from ._spec import BenchSpec
+from ._store import RunStore
+from ._trial import run_trial
+
+log = logging.getLogger(__name__)
+
+
+class Progress:
+    """One self-overwriting status line: trials done, successes, elapsed and remaining time."""
+
+    def __init__(self, total: int, stream: TextIO | None = None):
+        self.total, self.done, self.solved = total, 0, 0
+        self.started = time.perf_counter()
+        self.stream = stream
+
+    def __call__(self, row: dict) -> None:
+        self.done += 1
+        self.solved += bool(row.get("success"))
+        if self.stream is None:
+            return
+        elapsed = time.perf_counter() - self.started
+        remaining = elapsed / self.done * (self.total - self.done)
+        line = (f"[{self.done}/{self.total}] {self.solved} solved, {elapsed:5.0f} s elapsed, ~{remaining:4.0f} s left"
+                f"  {row['scenario'][:22]:22s} {row['planner_label'][:16]:16s} {row.get('status') or ''}")
+        tty = getattr(self.stream, "isatty", lambda: False)()
+        self.stream.write(("\r" + line + ("\n" if self.done == self.total else "")) if tty else line + "\n")
+        self.stream.flush()
+
+
+def run_benchmark(spec: BenchSpec, out_dir: str | Path, workers: int | None = None, resume: bool = False,
+                  progress: TextIO | None = None, grace_s: float = 10.0,
+                  trial_fn: Callable[..., dict] = run_trial, executor: str = "local",
+                  scheduler: str | None = None) -> pd.DataFrame:
+    """Run every trial of `spec` not yet in `out_dir` (see `RunStore`) and return all rows as a DataFrame.
+
+    workers : trials in parallel (default: the spec's). progress : a stream for the progress line
+    (None: quiet). executor : 'local' (child processes of this one) or 'dask' (a Dask cluster at
+    `scheduler`, or a LocalCluster of `workers` processes when None). Each row is on disk the moment
+    its trial ends, whichever executor ran it.
+    """
+    store = RunStore(out_dir)
+    done = store.start(spec, resume)
+    todo = [t for t in spec.trials() if t.trial_id not in done]
+    if done:
+        log.info("resuming %s: %d of %d trials already done", out_dir, len(done), len(spec.trials()))
+    bar = Progress(len(todo), progress)
+
+    def on_row(row: dict) -> None:
+        store.append(row)
+        bar(row)
+
+    if executor == "dask" or scheduler is not None:
+        from ._dask import run_trials_dask
+
+        run_trials_dask(todo, on_row, scheduler=scheduler, workers=workers or spec.workers, grace_s=grace_s,
+                        trial_fn=trial_fn)
+    elif executor == "local":
+        run_trials(todo, on_row, workers=workers or spec.workers, grace_s=grace_s, trial_fn=trial_fn)
+    else:
+        raise ValueError(f"run_benchmark: executor must be 'local' or 'dask', got '{executor}'")
+    rows = {row["trial_id"]: row for row in store.rows()}
+    order = [t.trial_id for t in spec.trials()]
+    return pd.DataFrame([rows[i] for i in order if i in rows])
+
+
+def default_out_dir(spec: BenchSpec) -> Path:
+    """reports/runs/<spec name>-<date>-<time>."""
+    return Path("reports") / "runs" / f"{spec.name}-{time.strftime('%Y%m%d-%H%M%S')}"
+
+

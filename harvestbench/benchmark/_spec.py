@@ -1,0 +1,185 @@
+"""Benchmark specifications: YAML files or flags -> a validated list of trials.
+
+A spec (YAML) has: name, scenarios (files or shipped names, relative to the spec file), families
+(generated scenarios, e.g. `{type: greenhouse_row, seed: 0, length_m: 1.6, legs: [approach, retreat]}`),
+planners (names, or `{planner, label, options, smooth}` so one planner can appear twice), runs (seeds per
+scenario x planner), seed (the first), time_limit_s, simplify_s, trajectory, smooth, workers,
+backend ('fcl' or 'fast': the checker every trial uses).
+Everything is checked before any trial runs; an unknown key is an error that names it.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+from .._fields import Fields, load_yaml_mapping
+from .._errors import HarvestBenchError
+from ..planners._options import build_options
+from ..planners._registry import planner_entry
+from .._scenario import resolve_scenario_path
+from ._families import greenhouse_row_family
+from ._trial import TrialSpec
+
+
+class BenchSpecError(HarvestBenchError):
+    """A benchmark spec that names an unknown planner, option, scenario or field."""
+
+
+@dataclass(frozen=True)
+class PlannerConfig:
+    """A planner in a benchmark: registry name, table label and options."""
+
+    planner: str
+    label: str
+    options: dict[str, Any] = field(default_factory=dict)
+    smooth: bool | None = None  # None: the spec's setting
+
+
+@dataclass(frozen=True)
+class BenchSpec:
+    """A validated benchmark: every scenario exists, every planner and option is known."""
+
+    name: str
+    scenarios: tuple[str, ...]
+    planners: tuple[PlannerConfig, ...]
+    runs: int = 3
+    seed: int = 0
+    time_limit_s: float = 5.0
+    simplify_s: float = 0.0
+    trajectory: bool = True
+    smooth: bool = False
+    workers: int = 1
+    families: tuple[dict[str, Any], ...] = ()
+    backend: str = "fcl"
+
+    def trials(self) -> list[TrialSpec]:
+        """Every trial, scenario-major, in a fixed order."""
+        return [TrialSpec(scenario=sc, planner=p.planner, seed=self.seed + k, time_limit_s=self.time_limit_s,
+                          options=dict(p.options), label=p.label, simplify_s=self.simplify_s,
+                          trajectory=self.trajectory, smooth=self.smooth if p.smooth is None else p.smooth,
+                          backend=self.backend)
+                for sc in self.scenarios for p in self.planners for k in range(self.runs)]
+
+    def to_dict(self) -> dict[str, Any]:
+        d = asdict(self)
+        d["planners"] = [asdict(p) for p in self.planners]
+        return d
+
+    def fingerprint(self) -> str:
+        """A hash of what determines the trials (not `workers`): resuming needs the same one."""
+        d = self.to_dict()
+        d.pop("workers")
+        return hashlib.sha256(json.dumps(d, sort_keys=True, default=str).encode()).hexdigest()[:16]
+
+
+DEFAULT_SUITE = {
+    "name": "default",
+    "scenarios": ["paper_2dof", "paper_6dof", "harvest_approach", "harvest_retreat"],
+    "planners": ["astar", "rrt_connect", "prm", "bit_star"],
+    "runs": 3,
+    "time_limit_s": 5.0,
+}
+
+
+def _planners(items: list[Any], where: Fields) -> tuple[PlannerConfig, ...]:
+    configs = []
+    for i, item in enumerate(items):
+        if isinstance(item, str):
+            item = {"planner": item}
+        pf = Fields(item, where.source, where.path(f"planners[{i}]"), BenchSpecError)
+        name = pf.string("planner")
+        label = pf.string("label", default=name)
+        options = pf.raw("options", default={}) or {}
+        if not isinstance(options, dict):
+            pf.fail(pf.path("options"), "expected a mapping of option: value")
+        smooth = pf.raw("smooth", default=None)
+        if smooth is not None and not isinstance(smooth, bool):
+            pf.fail(pf.path("smooth"), f"expected true or false, got {smooth!r}")
+        pf.finish()
+        try:
+            build_options(planner_entry(name).options, name, options)
+        except HarvestBenchError as exc:
+            raise BenchSpecError(f"{where.source}: field '{pf.where}': {exc}") from None
+        configs.append(PlannerConfig(name, label, dict(options), smooth))
+    labels = [c.label for c in configs]
+    duplicate = next((l for l in labels if labels.count(l) > 1), None)
+    if duplicate:
+        raise BenchSpecError(f"{where.source}: field 'planners': label '{duplicate}' is used twice; "
+                             "give each configuration its own label")
+    if not configs:
+        raise BenchSpecError(f"{where.source}: field 'planners': expected at least one planner")
+    return tuple(configs)
+
+
+def _scenarios(items: list[Any], base: Path | None, where: Fields) -> list[str]:
+    out = []
+    for i, item in enumerate(items):
+        if not isinstance(item, str):
+            where.fail(where.path(f"scenarios[{i}]"), f"expected a scenario file or name, got {item!r}")
+        candidate = (base / item) if base is not None and (base / item).is_file() else Path(item)
+        try:
+            out.append(str(resolve_scenario_path(candidate)))
+        except HarvestBenchError as exc:
+            raise BenchSpecError(f"{where.source}: field '{where.path(f'scenarios[{i}]')}': {exc}") from None
+    return out
+
+
+def _families(items: list[Any], where: Fields) -> tuple[list[str], tuple[dict, ...]]:
+    refs, described = [], []
+    for i, item in enumerate(items):
+        ff = Fields(item, where.source, where.path(f"families[{i}]"), BenchSpecError)
+        kind = ff.string("type", choices=("greenhouse_row",))
+        seed = int(ff.number("seed", default=0))
+        length = ff.number("length_m", default=1.6, positive=True)
+        legs = tuple(ff.items("legs", default=["approach", "retreat"]))
+        ff.finish()
+        try:
+            members = greenhouse_row_family(seed, length, legs)
+        except HarvestBenchError as exc:
+            raise BenchSpecError(f"{where.source}: field '{ff.where}': {exc}") from None
+        refs += members
+        described.append({"type": kind, "seed": seed, "length_m": length, "legs": list(legs), "members": members})
+    return refs, tuple(described)
+
+
+def spec_from_mapping(data: dict[str, Any], source: str = "<flags>", base: Path | None = None) -> BenchSpec:
+    """Validate a spec given as a mapping (from YAML or flags)."""
+    f = Fields(data, source, "", BenchSpecError)
+    name = f.string("name", default="bench")
+    scenarios = _scenarios(f.items("scenarios", default=[]), base, f)
+    family_refs, families = _families(f.items("families", default=[]), f)
+    planners = _planners(f.items("planners"), f)
+    runs = int(f.number("runs", default=3, positive=True))
+    seed = int(f.number("seed", default=0))
+    if seed < 0:
+        f.fail("seed", "expected a non-negative integer")
+    time_limit = f.number("time_limit_s", default=5.0, positive=True)
+    simplify = f.number("simplify_s", default=0.0)
+    trajectory = f.raw("trajectory", default=True)
+    smooth = f.raw("smooth", default=False)
+    for key, value in (("trajectory", trajectory), ("smooth", smooth)):
+        if not isinstance(value, bool):
+            f.fail(key, f"expected true or false, got {value!r}")
+    workers = int(f.number("workers", default=1, positive=True))
+    backend = f.string("backend", default="fcl", choices=("fcl", "fast"))
+    f.finish()
+    if not scenarios and not family_refs:
+        raise BenchSpecError(f"{source}: fields 'scenarios' / 'families': expected at least one scenario")
+    return BenchSpec(name=name, scenarios=tuple(scenarios + family_refs), planners=planners, runs=runs, seed=seed,
+                     time_limit_s=time_limit, simplify_s=simplify, trajectory=trajectory, smooth=smooth,
+                     workers=workers, families=families, backend=backend)
+
+
+def load_spec(path: str | Path) -> BenchSpec:
+    """Read and validate a YAML benchmark spec."""
+    path = Path(path)
+    return spec_from_mapping(load_yaml_mapping(path, BenchSpecError), str(path), path.parent)
+
+
+def default_spec() -> BenchSpec:
+    """The small default suite: the paper's scenarios and the harvest scenarios with A*, RRT-Connect, PRM, BIT*."""
+    return spec_from_mapping(dict(DEFAULT_SUITE), "<default suite>")

@@ -1,0 +1,120 @@
+"""One benchmark trial: a scenario, a planner with its options, a seed -> one flat row.
+
+Every column carries its unit. Rows are plain dicts of JSON-able values, so that a trial can run in a
+worker process and its row be written as soon as it finishes.
+"""
+
+from __future__ import annotations
+
+import json
+import platform
+import time
+from dataclasses import asdict, dataclass, field
+from typing import Any
+
+from ..planners import PlanStatus, make_planner, simplify_path
+from ._families import reference_name, resolve_scenario
+from ..trajectory import time_parametrize
+
+#: Columns every row has, in order (a row may carry more).
+ROW_COLUMNS = (
+    "trial_id", "scenario", "planner_label", "planner", "options", "seed", "time_limit_s", "status", "success",
+    "planning_time_s", "states_checked", "iterations", "check_time_s", "path_waypoints", "path_length_raw",
+    "path_length_simplified", "simplify_time_s", "simplify_states_checked", "revalidated",
+    "simplified_revalidated", "trajectory_status", "trajectory_method", "trajectory_duration_s",
+    "trajectory_compute_time_s", "max_velocity_fraction", "max_acceleration_fraction", "trajectory_collision_free",
+    "cycle_time_s", "backend", "message", "wall_time_s", "path",
+)
+
+
+@dataclass(frozen=True)
+class TrialSpec:
+    """What one trial runs.
+
+    scenario : scenario file (path string) or a generated family reference (`families`); planner : registry name; label : the planner's name in
+    tables (defaults to `planner`); options : planner options; seed : random seed;
+    time_limit_s : planning budget; simplify_s : simplification budget in seconds (0: no simplification).
+    trajectory : time-parametrise a solved path (at the scenario's `speed_scale`); smooth : shortcut
+    it first (the trajectory stage's smoothing). backend : the checker backend ('fcl' or 'fast').
+    """
+
+    scenario: str
+    planner: str
+    seed: int
+    time_limit_s: float
+    options: dict[str, Any] = field(default_factory=dict)
+    label: str = ""
+    simplify_s: float = 0.0
+    trajectory: bool = True
+    smooth: bool = False
+    backend: str = "fcl"
+
+    @property
+    def planner_label(self) -> str:
+        return self.label or self.planner
+
+    @property
+    def trial_id(self) -> str:
+        """A stable key: scenario, label and seed (what `--resume` matches on)."""
+        return f"{self.scenario_name}|{self.planner_label}|{self.seed}"
+
+    @property
+    def scenario_name(self) -> str:
+        return reference_name(self.scenario)
+
+    def to_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+
+def base_row(spec: TrialSpec) -> dict[str, Any]:
+    """The columns a row has whatever happens to the trial."""
+    return {
+        "trial_id": spec.trial_id, "scenario": spec.scenario_name, "planner_label": spec.planner_label,
+        "planner": spec.planner, "options": json.dumps(spec.options, sort_keys=True), "seed": spec.seed,
+        "time_limit_s": spec.time_limit_s, "status": None, "success": False, "planning_time_s": None,
+        "states_checked": None, "iterations": None, "check_time_s": None, "path_waypoints": 0,
+        "path_length_raw": None, "path_length_simplified": None, "simplify_time_s": None,
+        "simplify_states_checked": None, "revalidated": None, "simplified_revalidated": None,
+        "trajectory_status": None, "trajectory_method": None, "trajectory_duration_s": None,
+        "trajectory_compute_time_s": None, "max_velocity_fraction": None, "max_acceleration_fraction": None,
+        "trajectory_collision_free": None, "cycle_time_s": None,
+        "backend": None, "message": "", "wall_time_s": None, "path": None,
+    }
+
+
+def run_trial(spec: TrialSpec) -> dict[str, Any]:
+    """Run one trial in this process and return its row (planning outcomes are statuses, not exceptions)."""
+    t0 = time.perf_counter()
+    row = base_row(spec)
+    scenario = resolve_scenario(spec.scenario)
+    checker = scenario.checker(backend=spec.backend)
+    planner = make_planner(spec.planner, scenario.robot, checker, **spec.options)
+    result = planner.plan(scenario.start, scenario.goal, time_limit_s=spec.time_limit_s, seed=spec.seed)
+    row.update(
+        status=result.status.value, success=result.success, planning_time_s=result.planning_time_s,
+        states_checked=result.states_checked, iterations=result.iterations, check_time_s=checker.check_time_s,
+        path_waypoints=len(result.path), revalidated=result.revalidated, backend=checker.backend,
+        message=result.message, path=result.path.tolist() if len(result.path) else None,
+        path_length_raw=result.path_length if len(result.path) else None,
+    )
+    if result.status is PlanStatus.SOLVED and spec.simplify_s > 0:
+        simplified = simplify_path(checker, result.path, time_limit_s=spec.simplify_s, seed=spec.seed)
+        row.update(path_length_simplified=simplified.length, simplify_time_s=simplified.time_s,
+                   simplify_states_checked=simplified.states_checked,
+                   simplified_revalidated=simplified.revalidated, path=simplified.path.tolist())
+    if result.status is PlanStatus.SOLVED and spec.trajectory:
+        path = row["path"]
+        trajectory = time_parametrize(scenario.robot, path, checker, velocity_scale=scenario.speed_scale,
+                                      acceleration_scale=scenario.speed_scale, smooth=spec.smooth, seed=spec.seed)
+        row.update(trajectory_status=trajectory.status.value, trajectory_method=trajectory.method,
+                   trajectory_duration_s=trajectory.duration, trajectory_compute_time_s=trajectory.compute_time_s,
+                   max_velocity_fraction=trajectory.max_velocity_fraction,
+                   max_acceleration_fraction=trajectory.max_acceleration_fraction,
+                   trajectory_collision_free=trajectory.collision_free)
+        if trajectory.success:
+            # the robot waits for its plan: planning, simplification and parametrisation, then the motion
+            row["cycle_time_s"] = (result.planning_time_s + (row["simplify_time_s"] or 0.0)
+                                   + trajectory.compute_time_s + trajectory.duration)
+    row["wall_time_s"] = time.perf_counter() - t0
+    row["host"] = platform.node()
+    return row

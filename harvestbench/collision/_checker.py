@@ -1,0 +1,289 @@
+"""`CollisionChecker`: validity of configurations and motions for one robot in one scene.
+
+Every planner in harvestbench calls this one checker, so every planner is checked alike and the
+counters (`states_checked`, `check_time_s`) mean the same for all of them.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+
+from .._robot import Robot
+from .._scene import AttachedObject, Scene
+from ._contact import Contact
+from ._fcl import FclWorld
+
+BACKENDS = ("fcl", "fast")
+
+
+@dataclass(frozen=True)
+class MotionResolution:
+    """Largest joint step between two checked states of a motion.
+
+    angle_rad : for revolute joints, in radians.
+    distance_m : for prismatic joints (the slide), in metres.
+    A straight joint-space segment is split into the fewest equal steps for which no joint moves
+    more than its step; with the defaults (0.02 rad, 0.01 m) a point 0.7 m from a revolute axis
+    moves at most 14 mm between checks.
+    """
+
+    angle_rad: float = 0.02
+    distance_m: float = 0.01
+
+    def __post_init__(self) -> None:
+        if not (self.angle_rad > 0 and self.distance_m > 0):
+            raise ValueError(f"MotionResolution: steps must be positive, got {self}")
+
+    def joint_steps(self, robot: Robot) -> np.ndarray:
+        """Per-joint step (dof,) in the joints' own units."""
+        return np.array([self.distance_m if t == "prismatic" else self.angle_rad for t in robot.joint_types])
+
+    def finer(self, factor: float) -> "MotionResolution":
+        """This resolution divided by `factor` (for re-validation)."""
+        return MotionResolution(self.angle_rad / factor, self.distance_m / factor)
+
+
+@lru_cache(maxsize=512)
+def _bisection_order(n: int) -> tuple[int, ...]:
+    """Indices 1..n in the order end, middle, quarters, ...: collisions inside a segment show early."""
+    order, seen = [n], {n, 0}
+    queue = [(0, n)]
+    while queue:
+        nxt = []
+        for lo, hi in queue:
+            if hi - lo < 2:
+                continue
+            mid = (lo + hi) // 2
+            if mid not in seen:
+                seen.add(mid)
+                order.append(mid)
+            nxt += [(lo, mid), (mid, hi)]
+        queue = nxt
+    return tuple(order)
+
+
+class CollisionChecker:
+    """Collision checking for `robot` in `scene`, optionally carrying `attached`.
+
+    A configuration is valid when it is inside the joint limits, no link or attached object touches
+    an obstacle and no non-adjacent pair of links (or the attached object and a link it may not
+    touch) intersect.
+
+    Parameters
+    ----------
+    robot, scene : the robot model and its static world.
+    attached : an object held by the tool (checked against obstacles and links), or None.
+    resolution : step between checked states of a motion (`MotionResolution`).
+    backend : 'fcl' (python-fcl, the reference) or 'fast' (compiled kernels that evaluate many
+        configurations per call; see `harvestbench.collision._fast`). Diagnostics (`contacts`, `clearance`,
+        `explain`) always come from python-fcl.
+    padding_m : grow every obstacle by this margin in metres (0: exact geometry). A padded checker
+        keeps paths that far from obstacles (self-collision is not padded).
+    """
+
+    def __init__(self, robot: Robot, scene: Scene, attached: AttachedObject | None = None,
+                 resolution: MotionResolution | None = None, backend: str = "fcl", padding_m: float = 0.0):
+        if backend not in BACKENDS:
+            raise ValueError(f"CollisionChecker: backend '{backend}' is not one of {', '.join(BACKENDS)}")
+        self.robot = robot
+        self.scene = scene
+        self.attached = attached
+        self.backend = backend
+        self.resolution = resolution or MotionResolution()
+        if not padding_m >= 0:
+            raise ValueError(f"CollisionChecker: padding_m must be >= 0, got {padding_m}")
+        self.padding_m = float(padding_m)
+        self._steps = self.resolution.joint_steps(robot)
+        self._fcl: FclWorld | None = None
+        self._fast = None
+        if backend == "fast":
+            from ._fast import FastWorld
+
+            self._fast = FastWorld(robot, scene, attached, self.padding_m)
+        else:
+            self._fcl = FclWorld(robot, scene, attached, self.padding_m)
+        self.states_checked = 0
+        self.motions_checked = 0
+        self.check_time_s = 0.0
+
+    # ----------------------------------------------------------------- counters
+    def reset_counters(self) -> None:
+        """Zero `states_checked`, `motions_checked` and `check_time_s`."""
+        self.states_checked = 0
+        self.motions_checked = 0
+        self.check_time_s = 0.0
+
+    def counters(self) -> dict[str, float]:
+        """The counters as a dict: states_checked, motions_checked, check_time_s."""
+        return {"states_checked": self.states_checked, "motions_checked": self.motions_checked,
+                "check_time_s": self.check_time_s}
+
+    # ----------------------------------------------------------------- states
+    @property
+    def batched(self) -> bool:
+        """True when one call over many configurations is much cheaper than many calls (fast backend)."""
+        return self._fast is not None
+
+    @property
+    def _world(self) -> FclWorld:
+        if self._fcl is None:  # the fast backend asks python-fcl for diagnostics only
+            self._fcl = FclWorld(self.robot, self.scene, self.attached, self.padding_m)
+        return self._fcl
+
+    def _pose(self, q: np.ndarray) -> None:
+        poses, tcp = self.robot.collision_poses(q)
+        if self.attached is not None:
+            poses = np.concatenate([poses, (tcp @ self.attached.pose)[None]])
+        self._world.set_poses(poses)
+
+    def _valid(self, q: np.ndarray) -> bool:
+        if self._fast is not None:
+            return bool(self._check(q[None], stop_at_first=True)[0][0])
+        self.states_checked += 1
+        if not self.robot.within_limits(q):
+            return False
+        self._pose(q)
+        return not self._world.in_collision()
+
+    def _check(self, Q: np.ndarray, stop_at_first: bool) -> tuple[np.ndarray, int]:
+        """Fast backend: validity of the rows of Q and how many were evaluated (counted as checked)."""
+        valid, evaluated = self._fast.check(Q, stop_at_first)
+        self.states_checked += evaluated
+        return valid, evaluated
+
+    def is_valid(self, q: np.ndarray) -> bool:
+        """True when configuration `q` (dof,) is within limits and collision-free."""
+        t0 = time.perf_counter()
+        try:
+            return self._valid(np.asarray(q, dtype=float))
+        finally:
+            self.check_time_s += time.perf_counter() - t0
+
+    def is_valid_batch(self, Q: np.ndarray) -> np.ndarray:
+        """Validity (N,) bool of every row of `Q` (N, dof)."""
+        Q = np.asarray(Q, dtype=float).reshape(-1, self.robot.dof)
+        t0 = time.perf_counter()
+        try:
+            if self._fast is not None:
+                return self._check(Q, stop_at_first=False)[0]
+            return np.array([self._valid(q) for q in Q], dtype=bool)
+        finally:
+            self.check_time_s += time.perf_counter() - t0
+
+    # ----------------------------------------------------------------- motions
+    def motion_steps(self, q1: np.ndarray, q2: np.ndarray) -> int:
+        """Number of equal steps the segment q1 -> q2 is split into at this checker's resolution."""
+        delta = np.abs(np.asarray(q2, dtype=float) - np.asarray(q1, dtype=float))
+        return max(1, int(math.ceil(float(np.max(delta / self._steps)) - 1e-9)))
+
+    def is_motion_valid(self, q1: np.ndarray, q2: np.ndarray, check_end: bool = True) -> bool:
+        """True when every state of the straight joint-space segment q1 -> q2 is valid.
+
+        States are checked at `motion_steps` equal steps (q1 assumed already checked; q2 too when
+        `check_end` is False), end first and then by bisection, so a collision shows after few checks.
+        """
+        q1, q2 = np.asarray(q1, dtype=float), np.asarray(q2, dtype=float)
+        n = self.motion_steps(q1, q2)
+        t0 = time.perf_counter()
+        self.motions_checked += 1
+        order = _bisection_order(n) if check_end else _bisection_order(n)[1:]
+        try:
+            if self._fast is not None:
+                if not order:
+                    return True
+                ts = np.array(order, dtype=float)[:, None] / n
+                valid, evaluated = self._check(q1 + ts * (q2 - q1), stop_at_first=True)
+                return bool(valid[evaluated - 1])
+            return all(self._valid(q1 + (k / n) * (q2 - q1)) for k in order)
+        finally:
+            self.check_time_s += time.perf_counter() - t0
+
+    def last_valid_on_motion(self, q1: np.ndarray, q2: np.ndarray) -> tuple[bool, float]:
+        """(valid, t): walk q1 -> q2 in order; t in [0, 1] is the fraction reached by the last valid state."""
+        q1, q2 = np.asarray(q1, dtype=float), np.asarray(q2, dtype=float)
+        n = self.motion_steps(q1, q2)
+        t0 = time.perf_counter()
+        self.motions_checked += 1
+        try:
+            if self._fast is not None:
+                ts = np.arange(1, n + 1, dtype=float)[:, None] / n
+                valid, evaluated = self._check(q1 + ts * (q2 - q1), stop_at_first=True)
+                return (True, 1.0) if valid[evaluated - 1] else (False, (evaluated - 1) / n)
+            for k in range(1, n + 1):
+                if not self._valid(q1 + (k / n) * (q2 - q1)):
+                    return False, (k - 1) / n
+            return True, 1.0
+        finally:
+            self.check_time_s += time.perf_counter() - t0
+
+    def motion_states(self, q1: np.ndarray, q2: np.ndarray) -> np.ndarray:
+        """The states strictly between q1 and q2 that `is_motion_valid` checks, (n - 1, dof)."""
+        n = self.motion_steps(q1, q2)
+        ts = np.arange(1, n, dtype=float)[:, None] / n
+        return np.asarray(q1, dtype=float) + ts * (np.asarray(q2, dtype=float) - np.asarray(q1, dtype=float))
+
+    def with_backend(self, backend: str) -> "CollisionChecker":
+        """A new checker like this one on another backend."""
+        return CollisionChecker(self.robot, self.scene, self.attached, self.resolution, backend, self.padding_m)
+
+    def with_resolution(self, resolution: MotionResolution) -> "CollisionChecker":
+        """A new checker for the same robot, scene, attached object and padding at another motion resolution."""
+        return CollisionChecker(self.robot, self.scene, self.attached, resolution, self.backend, self.padding_m)
+
+    def with_padding(self, padding_m: float) -> "CollisionChecker":
+        """A new checker like this one whose obstacles are grown by `padding_m` metres."""
+        return CollisionChecker(self.robot, self.scene, self.attached, self.resolution, self.backend, padding_m)
+
+    def is_path_valid(self, path: np.ndarray, resolution: MotionResolution | None = None) -> bool:
+        """True when the first waypoint and every segment of `path` (N, dof) are valid.
+
+        `resolution` overrides this checker's (e.g. a finer one to re-validate a planner's path).
+        """
+        path = np.asarray(path, dtype=float).reshape(-1, self.robot.dof)
+        if resolution is None:
+            return self.is_valid(path[0]) and all(self.is_motion_valid(a, b) for a, b in zip(path[:-1], path[1:]))
+        return self.with_resolution(resolution).is_path_valid(path)
+
+    # ----------------------------------------------------------------- diagnostics
+    def limit_violations(self, q: np.ndarray) -> list[str]:
+        """A sentence for every joint of `q` outside its limits."""
+        out = []
+        r = self.robot
+        for i, name in enumerate(r.joint_names):
+            unit = "m" if r.joint_types[i] == "prismatic" else "rad"
+            if q[i] < r.lower[i] - 1e-9:
+                out.append(f"joint {name} = {q[i]:.4f} {unit} is below its lower limit {r.lower[i]:.4f} {unit}")
+            elif q[i] > r.upper[i] + 1e-9:
+                out.append(f"joint {name} = {q[i]:.4f} {unit} is above its upper limit {r.upper[i]:.4f} {unit}")
+        return out
+
+    def contacts(self, q: np.ndarray) -> list[Contact]:
+        """Every contact at `q`: which link (or the attached object) touches which obstacle or link."""
+        self._pose(np.asarray(q, dtype=float))
+        return self._world.contacts()
+
+    def explain(self, q: np.ndarray) -> str:
+        """Why `q` is invalid (limits, then contacts), or 'valid'."""
+        q = np.asarray(q, dtype=float)
+        problems = self.limit_violations(q) + [str(c) for c in self.contacts(q)]
+        return "; ".join(problems) if problems else "valid"
+
+    def clearance(self, q: np.ndarray) -> float:
+        """Smallest distance in metres from any link (or the attached object) to any obstacle; 0 in contact."""
+        self._pose(np.asarray(q, dtype=float))
+        return self._world.clearance()[0]
+
+    def closest_obstacle(self, q: np.ndarray) -> tuple[float, str, str]:
+        """(distance m, link or object name, obstacle name) of the closest pair at `q`."""
+        self._pose(np.asarray(q, dtype=float))
+        return self._world.clearance()
+
+    def __repr__(self) -> str:
+        padding = f", padding {self.padding_m:g} m" if self.padding_m else ""
+        return (f"CollisionChecker({self.robot.name}, {len(self.scene)} obstacles, "
+                f"attached={self.attached.name if self.attached else None}, backend={self.backend}{padding})")

@@ -1,0 +1,53 @@
+"""How fast the shared checker is, per backend, and whether the backends agree."""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from ._checker import CollisionChecker
+
+
+def measure_throughput(checker: CollisionChecker, samples: int = 5000, seed: int = 0,
+                       repeats: int = 1) -> dict[str, float]:
+    """Check `samples` seeded uniform random configurations, one call each and then in one batch.
+
+    Returns states_per_s_single, states_per_s_batch (medians over `repeats`), us_per_state_single,
+    collision_fraction (the share that are invalid) and samples.
+    """
+    Q = checker.robot.random_configurations(samples, np.random.default_rng(seed))
+    checker.is_valid_batch(Q[:2])  # compile / warm up
+    singles, batches, single = [], [], None
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        single = np.array([checker.is_valid(q) for q in Q])
+        singles.append(time.perf_counter() - t0)
+        t0 = time.perf_counter()
+        batch = checker.is_valid_batch(Q)
+        batches.append(time.perf_counter() - t0)
+        if not np.array_equal(single, batch):
+            raise AssertionError("single and batched checks disagree on the same configurations")
+    t_single, t_batch = float(np.median(singles)), float(np.median(batches))
+    return {
+        "samples": samples,
+        "states_per_s_single": samples / t_single,
+        "states_per_s_batch": samples / t_batch,
+        "us_per_state_single": 1e6 * t_single / samples,
+        "collision_fraction": float(1.0 - single.mean()),
+    }
+
+
+def compare_backends(checker: CollisionChecker, samples: int = 10000, seed: int = 0) -> dict[str, float]:
+    """Validity of `samples` seeded random configurations on python-fcl and on the fast backend.
+
+    misses : configurations python-fcl finds in collision that the fast backend calls free (must be 0);
+    false_positives : the fast backend's conservative extra contacts (cylinders tested as capsules).
+    """
+    Q = checker.robot.random_configurations(samples, np.random.default_rng(seed))
+    reference = checker.with_backend("fcl").is_valid_batch(Q)
+    fast = checker.with_backend("fast").is_valid_batch(Q)
+    return {"samples": samples, "agree": int(np.sum(reference == fast)),
+            "misses": int(np.sum(fast & ~reference)), "false_positives": int(np.sum(~fast & reference)),
+            "false_positive_rate": float(np.sum(~fast & reference) / max(1, np.sum(reference))),
+            "invalid_fraction": float(1.0 - reference.mean())}

@@ -1,0 +1,337 @@
+"""OMPL's geometric planners behind harvestbench's planner interface.
+
+Every planner here plans on the same `OmplProblem`: the joint-limit box, and a validity checker and
+motion validator that delegate to the shared `CollisionChecker` (motions at the checker's
+resolution, the one A* uses). Options left at None keep OMPL's defaults; the values in effect are
+recorded in `result.details['ompl_settings']`.
+
+Distances (`range`) are in joint-space units: the Euclidean norm over radians and metres.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, fields
+
+import numpy as np
+
+from ..collision import CollisionChecker
+from .._robot import Robot
+from ._base import BasePlanner, SolveOutcome
+from ._ompl_adapter import OmplProblem, count_call, forward_ompl_log, ompl_modules, process_seed_info, seed_process
+from ._result import PlanStatus
+
+
+def _positive(name: str, value, integer: bool = False) -> None:
+    if value is None:
+        return
+    if integer and not (isinstance(value, int) and not isinstance(value, bool)):
+        raise ValueError(f"{name} must be a positive integer, got {value!r}")
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not value > 0:
+        raise ValueError(f"{name} must be positive, got {value!r}")
+
+
+def _fraction(name: str, value) -> None:
+    if value is not None and not (isinstance(value, (int, float)) and 0.0 <= value <= 1.0):
+        raise ValueError(f"{name} must be in [0, 1], got {value!r}")
+
+
+@dataclass(frozen=True)
+class RRTConnectOptions:
+    """RRT-Connect. range : longest motion added to a tree, joint-space units (None: OMPL's 20 % of the space's extent)."""
+
+    range: float | None = None
+
+    def __post_init__(self) -> None:
+        _positive("range", self.range)
+
+
+@dataclass(frozen=True)
+class RRTOptions:
+    """RRT. range : longest tree motion (joint-space units); goal_bias : probability of sampling the goal."""
+
+    range: float | None = None
+    goal_bias: float | None = None
+
+    def __post_init__(self) -> None:
+        _positive("range", self.range)
+        _fraction("goal_bias", self.goal_bias)
+
+
+@dataclass(frozen=True)
+class RRTStarOptions:
+    """RRT* family. range, goal_bias as RRT; rewire_factor : scales the rewiring radius;
+    stop_at_first_solution : stop at the first solution (True) or keep improving until the time limit."""
+
+    range: float | None = None
+    goal_bias: float | None = None
+    rewire_factor: float | None = None
+    stop_at_first_solution: bool = True
+
+    def __post_init__(self) -> None:
+        _positive("range", self.range)
+        _fraction("goal_bias", self.goal_bias)
+        _positive("rewire_factor", self.rewire_factor)
+
+
+@dataclass(frozen=True)
+class PRMOptions:
+    """PRM. max_nearest_neighbors : roadmap connections tried per new milestone (OMPL default 10)."""
+
+    max_nearest_neighbors: int | None = None
+
+    def __post_init__(self) -> None:
+        _positive("max_nearest_neighbors", self.max_nearest_neighbors, integer=True)
+
+
+@dataclass(frozen=True)
+class PRMStarOptions:
+    """PRM*. stop_at_first_solution : stop at the first solution or keep improving until the time limit."""
+
+    stop_at_first_solution: bool = True
+
+
+@dataclass(frozen=True)
+class BITStarOptions:
+    """BIT*. samples_per_batch (OMPL 100); rewire_factor (1.1); use_k_nearest (True);
+    stop_at_first_solution : stop at the first solution or keep improving until the time limit."""
+
+    samples_per_batch: int | None = None
+    rewire_factor: float | None = None
+    use_k_nearest: bool | None = None
+    stop_at_first_solution: bool = True
+
+    def __post_init__(self) -> None:
+        _positive("samples_per_batch", self.samples_per_batch, integer=True)
+        _positive("rewire_factor", self.rewire_factor)
+
+
+@dataclass(frozen=True)
+class AORRTCOptions:
+    """AORRTC (asymptotically optimal RRT-Connect). range as RRT-Connect; stop_at_first_solution as BIT*."""
+
+    range: float | None = None
+    stop_at_first_solution: bool = True
+
+    def __post_init__(self) -> None:
+        _positive("range", self.range)
+
+
+@dataclass(frozen=True)
+class KPIECEOptions:
+    """KPIECE1. range (joint-space units), goal_bias, border_fraction : share of expansions from border cells."""
+
+    range: float | None = None
+    goal_bias: float | None = None
+    border_fraction: float | None = None
+
+    def __post_init__(self) -> None:
+        _positive("range", self.range)
+        _fraction("goal_bias", self.goal_bias)
+        _fraction("border_fraction", self.border_fraction)
+
+
+@dataclass(frozen=True)
+class BKPIECEOptions:
+    """Bi-directional KPIECE variants. range (joint-space units), border_fraction."""
+
+    range: float | None = None
+    border_fraction: float | None = None
+
+    def __post_init__(self) -> None:
+        _positive("range", self.range)
+        _fraction("border_fraction", self.border_fraction)
+
+
+@dataclass(frozen=True)
+class FMTOptions:
+    """FMT* / BFMT*. num_samples (OMPL 1000); nearest_k : k-nearest instead of radius (True);
+    radius_multiplier (1.1)."""
+
+    num_samples: int | None = None
+    nearest_k: bool | None = None
+    radius_multiplier: float | None = None
+
+    def __post_init__(self) -> None:
+        _positive("num_samples", self.num_samples, integer=True)
+        _positive("radius_multiplier", self.radius_multiplier)
+
+
+#: option field -> OMPL setter
+_SETTERS = {
+    "range": "setRange", "goal_bias": "setGoalBias", "rewire_factor": "setRewireFactor",
+    "max_nearest_neighbors": "setMaxNearestNeighbors", "samples_per_batch": "setSamplesPerBatch",
+    "use_k_nearest": "setUseKNearest", "border_fraction": "setBorderFraction", "num_samples": "setNumSamples",
+    "nearest_k": "setNearestK", "radius_multiplier": "setRadiusMultiplier",
+}
+
+
+@dataclass(frozen=True)
+class OmplPlannerSpec:
+    """A registered OMPL planner: harvestbench name, OMPL class, options, and whether it optimises."""
+
+    name: str
+    ompl_class: str
+    options: type
+    optimizing: bool
+    description: str
+
+
+OMPL_PLANNERS = (
+    OmplPlannerSpec("rrt_connect", "RRTConnect", RRTConnectOptions, False, "RRT-Connect (bidirectional RRT)"),
+    OmplPlannerSpec("rrt", "RRT", RRTOptions, False, "RRT"),
+    OmplPlannerSpec("rrt_star", "RRTstar", RRTStarOptions, True, "RRT* (asymptotically optimal)"),
+    OmplPlannerSpec("informed_rrt_star", "InformedRRTstar", RRTStarOptions, True, "Informed RRT*"),
+    OmplPlannerSpec("sorrt_star", "SORRTstar", RRTStarOptions, True, "Sorted Informed RRT* (SORRT*)"),
+    OmplPlannerSpec("prm", "PRM", PRMOptions, False, "Probabilistic roadmap"),
+    OmplPlannerSpec("prm_star", "PRMstar", PRMStarOptions, True, "PRM* (asymptotically optimal)"),
+    OmplPlannerSpec("bit_star", "BITstar", BITStarOptions, True, "Batch Informed Trees (BIT*)"),
+    OmplPlannerSpec("aorrtc", "AORRTC", AORRTCOptions, True, "Asymptotically optimal RRT-Connect"),
+    OmplPlannerSpec("kpiece", "KPIECE1", KPIECEOptions, False, "KPIECE1 (projection-based exploration)"),
+    OmplPlannerSpec("bkpiece", "BKPIECE1", BKPIECEOptions, False, "Bi-directional KPIECE1"),
+    OmplPlannerSpec("lbkpiece", "LBKPIECE1", BKPIECEOptions, False, "Lazy bi-directional KPIECE1"),
+    OmplPlannerSpec("fmt", "FMT", FMTOptions, False, "Fast Marching Tree (FMT*)"),
+    OmplPlannerSpec("bfmt", "BFMT", FMTOptions, False, "Bi-directional FMT*"),
+)
+
+
+class OmplPlanner(BasePlanner):
+    """One OMPL geometric planner on the shared checker (see `OMPL_PLANNERS`)."""
+
+    def __init__(self, spec: OmplPlannerSpec, robot: Robot, checker: CollisionChecker, options=None):
+        self.spec = spec
+        self.name = spec.name  # type: ignore[misc]
+        self.Options = spec.options  # type: ignore[misc]
+        super().__init__(robot, checker, options)
+        ompl_modules()  # import OMPL (about 20 ms) when the planner is made, not inside its first plan
+
+    def _solve(self, start: np.ndarray, goal: np.ndarray, deadline: float, seed: int) -> SolveOutcome:
+        ob, og, _ = ompl_modules()
+        seeded = seed_process(seed)
+        details = {**process_seed_info(), "seed_took_effect": seeded}
+        if not seeded:
+            self._warn_seed(seed, details["ompl_process_seed"])
+        count_call()
+        problem = OmplProblem(self.checker)
+        ss = og.SimpleSetup(problem.si)
+        ss.setStartAndGoalStates(problem.state(start), problem.state(goal))
+        planner = getattr(og, self.spec.ompl_class)(problem.si)
+        for f in fields(self.options):
+            value = getattr(self.options, f.name)
+            if f.name in _SETTERS and value is not None:
+                getattr(planner, _SETTERS[f.name])(value)
+        stop_first = getattr(self.options, "stop_at_first_solution", True)
+        if self.spec.optimizing:
+            objective = ob.PathLengthOptimizationObjective(problem.si)
+            if stop_first:  # any solution satisfies an infinite cost threshold
+                objective.setCostThreshold(ob.Cost(float("inf")))
+                if hasattr(planner, "setStopOnSolnImprovement"):
+                    planner.setStopOnSolnImprovement(True)
+            ss.setOptimizationObjective(objective)
+        ss.setPlanner(planner)
+        ss.setup()
+        remaining = max(1e-3, deadline - time.perf_counter())
+        timed = ob.timedPlannerTerminationCondition(remaining)
+        ptc = (ob.plannerOrTerminationCondition(timed, ob.exactSolnPlannerTerminationCondition(ss.getProblemDefinition()))
+               if stop_first else timed)
+        status = ss.solve(ptc)
+        details["ompl_status"] = status.asString()
+        details["ompl_settings"] = self._settings(planner)
+        details["stop_at_first_solution"] = stop_first
+        iterations = self._iterations(ss, planner, problem)
+        outcome = self._outcome(ss, status, problem, iterations, details, time.perf_counter() > deadline)
+        ss.clear()
+        planner.clear()  # BIT* keeps its graph (and the space information) alive until cleared
+        forward_ompl_log()
+        return outcome
+
+    def _outcome(self, ss, status, problem: OmplProblem, iterations: int, details: dict,
+                 out_of_time: bool) -> SolveOutcome:
+        exact, approximate = ss.haveExactSolutionPath(), ss.haveSolutionPath() and not ss.haveExactSolutionPath()
+        kind = classify_ompl_outcome(exact, approximate, status.getStatus().name, out_of_time)
+        name = self.spec.ompl_class
+        path = problem.to_array(ss.getSolutionPath()) if (exact or approximate) else None
+        if approximate:
+            details["approximate_gap"] = float(ss.getProblemDefinition().getSolutionDifference()) \
+                if hasattr(ss.getProblemDefinition(), "getSolutionDifference") else None
+            details["approximate_path"], path = path, None  # never handed back as a solution
+        if kind is PlanStatus.SOLVED:
+            how = "first solution" if details["stop_at_first_solution"] or not self.spec.optimizing \
+                else "best solution within the time limit"
+            message = f"{name}: {how} with {len(path)} waypoints"
+        elif kind is PlanStatus.APPROXIMATE:
+            message = f"{name}: only an approximate solution (it does not reach the goal)"
+        elif kind is PlanStatus.TIMEOUT:
+            message = (f"{name}: no path within the time limit ({iterations} vertices"
+                       f"{', only an approximate one' if approximate else ''}); a sampling planner "
+                       "cannot prove that none exists")
+        elif kind is PlanStatus.NO_SOLUTION:
+            message = f"{name}: the problem is infeasible"
+        else:
+            message = f"{name} ended with '{status.asString()}'"
+        return SolveOutcome(kind, path, iterations, message, details)
+
+    @staticmethod
+    def _iterations(ss, planner, problem: OmplProblem) -> int:
+        """The planner's own iteration count where it has one (BIT*), else its graph's vertex count.
+
+        (Planner data of BIT* keeps its space information alive through the binding, so it is not asked.)
+        """
+        if hasattr(planner, "numIterations"):
+            return int(planner.numIterations())
+        ob, _, _ = ompl_modules()
+        data = ob.PlannerData(problem.si)
+        ss.getPlannerData(data)
+        return int(data.numVertices())
+
+    @staticmethod
+    def _settings(planner) -> dict:
+        out = {}
+        for setter in _SETTERS.values():
+            getter = getattr(planner, "get" + setter[3:], None)
+            if getter is not None:
+                try:
+                    out[setter[3:]] = getter()
+                except Exception:  # some getters are bound but not callable from Python
+                    pass
+        return out
+
+    def _warn_seed(self, seed: int, process_seed) -> None:
+        import logging
+
+        logging.getLogger(__name__).warning(
+            "OMPL was already seeded with %s in this process; seed %s cannot take effect. Run each seed in "
+            "a fresh process (the benchmark does) to reproduce it.", process_seed, seed)
+
+
+def classify_ompl_outcome(exact: bool, approximate: bool, status_name: str, out_of_time: bool) -> PlanStatus:
+    """harvestbench's status for an OMPL outcome; an approximate solution is never a success.
+
+    An approximate path at the end of the budget is a timeout (its gap to the goal goes into the
+    details); a planner that stops early with only an approximate path ends in `approximate`.
+    exact / approximate : whether OMPL holds an exact / only an approximate solution path;
+    status_name : the `ompl.base.PlannerStatus` type name (EXACT_SOLUTION, TIMEOUT, INFEASIBLE, ...).
+    """
+    if exact:
+        return PlanStatus.SOLVED
+    if status_name == "TIMEOUT" or out_of_time:
+        return PlanStatus.TIMEOUT  # with or without an approximate path: the budget ran out
+    if approximate or status_name == "APPROXIMATE_SOLUTION":
+        return PlanStatus.APPROXIMATE
+    if status_name == "INFEASIBLE":
+        return PlanStatus.NO_SOLUTION
+    if status_name == "INVALID_START":
+        return PlanStatus.INVALID_START
+    if status_name == "INVALID_GOAL":
+        return PlanStatus.INVALID_GOAL
+    return PlanStatus.ERROR
+
+
+def ompl_factory(spec: OmplPlannerSpec):
+    """A registry factory for one OMPL planner."""
+
+    def factory(robot: Robot, checker: CollisionChecker, options=None) -> OmplPlanner:
+        return OmplPlanner(spec, robot, checker, options)
+
+    factory.__doc__ = f"{spec.description} (OMPL {spec.ompl_class})"
+    return factory

@@ -1,0 +1,234 @@
+"""Time-optimal parametrisation of a checked path under joint velocity and acceleration limits.
+
+The path is a polyline of waypoints that the shared checker validated segment by segment. The
+trajectory must stay on it closely enough to stay collision-free, so:
+
+1. optionally, the path is shortcut (`simplify_path`, which checks at the re-validation resolution);
+2. the polyline is densified (a waypoint every `densify_step` of joint-space length) and a cubic
+   spline through the dense points is parametrised with TOPPRA; dense knots keep the spline within
+   a small fraction of the spacing of the polyline, corners included;
+3. the result is re-checked: limits on a fine time grid, collisions of the sampled motion against
+   the exact geometry at 4x the planning resolution (`revalidation_checker`). A spline that fails is retried with half the spacing (and a stricter
+   limit margin), and as a last resort the polyline itself is followed exactly, stopping at every
+   corner (`method='polyline'`: time-optimal trapezoidal profiles per straight segment);
+4. whatever is returned says what it passed: a trajectory that collides or exceeds its limits is
+   never a success.
+
+Limits: TOPPRA enforces them at its grid points only, so it plans against `LIMIT_MARGIN` of each
+limit and the check accepts up to `LIMIT_TOLERANCE` over the full limit between grid points.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+
+import numpy as np
+
+from ..collision import CollisionChecker
+from .._errors import HarvestBenchError
+from ..planners._base import revalidation_checker
+from ..planners._result import path_length
+from .._robot import Robot
+from ._trajectory import Trajectory, TrajectoryStatus
+
+log = logging.getLogger(__name__)
+
+#: TOPPRA plans against this fraction of each limit.
+LIMIT_MARGIN = 0.95
+#: A trajectory may exceed a limit by this fraction between TOPPRA's grid points.
+LIMIT_TOLERANCE = 0.01
+
+
+class TrajectoryError(HarvestBenchError):
+    """A path that cannot be parametrised at all (wrong shape, not finite) or bad limit scales."""
+
+
+def _clean_path(robot: Robot, path: np.ndarray) -> np.ndarray:
+    path = np.asarray(path, dtype=float)
+    if path.ndim != 2 or path.shape[1] != robot.dof or len(path) == 0:
+        raise TrajectoryError(f"time_parametrize: expected a path of shape (N, {robot.dof}) with N >= 1, "
+                              f"got {path.shape}")
+    if not np.all(np.isfinite(path)):
+        raise TrajectoryError("time_parametrize: the path contains NaN or infinite values")
+    keep = [0] + [i for i in range(1, len(path)) if np.linalg.norm(path[i] - path[i - 1]) > 1e-9]
+    return path[keep]
+
+
+def densify(path: np.ndarray, step: float) -> np.ndarray:
+    """The polyline `path` (N, dof) with extra points so that no two are more than `step` apart."""
+    out = [path[0]]
+    for a, b in zip(path[:-1], path[1:]):
+        n = max(1, int(np.ceil(np.linalg.norm(b - a) / step)))
+        out.extend(a + (k / n) * (b - a) for k in range(1, n + 1))
+    return np.array(out)
+
+
+def _toppra_spline(path: np.ndarray, vmax: np.ndarray, amax: np.ndarray, per_interval: int = 4):
+    import toppra as ta
+    import toppra.algorithm as algo
+    import toppra.constraint as constraint
+
+    s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(path, axis=0), axis=1))])
+    s /= s[-1]
+    geometric = ta.SplineInterpolator(s, path)
+    constraints = [constraint.JointVelocityConstraint(np.stack([-vmax, vmax], axis=1)),
+                   constraint.JointAccelerationConstraint(np.stack([-amax, amax], axis=1))]
+    # grid points on every knot and `per_interval` between: the constraints hold where the spline's
+    # curvature changes
+    grid = np.unique(np.concatenate([np.linspace(a, b, per_interval + 1) for a, b in zip(s[:-1], s[1:])]))
+    instance = algo.TOPPRA(constraints, geometric, gridpoints=grid, parametrizer="ParametrizeConstAccel")
+    parametrized = instance.compute_trajectory(0.0, 0.0)
+    if parametrized is None:
+        return None, 0.0
+
+    def evaluate(ts: np.ndarray):
+        return parametrized(ts), parametrized(ts, 1), parametrized(ts, 2)
+
+    return evaluate, float(parametrized.duration)
+
+
+def _polyline(path: np.ndarray, vmax: np.ndarray, amax: np.ndarray):
+    """Rest-to-rest time-optimal trapezoidal profile along each straight segment."""
+    segments, starts, t = [], [], 0.0
+    for a, b in zip(path[:-1], path[1:]):
+        d = b - a
+        moving = np.abs(d) > 0
+        v = float(np.min(vmax[moving] / np.abs(d[moving])))  # path parameter per second
+        acc = float(np.min(amax[moving] / np.abs(d[moving])))
+        if v * v / acc >= 1.0:  # triangular: the top speed is never reached
+            ta_ = np.sqrt(1.0 / acc)
+            v, cruise = acc * ta_, 0.0
+        else:
+            ta_, cruise = v / acc, 1.0 / v - v / acc
+        segments.append((a, d, v, acc, ta_, cruise))
+        starts.append(t)
+        t += 2 * ta_ + cruise
+    starts.append(t)
+
+    def evaluate(ts: np.ndarray):
+        q = np.empty((len(ts), path.shape[1]))
+        qd, qdd = np.empty_like(q), np.empty_like(q)
+        for k, tk in enumerate(ts):
+            i = min(np.searchsorted(starts, tk, side="right") - 1, len(segments) - 1)
+            a, d, v, acc, ta_, cruise = segments[i]
+            tau = tk - starts[i]
+            if tau < ta_:
+                s, sd, sdd = 0.5 * acc * tau ** 2, acc * tau, acc
+            elif tau < ta_ + cruise:
+                s, sd, sdd = 0.5 * acc * ta_ ** 2 + v * (tau - ta_), v, 0.0
+            else:
+                r = max(0.0, 2 * ta_ + cruise - tau)
+                s, sd, sdd = 1.0 - 0.5 * acc * r ** 2, acc * r, -acc
+            q[k], qd[k], qdd[k] = a + s * d, sd * d, sdd * d
+        return q, qd, qdd
+
+    return evaluate, t
+
+
+def time_parametrize(robot: Robot, path: np.ndarray, checker: CollisionChecker | None = None, *,
+                     velocity_scale: float = 1.0, acceleration_scale: float = 1.0, smooth: bool = False,
+                     smooth_time_s: float = 1.0, seed: int = 0, sample_dt: float = 0.01,
+                     densify_step: float = 0.05, method: str = "auto") -> Trajectory:
+    """Time-optimal trajectory along `path` (N, dof) under the robot's velocity and acceleration limits.
+
+    Parameters
+    ----------
+    robot : limits come from `robot.velocity` and `robot.acceleration`.
+    path : waypoints (N, dof), rad / m; repeated waypoints are dropped; one distinct waypoint gives a
+        zero-duration trajectory at rest.
+    checker : the shared checker: used to shortcut (`smooth`) and to re-check the sampled motion for
+        collisions at 4x its resolution. Without it `collision_free` is None.
+    velocity_scale, acceleration_scale : fractions (0, 1] of the limits (e.g. a slower retreat with fruit).
+    smooth : shortcut the path first (needs `checker`; `smooth_time_s` budget; `seed`).
+    sample_dt : spacing of the returned samples [s]. densify_step : knot spacing of the spline
+        (joint-space length). method : 'auto' (spline, then polyline if needed), 'spline' or 'polyline'.
+    """
+    t0 = time.perf_counter()
+    for name, value in (("velocity_scale", velocity_scale), ("acceleration_scale", acceleration_scale)):
+        if not 0.0 < value <= 1.0:
+            raise TrajectoryError(f"time_parametrize: {name} must be in (0, 1], got {value}")
+    if method not in ("auto", "spline", "polyline"):
+        raise TrajectoryError(f"time_parametrize: method must be auto, spline or polyline, got '{method}'")
+    path = _clean_path(robot, path)
+    vlim = robot.velocity * velocity_scale
+    alim = robot.acceleration * acceleration_scale
+    details: dict = {"raw_path_length": path_length(path)}
+    if smooth and checker is not None and len(path) >= 3:
+        from ..planners._simplify import simplify_path
+
+        simplified = simplify_path(checker, path, time_limit_s=smooth_time_s, seed=seed)
+        details.update(smoothing_time_s=simplified.time_s, smoothing_accepted=simplified.revalidated)
+        path = _clean_path(robot, simplified.path)
+    details["path_length"] = path_length(path)
+    fine = revalidation_checker(checker) if checker else None
+
+    if len(path) == 1:
+        q = path[:1]
+        free = None if fine is None else fine.is_valid(q[0])
+        return _finish(q, vlim, alim, np.zeros(1), q, np.zeros_like(q), np.zeros_like(q), None, free, "rest",
+                       "a single configuration: at rest, zero duration", t0, details)
+
+    attempts = []
+    if method in ("auto", "spline"):
+        attempts += [("toppra_spline", densify_step, LIMIT_MARGIN), ("toppra_spline", densify_step / 2, 0.85),
+                     ("toppra_spline", densify_step / 4, 0.75)]
+    if method in ("auto", "polyline"):
+        attempts.append(("polyline", None, 1.0))
+    last = None
+    for kind, step, margin in attempts:
+        if kind == "toppra_spline":
+            knots = densify(path, step)
+            evaluate, duration = _toppra_spline(knots, vlim * margin, alim * margin)
+            if evaluate is None:
+                last = ("failed", kind, "TOPPRA found no feasible parametrisation")
+                continue
+        else:
+            evaluate, duration = _polyline(path, vlim, alim)
+        times = _time_grid(duration, sample_dt)
+        q, qd, qdd = evaluate(times)
+        q[0], q[-1] = path[0], path[-1]
+        check_t = _time_grid(duration, min(sample_dt, duration / 2000.0) if duration > 0 else sample_dt)
+        _, cqd, cqdd = evaluate(check_t)
+        v_frac = float(np.max(np.abs(cqd) / vlim))
+        a_frac = float(np.max(np.abs(cqdd) / alim))
+        free = None if fine is None else fine.is_path_valid(q)
+        details.setdefault("attempts", []).append(
+            {"method": kind, "knot_step": step, "limit_margin": margin, "duration_s": duration,
+             "velocity_fraction": v_frac, "acceleration_fraction": a_frac, "collision_free": free})
+        within = v_frac <= 1.0 + LIMIT_TOLERANCE and a_frac <= 1.0 + LIMIT_TOLERANCE
+        if within and free is not False:
+            return _finish(path, vlim, alim, times, q, qd, qdd, evaluate, free, kind,
+                           f"{kind}: {duration:.3f} s", t0, details, v_frac, a_frac)
+        last = (kind, times, q, qd, qdd, evaluate, free, v_frac, a_frac)
+    if last is None or last[0] == "failed":
+        message = last[2] if last else "no method was tried"
+        q = path[:1]
+        return _finish(path, vlim, alim, np.zeros(1), q, np.zeros_like(q), np.zeros_like(q), None, None,
+                       "none", message, t0, details, status=TrajectoryStatus.FAILED)
+    kind, times, q, qd, qdd, evaluate, free, v_frac, a_frac = last
+    return _finish(path, vlim, alim, times, q, qd, qdd, evaluate, free, kind,
+                   f"{kind}: every attempt failed its checks", t0, details, v_frac, a_frac)
+
+
+def _time_grid(duration: float, dt: float) -> np.ndarray:
+    n = max(2, int(np.ceil(duration / dt)) + 1)
+    return np.linspace(0.0, duration, n)
+
+
+def _finish(path, vlim, alim, times, q, qd, qdd, evaluate, free, method, message, t0, details,
+            v_frac: float = 0.0, a_frac: float = 0.0, status: TrajectoryStatus | None = None) -> Trajectory:
+    if status is None:
+        if free is False:
+            status = TrajectoryStatus.COLLISION
+        elif v_frac > 1.0 + LIMIT_TOLERANCE or a_frac > 1.0 + LIMIT_TOLERANCE:
+            status = TrajectoryStatus.LIMITS_EXCEEDED
+        else:
+            status = TrajectoryStatus.OK
+    trajectory = Trajectory(times=times, positions=q, velocities=qd, accelerations=qdd, path=path,
+                            velocity_limit=vlim, acceleration_limit=alim, max_velocity_fraction=v_frac,
+                            max_acceleration_fraction=a_frac, collision_free=free, status=status, method=method,
+                            message=message, compute_time_s=time.perf_counter() - t0, details=details,
+                            _evaluate=evaluate)
+    log.debug("%s", trajectory)
+    return trajectory
