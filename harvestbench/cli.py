@@ -203,12 +203,17 @@ def cmd_bench(args: argparse.Namespace) -> int:
     from .benchmark._run import default_out_dir
     from .benchmark._spec import DEFAULT_SUITE
 
+    if args.import_:
+        from .benchmark._spec import import_plugins
+
+        import_plugins(args.import_)
     if args.spec:
         spec = load_spec(args.spec)
         data = spec.to_dict()
         data["planners"] = [{k: v for k, v in p.items() if v is not None} for p in data["planners"]]
         data["scenarios"] = [s for s in spec.scenarios if not s.startswith("row:")]
         data["families"] = [{k: v for k, v in f.items() if k != "members"} for f in spec.families]
+        data["imports"] = list(spec.imports)
     elif args.scenario or args.planner or args.option:
         data = dict(DEFAULT_SUITE, name="bench")
     else:
@@ -405,6 +410,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("spec", nargs="?", help="benchmark spec (YAML); flags below override it")
     p.add_argument("--scenario", action="append", help="scenario(s), comma-separated or repeated")
     p.add_argument("--planner", action="append", help="planner(s), comma-separated or repeated")
+    p.add_argument("--import", dest="import_", action="append", default=[], metavar="MODULE_OR_FILE",
+                   help="import a module or .py file that registers your own planners (repeatable)")
     p.add_argument("--option", action="append", default=[], metavar="KEY=VALUE",
                    help="planner option, applied to the planners that have it")
     p.add_argument("--runs", type=int, help="seeds per scenario x planner")

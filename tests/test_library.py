@@ -109,3 +109,51 @@ def test_every_documented_example_runs_as_written(example):
     done = subprocess.run([sys.executable, str(example)], capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr[-2000:]
     assert done.stdout.strip()
+
+
+PLUGIN = """\
+from dataclasses import dataclass
+import numpy as np
+import harvestbench as hb
+
+
+@dataclass(frozen=True)
+class Options:
+    pass
+
+
+class Line(hb.BasePlanner):
+    name = "plugin_line"
+    Options = Options
+
+    def _solve(self, start, goal, deadline, seed):
+        ok = self.checker.is_motion_valid(start, goal)
+        return hb.SolveOutcome(hb.PlanStatus.SOLVED if ok else hb.PlanStatus.NO_SOLUTION,
+                               np.array([start, goal]) if ok else None, 1, "line")
+
+
+hb.register_planner("plugin_line", Line, replace=True)
+"""
+
+
+def test_a_plugin_file_brings_its_planner_into_harvestbench_bench(tmp_path, capsys):
+    from harvestbench.cli import main
+    from harvestbench.benchmark import RunStore
+
+    (tmp_path / "plugin.py").write_text(PLUGIN)
+    try:
+        code = main(["bench", "--import", str(tmp_path / "plugin.py"), "--scenario", "paper_2dof",
+                     "--planner", "plugin_line,rrt_connect", "--runs", "1", "--no-trajectory", "--no-report",
+                     "--out", str(tmp_path / "run")])
+        assert code == 0
+        labels = {r["planner_label"] for r in RunStore(tmp_path / "run").rows()}
+        assert labels == {"plugin_line", "rrt_connect"}
+        spec = tmp_path / "spec.yaml"
+        spec.write_text("imports: [plugin.py]\nscenarios: [paper_2dof]\nplanners: [plugin_line]\nruns: 1\n"
+                        "trajectory: false\n")
+        from harvestbench.benchmark import load_spec
+
+        assert load_spec(spec).imports == (str(tmp_path / "plugin.py"),)
+        assert main(["bench", str(tmp_path / "nope.yaml")]) == 2
+    finally:
+        hb.unregister_planner("plugin_line")

@@ -4,7 +4,8 @@ A spec (YAML) has: name, scenarios (files or shipped names, relative to the spec
 (generated scenarios, e.g. `{type: greenhouse_row, seed: 0, length_m: 1.6, legs: [approach, retreat]}`),
 planners (names, or `{planner, label, options, smooth}` so one planner can appear twice), runs (seeds per
 scenario x planner), seed (the first), time_limit_s, simplify_s, trajectory, smooth, workers,
-backend ('fcl' or 'fast': the checker every trial uses).
+backend ('fcl' or 'fast': the checker every trial uses), imports (modules or .py files that register
+your own planners, imported before anything is checked).
 Everything is checked before any trial runs; an unknown key is an error that names it.
 """
 
@@ -55,6 +56,7 @@ class BenchSpec:
     workers: int = 1
     families: tuple[dict[str, Any], ...] = ()
     backend: str = "fcl"
+    imports: tuple[str, ...] = ()
 
     def trials(self) -> list[TrialSpec]:
         """Every trial, scenario-major, in a fixed order."""
@@ -146,9 +148,35 @@ def _families(items: list[Any], where: Fields) -> tuple[list[str], tuple[dict, .
     return refs, tuple(described)
 
 
+def import_plugins(names: list[str], base: Path | None = None, source: str = "<flags>") -> None:
+    """Import modules (dotted names) or Python files (paths, relative to `base`) that register planners."""
+    import importlib
+    import importlib.util
+
+    for i, name in enumerate(names):
+        path = (base / name) if base is not None and (base / name).is_file() else Path(name)
+        try:
+            if name.endswith(".py"):
+                if not path.is_file():
+                    raise FileNotFoundError(f"no file {path}")
+                module_spec = importlib.util.spec_from_file_location(f"harvestbench_plugin_{path.stem}", path)
+                module = importlib.util.module_from_spec(module_spec)
+                module_spec.loader.exec_module(module)
+            else:
+                importlib.import_module(name)
+        except Exception as exc:
+            raise BenchSpecError(f"{source}: field 'imports[{i}]': cannot import '{name}' ({type(exc).__name__}: {exc})") \
+                from None
+
+
 def spec_from_mapping(data: dict[str, Any], source: str = "<flags>", base: Path | None = None) -> BenchSpec:
-    """Validate a spec given as a mapping (from YAML or flags)."""
+    """Validate a spec given as a mapping (from YAML or flags).
+
+    `imports` (modules or .py files) are imported first, so that the planners they register can be named.
+    """
     f = Fields(data, source, "", BenchSpecError)
+    imports = f.items("imports", default=[])
+    import_plugins([str(i) for i in imports], base, source)
     name = f.string("name", default="bench")
     scenarios = _scenarios(f.items("scenarios", default=[]), base, f)
     family_refs, families = _families(f.items("families", default=[]), f)
@@ -171,7 +199,8 @@ def spec_from_mapping(data: dict[str, Any], source: str = "<flags>", base: Path 
         raise BenchSpecError(f"{source}: fields 'scenarios' / 'families': expected at least one scenario")
     return BenchSpec(name=name, scenarios=tuple(scenarios + family_refs), planners=planners, runs=runs, seed=seed,
                      time_limit_s=time_limit, simplify_s=simplify, trajectory=trajectory, smooth=smooth,
-                     workers=workers, families=families, backend=backend)
+                     workers=workers, families=families, backend=backend,
+                     imports=tuple(str((base / i) if base is not None and (base / i).is_file() else i) for i in imports))
 
 
 def load_spec(path: str | Path) -> BenchSpec:
