@@ -40,11 +40,11 @@ def configuration_map(scenario: Scenario, resolution_deg: float = 5.0) -> tuple[
     robot = scenario.robot
     if robot.dof != 2:
         raise ValueError(f"configuration_map needs a 2-DOF robot, '{robot.name}' has {robot.dof}")
-    planner = make_planner("astar", robot, scenario.checker(), resolution_deg=resolution_deg)
-    grid = planner.grid
+    checker = scenario.checker()
+    grid = make_planner("astar", robot, checker, resolution_deg=resolution_deg).grid
     axes = tuple(np.degrees(grid.lower[j] + np.arange(grid.shape[j]) * grid.step[j]) for j in range(2))
     Q = np.array([[a, b] for a in np.radians(axes[0]) for b in np.radians(axes[1])])
-    occupied = ~scenario.checker().is_valid_batch(Q)
+    occupied = ~checker.is_valid_batch(Q)
     return occupied.reshape(grid.shape), axes
 
 

@@ -327,9 +327,8 @@ def load_robot(name_or_path: str | Path, base_pose: np.ndarray | None = None) ->
     """
     config_path, urdf_path = _locate_config(name_or_path)
     if config_path is None:
-        return _build(urdf_path, None, {}, name=urdf_path.stem, base_pose=base_pose, source=str(urdf_path))
-    data = load_yaml_mapping(config_path, RobotModelError)
-    f = Fields(data, config_path, "", RobotModelError)
+        return _build(urdf_path, None, {}, set(), name=urdf_path.stem, base_pose=base_pose, source=str(urdf_path))
+    f = Fields(load_yaml_mapping(config_path, RobotModelError), config_path, "", RobotModelError)
     folder = config_path.parent
     name = f.string("name", default=folder.name)
     urdf = _resolve_file(f.string("urdf"), folder, config_path, "urdf")
@@ -346,22 +345,12 @@ def load_robot(name_or_path: str | Path, base_pose: np.ndarray | None = None) ->
         for key in lf.keys():
             locked[key] = lf.number(key)
         lf.finish()
-    options = dict(
-        description=f.string("description", default=""),
-        tcp_frame=f.string("tcp_frame", default=None),
-        home=f.raw("home", default=None),
-        acceleration_fields=f,
-        assumptions={str(k): str(v) for k, v in (f.raw("assumptions", default={}) or {}).items()},
-    )
-    robot = _build(urdf, config_path, locked, name=name, base_pose=base_pose, source=str(config_path),
-                   allowed=allowed, **options)
-    return robot
+    return _build(urdf, f, locked, allowed, name=name, base_pose=base_pose, source=str(config_path))
 
 
-def _build(urdf: Path, config_path: Path | None, locked: dict[str, float], *, name: str,
-           base_pose: np.ndarray | None, source: str, allowed: set[frozenset[str]] | None = None,
-           description: str = "", tcp_frame: str | None = None, home: Any = None,
-           acceleration_fields: Fields | None = None, assumptions: dict[str, str] | None = None) -> Robot:
+def _build(urdf: Path, config: Fields | None, locked: dict[str, float], allowed: set[frozenset[str]], *,
+           name: str, base_pose: np.ndarray | None, source: str) -> Robot:
+    """Build the model from `urdf`, then read the config fields that need it (and reject the rest)."""
     try:
         model = pin.buildModelFromUrdf(str(urdf))
         geom_model = pin.buildGeomFromUrdf(model, str(urdf), pin.GeometryType.COLLISION)
@@ -378,22 +367,20 @@ def _build(urdf: Path, config_path: Path | None, locked: dict[str, float], *, na
             ids.append(jid)
         model, geom_model = pin.buildReducedModel(model, geom_model, ids, q_ref)
     joint_names = tuple(model.names[j] for j in range(1, model.njoints))
-    assumptions = dict(assumptions or {})
-    velocity = np.array(model.velocityLimit, dtype=float)
-    if acceleration_fields is not None and acceleration_fields.has("acceleration"):
-        acceleration = _per_joint(acceleration_fields, "acceleration", joint_names, None)
+    f = config if config is not None else Fields({}, source, "", RobotModelError)
+    description = f.string("description", default="")
+    tcp_frame = f.string("tcp_frame", default=model.frames[len(model.frames) - 1].name)
+    assumptions = {str(k): str(v) for k, v in (f.raw("assumptions", default={}) or {}).items()}
+    if f.has("acceleration"):
+        acceleration = _per_joint(f, "acceleration", joint_names, None)
     else:
-        acceleration = 2.0 * velocity
+        acceleration = 2.0 * np.array(model.velocityLimit, dtype=float)
         assumptions.setdefault("acceleration", "not given: twice the velocity limit per second")
-    if home is None:
-        home_q = (np.array(model.lowerPositionLimit) + np.array(model.upperPositionLimit)) / 2.0
+    if f.has("home"):
+        home_q = f.vector("home", length=model.nq)
     else:
-        probe = Fields({"home": home}, source, "", RobotModelError)
-        home_q = probe.vector("home", length=model.nq)
-    if acceleration_fields is not None:
-        acceleration_fields.finish()
-    if tcp_frame is None:
-        tcp_frame = model.frames[len(model.frames) - 1].name
+        home_q = (np.array(model.lowerPositionLimit) + np.array(model.upperPositionLimit)) / 2.0
+    f.finish()
     return Robot(name=name, model=model, geom_model=geom_model, tcp_frame=tcp_frame, home=home_q,
-                 acceleration=acceleration, allowed_links=allowed or set(), base_pose=base_pose,
+                 acceleration=acceleration, allowed_links=allowed, base_pose=base_pose,
                  source=source, description=description, assumptions=assumptions)

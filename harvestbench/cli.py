@@ -19,7 +19,7 @@ log = logging.getLogger("harvestbench.cli")
 
 def _parse_configs(scenario, spec: str) -> tuple[list[np.ndarray], list[str]]:
     configs, labels = [], []
-    for item in spec.split(";") if ";" in spec else spec.split(","):
+    for item in spec.split(","):
         item = item.strip()
         if not item:
             continue

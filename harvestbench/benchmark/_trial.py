@@ -16,17 +16,6 @@ from ..planners import PlanStatus, make_planner, simplify_path
 from ._families import reference_name, resolve_scenario
 from ..trajectory import time_parametrize
 
-#: Columns every row has, in order (a row may carry more).
-ROW_COLUMNS = (
-    "trial_id", "scenario", "planner_label", "planner", "options", "seed", "time_limit_s", "status", "success",
-    "planning_time_s", "states_checked", "iterations", "check_time_s", "path_waypoints", "path_length_raw",
-    "path_length_simplified", "simplify_time_s", "simplify_states_checked", "revalidated",
-    "simplified_revalidated", "trajectory_status", "trajectory_method", "trajectory_duration_s",
-    "trajectory_compute_time_s", "max_velocity_fraction", "max_acceleration_fraction", "trajectory_collision_free",
-    "cycle_time_s", "backend", "message", "wall_time_s", "path",
-)
-
-
 @dataclass(frozen=True)
 class TrialSpec:
     """What one trial runs.
@@ -118,3 +107,7 @@ def run_trial(spec: TrialSpec) -> dict[str, Any]:
     row["wall_time_s"] = time.perf_counter() - t0
     row["host"] = platform.node()
     return row
+
+
+#: Columns every row has, in order (a row may carry more: host, executor, traceback).
+ROW_COLUMNS = tuple(base_row(TrialSpec(scenario="x.yaml", planner="astar", seed=0, time_limit_s=1.0)))

@@ -227,17 +227,25 @@ class CollisionChecker:
         ts = np.arange(1, n, dtype=float)[:, None] / n
         return np.asarray(q1, dtype=float) + ts * (np.asarray(q2, dtype=float) - np.asarray(q1, dtype=float))
 
+    def variant(self, *, resolution: MotionResolution | None = None, padding_m: float | None = None,
+                backend: str | None = None) -> "CollisionChecker":
+        """A new checker for the same robot, scene and attached object, changing only what is given."""
+        return CollisionChecker(self.robot, self.scene, self.attached,
+                                self.resolution if resolution is None else resolution,
+                                self.backend if backend is None else backend,
+                                self.padding_m if padding_m is None else padding_m)
+
     def with_backend(self, backend: str) -> "CollisionChecker":
         """A new checker like this one on another backend."""
-        return CollisionChecker(self.robot, self.scene, self.attached, self.resolution, backend, self.padding_m)
+        return self.variant(backend=backend)
 
     def with_resolution(self, resolution: MotionResolution) -> "CollisionChecker":
-        """A new checker for the same robot, scene, attached object and padding at another motion resolution."""
-        return CollisionChecker(self.robot, self.scene, self.attached, resolution, self.backend, self.padding_m)
+        """A new checker like this one at another motion resolution."""
+        return self.variant(resolution=resolution)
 
     def with_padding(self, padding_m: float) -> "CollisionChecker":
         """A new checker like this one whose obstacles are grown by `padding_m` metres."""
-        return CollisionChecker(self.robot, self.scene, self.attached, self.resolution, self.backend, padding_m)
+        return self.variant(padding_m=padding_m)
 
     def is_path_valid(self, path: np.ndarray, resolution: MotionResolution | None = None) -> bool:
         """True when the first waypoint and every segment of `path` (N, dof) are valid.

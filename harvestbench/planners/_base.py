@@ -27,7 +27,7 @@ REVALIDATION_FACTOR = 4.0
 def revalidation_checker(checker: CollisionChecker) -> CollisionChecker:
     """The checker that re-validates paths: exact geometry (no padding) at `REVALIDATION_FACTOR` x
     the planning resolution."""
-    return checker.with_resolution(checker.resolution.finer(REVALIDATION_FACTOR)).with_padding(0.0)
+    return checker.variant(resolution=checker.resolution.finer(REVALIDATION_FACTOR), padding_m=0.0)
 
 
 @runtime_checkable

@@ -63,8 +63,8 @@ def simplify_path(checker: CollisionChecker, path: np.ndarray, time_limit_s: flo
         return SimplifiedPath(path.copy(), raw, raw, time.perf_counter() - t0, 0, True)
     _, og, _ = ompl_modules()
     seed_process(seed)
-    shortcut_checker = checker.with_resolution(checker.resolution.finer(SHORTCUT_FACTOR)).with_padding(
-        checker.padding_m + SHORTCUT_CLEARANCE_M)
+    shortcut_checker = checker.variant(resolution=checker.resolution.finer(SHORTCUT_FACTOR),
+                                       padding_m=checker.padding_m + SHORTCUT_CLEARANCE_M)
     problem = OmplProblem(shortcut_checker)
     ompl_path = problem.to_ompl_path(path)
     simplifier = og.PathSimplifier(problem.si)
