@@ -11,6 +11,7 @@ subpackages.
 import logging
 
 from .collision import CollisionChecker, Contact, MotionResolution
+from ._context import ContextError, PathCheck, PlanningContext
 from ._errors import HarvestBenchError, RobotModelError, ScenarioError
 from ._geometry import Box, Capsule, Cylinder, Sphere, pose
 from .planners import (BasePlanner, Planner, PlannerOptionError, PlanResult, PlanStatus, SimplifiedPath,
@@ -26,9 +27,9 @@ logging.getLogger(__name__).addHandler(logging.NullHandler())
 __version__ = "0.1.0"
 
 __all__ = [
-    "AttachedObject", "BasePlanner", "Box", "Capsule", "CollisionChecker", "Contact", "Cylinder",
-    "HarvestBenchError", "LinkGeometry", "MotionResolution", "OBSTACLE_KINDS", "Obstacle", "PlanResult",
-    "PlanStatus", "Planner", "PlannerOptionError", "Robot", "RobotModelError", "Scenario", "ScenarioError", "Scene",
+    "AttachedObject", "BasePlanner", "Box", "Capsule", "CollisionChecker", "Contact", "ContextError", "Cylinder",
+    "HarvestBenchError", "LinkGeometry", "MotionResolution", "OBSTACLE_KINDS", "Obstacle", "PathCheck", "PlanResult",
+    "PlanStatus", "PlanningContext", "Planner", "PlannerOptionError", "Robot", "RobotModelError", "Scenario", "ScenarioError", "Scene",
     "SimplifiedPath", "SolveOutcome", "Sphere", "Trajectory", "TrajectoryError", "TrajectoryStatus",
     "available_planners", "load_robot", "load_scenario", "make_planner", "pose", "register_planner",
     "simplify_path", "time_parametrize", "unregister_planner", "__version__",

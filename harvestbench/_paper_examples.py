@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from .planners import PlanResult, make_planner
-from ._render import save_figure
+from ._render import new_figure, save_figure
 from ._scenario import Scenario, load_scenario
 
 log = logging.getLogger(__name__)
@@ -40,8 +40,9 @@ def configuration_map(scenario: Scenario, resolution_deg: float = 5.0) -> tuple[
     robot = scenario.robot
     if robot.dof != 2:
         raise ValueError(f"configuration_map needs a 2-DOF robot, '{robot.name}' has {robot.dof}")
-    checker = scenario.checker()
-    grid = make_planner("astar", robot, checker, resolution_deg=resolution_deg).grid
+    context = scenario.context()
+    checker = context.planning
+    grid = make_planner("astar", context, resolution_deg=resolution_deg).grid
     axes = tuple(np.degrees(grid.lower[j] + np.arange(grid.shape[j]) * grid.step[j]) for j in range(2))
     Q = np.array([[a, b] for a in np.radians(axes[0]) for b in np.radians(axes[1])])
     occupied = ~checker.is_valid_batch(Q)
@@ -51,14 +52,10 @@ def configuration_map(scenario: Scenario, resolution_deg: float = 5.0) -> tuple[
 def figure7(out_dir: str | Path, scenario: str | Path = "paper_2dof", resolution_deg: float = 5.0,
             time_limit_s: float = 60.0) -> Figure7:
     """Run forward and backward A* on the 2-DOF scenario and write the Fig. 7 panels as PNGs to `out_dir`."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
     s = load_scenario(scenario)
     results = {}
     for direction in ("forward", "backward"):
-        planner = make_planner("astar", s.robot, s.checker(), resolution_deg=resolution_deg, direction=direction)
+        planner = make_planner("astar", s.context(), resolution_deg=resolution_deg, direction=direction)
         results[direction] = planner.plan(s.start, s.goal, time_limit_s=time_limit_s)
     occupied, axes = configuration_map(s, resolution_deg)
     out = Path(out_dir)
@@ -97,9 +94,11 @@ def figure7(out_dir: str | Path, scenario: str | Path = "paper_2dof", resolution
                                      lambda ax: nodes(ax, results["backward"], "#9467bd")),
     }
     files = []
-    combined, grid_axes = plt.subplots(1, 4, figsize=(22, 5.5))
+    combined = new_figure(figsize=(22, 5.5))
+    grid_axes = combined.subplots(1, 4)
     for ax_c, (name, (title, draw)) in zip(grid_axes, panels.items()):
-        fig, ax = plt.subplots(figsize=(6, 5.5))
+        fig = new_figure(figsize=(6, 5.5))
+        ax = fig.subplots()
         for a in (ax, ax_c):
             cspace(a, title)
             draw(a)
@@ -113,14 +112,14 @@ def figure7(out_dir: str | Path, scenario: str | Path = "paper_2dof", resolution
 
 def _snapshots(s: Scenario, result: PlanResult, path: Path, count: int = 6) -> Path:
     """(e) six top-view snapshots of the arm along the path."""
-    import matplotlib.pyplot as plt
     from matplotlib.patches import Polygon
     from scipy.spatial import ConvexHull
 
     from ._render import KIND_COLOURS, ROBOT_COLOUR, shape_mesh
 
     picks = np.linspace(0, len(result.path) - 1, count).round().astype(int)
-    fig, axes = plt.subplots(1, count, figsize=(3.2 * count, 3.6))
+    fig = new_figure(figsize=(3.2 * count, 3.6))
+    axes = fig.subplots(1, count)
     for k, (ax, i) in enumerate(zip(axes, picks)):
         for o in s.scene:
             v, _ = shape_mesh(o.shape, o.pose)
@@ -142,6 +141,6 @@ def _snapshots(s: Scenario, result: PlanResult, path: Path, count: int = 6) -> P
 def example2(time_limit_s: float = 10.0, resolution_deg: float = 5.0, direction: str = "forward") -> PlanResult:
     """Grid A* on the paper's 6-DOF example (`paper_6dof.yaml`) within a time budget."""
     s = load_scenario("paper_6dof")
-    planner = make_planner("astar", s.robot, s.checker(), resolution_deg=resolution_deg, direction=direction,
+    planner = make_planner("astar", s.context(), resolution_deg=resolution_deg, direction=direction,
                            record_nodes=False)
     return planner.plan(s.start, s.goal, time_limit_s=time_limit_s)

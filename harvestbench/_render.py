@@ -27,15 +27,19 @@ ROBOT_COLOUR = "#e0662b"
 ATTACHED_COLOUR = "#f2d43a"
 
 
-def save_figure(fig, out: str | Path, dpi: int = 90) -> Path:
-    """Lay out `fig`, write it as a PNG to `out` (creating folders), close it and return the path."""
-    import matplotlib.pyplot as plt
+def new_figure(**kwargs):
+    """A `matplotlib.figure.Figure` that belongs to no pyplot state (the library never picks a backend)."""
+    from matplotlib.figure import Figure
 
+    return Figure(**kwargs)
+
+
+def save_figure(fig, out: str | Path, dpi: int = 90) -> Path:
+    """Lay out `fig`, write it as a PNG to `out` (creating folders) and return the path."""
     fig.tight_layout()
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(out, dpi=dpi)
-    plt.close(fig)
     log.debug("wrote %s", out)
     return out
 
@@ -116,15 +120,11 @@ def draw_snapshots(robot: Robot, scene: Scene, configurations: Sequence[np.ndarr
 
     attached : per configuration, the object held by the tool (or None).
     """
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
     attached = list(attached) if attached is not None else [None] * len(configurations)
     parts = [_robot_parts(robot, np.asarray(q, dtype=float), a) for q, a in zip(configurations, attached)]
     lo, hi = _view_box(parts)
     n = len(configurations)
-    fig = plt.figure(figsize=(4.2 * n, 4.6))
+    fig = new_figure(figsize=(4.2 * n, 4.6))
     for k, (robot_parts, label) in enumerate(zip(parts, labels)):
         ax = fig.add_subplot(1, n, k + 1, projection="3d")
         for o in scene:
@@ -146,14 +146,11 @@ def draw_scene(robot: Robot, scene: Scene, configurations: Sequence[np.ndarray],
     labels : one name per configuration, shown in the legend.
     Returns the path written.
     """
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
     from matplotlib.patches import Patch
 
     robot_parts = [_robot_parts(robot, np.asarray(q, dtype=float), attached) for q in configurations]
     lo, hi = _view_box(robot_parts)
-    fig = plt.figure(figsize=(13, 6))
+    fig = new_figure(figsize=(13, 6))
     top = fig.add_subplot(1, 2, 1)
     persp = fig.add_subplot(1, 2, 2, projection="3d")
     for o in scene:

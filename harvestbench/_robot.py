@@ -23,6 +23,8 @@ from ._resources import resolve_package_url, robots_dir
 log = logging.getLogger(__name__)
 
 JOINT_TYPES = ("revolute", "prismatic")
+#: A joint value this far [rad | m] outside its limit still counts as within it (rounding).
+JOINT_LIMIT_TOLERANCE = 1e-9
 
 
 @dataclass(frozen=True)
@@ -71,7 +73,7 @@ class Robot:
         self.velocity = np.array(model.velocityLimit, dtype=float)
         self.acceleration = np.asarray(acceleration, dtype=float)
         self.home = np.asarray(home, dtype=float)
-        self._lower_tol, self._upper_tol = self.lower - 1e-9, self.upper + 1e-9
+        self._lower_tol, self._upper_tol = self.lower - JOINT_LIMIT_TOLERANCE, self.upper + JOINT_LIMIT_TOLERANCE
         self.base_pose = np.eye(4) if base_pose is None else np.array(base_pose, dtype=float)
         self._base_is_identity = bool(np.array_equal(self.base_pose, np.eye(4)))
         if not model.existFrame(tcp_frame):
@@ -122,10 +124,10 @@ class Robot:
         return np.array(pairs, dtype=int).reshape(-1, 2)
 
     # ----------------------------------------------------------------- kinematics
-    def within_limits(self, q: np.ndarray, tol: float = 1e-9) -> bool:
+    def within_limits(self, q: np.ndarray, tol: float = JOINT_LIMIT_TOLERANCE) -> bool:
         """True when every joint of `q` (dof,) lies inside its position limits (with `tol`)."""
         q = np.asarray(q, dtype=float)
-        if tol == 1e-9:
+        if tol == JOINT_LIMIT_TOLERANCE:
             return bool((q >= self._lower_tol).all() and (q <= self._upper_tol).all())
         return bool((q >= self.lower - tol).all() and (q <= self.upper + tol).all())
 

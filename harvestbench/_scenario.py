@@ -12,12 +12,13 @@ from typing import Any
 
 import numpy as np
 
+from ._context import PlanningContext
 from ._fields import Fields, load_yaml_mapping
-from .collision import CollisionChecker, MotionResolution
+from .collision import DEFAULT_BACKEND, CollisionChecker, MotionResolution
 from ._errors import RobotModelError, ScenarioError
 from ._geometry import SHAPE_NAMES, Box, Capsule, Cylinder, Shape, Sphere, pose
 from ._resources import scenarios_dir
-from ._robot import Robot, load_robot
+from ._robot import JOINT_LIMIT_TOLERANCE, Robot, load_robot
 from ._scene import OBSTACLE_KINDS, AttachedObject, Obstacle, Scene
 
 
@@ -48,11 +49,17 @@ class Scenario:
     speed_scale: float = 1.0
     padding_m: float = 0.0
 
-    def checker(self, with_attached: bool = True, backend: str = "fcl") -> CollisionChecker:
-        """A fresh shared collision checker for this scenario (carrying `attached` unless told not to),
-        with its obstacles grown by `padding_m`, on `backend` ('fcl' or 'fast')."""
-        return CollisionChecker(self.robot, self.scene, self.attached if with_attached else None,
-                                resolution=self.resolution, padding_m=self.padding_m, backend=backend)
+    def context(self, backend: str = DEFAULT_BACKEND, *, with_attached: bool = True) -> PlanningContext:
+        """A new `PlanningContext` of this problem: its robot, scene, carried object (unless told not
+        to), resolution, padding and speed scale, on `backend` ('fcl' or 'fast')."""
+        return PlanningContext(self.robot, self.scene, self.attached if with_attached else None,
+                               resolution=self.resolution, padding_m=self.padding_m, backend=backend,
+                               speed_scale=self.speed_scale)
+
+    def checker(self, with_attached: bool = True, backend: str = DEFAULT_BACKEND) -> CollisionChecker:
+        """A fresh planning checker of this scenario: `context(backend, with_attached).planning` (obstacles
+        grown by `padding_m`, motions at `resolution`)."""
+        return self.context(backend, with_attached=with_attached).planning
 
     def configuration(self, name: str) -> np.ndarray:
         """A named configuration: 'start', 'goal', 'home' or one listed under `configurations`."""
@@ -179,7 +186,7 @@ def _configuration(f: Fields, key: str, robot: Robot, units: str, named: dict[st
         revolute = np.array([t == "revolute" for t in robot.joint_types])
         q = np.where(revolute, np.radians(q), q)
     for i, joint in enumerate(robot.joint_names):
-        if not (robot.lower[i] - 1e-9 <= q[i] <= robot.upper[i] + 1e-9):
+        if not (robot.lower[i] - JOINT_LIMIT_TOLERANCE <= q[i] <= robot.upper[i] + JOINT_LIMIT_TOLERANCE):
             unit = "m" if robot.joint_types[i] == "prismatic" else "rad"
             f.fail(f"{field_name}[{i}]", f"joint '{joint}' = {q[i]:.4f} {unit} is outside its limits "
                                          f"[{robot.lower[i]:.4f}, {robot.upper[i]:.4f}] {unit}")

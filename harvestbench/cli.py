@@ -140,8 +140,8 @@ def cmd_plan(args: argparse.Namespace) -> int:
     from ._scenario import load_scenario
 
     scenario = load_scenario(args.scenario)
-    checker = scenario.checker()
-    planner = make_planner(args.planner, scenario.robot, checker, **_parse_options(args.option))
+    context = scenario.context()
+    planner = make_planner(args.planner, context, **_parse_options(args.option))
     print(f"{args.planner} on {scenario.name} ({scenario.robot.dof} DOF), time limit {args.time_limit} s, "
           f"seed {args.seed}")
     result = planner.plan(scenario.start, scenario.goal, time_limit_s=args.time_limit, seed=args.seed)
@@ -149,7 +149,7 @@ def cmd_plan(args: argparse.Namespace) -> int:
     if args.simplify and result.success:
         from .planners import simplify_path
 
-        simplified = simplify_path(checker, result.path, time_limit_s=args.simplify, seed=args.seed)
+        simplified = simplify_path(context, result.path, time_limit_s=args.simplify, seed=args.seed)
         print(f"simplified      : length {simplified.raw_length:.3f} -> {simplified.length:.3f}, "
               f"{len(result.path)} -> {len(simplified.path)} waypoints, {simplified.time_s:.3f} s, "
               f"{simplified.states_checked} states, re-validation {'passed' if simplified.revalidated else 'FAILED'}")
@@ -199,54 +199,22 @@ def cmd_paper(args: argparse.Namespace) -> int:
 def cmd_bench(args: argparse.Namespace) -> int:
     import time
 
-    from .benchmark import build_report, default_spec, load_spec, run_benchmark, spec_from_mapping
+    from .benchmark import build_report, default_spec, load_spec, run_benchmark
     from .benchmark._run import default_out_dir
-    from .benchmark._spec import DEFAULT_SUITE
 
     if args.import_:
         from .benchmark._spec import import_plugins
 
         import_plugins(args.import_)
-    if args.spec:
-        spec = load_spec(args.spec)
-        data = spec.to_dict()
-        data["planners"] = [{k: v for k, v in p.items() if v is not None} for p in data["planners"]]
-        data["scenarios"] = [s for s in spec.scenarios if not s.startswith("row:")]
-        data["families"] = [{k: v for k, v in f.items() if k != "members"} for f in spec.families]
-        data["imports"] = list(spec.imports)
-    elif args.scenario or args.planner or args.option:
-        data = dict(DEFAULT_SUITE, name="bench")
-    else:
-        data = None
-    overrides = {"runs": args.runs, "seed": args.seed, "time_limit_s": args.time_limit, "workers": args.workers,
-                 "simplify_s": args.simplify, "backend": args.backend}
-    if data is not None or any(v is not None for v in overrides.values()) or args.smooth or args.no_trajectory:
-        data = data or dict(DEFAULT_SUITE)
-        if args.scenario:
-            data["scenarios"] = [s for item in args.scenario for s in item.split(",") if s]
-        if args.planner or args.option:
-            names = [p for item in (args.planner or []) for p in item.split(",") if p] or \
-                [p if isinstance(p, str) else p["planner"] for p in data["planners"]]
-            options = _parse_options(args.option)
-            from .planners import planner_entry
-
-            data["planners"] = [{"planner": n, "options": {k: v for k, v in options.items()
-                                                           if k in planner_entry(n).options.__dataclass_fields__}}
-                                for n in names]
-        if args.smooth == "both":
-            data["planners"] = [dict(p if isinstance(p, dict) else {"planner": p}, **extra)
-                                for p in data["planners"]
-                                for extra in ({"smooth": False},
-                                              {"smooth": True, "label": (p if isinstance(p, str) else
-                                                                         p.get("label", p["planner"])) + "+smooth"})]
-        elif args.smooth == "yes":
-            data["smooth"] = True
-        if args.no_trajectory:
-            data["trajectory"] = False
-        data.update({k: v for k, v in overrides.items() if v is not None})
-        spec = spec_from_mapping(data, args.spec or "<flags>")
-    else:
-        spec = default_spec()
+    spec = load_spec(args.spec) if args.spec else default_spec()
+    flagged = not args.spec and (args.scenario or args.planner or args.option)
+    spec = spec.with_overrides(
+        name="bench" if flagged else None, scenarios=[s for item in (args.scenario or []) for s in item.split(",") if s],
+        planners=[p for item in (args.planner or []) for p in item.split(",") if p],
+        options=_parse_options(args.option), smooth=args.smooth,
+        trajectory=False if args.no_trajectory else None, runs=args.runs, seed=args.seed,
+        time_limit_s=args.time_limit, workers=args.workers, simplify_s=args.simplify, backend=args.backend,
+        source=args.spec or "<flags>")
     out = args.out or default_out_dir(spec)
     trials = spec.trials()
     print(f"benchmark '{spec.name}': {len(spec.scenarios)} scenarios x {len(spec.planners)} planners x "
@@ -258,17 +226,27 @@ def cmd_bench(args: argparse.Namespace) -> int:
     wall = time.perf_counter() - started
     if not args.no_report:
         report = build_report(out)
-        print(report.markdown)
+        _print_report(report)
         print(f"report: {', '.join(str(f) for f in report.files if f.suffix in ('.md', '.png', '.db'))}")
     print(f"{len(trials)} trials, {wall:.1f} s wall time with {args.workers or spec.workers} worker(s)")
     return 0
+
+
+def _print_report(report) -> None:
+    """The report's tables, its warning (if any) first and in red on a terminal."""
+    text = report.markdown
+    if report.warning:
+        text = text.split("\n\n", 1)[1]
+        print(f"\033[1;31m{report.warning}\033[0m" if sys.stdout.isatty() else report.warning)
+        print()
+    print(text)
 
 
 def cmd_report(args: argparse.Namespace) -> int:
     from .benchmark import build_report
 
     report = build_report(args.run_dir, figures=not args.no_figures, arena=not args.no_arena)
-    print(report.markdown)
+    _print_report(report)
     for f in report.files:
         print(f"wrote {f}")
     return 0
@@ -281,7 +259,8 @@ def cmd_cycle(args: argparse.Namespace) -> int:
     approach, retreat = load_scenario(args.approach), load_scenario(args.retreat)
     planners = [p for item in args.planner for p in item.split(",") if p] or ["rrt_connect"]
     retreat_scale = args.retreat_scale if args.retreat_scale is not None else retreat.speed_scale
-    budget = 10.0
+    from .harvest import CYCLE_BUDGET_S as budget
+
     print(f"approach {approach.name} + retreat {retreat.name} (retreat at {retreat_scale:g} of the limits), "
           f"seed {args.seed}, planning limit {args.time_limit} s; cycle = planning + trajectory computation + motion")
     header = (f"{'planner':12s} {'smoothing':9s} {'approach plan [s]':>17s} {'approach motion [s]':>19s} "
@@ -290,11 +269,10 @@ def cmd_cycle(args: argparse.Namespace) -> int:
     print(header)
     for planner in planners:
         for smooth in (False, True):
-            legs = [plan_leg("approach", approach.robot, approach.checker(), approach.start, approach.goal, planner,
+            legs = [plan_leg("approach", approach.context(), approach.start, approach.goal, planner,
                              time_limit_s=args.time_limit, seed=args.seed, smooth=smooth),
-                    plan_leg("retreat", retreat.robot, retreat.checker(), retreat.start, retreat.goal, planner,
-                             time_limit_s=args.time_limit, seed=args.seed, smooth=smooth,
-                             speed_scale=retreat_scale)]
+                    plan_leg("retreat", retreat.context().replace(speed_scale=retreat_scale), retreat.start,
+                             retreat.goal, planner, time_limit_s=args.time_limit, seed=args.seed, smooth=smooth)]
             if not all(leg.success for leg in legs):
                 failed = "; ".join(leg.message for leg in legs if not leg.success)
                 print(f"{planner:12s} {'yes' if smooth else 'no':9s} failed: {failed[:110]}")
@@ -314,8 +292,8 @@ def cmd_cycle(args: argparse.Namespace) -> int:
 
 
 def cmd_harvest_row(args: argparse.Namespace) -> int:
-    from .harvest import CycleSettings, generate_row, simulate_row
-    from .harvest._cycle import PAPER_FIELD_CYCLE_S, PAPER_FIELD_SUCCESS, REQUIRED_CYCLE_S
+    from .harvest import (CYCLE_BUDGET_S, PAPER_FIELD_CYCLE_S, PAPER_FIELD_SUCCESS, ROW_ROBOT, CycleSettings,
+                          generate_row, simulate_row)
     from .harvest._figures import draw_pick_cycle, draw_row
     from .planners import planner_entry
     from .planners._options import build_options
@@ -333,7 +311,7 @@ def cmd_harvest_row(args: argparse.Namespace) -> int:
         print(f"  [{i}/{n}] {pick.fruit:9s} {pick.category:12s} {pick.outcome:17s} {pick.cycle_time_s:6.1f} s "
               f"{pick.reason[:70]}", file=sys.stderr)
 
-    result = simulate_row(load_robot("rv_e2_slide"), row, settings, progress)
+    result = simulate_row(load_robot(ROW_ROBOT), row, settings, progress)
     table = result.table()
     cols = [c for c in ("fruit", "category", "outcome", "ik_time_s", "planning_time_s", "trajectory_duration_s",
                         "cycle_time_s", "reason") if c in table]
@@ -345,7 +323,7 @@ def cmd_harvest_row(args: argparse.Namespace) -> int:
     print(f"| harvest success | {100 * s['success_rate']:.0f} % ({s['harvested']}/{s['fruits']}) | "
           f"{100 * PAPER_FIELD_SUCCESS:.0f} % | |")
     print(f"| cycle time per harvested fruit, mean / median | {s['cycle_time_mean_s']:.1f} / "
-          f"{s['cycle_time_median_s']:.1f} s | {PAPER_FIELD_CYCLE_S:.0f} s | {REQUIRED_CYCLE_S:.0f} s |")
+          f"{s['cycle_time_median_s']:.1f} s | {PAPER_FIELD_CYCLE_S:.0f} s | {CYCLE_BUDGET_S:.0f} s |")
     print(f"| fruits per hour (all attempts counted) | {s['fruits_per_hour']:.0f} | "
           f"{3600 * PAPER_FIELD_SUCCESS / PAPER_FIELD_CYCLE_S:.0f} | |")
     if args.out:
@@ -357,7 +335,7 @@ def cmd_harvest_row(args: argparse.Namespace) -> int:
         first = next((p for p in result.picks if p.success), None)
         if first is not None:
             stop = next(f.stop for f in row.fruits if f.fruit.name == first.fruit)
-            print(f"wrote {draw_pick_cycle(load_robot('rv_e2_slide'), row, first, stop, out / 'pick_cycle.png')}")
+            print(f"wrote {draw_pick_cycle(load_robot(ROW_ROBOT), row, first, stop, out / 'pick_cycle.png')}")
     return 0
 
 

@@ -16,6 +16,7 @@ import pytest
 import harvestbench as hb
 from harvestbench.benchmark import (BenchSpecError, RunStore, build_report, load_spec, run_benchmark,
                                     spec_from_mapping)
+from harvestbench.benchmark._trial import base_row, run_trial
 from harvestbench.planners import BasePlanner, PlanStatus, SolveOutcome, register_planner, unregister_planner
 
 TINY = {"name": "tiny", "scenarios": ["paper_2dof", "paper_6dof"], "planners": ["astar", "rrt_connect"],
@@ -115,8 +116,7 @@ def _spec_file(tmp_path):
 def test_an_interrupted_sweep_resumes_to_the_same_table(tmp_path):
     spec_path = _spec_file(tmp_path)
     cmd = [sys.executable, "-m", "harvestbench.cli", "bench", str(spec_path), "--workers", "1", "--no-report"]
-    full = subprocess.run(cmd + ["--out", str(tmp_path / "full")], capture_output=True, text=True, timeout=300)
-    assert full.returncode == 0, full.stderr
+    run_benchmark(load_spec(spec_path), tmp_path / "full", workers=2)  # the uninterrupted reference
     cut = tmp_path / "cut"
     proc = subprocess.Popen(cmd + ["--out", str(cut)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                             start_new_session=True)
@@ -175,3 +175,72 @@ def test_spec_file_with_a_generated_row_family(tmp_path):
     trials = run_benchmark(spec, tmp_path / "run", workers=2)
     assert len(trials) == len(spec.scenarios) and trials["success"].all()
     assert any(name.endswith("retreat") for name in trials["scenario"])
+
+
+def test_seeds_take_effect_after_the_caller_used_ompl(tmp_path):
+    s = hb.load_scenario("paper_2dof")
+    for seed in (0, 1):  # a library user plans in this process first (OMPL's random source is now used)
+        hb.make_planner("rrt_connect", s.context()).plan(s.start, s.goal, seed=seed)
+    spec = spec_from_mapping({"scenarios": ["paper_2dof"], "planners": ["rrt_connect"], "runs": 3,
+                              "time_limit_s": 20.0, "trajectory": False})
+    trials = run_benchmark(spec, tmp_path / "run", workers=2)
+    assert trials["success"].all() and trials["seed_took_effect"].all()
+    assert len({json.dumps(p) for p in trials["path"]}) == 3  # three seeds, three different paths
+    assert build_report(tmp_path / "run", figures=False, arena=False).warning == ""
+
+
+def test_the_report_flags_trials_whose_seed_did_not_take_effect(tmp_path):
+    spec = spec_from_mapping({"scenarios": ["paper_2dof"], "planners": ["rrt_connect"], "runs": 3})
+    store = RunStore(tmp_path / "run")
+    store.start(spec, resume=False)
+    for k, trial in enumerate(spec.trials()):
+        row = base_row(trial)
+        row.update(status="solved", success=True, planning_time_s=0.1, seed_took_effect=k == 0, reproducible=True)
+        store.append(row)
+    report = build_report(tmp_path / "run", figures=False, arena=False)
+    assert "in 2 of 3 trials the seed did not take effect" in report.warning
+    assert report.markdown.startswith("**WARNING") and report.summary["seed_not_effective"].iloc[0] == 2
+
+
+def test_a_misspelt_option_fails_before_any_trial(tmp_path, capsys):
+    from harvestbench.cli import main
+
+    out = tmp_path / "never"
+    assert main(["bench", "--planner", "rrt_connect", "--option", "rnage=0.3", "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert "rnage" in err and "rrt_connect" in err and not out.exists()
+    # an option that fits only some planners goes to those that have it
+    spec = spec_from_mapping(dict(TINY)).with_overrides(options={"resolution_deg": 10.0})
+    assert {p.planner: p.options for p in spec.planners} == {"astar": {"resolution_deg": 10.0}, "rrt_connect": {}}
+
+
+@pytest.mark.parametrize("content, message", [
+    ("robot: planar_2r\nstart: [0, 0]\ngoal: [1, 1]\nobstacels: []\n", "obstacels"),
+    ("robot: planar_2r\nstart: [9, 0]\ngoal: [1, 1]\n", r"start\[0\].*outside its limits"),
+])
+def test_a_spec_naming_a_broken_scenario_fails_before_the_first_trial(tmp_path, content, message):
+    (tmp_path / "broken.yaml").write_text(content)
+    (tmp_path / "spec.yaml").write_text("scenarios: [paper_2dof, broken.yaml]\nplanners: [astar]\n")
+    with pytest.raises(BenchSpecError, match=f"scenarios\\[1\\].*{message}"):
+        load_spec(tmp_path / "spec.yaml")
+
+
+def crash_on_seed_1(spec):
+    """A trial function whose worker dies on seed 1 (module level: trial processes import it)."""
+    if spec.seed == 1:
+        os._exit(7)
+    return run_trial(spec)
+
+
+def test_a_resume_runs_exactly_the_crashed_trial_again(tmp_path, capsys):
+    spec = spec_from_mapping({"scenarios": ["paper_2dof"], "planners": ["astar"], "runs": 3, "trajectory": False})
+    first = run_benchmark(spec, tmp_path / "run", trial_fn=crash_on_seed_1)
+    assert list(first["status"]) == ["solved", "crash", "solved"]
+    store = RunStore(tmp_path / "run")
+    assert store.crashed_ids() == {"paper_2dof|astar|1"}
+    again = run_benchmark(spec, tmp_path / "run", resume=True, progress=sys.stdout)
+    assert "1 of them crashed before" in capsys.readouterr().out
+    assert list(again["status"]) == ["solved"] * 3 and list(again["seed"]) == [0, 1, 2]
+    history = store.all_rows()
+    assert len(history) == 4 and history[-1]["trial_id"] == "paper_2dof|astar|1"  # only it ran again
+    assert not store.crashed_ids()

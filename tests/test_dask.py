@@ -9,8 +9,9 @@ from harvestbench.benchmark import RunStore, run_benchmark, spec_from_mapping
 distributed = pytest.importorskip("dask.distributed")
 dask = pytest.importorskip("dask")
 
-TINY = {"name": "tiny-dask", "scenarios": ["paper_2dof", "no_path"], "planners": ["astar", "rrt_connect"],
-        "runs": 2, "time_limit_s": 1.0, "trajectory": False}
+# outcomes that do not depend on machine speed: every trial solves well within its limit
+TINY = {"name": "tiny-dask", "scenarios": ["paper_2dof"], "planners": ["astar", "rrt_connect", "kpiece"],
+        "runs": 2, "time_limit_s": 20.0, "trajectory": False}
 
 
 def _table(trials):
@@ -21,7 +22,7 @@ def test_local_cluster_gives_the_same_table_as_the_local_executor(tmp_path):
     spec = spec_from_mapping(dict(TINY))
     local = run_benchmark(spec, tmp_path / "local", workers=2)
     on_dask = run_benchmark(spec, tmp_path / "dask", workers=2, executor="dask")
-    assert len(on_dask) == len(local) == 8
+    assert len(on_dask) == len(local) == 6 and set(local["status"]) == {"solved"}
     assert _table(on_dask) == _table(local)
     assert set(on_dask["executor"]) == {"dask"}
 

@@ -83,10 +83,28 @@ def test_every_planner_has_the_same_outcome_on_both_backends(name, planners):
         assert outcomes[0] == outcomes[1] == s.expected.get("solvable", True), planner
 
 
-def test_astar_finds_the_same_optimal_cost_with_batched_expansion():
+def test_astar_finds_the_same_optimal_cost_and_counts_the_same_with_batched_expansion():
     s = hb.load_scenario("paper_2dof")
-    results = [hb.make_planner("astar", s.robot, s.checker(backend=b), direction=d).plan(s.start, s.goal)
+    results = [hb.make_planner("astar", s.context(backend=b), direction=d).plan(s.start, s.goal)
                for b in ("fcl", "fast") for d in ("forward", "backward")]
     assert all(r.success for r in results)
     assert len({round(r.details["cost"], 9) for r in results}) == 1
-    assert results[0].iterations == results[2].iterations and results[1].iterations == results[3].iterations
+    for fcl, fast in ((results[0], results[2]), (results[1], results[3])):
+        assert fcl.iterations == fast.iterations
+        assert fcl.states_checked == fast.states_checked  # one meaning on both backends
+        assert fcl.details["nodes_checked"] == fast.details["nodes_checked"]
+    assert results[0].iterations == 149 and results[1].iterations == 107  # Fig. 7, as in the README
+
+
+def test_batched_motion_checks_count_like_one_by_one_checks(planar, rng):
+    scene = hb.Scene([hb.Obstacle("post", "post", hb.Box((0.1, 0.1, 1.0)), hb.pose([0.6, 0.3, 0.0]))])
+    fcl, fast = (hb.CollisionChecker(planar, scene, backend=b) for b in ("fcl", "fast"))
+    q1, targets = np.zeros(2), planar.random_configurations(30, rng)
+    for check_end in (True, False):
+        expected = np.array([fcl.is_motion_valid(q1, q2, check_end) for q2 in targets])
+        before_fcl = fcl.states_checked
+        assert np.array_equal(fcl.are_motions_valid(q1, targets, check_end), expected)
+        assert np.array_equal(fast.are_motions_valid(q1, targets, check_end), expected)
+        assert fast.states_checked == fcl.states_checked - before_fcl
+        fast.reset_counters()
+    assert 0 < expected.sum() < len(expected)

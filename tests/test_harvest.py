@@ -11,7 +11,7 @@ import harvestbench as hb
 from harvestbench.harvest import (CycleSettings, Fruit, IKStatus, generate_row, holding_links, pick_fruit,
                                   solve_ik)
 from harvestbench.harvest._ik import ORIENTATION_TOLERANCE_RAD, POSITION_TOLERANCE_M
-from harvestbench.planners._base import revalidation_checker
+from harvestbench.harvest._row import FRUIT_ZONE_M
 
 
 def test_grasp_and_pregrasp_poses():
@@ -51,24 +51,45 @@ def test_ik_says_why_it_fails():
     assert "crate_x" in boxed.message and any(c.second == "crate_x" for c in boxed.contacts)
 
 
+def _same_problem(scenario, context, start, goal):
+    """The scenario of a benchmark family and a leg of the pick cycle describe the same problem."""
+    c = scenario.context()
+    assert np.array_equal(scenario.start, start) and np.array_equal(scenario.goal, goal)
+    assert [o.name for o in c.scene] == [o.name for o in context.scene]
+    assert all(np.array_equal(a.pose, b.pose) and a.shape == b.shape for a, b in zip(c.scene, context.scene))
+    assert (c.attached is None) == (context.attached is None)
+    if c.attached is not None:
+        assert c.attached.name == context.attached.name and np.array_equal(c.attached.pose, context.attached.pose)
+    assert np.array_equal(c.robot.base_pose, context.robot.base_pose) and c.robot.source == context.robot.source
+    assert (c.resolution, c.padding_m, c.speed_scale) == (context.resolution, context.padding_m, context.speed_scale)
+
+
 def test_a_pick_cycle_completes_and_every_leg_is_checked():
+    from harvestbench.benchmark._families import resolve_scenario, row_reference
+
     robot = hb.load_robot("rv_e2_slide")
     row = generate_row(2, 1.6)
     item = next(f for f in row.fruits if f.category == "easy")
-    pick = pick_fruit(robot, row, item, CycleSettings(seed=0))
+    pick = pick_fruit(robot, row, item, CycleSettings(seed=2))
     assert pick.success, pick.reason
     assert [leg.name for leg in pick.legs] == ["approach", "grasp", "retreat", "home"]
     for leg in pick.legs:
         assert leg.success and leg.trajectory.collision_free
-        exact = revalidation_checker(leg.checker)
+        exact = leg.context.validation
         assert exact.with_resolution(exact.resolution.finer(1.25)).is_path_valid(leg.trajectory.positions), leg.name
     retreat = pick.legs[2]
-    assert retreat.checker.attached is not None and retreat.checker.attached.name == item.fruit.name
-    assert item.fruit.name not in [o.name for o in retreat.checker.scene]
-    assert pick.legs[0].checker.attached is None and item.fruit.name in [o.name for o in pick.legs[0].checker.scene]
+    assert retreat.context.attached is not None and retreat.context.attached.name == item.fruit.name
+    assert retreat.context.speed_scale == CycleSettings().carry_scale
+    assert item.fruit.name not in [o.name for o in retreat.context.scene]
+    assert pick.legs[0].context.attached is None and item.fruit.name in [o.name for o in pick.legs[0].context.scene]
     assert pick.cycle_time_s > pick.trajectory_duration_s > 0
     record = pick.record()
     assert record["outcome"] == "harvested" and record["cycle_time_s"] == pytest.approx(pick.cycle_time_s)
+    # the benchmark's row family holds exactly the problems this cycle moved through
+    for leg in (pick.legs[0], pick.legs[2], pick.legs[3]):
+        family = resolve_scenario(row_reference(2, 1.6, item.fruit.name, leg.name))
+        _same_problem(family, leg.context, leg.plan.path[0], leg.plan.path[-1])
+    assert np.array_equal(pick.legs[2].plan.path[0], pick.legs[1].trajectory.positions[-1])  # the line's end
 
 
 def test_the_carried_fruit_makes_the_planner_go_around():
@@ -88,7 +109,7 @@ def test_the_carried_fruit_makes_the_planner_go_around():
     assert not carrying.is_motion_valid(s.start, s.goal)  # only the fruit would hit it
     result = hb.make_planner("rrt_connect", s.robot, carrying).plan(s.start, s.goal, seed=3)
     assert result.success and result.revalidated
-    assert revalidation_checker(carrying).is_path_valid(result.path)
+    assert hb.PlanningContext.from_checker(carrying).validation.is_path_valid(result.path)
     assert len(result.path) > 2  # it went around
     assert bare.robot is s.robot and with_fruit.attached is s.attached
 
@@ -106,18 +127,25 @@ def test_row_generation_is_seeded():
         not np.array_equal(x.pose, y.pose) for x, y in zip(a.crop, c.crop))
     kinds = {o.kind for o in a.crop}
     assert {"stem", "leaf", "pipe"} <= kinds
-    for f in generate_row(0, 8.0).fruits:
-        bottom = f.fruit.peduncle[2] - f.fruit.length
-        assert f.category in ("easy", "behind_stem", "unreachable")
-        if f.category != "unreachable":
-            assert 0.5 - 1e-9 <= bottom and f.fruit.peduncle[2] <= 1.8 + 1e-9
-        assert abs(a.stops[0] - 0.4) < 1e-9
+    assert abs(a.stops[0] - 0.4) < 1e-9
+
+
+def test_generated_fruits_hang_in_the_fruit_zone():
+    low, high = FRUIT_ZONE_M
+    for seed in range(200):
+        for f in generate_row(seed, 3.2).fruits:
+            assert f.category in ("easy", "behind_stem", "unreachable")
+            top, bottom = f.fruit.peduncle[2], f.fruit.peduncle[2] - f.fruit.length
+            if f.category != "unreachable":  # reachable fruits hang in the zone
+                assert low - 1e-9 <= bottom and top <= high + 1e-9, (seed, f.fruit.name, bottom, top)
+            elif top < 2.0:  # deep in the row: in the zone too, only too far away
+                assert low - 1e-9 <= bottom, (seed, f.fruit.name, bottom)
 
 
 _CHILD = """
 import json, harvestbench as hb
 from harvestbench.harvest import CycleSettings, generate_row, simulate_row
-result = simulate_row(hb.load_robot("rv_e2_slide"), generate_row(2, 1.6), CycleSettings(seed=0))
+result = simulate_row(hb.load_robot("rv_e2_slide"), generate_row(2, 1.6), CycleSettings(seed=0, backend="fast"))
 table = result.table()
 print(json.dumps({"rows": len(table), "fruits": [p.fruit for p in result.picks], "outcomes": table["outcome"].tolist(),
                   "durations": [round(p.trajectory_duration_s, 9) for p in result.picks],

@@ -89,12 +89,46 @@ def test_a_urdf_from_a_temporary_folder_loads_and_plans(tmp_path):
         assert free.success and free.revalidated
 
 
-def test_unsupported_urdf_content_is_a_clear_error(tmp_path):
-    (tmp_path / "mesh.urdf").write_text(textwrap.dedent("""\
-        <robot name="m"><link name="a"/><link name="b"><collision><geometry><mesh filename="b.stl"/></geometry>
+TETRAHEDRON_STL = """solid t
+facet normal 0 0 -1
+ outer loop
+  vertex 0 0 0
+  vertex 0 0.1 0
+  vertex 0.1 0 0
+ endloop
+endfacet
+facet normal 0 -1 0
+ outer loop
+  vertex 0 0 0
+  vertex 0.1 0 0
+  vertex 0 0 0.1
+ endloop
+endfacet
+facet normal -1 0 0
+ outer loop
+  vertex 0 0 0
+  vertex 0 0 0.1
+  vertex 0 0.1 0
+ endloop
+endfacet
+facet normal 1 1 1
+ outer loop
+  vertex 0.1 0 0
+  vertex 0 0.1 0
+  vertex 0 0 0.1
+ endloop
+endfacet
+endsolid t
+"""
+
+
+def test_a_mesh_collision_shape_is_refused_as_a_mesh(tmp_path):
+    (tmp_path / "b.stl").write_text(TETRAHEDRON_STL)  # a real mesh file: the error is about meshes, not the file
+    (tmp_path / "mesh.urdf").write_text(textwrap.dedent(f"""\
+        <robot name="m"><link name="a"/><link name="b"><collision><geometry><mesh filename="{tmp_path / 'b.stl'}"/></geometry>
         </collision></link><joint name="j" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
         <limit lower="-1" upper="1" velocity="1" effort="1"/></joint></robot>"""))
-    with pytest.raises(hb.RobotModelError, match="mesh|Mesh|cannot build|only box"):
+    with pytest.raises(hb.RobotModelError, match="collision geometry 'b_0' is a .*only box, cylinder, capsule and sphere"):
         hb.load_robot(tmp_path / "mesh.urdf")
 
 

@@ -47,7 +47,7 @@ class _CornerCutter(BasePlanner):
 
 def test_a_path_that_fails_revalidation_is_never_a_success():
     s = hb.load_scenario("paper_2dof")
-    result = _CornerCutter(s.robot, s.checker()).plan(s.start, s.goal)
+    result = _CornerCutter(s.context()).plan(s.start, s.goal)
     assert result.status is PlanStatus.INVALID_PATH and not result.success
     assert result.revalidated is False and "stem" in result.message
 

@@ -47,14 +47,67 @@ def test_sampling_planners_time_out_on_no_path(planner):
     assert "cannot prove" in result.message
 
 
-@pytest.mark.parametrize("spec", OMPL_PLANNERS, ids=lambda s: s.name)
-def test_every_registered_ompl_planner_runs_through_the_interface(spec):
+def test_every_ompl_planner_solves_and_the_reproducible_ones_repeat_their_paths(tmp_path):
+    """Each registered OMPL planner, seed 0, in fresh trial processes, twice: every one solves the 2-DOF
+    problem (the limit is far above what any needs), and every planner marked reproducible gives
+    the same path both times."""
+    from harvestbench.benchmark import run_benchmark, spec_from_mapping
+
+    spec = spec_from_mapping({"scenarios": ["paper_2dof"], "planners": [p.name for p in OMPL_PLANNERS], "runs": 1,
+                              "time_limit_s": 60.0, "trajectory": False, "backend": "fast"})
+    first, second = (run_benchmark(spec, tmp_path / name, workers=2).set_index("planner_label")
+                     for name in ("first", "second"))
+    assert (first["status"] == "solved").all(), first["message"][first["status"] != "solved"].to_dict()
+    assert first["revalidated"].all() and first["seed_took_effect"].all()
+    assert set(first.index[~first["reproducible"].astype(bool)]) == {"prm", "prm_star"}
+    for name in first.index[first["reproducible"].astype(bool)]:
+        assert first.loc[name, "path"] == second.loc[name, "path"], name
+        assert first.loc[name, "iterations"] == second.loc[name, "iterations"], name
+
+
+def test_reproducibility_depends_on_the_planner_and_its_options():
     s = hb.load_scenario("paper_2dof")
-    result = hb.make_planner(spec.name, s.robot, s.checker()).plan(s.start, s.goal, time_limit_s=1.0, seed=0)
-    assert result.status in (PlanStatus.SOLVED, PlanStatus.TIMEOUT, PlanStatus.APPROXIMATE), result.message
-    if result.success:
-        assert result.revalidated
-    assert result.details["ompl_status"]
+    ctx = s.context()
+    assert hb.make_planner("rrt_connect", ctx).is_reproducible and hb.make_planner("astar", ctx).is_reproducible
+    assert not hb.make_planner("prm", ctx).is_reproducible  # its roadmap grows while a thread looks for a path
+    assert hb.make_planner("bit_star", ctx).is_reproducible
+    assert not hb.make_planner("bit_star", ctx, stop_at_first_solution=False).is_reproducible  # uses its budget
+
+
+def _vertices_at_obstacles(checker, discrete_motions, states):
+    """KPIECE1 on no_path until `states` states were checked: how many of its tree's vertices lie
+    within one motion step of an (padded) obstacle, i.e. were kept as the last valid state of a
+    blocked motion."""
+    from harvestbench.planners._ompl_adapter import OmplProblem, ompl_modules
+
+    ob, og, _ = ompl_modules()
+    problem = OmplProblem(checker, discrete_motions=discrete_motions)
+    ss = og.SimpleSetup(problem.si)
+    s = hb.load_scenario("no_path")
+    ss.setStartAndGoalStates(problem.state(s.start), problem.state(s.goal))
+    ss.setPlanner(og.KPIECE1(problem.si))
+    ss.setup()
+    limit = checker.states_checked + states
+    ss.solve(ob.PlannerTerminationCondition(lambda: checker.states_checked >= limit))
+    data = ob.PlannerData(problem.si)
+    ss.getPlannerData(data)
+    vertices = [problem.configuration(data.getVertex(i).getState()) for i in range(data.numVertices())]
+    ss.clear()
+    reach = 0.9  # m: one 0.02 rad step moves the arm's tip at most 18 mm
+    return sum(checker.clearance(q) < s.resolution.angle_rad * reach for q in vertices), len(vertices)
+
+
+def test_kpiece_keeps_partial_motions_with_omples_discrete_validator():
+    """The wheel never calls a Python `checkMotion(s1, s2, lastValid)`, so with the delegating motion
+    validator KPIECE never keeps the valid part of a blocked motion; with OMPL's own discrete
+    validator (what the kpiece planners use) it does."""
+    checker = hb.load_scenario("no_path").checker()
+    at_walls, n = _vertices_at_obstacles(checker, discrete_motions=True, states=4000)
+    assert n > 5 and at_walls >= 1
+    assert _vertices_at_obstacles(checker, discrete_motions=False, states=4000)[0] == 0
+    s = hb.load_scenario("paper_2dof")
+    result = hb.make_planner("kpiece", s.context()).plan(s.start, s.goal, time_limit_s=20.0)
+    assert result.details["motion_validator"] == "ompl_discrete" and result.success
 
 
 def test_approximate_is_never_success():
@@ -115,7 +168,7 @@ _CHILD = """
 import json, sys, harvestbench as hb
 s = hb.load_scenario("harvest_approach")
 r = hb.make_planner("rrt_connect", s.robot, s.checker()).plan(s.start, s.goal, time_limit_s=5.0, seed=int(sys.argv[1]))
-print(json.dumps({"status": r.status.value, "path": r.path.tolist(), "seed_ok": r.details["seed_took_effect"]}))
+print(json.dumps({"status": r.status.value, "path": r.path.tolist(), "seed_ok": r.seed_took_effect}))
 """
 
 

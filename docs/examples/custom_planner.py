@@ -30,7 +30,7 @@ class StraightFirst(hb.BasePlanner):
             return hb.SolveOutcome(hb.PlanStatus.SOLVED, [start, goal], 1, "the straight line is free")
         import time
 
-        fallback = hb.make_planner(self.options.fallback, self.robot, self.checker)
+        fallback = hb.make_planner(self.options.fallback, self.context)
         result = fallback.plan(start, goal, time_limit_s=max(1e-3, deadline - time.perf_counter()), seed=seed)
         return hb.SolveOutcome(result.status, result.path if result.success else None, result.iterations,
                                f"fallback {self.options.fallback}: {result.message}")

@@ -10,15 +10,17 @@ scene = hb.Scene([
     hb.Obstacle("stem_b", "stem", hb.Cylinder(0.008, 2.0), hb.pose([-0.25, 0.40, 1.0])),
     hb.Obstacle("crate", "crate", hb.Box((0.30, 0.20, 0.15)), hb.pose([0.0, -0.35, 0.075])),
 ])
-checker = hb.CollisionChecker(robot, scene, resolution=hb.MotionResolution(angle_rad=0.02), padding_m=0.005)
+# one context for the problem: planners plan against the padded obstacles, shortcuts keep a further
+# margin, and every path is re-validated on the exact geometry at 4x the resolution
+context = hb.PlanningContext(robot, scene, resolution=hb.MotionResolution(angle_rad=0.02), padding_m=0.005)
 start = np.radians([0, 0, 90, 0, 90, 0])
 goal = np.radians([80, 20, 100, 0, 60, 0])
-print("start valid:", checker.is_valid(start), "| goal valid:", checker.is_valid(goal))
+print("start valid:", context.planning.is_valid(start), "| goal valid:", context.planning.is_valid(goal))
 
-result = hb.make_planner("rrt_connect", robot, checker).plan(start, goal, time_limit_s=5.0, seed=0)
+result = hb.make_planner("rrt_connect", context).plan(start, goal, time_limit_s=5.0, seed=0)
 print(result.status.value, f"{result.planning_time_s * 1000:.1f} ms,", len(result.path), "waypoints,",
       "re-validated" if result.revalidated else "NOT re-validated")
-trajectory = hb.time_parametrize(robot, result.path, checker, smooth=True)
+trajectory = hb.time_parametrize(context, result.path, smooth=True)
 print(f"trajectory {trajectory.status.value}: {trajectory.duration:.2f} s, peak velocity "
       f"{100 * trajectory.max_velocity_fraction:.0f} % of the limit")
 assert result.success and trajectory.success

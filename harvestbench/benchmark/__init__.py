@@ -8,9 +8,9 @@ from ._run import run_benchmark
 from ._runner import run_trials
 from ._spec import BenchSpec, BenchSpecError, PlannerConfig, default_spec, load_spec, spec_from_mapping
 from ._store import RunStore
-from ._summary import HARVEST_CYCLE_BUDGET_S, format_table, harvest_cycle_table, rows_frame, summarize
+from ._summary import format_table, harvest_cycle_table, rows_frame, summarize
 from ._trial import ROW_COLUMNS, TrialSpec, run_trial
 
-__all__ = ["BenchSpec", "BenchSpecError", "HARVEST_CYCLE_BUDGET_S", "PlannerConfig", "ROW_COLUMNS", "Report",
+__all__ = ["BenchSpec", "BenchSpecError", "PlannerConfig", "ROW_COLUMNS", "Report",
            "RunStore", "TrialSpec", "build_report", "default_spec", "format_table", "harvest_cycle_table",
            "load_spec", "rows_frame", "run_benchmark", "run_trial", "run_trials", "spec_from_mapping", "summarize"]

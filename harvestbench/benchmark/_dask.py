@@ -14,11 +14,11 @@ from __future__ import annotations
 
 import logging
 import uuid
-from typing import Callable, Iterable
+from typing import Callable, Iterable, Sequence
 
 from .._errors import HarvestBenchError
 from ..planners import PlanStatus
-from ._runner import run_trials
+from ._runner import TrialJob, run_jobs, trial_jobs
 from ._trial import TrialSpec, base_row, run_trial
 
 log = logging.getLogger(__name__)
@@ -33,10 +33,10 @@ def _dask():
     return dask, distributed
 
 
-def watched_trial(spec: TrialSpec, grace_s: float, trial_fn: Callable[[TrialSpec], dict] = run_trial) -> dict:
-    """Run one trial in a watched child process of this (worker) process and return its row."""
+def watched_trial(job: TrialJob, grace_s: float) -> dict:
+    """Run one trial in a watched, fresh child process of this (worker) process and return its row."""
     rows: list[dict] = []
-    run_trials([spec], rows.append, workers=1, grace_s=grace_s, trial_fn=trial_fn)
+    run_jobs([job], rows.append, workers=1, grace_s=grace_s)
     row = rows[0]
     row["executor"] = "dask"
     return row
@@ -44,12 +44,16 @@ def watched_trial(spec: TrialSpec, grace_s: float, trial_fn: Callable[[TrialSpec
 
 def run_trials_dask(specs: Iterable[TrialSpec], on_row: Callable[[dict], None], scheduler: str | None = None,
                     workers: int = 2, grace_s: float = 10.0, retries: int = 1,
-                    trial_fn: Callable[[TrialSpec], dict] = run_trial) -> int:
-    """Send every trial to the cluster at `scheduler` (None: a LocalCluster of `workers` processes)."""
+                    trial_fn: Callable[[TrialSpec], dict] = run_trial, imports: Sequence[str] = ()) -> int:
+    """Send every trial to the cluster at `scheduler` (None: a LocalCluster of `workers` processes).
+
+    imports : modules or .py files each trial process imports first (those that register planners).
+    """
     dask, distributed = _dask()
     specs = list(specs)
     if not specs:
         return 0
+    jobs = trial_jobs(specs, trial_fn, imports)
     cluster = None
     with dask.config.set({"distributed.worker.daemon": False}):
         if scheduler is None:
@@ -58,8 +62,8 @@ def run_trials_dask(specs: Iterable[TrialSpec], on_row: Callable[[dict], None], 
         client = distributed.Client(scheduler or cluster)
     try:
         run_id = uuid.uuid4().hex[:8]
-        futures = {client.submit(watched_trial, spec, grace_s, trial_fn, key=f"trial-{run_id}-{i}",
-                                 retries=retries, pure=False): spec for i, spec in enumerate(specs)}
+        futures = {client.submit(watched_trial, job, grace_s, key=f"trial-{run_id}-{i}",
+                                 retries=retries, pure=False): job.spec for i, job in enumerate(jobs)}
         produced = 0
         for future in distributed.as_completed(futures):
             spec = futures[future]

@@ -1,27 +1,33 @@
 """Generated scenario families: planning problems built in code from a seeded greenhouse row.
 
-A family member is named by a reference string, so that a trial in a worker process can rebuild it:
-``row:SEED:LENGTH_M:FRUIT:LEG`` with LEG 'approach' (home -> pre-grasp, the fruit an obstacle) or
-'retreat' (grasp -> crate, carrying the fruit at the carry speed scale). Fruits whose poses have no
-collision-free IK solution give no problem (the harvest task reports them).
+A family member is named by a reference string, so that a trial can be matched and rebuilt:
+``row:SEED:LENGTH_M:FRUIT:LEG`` with LEG one of the planned legs of the pick cycle: 'approach'
+(home -> pre-grasp, the fruit an obstacle), 'retreat' (the end of the straight grasp line -> the
+crate, carrying the fruit at the carry speed scale) or 'home' (crate -> home). The problems are the
+harvest task's own (`harvestbench.harvest.prepare_pick` with the cycle's default settings and the
+row's seed), so a family benchmarks exactly what `harvest-row` moves through. Fruits that cannot be
+picked (out of reach, every posture colliding) give no problem; `family_report` says why.
 """
 
 from __future__ import annotations
 
 import logging
 from functools import lru_cache
+from pathlib import Path
 
-import numpy as np
-
-from ..collision import MotionResolution
 from .._errors import HarvestBenchError
-from .._robot import load_robot
 from .._scenario import Scenario, load_scenario
 
 log = logging.getLogger(__name__)
 
 ROW_PREFIX = "row:"
-LEGS = ("approach", "retreat")
+LEGS = ("approach", "retreat", "home")
+DEFAULT_LEGS = ("approach", "retreat")
+
+#: family references resolved in this process (a trial process receives its scenario from the parent)
+_RESOLVED: dict[str, Scenario | None] = {}
+#: why a fruit of a generated row gives no problem, by (seed, length, fruit)
+_SKIPPED: dict[tuple[int, float, str], str] = {}
 
 
 def row_reference(seed: int, length_m: float, fruit: str, leg: str) -> str:
@@ -33,13 +39,11 @@ def reference_name(ref: str) -> str:
     if ref.startswith(ROW_PREFIX):
         seed, _, fruit, leg = ref[len(ROW_PREFIX):].split(":")
         return f"row{seed}-{fruit}-{leg}"
-    from pathlib import Path
-
     return Path(ref).stem
 
 
-def greenhouse_row_family(seed: int, length_m: float = 1.6, legs: tuple[str, ...] = LEGS) -> list[str]:
-    """References of every solvable problem of a generated row (reachable fruits, each leg asked for)."""
+def greenhouse_row_family(seed: int, length_m: float = 1.6, legs: tuple[str, ...] = DEFAULT_LEGS) -> list[str]:
+    """References of every problem of a generated row: each pickable fruit, each leg asked for."""
     for leg in legs:
         if leg not in LEGS:
             raise HarvestBenchError(f"greenhouse_row family: leg '{leg}' is not one of {', '.join(LEGS)}")
@@ -49,27 +53,40 @@ def greenhouse_row_family(seed: int, length_m: float = 1.6, legs: tuple[str, ...
     for item in generate_row(seed, length_m).fruits:
         for leg in legs:
             ref = row_reference(seed, length_m, item.fruit.name, leg)
-            if _row_problem(ref) is not None:
+            if resolved(ref) is not None:
                 refs.append(ref)
     return refs
+
+
+def family_report(seed: int, length_m: float) -> dict[str, str]:
+    """{fruit: why it gives no problem} for the fruits of a row that `greenhouse_row_family` skipped."""
+    return {fruit: why for (s, l, fruit), why in _SKIPPED.items() if s == seed and l == length_m}
 
 
 def resolve_scenario(ref: str) -> Scenario:
     """A scenario from a file path / shipped name, or a generated family reference."""
     if not ref.startswith(ROW_PREFIX):
         return load_scenario(ref)
-    scenario = _row_problem(ref)
+    scenario = resolved(ref)
     if scenario is None:
-        raise HarvestBenchError(f"{ref}: this fruit has no collision-free pre-grasp, grasp or crate pose")
+        seed, length, fruit, _ = _parse(ref)
+        raise HarvestBenchError(f"{ref}: this fruit cannot be picked: {_SKIPPED.get((seed, length, fruit), '')}")
     return scenario
 
 
-@lru_cache(maxsize=64)
-def _row_problem(ref: str) -> Scenario | None:
-    from ..harvest import CycleSettings, generate_row, holding_links, solve_ik
-    from ..harvest._fruit import approach_direction
-    from ..collision import CollisionChecker
+def remember(ref: str, scenario: Scenario) -> None:
+    """Use `scenario` for the family reference `ref` in this process (a trial process gets it from its parent)."""
+    _RESOLVED[ref] = scenario
 
+
+def resolved(ref: str) -> Scenario | None:
+    """The scenario of a family reference (built once per process), or None if its fruit cannot be picked."""
+    if ref not in _RESOLVED:
+        _RESOLVED[ref] = _row_problem(ref)
+    return _RESOLVED[ref]
+
+
+def _parse(ref: str) -> tuple[int, float, str, str]:
     try:
         seed_text, length_text, fruit_name, leg = ref[len(ROW_PREFIX):].split(":")
         seed, length_m = int(seed_text), float(length_text)
@@ -77,30 +94,30 @@ def _row_problem(ref: str) -> Scenario | None:
         raise HarvestBenchError(f"{ref}: expected row:SEED:LENGTH_M:FRUIT:LEG") from None
     if leg not in LEGS:
         raise HarvestBenchError(f"{ref}: leg '{leg}' is not one of {', '.join(LEGS)}")
+    return seed, length_m, fruit_name, leg
+
+
+@lru_cache(maxsize=32)
+def _pick_problem(seed: int, length_m: float, fruit_name: str):
+    """The harvest task's pick problem of one fruit (shared by its legs), or None without that fruit."""
+    from ..harvest import ROW_ROBOT, CycleSettings, generate_row, prepare_pick
+    from .._robot import load_robot
+
     row = generate_row(seed, length_m)
     item = next((f for f in row.fruits if f.fruit.name == fruit_name), None)
-    if item is None:
+    return None if item is None else prepare_pick(load_robot(ROW_ROBOT), row, item, CycleSettings(seed=seed))
+
+
+def _row_problem(ref: str) -> Scenario | None:
+    seed, length_m, fruit_name, leg_name = _parse(ref)
+    problem = _pick_problem(seed, length_m, fruit_name)
+    if problem is None:
         raise HarvestBenchError(f"{ref}: row {seed} has no fruit '{fruit_name}'")
-    settings = CycleSettings(seed=seed)
-    robot = load_robot("rv_e2_slide", base_pose=row.vehicle_pose(item.stop))
-    fruit = item.fruit
-    full = CollisionChecker(robot, row.scene_at(item.stop), padding_m=settings.padding_m)
-    touchable = row.scene_at(item.stop, without=(fruit.name,))
-    held = fruit.held(holding_links(robot))
-    carrying = CollisionChecker(robot, touchable, held, padding_m=settings.padding_m)
-    rng = np.random.default_rng(seed)
-    pre = solve_ik(robot, full, fruit.pregrasp_pose(approach_direction(0.0)), robot.home, rng=rng)
-    if not pre.success:
+    if not problem.ready:
+        _SKIPPED[(seed, length_m, fruit_name)] = f"{problem.outcome}: {problem.reason}"
         return None
-    common = dict(resolution=MotionResolution(0.01, 0.005), padding_m=settings.padding_m, path=None,
-                  name=reference_name(ref), description=f"generated: row {seed}, {fruit_name}, {leg}")
-    if leg == "approach":
-        return Scenario(robot=robot, scene=row.scene_at(item.stop), start=robot.home, goal=pre.q, **common)
-    grasp = solve_ik(robot, carrying, fruit.grasp_pose(approach_direction(0.0)), pre.q, seeds=8, rng=rng)
-    if not grasp.success:
-        return None
-    drop = solve_ik(robot, carrying, row.drop_pose(item.stop), grasp.q, rng=rng)
-    if not drop.success:
-        return None
-    return Scenario(robot=robot, scene=touchable, start=grasp.q, goal=drop.q, attached=held,
-                    speed_scale=settings.carry_scale, **common)
+    leg = problem.leg(leg_name)
+    c = leg.context
+    return Scenario(name=reference_name(ref), path=None, robot=c.robot, scene=c.scene, start=leg.start,
+                    goal=leg.goal, attached=c.attached, resolution=c.resolution, padding_m=c.padding_m,
+                    speed_scale=c.speed_scale, description=f"generated: row {seed}, {fruit_name}, {leg_name}")

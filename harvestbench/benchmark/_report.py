@@ -9,22 +9,24 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from .._render import save_figure
+from .._render import new_figure, save_figure
 from ._arena import build_database, write_logs
 from ._store import RunStore
-from ._summary import format_table, harvest_cycle_table, summarize
+from ._summary import format_table, harvest_cycle_table, seed_warning, summarize
 
 log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True)
 class Report:
-    """What `build_report` wrote, and the tables themselves."""
+    """What `build_report` wrote, and the tables themselves; `warning` flags trials whose seed did not
+    take effect ('' when every seed did)."""
 
     trials: pd.DataFrame
     summary: pd.DataFrame
     markdown: str
     files: list[Path]
+    warning: str = ""
 
 
 def _latex(summary: pd.DataFrame) -> str:
@@ -46,10 +48,6 @@ def _latex(summary: pd.DataFrame) -> str:
 
 
 def _figures(trials: pd.DataFrame, folder: Path) -> list[Path]:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
     files = []
     scenarios = list(dict.fromkeys(trials["scenario"]))
     labels = list(dict.fromkeys(trials["planner_label"]))
@@ -59,7 +57,8 @@ def _figures(trials: pd.DataFrame, folder: Path) -> list[Path]:
     shown = np.where(trials["success"].astype(bool), times, np.maximum(limit, times.fillna(limit)))
     trials = trials.assign(shown_time_s=shown)
 
-    fig, axes = plt.subplots(1, n, figsize=(4.5 * n, 4.2), squeeze=False)
+    fig = new_figure(figsize=(4.5 * n, 4.2))
+    axes = fig.subplots(1, n, squeeze=False)
     for ax, scenario in zip(axes[0], scenarios):
         data = trials[trials["scenario"] == scenario]
         for k, label in enumerate(labels):
@@ -82,7 +81,8 @@ def _figures(trials: pd.DataFrame, folder: Path) -> list[Path]:
     fig.suptitle("planning time per planner (log scale; red x: failures, counted at the time limit)")
     files.append(save_figure(fig, folder / "planning_time.png"))
 
-    fig, axes = plt.subplots(1, n, figsize=(4.5 * n, 3.8), squeeze=False)
+    fig = new_figure(figsize=(4.5 * n, 3.8))
+    axes = fig.subplots(1, n, squeeze=False)
     for ax, scenario in zip(axes[0], scenarios):
         data = trials[trials["scenario"] == scenario]
         rates = [data[data["planner_label"] == l]["success"].astype(bool).mean() if (data["planner_label"] == l).any()
@@ -94,7 +94,8 @@ def _figures(trials: pd.DataFrame, folder: Path) -> list[Path]:
         ax.set_title(scenario, fontsize=10)
     files.append(save_figure(fig, folder / "success_rate.png"))
 
-    fig, axes = plt.subplots(1, n, figsize=(4.5 * n, 3.8), squeeze=False)
+    fig = new_figure(figsize=(4.5 * n, 3.8))
+    axes = fig.subplots(1, n, squeeze=False)
     for ax, scenario in zip(axes[0], scenarios):
         data = trials[trials["scenario"] == scenario]
         tmax = float(data["time_limit_s"].max())
@@ -122,7 +123,11 @@ def build_report(run_dir: str | Path, figures: bool = True, arena: bool = True) 
     meta = store.meta()
     trials = pd.DataFrame(store.rows())
     summary = summarize(trials)
+    warning = seed_warning(trials)
     markdown = format_table(summary)
+    if warning:
+        markdown = f"**{warning}**\n\n{markdown}"
+        log.warning("%s: %s", store.folder, warning)
     cycle = harvest_cycle_table(summary)
     if not cycle.empty:
         markdown += "\n\nHarvest cycle (approach + retreat, medians; leg = planning + computation + motion):\n\n"
@@ -139,4 +144,4 @@ def build_report(run_dir: str | Path, figures: bool = True, arena: bool = True) 
         logs = write_logs(trials, meta, folder / "arena")
         files += logs + [build_database(logs, folder / "arena" / "benchmark.db")]
     log.info("report of %s: %d trials", folder, len(trials))
-    return Report(trials, summary, markdown, files)
+    return Report(trials, summary, markdown, files, warning)

@@ -51,11 +51,18 @@ def run_benchmark(spec: BenchSpec, out_dir: str | Path, workers: int | None = No
     `scheduler`, or a LocalCluster of `workers` processes when None). Each row is on disk the moment
     its trial ends, whichever executor ran it.
     """
+    if executor not in ("local", "dask"):
+        raise ValueError(f"run_benchmark: executor must be 'local' or 'dask', got '{executor}'")
     store = RunStore(out_dir)
     done = store.start(spec, resume)
     todo = [t for t in spec.trials() if t.trial_id not in done]
-    if done:
-        log.info("resuming %s: %d of %d trials already done", out_dir, len(done), len(spec.trials()))
+    if resume:
+        crashed = store.crashed_ids() & {t.trial_id for t in todo}
+        log.info("resuming %s: %d of %d trials already done; %d crashed trial(s) run again", out_dir, len(done),
+                 len(spec.trials()), len(crashed))
+        if progress is not None:
+            progress.write(f"resuming: {len(done)} of {len(spec.trials())} trials done, {len(todo)} to run "
+                           f"({len(crashed)} of them crashed before and run again)\n")
     bar = Progress(len(todo), progress)
 
     def on_row(row: dict) -> None:
@@ -66,14 +73,12 @@ def run_benchmark(spec: BenchSpec, out_dir: str | Path, workers: int | None = No
         from ._dask import run_trials_dask
 
         run_trials_dask(todo, on_row, scheduler=scheduler, workers=workers or spec.workers, grace_s=grace_s,
-                        trial_fn=trial_fn)
-    elif executor == "local":
-        run_trials(todo, on_row, workers=workers or spec.workers, grace_s=grace_s, trial_fn=trial_fn)
+                        trial_fn=trial_fn, imports=spec.imports)
     else:
-        raise ValueError(f"run_benchmark: executor must be 'local' or 'dask', got '{executor}'")
+        run_trials(todo, on_row, workers=workers or spec.workers, grace_s=grace_s, trial_fn=trial_fn,
+                   imports=spec.imports)
     rows = {row["trial_id"]: row for row in store.rows()}
-    order = [t.trial_id for t in spec.trials()]
-    return pd.DataFrame([rows[i] for i in order if i in rows])
+    return pd.DataFrame([rows[t.trial_id] for t in spec.trials() if t.trial_id in rows])
 
 
 def default_out_dir(spec: BenchSpec) -> Path:

@@ -1,36 +1,79 @@
-"""Run trials in worker processes under a watchdog.
+"""Run trials in fresh worker processes under a watchdog.
 
-Each trial runs in a fresh child process (OMPL can be seeded once per process, so a fresh process
-makes every seed reproducible, and a planner that hangs or crashes takes only its own process with
-it). A trial still running `grace_s` after its time limit is killed and recorded as a timeout; a
-child that dies is recorded as a crash. `on_row` is called with each row as soon as it exists.
+Each trial runs in its own child process that starts from a clean interpreter, whatever the calling
+process did before: OMPL's random source is one per process and takes a seed only before its first
+use, so a child forked from a caller that had planned would inherit an OMPL already seeded, and its
+seed would not take effect. On Linux and macOS the children come from a forkserver: a server
+process started once (from a fresh interpreter, never from the caller) that imports harvestbench,
+OMPL and the compiled kernels once and then forks a warm child per trial; elsewhere, spawn.
+
+A trial still running `grace_s` after its time limit is killed and recorded as a timeout; a child
+that dies is recorded as a crash. `on_row` is called with each row as soon as it exists.
+
+A child knows nothing of the caller's state, so it is sent what a trial needs: the trial, the trial
+function, the modules or files to import (`imports`, e.g. a spec's), the planners the caller
+registered itself (pickled with cloudpickle, so a class defined in a notebook or script travels by
+value), and the scenario of a generated family member (built once by the caller).
 """
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import multiprocessing as mp
+import pickle
+import sys
 import time
 import traceback
 from dataclasses import dataclass
 from multiprocessing.connection import wait
-from typing import Callable, Iterable
+from typing import Any, Callable, Iterable, Sequence
 
+import cloudpickle
+
+from .._errors import HarvestBenchError
 from ..planners import PlanStatus
+from ..planners._registry import planner_entry, restore_entry
+from ._families import ROW_PREFIX, remember, resolved
 from ._trial import TrialSpec, base_row, run_trial
 
 log = logging.getLogger(__name__)
 
 TrialFunction = Callable[[TrialSpec], dict]
+#: what the trial server imports once, before it forks any trial
+SERVER_PRELOAD = ["harvestbench.benchmark._server"]
 
 
-def _child(conn, spec: TrialSpec, trial_fn: TrialFunction) -> None:
+@dataclass(frozen=True)
+class TrialJob:
+    """Everything a fresh child process needs to run one trial (sent pickled with cloudpickle)."""
+
+    spec: TrialSpec
+    trial_fn: TrialFunction
+    imports: tuple[str, ...] = ()
+    planners: tuple[bytes, ...] = ()
+    scenario: Any = None
+
+    def prepare(self) -> None:
+        """Import the plugins, register the caller's own planners and remember a generated scenario."""
+        if self.imports:
+            from ._spec import import_plugins
+
+            import_plugins(list(self.imports))
+        for blob in self.planners:
+            restore_entry(pickle.loads(blob))
+        if self.scenario is not None:
+            remember(self.spec.scenario, self.scenario)
+
+
+def _child(conn, payload: bytes) -> None:
     try:
-        row = trial_fn(spec)
+        job: TrialJob = pickle.loads(payload)
+        job.prepare()
+        row = job.trial_fn(job.spec)
     except Exception as exc:  # bad input surfaces here too: the parent records it as an error row
-        row = base_row(spec)
-        row.update(status=PlanStatus.ERROR.value, message=f"{type(exc).__name__}: {exc}",
-                   traceback=traceback.format_exc(limit=5))
+        row = {"status": PlanStatus.ERROR.value, "message": f"{type(exc).__name__}: {exc}",
+               "traceback": traceback.format_exc(limit=5)}
     conn.send(row)
     conn.close()
 
@@ -43,18 +86,78 @@ class _Running:
     started: float
 
 
-def _context() -> mp.context.BaseContext:
-    # fork is fast and inherits the imported modules; the parent never plans with OMPL, so every
-    # child still starts with OMPL unseeded. Elsewhere, spawn.
-    methods = mp.get_all_start_methods()
-    return mp.get_context("fork" if "fork" in methods else "spawn")
+def process_context() -> mp.context.BaseContext:
+    """The start method of trial processes: a warm forkserver where there is one, else spawn."""
+    if "forkserver" in mp.get_all_start_methods():
+        ctx = mp.get_context("forkserver")
+        ctx.set_forkserver_preload(SERVER_PRELOAD)  # takes effect when the server first starts
+        return ctx
+    return mp.get_context("spawn")
+
+
+@contextlib.contextmanager
+def _main_module_hidden():
+    """While a trial process starts, hide the caller's main module from multiprocessing.
+
+    A forkserver or spawn child would otherwise run the caller's script again (as `__mp_main__`)
+    before its trial: slow, and a script without an `if __name__ == "__main__":` guard would start
+    its benchmark again in every trial. Trials need nothing from it: what they use is sent with them.
+    """
+    main = sys.modules.get("__main__")
+    saved = {k: main.__dict__[k] for k in ("__spec__", "__file__") if main is not None and k in main.__dict__}
+    try:
+        if main is not None:
+            main.__dict__["__spec__"] = None
+            main.__dict__.pop("__file__", None)
+        yield
+    finally:
+        if main is not None:
+            main.__dict__.update(saved)
+            if "__file__" not in saved:
+                main.__dict__.pop("__file__", None)
+
+
+def user_planners(names: Iterable[str]) -> tuple[bytes, ...]:
+    """The registry entries of the planners in `names` that the caller registered itself, pickled.
+
+    A planner that cannot be pickled is an error before any trial runs.
+    """
+    blobs = []
+    for name in sorted(set(names)):
+        entry = planner_entry(name)
+        if entry.builtin:
+            continue
+        try:
+            blobs.append(cloudpickle.dumps(entry))
+        except Exception as exc:
+            raise HarvestBenchError(f"planner '{name}' cannot be sent to the trial processes ({type(exc).__name__}: "
+                                    f"{exc}); define it in a module or .py file and import it") from None
+    return tuple(blobs)
+
+
+def trial_jobs(specs: Sequence[TrialSpec], trial_fn: TrialFunction = run_trial,
+               imports: Sequence[str] = ()) -> list[TrialJob]:
+    """The jobs of `specs`: each trial with the planners, plugins and generated scenario it needs."""
+    planners = user_planners(s.planner for s in specs)
+    return [TrialJob(spec, trial_fn, tuple(imports), planners,
+                     resolved(spec.scenario) if spec.scenario.startswith(ROW_PREFIX) else None)
+            for spec in specs]
 
 
 def run_trials(specs: Iterable[TrialSpec], on_row: Callable[[dict], None], workers: int = 1,
-               grace_s: float = 10.0, trial_fn: TrialFunction = run_trial) -> int:
-    """Run every trial, at most `workers` at a time; returns how many rows were produced."""
-    ctx = _context()
-    pending = list(specs)
+               grace_s: float = 10.0, trial_fn: TrialFunction = run_trial, imports: Sequence[str] = ()) -> int:
+    """Run every trial, at most `workers` at a time, each in a fresh process; returns the rows produced.
+
+    imports : modules or .py files each trial process imports first (those that register planners).
+    """
+    return run_jobs(trial_jobs(list(specs), trial_fn, imports), on_row, workers, grace_s)
+
+
+def run_jobs(jobs: Iterable[TrialJob], on_row: Callable[[dict], None], workers: int = 1,
+             grace_s: float = 10.0) -> int:
+    """Run prepared `TrialJob`s (see `run_trials`)."""
+    ctx = process_context()
+    pending = list(jobs)
     running: list[_Running] = []
     produced = 0
 
@@ -70,19 +173,23 @@ def run_trials(specs: Iterable[TrialSpec], on_row: Callable[[dict], None], worke
 
     while pending or running:
         while pending and len(running) < max(1, workers):
-            spec = pending.pop(0)
+            job = pending.pop(0)
             parent_conn, child_conn = ctx.Pipe(duplex=False)
-            process = ctx.Process(target=_child, args=(child_conn, spec, trial_fn), daemon=True)
-            process.start()
+            process = ctx.Process(target=_child, args=(child_conn, cloudpickle.dumps(job)), daemon=True)
+            with _main_module_hidden():
+                process.start()
             child_conn.close()
-            running.append(_Running(spec, process, parent_conn, time.perf_counter()))
+            running.append(_Running(job.spec, process, parent_conn, time.perf_counter()))
         ready = wait([r.conn for r in running] + [r.process.sentinel for r in running], timeout=0.2)
         now = time.perf_counter()
         for item in list(running):
             if item.conn in ready or item.conn.poll():
                 try:
                     row = item.conn.recv()
+                    if row.get("trial_id") != item.spec.trial_id:  # the child failed before its trial ran
+                        row = {**base_row(item.spec), **row}
                 except EOFError:
+                    item.process.join(timeout=5)  # its exit code is known once it is reaped
                     row = _failure(item, PlanStatus.CRASH, f"the worker died (exit code {item.process.exitcode})")
                 finish(item, row)
             elif item.process.sentinel in ready and not item.process.is_alive():

@@ -19,10 +19,11 @@ from typing import Any
 
 from .._fields import Fields, load_yaml_mapping
 from .._errors import HarvestBenchError
+from ..collision import BACKENDS, DEFAULT_BACKEND
 from ..planners._options import build_options
 from ..planners._registry import planner_entry
-from .._scenario import resolve_scenario_path
-from ._families import greenhouse_row_family
+from .._scenario import load_scenario, resolve_scenario_path
+from ._families import DEFAULT_LEGS, greenhouse_row_family
 from ._trial import TrialSpec
 
 
@@ -55,7 +56,7 @@ class BenchSpec:
     smooth: bool = False
     workers: int = 1
     families: tuple[dict[str, Any], ...] = ()
-    backend: str = "fcl"
+    backend: str = DEFAULT_BACKEND
     imports: tuple[str, ...] = ()
 
     def trials(self) -> list[TrialSpec]:
@@ -71,11 +72,70 @@ class BenchSpec:
         d["planners"] = [asdict(p) for p in self.planners]
         return d
 
+    def to_mapping(self) -> dict[str, Any]:
+        """The spec as the mapping `spec_from_mapping` reads (families without their members)."""
+        return {
+            "name": self.name, "imports": list(self.imports),
+            "scenarios": [s for s in self.scenarios if not any(s in f["members"] for f in self.families)],
+            "families": [{k: v for k, v in f.items() if k != "members"} for f in self.families],
+            "planners": [{"planner": p.planner, "label": p.label, "options": dict(p.options),
+                          **({"smooth": p.smooth} if p.smooth is not None else {})} for p in self.planners],
+            "runs": self.runs, "seed": self.seed, "time_limit_s": self.time_limit_s, "simplify_s": self.simplify_s,
+            "trajectory": self.trajectory, "smooth": self.smooth, "workers": self.workers, "backend": self.backend,
+        }
+
+    def with_overrides(self, *, scenarios: list[str] | None = None, planners: list[str] | None = None,
+                       options: dict[str, Any] | None = None, smooth: str | bool | None = None,
+                       source: str = "<flags>", **settings: Any) -> "BenchSpec":
+        """A new, validated spec with command-line style overrides.
+
+        scenarios : replace the scenarios (files or shipped names; families are kept only when no
+            scenarios are given). planners : replace the planners (registry names, default options).
+        options : option values applied to every selected planner that has the option; an option
+            that none of them has is an error that names it and the planners.
+        smooth : True / 'yes' (smooth every trial's trajectory) or 'both' (each planner with and
+            without smoothing, under two labels). settings : runs, seed, time_limit_s, simplify_s,
+            trajectory, workers, backend (None leaves a value as it is).
+        """
+        data = self.to_mapping()
+        if scenarios:
+            data["scenarios"], data["families"] = list(scenarios), []
+        if planners:
+            data["planners"] = [{"planner": name} for name in planners]
+        if options:
+            data["planners"] = _apply_options(data["planners"], options, source)
+        if smooth == "both":
+            data["planners"] = [dict(p, smooth=flag, label=p.get("label", p["planner"]) + ("+smooth" if flag else ""))
+                                for p in data["planners"] for flag in (False, True)]
+        elif smooth in (True, "yes"):
+            data["smooth"] = True
+        elif smooth not in (None, False):
+            raise BenchSpecError(f"{source}: smooth must be 'yes' or 'both', got {smooth!r}")
+        unknown = sorted(set(settings) - {"runs", "seed", "time_limit_s", "simplify_s", "trajectory", "workers",
+                                          "backend", "name"})
+        if unknown:
+            raise BenchSpecError(f"{source}: unknown setting(s) {', '.join(unknown)}")
+        data.update({k: v for k, v in settings.items() if v is not None})
+        return spec_from_mapping(data, source)
+
     def fingerprint(self) -> str:
         """A hash of what determines the trials (not `workers`): resuming needs the same one."""
         d = self.to_dict()
         d.pop("workers")
         return hashlib.sha256(json.dumps(d, sort_keys=True, default=str).encode()).hexdigest()[:16]
+
+
+def _apply_options(planners: list[dict[str, Any]], options: dict[str, Any], source: str) -> list[dict[str, Any]]:
+    """Each option set on the planners that have it; an option that none has is an error naming it."""
+    names = [p["planner"] for p in planners]
+    fields = {n: set(planner_entry(n).options.__dataclass_fields__) for n in names}
+    unmatched = sorted(k for k in options if not any(k in fields[n] for n in names))
+    if unmatched:
+        known = "; ".join(f"{n}: {', '.join(sorted(fields[n])) or 'none'}" for n in dict.fromkeys(names))
+        raise BenchSpecError(f"{source}: option(s) {', '.join(unmatched)} fit none of the selected planners "
+                             f"({', '.join(dict.fromkeys(names))}); their options are {known}")
+    return [dict(p, options={**p.get("options", {}), **{k: v for k, v in options.items() if k in fields[p["planner"]]}})
+            for p in planners]
 
 
 DEFAULT_SUITE = {
@@ -124,9 +184,11 @@ def _scenarios(items: list[Any], base: Path | None, where: Fields) -> list[str]:
             where.fail(where.path(f"scenarios[{i}]"), f"expected a scenario file or name, got {item!r}")
         candidate = (base / item) if base is not None and (base / item).is_file() else Path(item)
         try:
-            out.append(str(resolve_scenario_path(candidate)))
+            path = resolve_scenario_path(candidate)
+            load_scenario(path)  # every field checked now, not in the first trial
         except HarvestBenchError as exc:
             raise BenchSpecError(f"{where.source}: field '{where.path(f'scenarios[{i}]')}': {exc}") from None
+        out.append(str(path))
     return out
 
 
@@ -137,7 +199,7 @@ def _families(items: list[Any], where: Fields) -> tuple[list[str], tuple[dict, .
         kind = ff.string("type", choices=("greenhouse_row",))
         seed = int(ff.number("seed", default=0))
         length = ff.number("length_m", default=1.6, positive=True)
-        legs = tuple(ff.items("legs", default=["approach", "retreat"]))
+        legs = tuple(ff.items("legs", default=list(DEFAULT_LEGS)))
         ff.finish()
         try:
             members = greenhouse_row_family(seed, length, legs)
@@ -193,7 +255,7 @@ def spec_from_mapping(data: dict[str, Any], source: str = "<flags>", base: Path 
         if not isinstance(value, bool):
             f.fail(key, f"expected true or false, got {value!r}")
     workers = int(f.number("workers", default=1, positive=True))
-    backend = f.string("backend", default="fcl", choices=("fcl", "fast"))
+    backend = f.string("backend", default=DEFAULT_BACKEND, choices=BACKENDS)
     f.finish()
     if not scenarios and not family_refs:
         raise BenchSpecError(f"{source}: fields 'scenarios' / 'families': expected at least one scenario")

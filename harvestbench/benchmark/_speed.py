@@ -41,7 +41,7 @@ def speed_report(runs: int = 20, samples: int = 2000, astar_limit_s: float = 10.
             }
     paper = load_scenario("paper_6dof")
     for backend in ("fcl", "fast"):
-        result = make_planner("astar", paper.robot, paper.checker(backend=backend), record_nodes=False).plan(
+        result = make_planner("astar", paper.context(backend=backend), record_nodes=False).plan(
             paper.start, paper.goal, time_limit_s=astar_limit_s)
         out[f"astar_{backend}"] = {"status": result.status.value, "iterations": result.iterations,
                                    "nodes_per_s": result.iterations / result.planning_time_s,

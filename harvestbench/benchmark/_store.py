@@ -1,5 +1,9 @@
 """A run folder: `meta.json` (provenance) and `trials.jsonl` (one row per finished trial, appended and
-flushed at once, so an interrupted sweep loses nothing)."""
+flushed at once, so an interrupted sweep loses nothing).
+
+A trial that crashed (its worker died) is run again by `--resume`; its new row is appended after the
+old one, and the latest row of each trial is the one that counts (`rows`); `all_rows` keeps history.
+"""
 
 from __future__ import annotations
 
@@ -19,7 +23,9 @@ from ._spec import BenchSpec
 TRIALS_FILE = "trials.jsonl"
 META_FILE = "meta.json"
 _PACKAGES = ("harvestbench", "numpy", "pandas", "pin", "python-fcl", "ompl", "toppra", "example-robot-data",
-             "matplotlib", "pyyaml", "scipy")
+             "numba", "cloudpickle", "matplotlib", "pyyaml", "scipy")
+#: statuses of trials that `--resume` runs again
+RERUN_STATUSES = ("crash",)
 
 
 def _versions() -> dict[str, str]:
@@ -90,7 +96,7 @@ class RunStore:
                                         "resume it with the same spec or use a new folder")
             meta.setdefault("resumed", []).append(time.strftime("%Y-%m-%d %H:%M:%S %z"))
             self.meta_path.write_text(json.dumps(meta, indent=2))
-            return {row["trial_id"] for row in self.rows()}
+            return {row["trial_id"] for row in self.rows() if row.get("status") not in RERUN_STATUSES}
         if self.trials_path.exists() and self.trials_path.stat().st_size > 0:
             raise HarvestBenchError(f"{self.folder}: already holds trials; pass --resume to continue it "
                                     "or choose another --out folder")
@@ -104,17 +110,31 @@ class RunStore:
             fh.flush()
             os.fsync(fh.fileno())
 
-    def rows(self) -> list[dict[str, Any]]:
-        """Every complete row written so far (a line cut short by an interruption is ignored)."""
+    def all_rows(self) -> list[dict[str, Any]]:
+        """Every complete row written so far, in order, re-runs included (a line cut short by an
+        interruption is ignored)."""
         if not self.trials_path.exists():
             return []
         rows = []
         for line in self.trials_path.read_text().splitlines():
             try:
-                rows.append(json.loads(line))
+                row = json.loads(line)
             except json.JSONDecodeError:
                 continue
+            if isinstance(row, dict) and "trial_id" in row:
+                rows.append(row)
         return rows
+
+    def rows(self) -> list[dict[str, Any]]:
+        """The row that counts for each trial (its latest), in the order the trials first finished."""
+        latest: dict[str, dict[str, Any]] = {}
+        for row in self.all_rows():
+            latest[row["trial_id"]] = row
+        return list(latest.values())
+
+    def crashed_ids(self) -> set[str]:
+        """Trials whose latest row is a crash (run again by a resume)."""
+        return {row["trial_id"] for row in self.rows() if row.get("status") in RERUN_STATUSES}
 
     def meta(self) -> dict[str, Any]:
         if not self.meta_path.exists():

@@ -5,6 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from ..harvest import CYCLE_BUDGET_S
+
 
 def rows_frame(rows: list[dict]) -> pd.DataFrame:
     """The trial rows as a DataFrame (one row per trial)."""
@@ -44,10 +46,14 @@ def summarize(trials: pd.DataFrame) -> pd.DataFrame:
     out["statuses"] = statuses
     if "revalidated" in df:
         out["revalidation_failures"] = groups["revalidated"].agg(lambda s: int((s == False).sum()))  # noqa: E712
+    if "reproducible" in df:  # a planner is reproducible when every trial of it says so
+        out["reproducible"] = groups["reproducible"].agg(lambda s: bool(s.notna().all() and s.astype(bool).all()))
+    if "seed_took_effect" in df:
+        out["seed_not_effective"] = groups["seed_took_effect"].agg(lambda s: int((s == False).sum()))  # noqa: E712
     order = ["runs", "solved", "success_rate", "planning_time_median_s", "planning_time_q1_s", "planning_time_q3_s",
              "planning_time_p95_s", "censored", "states_checked_median", "path_length_raw_median",
              "path_length_simplified_median", "trajectory_duration_median_s", "trajectory_compute_median_s",
-             "cycle_time_median_s", "revalidation_failures", "statuses"]
+             "cycle_time_median_s", "revalidation_failures", "reproducible", "seed_not_effective", "statuses"]
     return out[[c for c in order if c in out]].reset_index()
 
 
@@ -67,9 +73,24 @@ def format_table(summary: pd.DataFrame) -> str:
         "length simpl.": summary["path_length_simplified_median"].map(lambda v: "-" if pd.isna(v) else f"{v:.2f}"),
         "motion [s]": summary["trajectory_duration_median_s"].map(lambda v: "-" if pd.isna(v) else f"{v:.2f}"),
         "leg time [s]": summary["cycle_time_median_s"].map(lambda v: "-" if pd.isna(v) else f"{v:.2f}"),
+        "reproducible": summary["reproducible"].map(lambda v: "yes" if v else "no")
+        if "reproducible" in summary else "-",
         "statuses": summary["statuses"],
     })
     return view.to_markdown(index=False) if _has_tabulate() else view.to_string(index=False)
+
+
+def seed_warning(trials: pd.DataFrame) -> str:
+    """A warning naming how many trials ran with a seed that did not take effect ('' when none did)."""
+    if trials.empty or "seed_took_effect" not in trials:
+        return ""
+    bad = int((trials["seed_took_effect"] == False).sum())  # noqa: E712
+    if not bad:
+        return ""
+    return (f"WARNING: in {bad} of {len(trials)} trials the seed did not take effect (OMPL's random source had "
+            "been used before in their process): those rows are not reproducible from their seeds, and rows with "
+            "different seeds may be copies of one run. Rerun them with `harvestbench bench` (every trial in a "
+            "fresh process).")
 
 
 def _has_tabulate() -> bool:
@@ -80,13 +101,10 @@ def _has_tabulate() -> bool:
     return True
 
 
-#: The paper's requirement for one harvest (detect, approach, grip, cut, store, home) [s].
-HARVEST_CYCLE_BUDGET_S = 10.0
-
-
 def harvest_cycle_table(summary: pd.DataFrame, approach: str = "harvest_approach",
                         retreat: str = "harvest_retreat") -> pd.DataFrame:
-    """Per planner label: median leg times of the approach and the retreat and their sum against 10 s.
+    """Per planner label: median leg times of the approach and the retreat and their sum against the
+    paper's cycle budget (`CYCLE_BUDGET_S`).
 
     A leg's time is planning + simplification + trajectory computation + motion (medians over the
     solved trials). Empty when the summary lacks either scenario.
@@ -106,6 +124,6 @@ def harvest_cycle_table(summary: pd.DataFrame, approach: str = "harvest_approach
             "approach motion [s]": a["trajectory_duration_median_s"], "retreat motion [s]": r["trajectory_duration_median_s"],
             "approach leg [s]": a["cycle_time_median_s"], "retreat leg [s]": r["cycle_time_median_s"],
             "approach + retreat [s]": total,
-            "vs 10 s": "-" if pd.isna(total) else ("within" if total <= HARVEST_CYCLE_BUDGET_S else "over"),
+            f"vs {CYCLE_BUDGET_S:g} s": "-" if pd.isna(total) else ("within" if total <= CYCLE_BUDGET_S else "over"),
         })
     return pd.DataFrame(rows).round(3)

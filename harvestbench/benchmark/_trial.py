@@ -12,9 +12,11 @@ import time
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
+from ..collision import DEFAULT_BACKEND
 from ..planners import PlanStatus, make_planner, simplify_path
 from ._families import reference_name, resolve_scenario
 from ..trajectory import time_parametrize
+
 
 @dataclass(frozen=True)
 class TrialSpec:
@@ -36,7 +38,7 @@ class TrialSpec:
     simplify_s: float = 0.0
     trajectory: bool = True
     smooth: bool = False
-    backend: str = "fcl"
+    backend: str = DEFAULT_BACKEND
 
     @property
     def planner_label(self) -> str:
@@ -61,7 +63,8 @@ def base_row(spec: TrialSpec) -> dict[str, Any]:
         "trial_id": spec.trial_id, "scenario": spec.scenario_name, "planner_label": spec.planner_label,
         "planner": spec.planner, "options": json.dumps(spec.options, sort_keys=True), "seed": spec.seed,
         "time_limit_s": spec.time_limit_s, "status": None, "success": False, "planning_time_s": None,
-        "states_checked": None, "iterations": None, "check_time_s": None, "path_waypoints": 0,
+        "states_checked": None, "iterations": None, "check_time_s": None, "revalidation_time_s": None,
+        "seed_took_effect": None, "reproducible": None, "path_waypoints": 0,
         "path_length_raw": None, "path_length_simplified": None, "simplify_time_s": None,
         "simplify_states_checked": None, "revalidated": None, "simplified_revalidated": None,
         "trajectory_status": None, "trajectory_method": None, "trajectory_duration_s": None,
@@ -76,25 +79,26 @@ def run_trial(spec: TrialSpec) -> dict[str, Any]:
     t0 = time.perf_counter()
     row = base_row(spec)
     scenario = resolve_scenario(spec.scenario)
-    checker = scenario.checker(backend=spec.backend)
-    planner = make_planner(spec.planner, scenario.robot, checker, **spec.options)
+    context = scenario.context(backend=spec.backend)
+    planner = make_planner(spec.planner, context, **spec.options)
     result = planner.plan(scenario.start, scenario.goal, time_limit_s=spec.time_limit_s, seed=spec.seed)
     row.update(
         status=result.status.value, success=result.success, planning_time_s=result.planning_time_s,
-        states_checked=result.states_checked, iterations=result.iterations, check_time_s=checker.check_time_s,
-        path_waypoints=len(result.path), revalidated=result.revalidated, backend=checker.backend,
+        states_checked=result.states_checked, iterations=result.iterations,
+        check_time_s=context.planning.check_time_s, revalidation_time_s=result.details.get("revalidation_time_s"),
+        seed_took_effect=result.seed_took_effect, reproducible=result.reproducible,
+        path_waypoints=len(result.path), revalidated=result.revalidated, backend=context.backend,
         message=result.message, path=result.path.tolist() if len(result.path) else None,
         path_length_raw=result.path_length if len(result.path) else None,
     )
     if result.status is PlanStatus.SOLVED and spec.simplify_s > 0:
-        simplified = simplify_path(checker, result.path, time_limit_s=spec.simplify_s, seed=spec.seed)
+        simplified = simplify_path(context, result.path, time_limit_s=spec.simplify_s, seed=spec.seed)
         row.update(path_length_simplified=simplified.length, simplify_time_s=simplified.time_s,
                    simplify_states_checked=simplified.states_checked,
                    simplified_revalidated=simplified.revalidated, path=simplified.path.tolist())
     if result.status is PlanStatus.SOLVED and spec.trajectory:
         path = row["path"]
-        trajectory = time_parametrize(scenario.robot, path, checker, velocity_scale=scenario.speed_scale,
-                                      acceleration_scale=scenario.speed_scale, smooth=spec.smooth, seed=spec.seed)
+        trajectory = time_parametrize(context, path, smooth=spec.smooth, seed=spec.seed)
         row.update(trajectory_status=trajectory.status.value, trajectory_method=trajectory.method,
                    trajectory_duration_s=trajectory.duration, trajectory_compute_time_s=trajectory.compute_time_s,
                    max_velocity_fraction=trajectory.max_velocity_fraction,

@@ -1,6 +1,6 @@
 """The one collision checker every planner shares (python-fcl backend)."""
 
-from ._checker import CollisionChecker, MotionResolution
+from ._checker import BACKENDS, DEFAULT_BACKEND, CollisionChecker, MotionResolution
 from ._contact import Contact
 
-__all__ = ["CollisionChecker", "Contact", "MotionResolution"]
+__all__ = ["BACKENDS", "CollisionChecker", "Contact", "DEFAULT_BACKEND", "MotionResolution"]

@@ -13,12 +13,14 @@ from functools import lru_cache
 
 import numpy as np
 
-from .._robot import Robot
+from .._robot import JOINT_LIMIT_TOLERANCE, Robot
 from .._scene import AttachedObject, Scene
 from ._contact import Contact
 from ._fcl import FclWorld
 
 BACKENDS = ("fcl", "fast")
+#: The backend a checker, context or benchmark uses unless told otherwise.
+DEFAULT_BACKEND = "fcl"
 
 
 @dataclass(frozen=True)
@@ -87,7 +89,7 @@ class CollisionChecker:
     """
 
     def __init__(self, robot: Robot, scene: Scene, attached: AttachedObject | None = None,
-                 resolution: MotionResolution | None = None, backend: str = "fcl", padding_m: float = 0.0):
+                 resolution: MotionResolution | None = None, backend: str = DEFAULT_BACKEND, padding_m: float = 0.0):
         if backend not in BACKENDS:
             raise ValueError(f"CollisionChecker: backend '{backend}' is not one of {', '.join(BACKENDS)}")
         self.robot = robot
@@ -150,10 +152,12 @@ class CollisionChecker:
         self._pose(q)
         return not self._world.in_collision()
 
-    def _check(self, Q: np.ndarray, stop_at_first: bool) -> tuple[np.ndarray, int]:
-        """Fast backend: validity of the rows of Q and how many were evaluated (counted as checked)."""
+    def _check(self, Q: np.ndarray, stop_at_first: bool, count: bool = True) -> tuple[np.ndarray, int]:
+        """Fast backend: validity of the rows of Q and how many were evaluated (counted as checked
+        unless `count` is False: then the caller counts what a sequential check would have done)."""
         valid, evaluated = self._fast.check(Q, stop_at_first)
-        self.states_checked += evaluated
+        if count:
+            self.states_checked += evaluated
         return valid, evaluated
 
     def is_valid(self, q: np.ndarray) -> bool:
@@ -200,6 +204,40 @@ class CollisionChecker:
                 valid, evaluated = self._check(q1 + ts * (q2 - q1), stop_at_first=True)
                 return bool(valid[evaluated - 1])
             return all(self._valid(q1 + (k / n) * (q2 - q1)) for k in order)
+        finally:
+            self.check_time_s += time.perf_counter() - t0
+
+    def are_motions_valid(self, q1: np.ndarray, targets: np.ndarray, check_end: bool = True) -> np.ndarray:
+        """Validity (M,) of the motions q1 -> targets[i] (M, dof), each checked as `is_motion_valid` does.
+
+        The fast backend evaluates every state of every motion in one compiled call; the counters
+        count what checking the motions one by one (stopping at each one's first invalid state) would
+        evaluate, so that `states_checked` means the same on both backends.
+        """
+        q1 = np.asarray(q1, dtype=float)
+        targets = np.asarray(targets, dtype=float).reshape(-1, self.robot.dof)
+        if self._fast is None:
+            return np.array([self.is_motion_valid(q1, q2, check_end) for q2 in targets], dtype=bool)
+        t0 = time.perf_counter()
+        try:
+            blocks, sizes = [], []
+            for q2 in targets:
+                n = self.motion_steps(q1, q2)
+                order = _bisection_order(n) if check_end else _bisection_order(n)[1:]
+                blocks.append(q1 + (np.array(order, dtype=float)[:, None] / n) * (q2 - q1))
+                sizes.append(len(order))
+            self.motions_checked += len(targets)
+            if not sum(sizes):
+                return np.ones(len(targets), dtype=bool)
+            valid, _ = self._check(np.vstack(blocks), stop_at_first=False, count=False)
+            out, start = np.ones(len(targets), dtype=bool), 0
+            for i, size in enumerate(sizes):
+                block = valid[start:start + size]
+                bad = np.flatnonzero(~block)
+                out[i] = not len(bad)
+                self.states_checked += int(bad[0]) + 1 if len(bad) else size
+                start += size
+            return out
         finally:
             self.check_time_s += time.perf_counter() - t0
 
@@ -264,9 +302,9 @@ class CollisionChecker:
         r = self.robot
         for i, name in enumerate(r.joint_names):
             unit = "m" if r.joint_types[i] == "prismatic" else "rad"
-            if q[i] < r.lower[i] - 1e-9:
+            if q[i] < r.lower[i] - JOINT_LIMIT_TOLERANCE:
                 out.append(f"joint {name} = {q[i]:.4f} {unit} is below its lower limit {r.lower[i]:.4f} {unit}")
-            elif q[i] > r.upper[i] + 1e-9:
+            elif q[i] > r.upper[i] + JOINT_LIMIT_TOLERANCE:
                 out.append(f"joint {name} = {q[i]:.4f} {unit} is above its upper limit {r.upper[i]:.4f} {unit}")
         return out
 

@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from .._geometry import Box, Capsule, Cylinder, Shape, Sphere
-from .._robot import Robot
+from .._robot import JOINT_LIMIT_TOLERANCE, Robot
 from .._scene import AttachedObject, Scene
 from . import _kernels as K
 from ._fcl import moving_shapes
@@ -53,8 +53,8 @@ class FastWorld:
         for i in range(len(st)):
             K._aabb(self.s_kind[i], self.s_dims[i], self.s_pose[i], self.s_lo[i], self.s_hi[i])
         self.pairs = np.array(pairs, dtype=np.int64).reshape(-1, 2)
-        self.lower = robot.lower - 1e-9
-        self.upper = robot.upper + 1e-9
+        self.lower = robot.lower - JOINT_LIMIT_TOLERANCE
+        self.upper = robot.upper + JOINT_LIMIT_TOLERANCE
         self.tree = tree
         self.base = np.ascontiguousarray(robot.base_pose, dtype=float)
         self.check(robot.home[None])  # compile or load the kernels now, not inside the first planning call

@@ -1,11 +1,15 @@
 """The harvest task: fruit -> tool poses -> collision-free IK -> the pick cycle, leg by leg -> whole rows."""
 
-from ._cycle import CycleSettings, PickResult, RowResult, holding_links, pick_fruit, simulate_row
+from ._cycle import (CYCLE_BUDGET_S, PAPER_FIELD_CYCLE_S, PAPER_FIELD_SUCCESS, PickResult, RowResult, holding_links,
+                     pick_fruit, run_pick, simulate_row)
 from ._fruit import Fruit
 from ._ik import IKResult, IKStatus, solve_ik
-from ._leg import FRUIT_CARRY_SCALE, Leg, plan_leg
+from ._leg import Leg, plan_leg
+from ._problem import (FRUIT_CARRY_SCALE, GRASP_SPEED_SCALE, LEGS, ROW_ROBOT, CycleSettings, LegProblem,
+                       PickProblem, prepare_pick)
 from ._row import GreenhouseRow, RowFruit, generate_row
 
-__all__ = ["CycleSettings", "FRUIT_CARRY_SCALE", "Fruit", "GreenhouseRow", "IKResult", "IKStatus", "Leg",
-           "PickResult", "RowFruit", "RowResult", "generate_row", "holding_links", "pick_fruit", "plan_leg",
-           "simulate_row", "solve_ik"]
+__all__ = ["CYCLE_BUDGET_S", "CycleSettings", "FRUIT_CARRY_SCALE", "Fruit", "GRASP_SPEED_SCALE", "GreenhouseRow",
+           "IKResult", "IKStatus", "LEGS", "Leg", "LegProblem", "PAPER_FIELD_CYCLE_S", "PAPER_FIELD_SUCCESS",
+           "PickProblem", "PickResult", "ROW_ROBOT", "RowFruit", "RowResult", "generate_row", "holding_links",
+           "pick_fruit", "plan_leg", "prepare_pick", "run_pick", "simulate_row", "solve_ik"]

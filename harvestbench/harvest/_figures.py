@@ -5,7 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 
-from .._render import draw_snapshots, save_figure
+from .._render import draw_snapshots, new_figure, save_figure
 from .._robot import Robot
 from ._cycle import PickResult, RowResult, holding_links
 from ._row import GreenhouseRow
@@ -32,13 +32,11 @@ def draw_pick_cycle(robot: Robot, row: GreenhouseRow, pick: PickResult, stop: in
 
 def draw_row(result: RowResult, out: str | Path) -> Path:
     """Top view of the row: stems, leaves, vehicle stops, each fruit coloured by its outcome."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
     from matplotlib.lines import Line2D
 
     row = result.row
-    fig, (side, top) = plt.subplots(2, 1, figsize=(max(8.0, 2.6 * row.length_m), 7.5), sharex=True)
+    fig = new_figure(figsize=(max(8.0, 2.6 * row.length_m), 7.5))
+    side, top = fig.subplots(2, 1, sharex=True)
     for o in row.crop:
         x, y, z = o.pose[:3, 3]
         if o.kind == "stem":

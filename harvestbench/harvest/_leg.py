@@ -7,20 +7,16 @@ from typing import Any
 
 import numpy as np
 
+from .._context import PlanningContext
 from ..collision import CollisionChecker
 from ..planners import PlanResult, make_planner
-from .._robot import Robot
 from ..trajectory import Trajectory, time_parametrize
-
-#: Retreat with the fruit at this fraction of the velocity and acceleration limits (fruit quality;
-#: an assumption, the paper gives no number).
-FRUIT_CARRY_SCALE = 0.5
 
 
 @dataclass(frozen=True, eq=False)
 class Leg:
     """A leg: its plan (None for a straight Cartesian move), its trajectory (None when unplanned) and
-    the checker it was planned and checked with (its scene and carried object).
+    the context it was planned and checked in (its scene, carried object and speed scale).
 
     planning_time_s : the planner's time; compute_time_s : smoothing + parametrisation + checks;
     duration_s : the trajectory's duration; time_s : all three in sequence (the robot waits for its
@@ -31,7 +27,12 @@ class Leg:
     plan: PlanResult | None
     trajectory: Trajectory | None
     message: str = ""
-    checker: CollisionChecker | None = None
+    context: PlanningContext | None = None
+
+    @property
+    def checker(self) -> CollisionChecker | None:
+        """The planning checker of the leg's context."""
+        return None if self.context is None else self.context.planning
 
     @property
     def success(self) -> bool:
@@ -65,17 +66,12 @@ class Leg:
         }
 
 
-def plan_leg(name: str, robot: Robot, checker: CollisionChecker, start: np.ndarray, goal: np.ndarray,
-             planner: str, *, options: dict | None = None, time_limit_s: float = 10.0, seed: int = 0,
-             smooth: bool = True, speed_scale: float = 1.0) -> Leg:
-    """Plan start -> goal with `planner`, then (if solved) smooth and time-parametrise the path.
-
-    speed_scale scales both the velocity and the acceleration limits (e.g. `FRUIT_CARRY_SCALE`).
-    """
-    result = make_planner(planner, robot, checker, **(options or {})).plan(start, goal, time_limit_s=time_limit_s,
-                                                                            seed=seed)
+def plan_leg(name: str, context: PlanningContext, start: np.ndarray, goal: np.ndarray, planner: str, *,
+             options: dict | None = None, time_limit_s: float = 10.0, seed: int = 0, smooth: bool = True) -> Leg:
+    """Plan start -> goal in `context` with `planner`, then (if solved) smooth and time-parametrise the
+    path at the context's `speed_scale` of the limits."""
+    result = make_planner(planner, context, **(options or {})).plan(start, goal, time_limit_s=time_limit_s, seed=seed)
     if not result.success:
-        return Leg(name, result, None, f"{name}: {result.status.value}: {result.message}", checker)
-    trajectory = time_parametrize(robot, result.path, checker, velocity_scale=speed_scale,
-                                  acceleration_scale=speed_scale, smooth=smooth, seed=seed)
-    return Leg(name, result, trajectory, f"{name}: {trajectory.status.value}: {trajectory.message}", checker)
+        return Leg(name, result, None, f"{name}: {result.status.value}: {result.message}", context)
+    trajectory = time_parametrize(context, result.path, smooth=smooth, seed=seed)
+    return Leg(name, result, trajectory, f"{name}: {trajectory.status.value}: {trajectory.message}", context)

@@ -30,9 +30,12 @@ VEHICLE_PARTS = (
 #: fruit (along the tool x axis) lying along the rail.
 CRATE_DROP_POSE = np.array([[1.0, 0.0, 0.0, 0.38], [0.0, -1.0, 0.0, -0.17], [0.0, 0.0, -1.0, 1.25], [0, 0, 0, 1.0]])
 CATEGORIES = ("easy", "behind_stem", "unreachable")
-#: Peduncle heights of the fruits meant to be reachable [m]: they hang 0.5-1.55 m above the rail, the
-#: band the arm on the vehicle reaches with a horizontal gripper (its shoulder is 1.145 m high).
+#: Peduncle heights of the fruits meant to be reachable [m]: the band the arm on the vehicle reaches
+#: with a horizontal gripper (its shoulder is 1.145 m high).
 REACHABLE_PEDUNCLE_M = (0.80, 1.55)
+#: Fruits hang in this zone above the rail [m] (domain notes: about 0.5-1.8 m, assumption): a
+#: reachable or deep-in-the-row fruit's bottom end is never below its lower bound.
+FRUIT_ZONE_M = (0.5, 1.8)
 
 
 @dataclass(frozen=True, eq=False)
@@ -105,17 +108,18 @@ def generate_row(seed: int, length_m: float = 3.2, stop_spacing_m: float = 0.8,
         if rng.random() >= fruit_probability:
             continue
         category = CATEGORIES[int(rng.choice(3, p=weights))]
+        length, diameter = round(float(rng.uniform(0.26, 0.34)), 3), round(float(rng.uniform(0.040, 0.050)), 3)
+        lowest = max(REACHABLE_PEDUNCLE_M[0], FRUIT_ZONE_M[0] + length)  # the bottom stays in the fruit zone
         dx = rng.choice([-1.0, 1.0]) * rng.uniform(0.04, 0.07)
         if category == "easy":
-            peduncle = [sx + dx, sy - rng.uniform(0.05, 0.08), rng.uniform(*REACHABLE_PEDUNCLE_M)]
+            peduncle = [sx + dx, sy - rng.uniform(0.05, 0.08), rng.uniform(lowest, REACHABLE_PEDUNCLE_M[1])]
         elif category == "behind_stem":
-            peduncle = [sx + dx, sy + rng.uniform(0.04, 0.06), rng.uniform(*REACHABLE_PEDUNCLE_M)]
+            peduncle = [sx + dx, sy + rng.uniform(0.04, 0.06), rng.uniform(lowest, REACHABLE_PEDUNCLE_M[1])]
         elif rng.random() < 0.5:  # out of reach: too high for the arm on the vehicle
             peduncle = [sx + dx, sy - 0.06, rng.uniform(2.25, 2.6)]
         else:  # out of reach: deep in the row, behind the next plant line
-            peduncle = [sx + dx, sy + rng.uniform(0.55, 0.7), rng.uniform(0.9, 1.6)]
-        fruit = Fruit(f"fruit_{i + 1}", np.round(peduncle, 4), length=round(float(rng.uniform(0.26, 0.34)), 3),
-                      diameter=round(float(rng.uniform(0.040, 0.050)), 3))
+            peduncle = [sx + dx, sy + rng.uniform(0.55, 0.7), rng.uniform(lowest, 1.6)]
+        fruit = Fruit(f"fruit_{i + 1}", np.round(peduncle, 4), length=length, diameter=diameter)
         crop.append(fruit.obstacle())
         stop = int(np.argmin(np.abs(stops - fruit.peduncle[0])))
         fruits.append(RowFruit(fruit, category, stop))

@@ -1,16 +1,18 @@
-"""Planners behind one interface: `make_planner(name, robot, checker, **options).plan(start, goal)`."""
+"""Planners behind one interface: `make_planner(name, context, **options).plan(start, goal, time_limit_s, seed)`."""
 
 from ._astar import AStarOptions, ConfigurationGrid, GridAStar
 from ._base import BasePlanner, Planner, SolveOutcome
 from ._ompl import OMPL_PLANNERS, OmplPlanner, ompl_factory
 from ._options import PlannerOptionError
-from ._registry import available_planners, make_planner, planner_entry, register_planner, unregister_planner
+from ._registry import (available_planners, make_planner, mark_builtin, planner_entry, register_planner,
+                        unregister_planner)
 from ._result import PlanResult, PlanStatus, path_length
 from ._simplify import SimplifiedPath, simplify_path
 
 register_planner("astar", GridAStar, AStarOptions)
 for _spec in OMPL_PLANNERS:
     register_planner(_spec.name, ompl_factory(_spec), _spec.options, f"{_spec.description} (OMPL {_spec.ompl_class})")
+mark_builtin()
 
 __all__ = [
     "AStarOptions", "BasePlanner", "OMPL_PLANNERS", "OmplPlanner", "ConfigurationGrid", "GridAStar", "PlanResult", "PlanStatus", "Planner",

@@ -27,8 +27,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..collision import CollisionChecker
-from .._robot import Robot
+from .._context import PlanningContext
+from .._robot import JOINT_LIMIT_TOLERANCE
 from ._base import BasePlanner, SolveOutcome
 from ._options import PlannerOptionError
 from ._result import PlanStatus
@@ -128,8 +128,8 @@ class GridAStar(BasePlanner):
     name = "astar"
     Options = AStarOptions
 
-    def __init__(self, robot: Robot, checker: CollisionChecker, options: AStarOptions | None = None):
-        super().__init__(robot, checker, options)
+    def __init__(self, context: PlanningContext, options: AStarOptions | None = None):
+        super().__init__(context, options)
         self.grid = self._make_grid()
 
     def _make_grid(self) -> ConfigurationGrid:
@@ -139,7 +139,8 @@ class GridAStar(BasePlanner):
         for name, bound in (("grid_lower", lower), ("grid_upper", upper)):
             if bound.shape != (r.dof,):
                 raise PlannerOptionError(f"planner 'astar': {name} needs {r.dof} values, got {bound.size}")
-        if np.any(lower < r.lower - 1e-9) or np.any(upper > r.upper + 1e-9) or np.any(lower >= upper):
+        if np.any(lower < r.lower - JOINT_LIMIT_TOLERANCE) or np.any(upper > r.upper + JOINT_LIMIT_TOLERANCE) \
+                or np.any(lower >= upper):
             raise PlannerOptionError("planner 'astar': the grid box must lie inside the joint limits with "
                                      "grid_lower < grid_upper")
         unit = math.radians(o.resolution_deg)
@@ -157,29 +158,31 @@ class GridAStar(BasePlanner):
                 return node, ""
         return None, "no valid grid node of its cell can be joined to it by a collision-free segment"
 
-    def _free_successors(self, q_n: np.ndarray, candidates: list[Node], valid_node, validity: dict[Node, bool],
+    def _free_successors(self, q_n: np.ndarray, candidates: list[Node], validity: dict[Node, bool],
                          rejected: list[Node]) -> dict[Node, bool]:
         """Whether each candidate successor and the edge to it are collision-free.
 
-        With a batched checker (the fast backend) every unchecked node and every edge state of the
-        expansion go into one call; otherwise each successor is checked on its own, stopping early.
+        Each successor's node is checked once (its verdict cached in `validity`, the invalid ones
+        appended to `rejected` when nodes are recorded), then the edges to the valid ones. On the fast
+        backend the unknown nodes are one compiled call and the edges another; both backends count
+        the states that a one-by-one check stopping at each edge's first invalid state evaluates, so
+        `states_checked` means the same on both.
         """
         grid, checker = self.grid, self.checker
-        if not checker.batched:
-            return {m: valid_node(m) and checker.is_motion_valid(q_n, grid.configuration(m), check_end=False)
-                    for m in candidates}
         unknown = [m for m in candidates if m not in validity]
-        edges = [checker.motion_states(q_n, grid.configuration(m)) for m in candidates]
-        blocks = [grid.configuration(m)[None] for m in unknown] + edges
-        ok = checker.is_valid_batch(np.vstack(blocks)) if blocks else np.zeros(0, dtype=bool)
-        for i, m in enumerate(unknown):
-            validity[m] = bool(ok[i])
-            if not ok[i] and self.options.record_nodes:
-                rejected.append(m)
-        free, start = {}, len(unknown)
-        for m, edge in zip(candidates, edges):
-            free[m] = validity[m] and bool(ok[start:start + len(edge)].all())
-            start += len(edge)
+        if unknown:
+            verdicts = checker.is_valid_batch(np.array([grid.configuration(m) for m in unknown]))
+            for m, ok in zip(unknown, verdicts):
+                validity[m] = bool(ok)
+                if not ok and self.options.record_nodes:
+                    rejected.append(m)
+        free = dict.fromkeys(candidates, False)
+        nodes_free = [m for m in candidates if validity[m]]
+        if not nodes_free:
+            return free
+        edges = checker.are_motions_valid(q_n, np.array([grid.configuration(m) for m in nodes_free]),
+                                          check_end=False)
+        free.update({m: bool(ok) for m, ok in zip(nodes_free, edges)})
         return free
 
     def _solve(self, start: np.ndarray, goal: np.ndarray, deadline: float, seed: int) -> SolveOutcome:
@@ -249,7 +252,7 @@ class GridAStar(BasePlanner):
             new_g = g[n] + grid.unit
             # (b) keep the pointer of least g: only successors it would improve are checked
             candidates = [m for m in grid.successors(n) if not (m in g and new_g >= g[m] - eps)]
-            free = self._free_successors(q_n, candidates, valid_node, validity, rejected)
+            free = self._free_successors(q_n, candidates, validity, rejected)
             for m in candidates:
                 if not free[m]:
                     continue  # lazy collision checking: a colliding successor never enters OPEN

@@ -1,8 +1,9 @@
 """The planner protocol and the shared `plan` wrapper every built-in planner uses.
 
-`BasePlanner.plan` validates start and goal with the shared checker, runs the planner's `_solve`,
-measures time and checker counters, and re-validates any path at a finer resolution, so that every
-planner's numbers mean the same thing.
+A planner is built for one `PlanningContext`. `BasePlanner.plan` validates start and goal with the
+context's planning checker, runs the planner's `_solve`, measures time and checker counters, records
+whether the seed took effect, and re-validates any path with the context's validation checker, so
+that every planner's numbers mean the same thing.
 """
 
 from __future__ import annotations
@@ -15,19 +16,24 @@ from typing import Any, ClassVar, Protocol, runtime_checkable
 import numpy as np
 
 from ..collision import CollisionChecker
+from .._context import ContextError, PlanningContext, check_seed
 from .._robot import Robot
+from ._ompl_adapter import random_source_state, seed_took_effect
 from ._result import PlanResult, PlanStatus
 
 log = logging.getLogger(__name__)
 
-#: Re-validation divides the checker's motion resolution by this factor.
-REVALIDATION_FACTOR = 4.0
+
+_seed_warned: list[bool] = []
 
 
-def revalidation_checker(checker: CollisionChecker) -> CollisionChecker:
-    """The checker that re-validates paths: exact geometry (no padding) at `REVALIDATION_FACTOR` x
-    the planning resolution."""
-    return checker.variant(resolution=checker.resolution.finer(REVALIDATION_FACTOR), padding_m=0.0)
+def _warn_seed_once(planner: str, seed: int) -> None:
+    """Say once per process (at WARNING; later at DEBUG) that a seed could not take effect."""
+    level = logging.DEBUG if _seed_warned else logging.WARNING
+    _seed_warned.append(True)
+    log.log(level, "planner %s: OMPL's random source was used before in this process, so seed %s did not take "
+            "effect (result.seed_took_effect is False); run each seed in a fresh process, as the benchmark does, "
+            "to reproduce a path from its seed", planner, seed)
 
 
 @runtime_checkable
@@ -35,8 +41,7 @@ class Planner(Protocol):
     """What every planner offers: `plan(start, goal, time_limit_s, seed) -> PlanResult`."""
 
     name: str
-    robot: Robot
-    checker: CollisionChecker
+    context: PlanningContext
     options: Any
 
     def plan(self, start: np.ndarray, goal: np.ndarray, time_limit_s: float = 10.0,
@@ -55,40 +60,61 @@ class SolveOutcome:
 
 
 class BasePlanner:
-    """Shared machinery; subclasses set `name`, `Options` and implement `_solve`."""
+    """Shared machinery; subclasses set `name`, `Options` and implement `_solve`.
+
+    Built as `Planner(context, options)` (or through `make_planner`). `self.context` is the problem,
+    `self.robot` and `self.checker` (the context's planning checker) its parts. Set the class
+    attribute `reproducible = False` if a planner's result depends on wall time (then the benchmark
+    says so in its table).
+    """
 
     name: ClassVar[str] = "base"
     Options: ClassVar[type] = type(None)
+    #: True when the same context, start, goal, options and seed give the same path on any machine.
+    reproducible: ClassVar[bool] = True
 
-    def __init__(self, robot: Robot, checker: CollisionChecker, options: Any = None):
-        if checker.robot is not robot and checker.robot.source != robot.source:
-            raise ValueError(f"planner '{self.name}': the checker was built for robot '{checker.robot.name}', "
-                             f"not '{robot.name}'")
-        self.robot = robot
-        self.checker = checker
+    def __init__(self, context: PlanningContext, options: Any = None):
+        if not isinstance(context, PlanningContext):
+            hint = (" (use make_planner(name, robot, checker) or PlanningContext.from_checker(checker))"
+                    if isinstance(context, (Robot, CollisionChecker)) else "")
+            raise ContextError(f"planner '{self.name}': expected a PlanningContext, got "
+                               f"{type(context).__name__}{hint}")
+        self.context = context
         self.options = options if options is not None else self.Options()
-        self._fine_checker: CollisionChecker | None = None
+
+    @property
+    def robot(self) -> Robot:
+        return self.context.robot
+
+    @property
+    def checker(self) -> CollisionChecker:
+        """The planning checker of the context (padded obstacles, planning resolution)."""
+        return self.context.planning
+
+    @property
+    def is_reproducible(self) -> bool:
+        """Whether this planner, with its options, gives the same path from the same seed."""
+        return bool(self.reproducible)
 
     # ----------------------------------------------------------------- the shared wrapper
-    def _as_configuration(self, q: np.ndarray, what: str) -> np.ndarray:
-        q = np.asarray(q, dtype=float)
-        if q.shape != (self.robot.dof,) or not np.all(np.isfinite(q)):
-            raise ValueError(f"planner '{self.name}': {what} must be {self.robot.dof} finite joint values, "
-                             f"got shape {q.shape}")
-        return q
-
     def plan(self, start: np.ndarray, goal: np.ndarray, time_limit_s: float = 10.0,
              seed: int = 0) -> PlanResult:
         """Plan a collision-free path from `start` to `goal` (each (dof,), rad / m).
 
-        time_limit_s : wall-time budget in seconds. seed : the random seed (deterministic planners
-        record it and ignore it). Planning outcomes are statuses in the result, never exceptions.
+        time_limit_s : wall-time budget in seconds. seed : the random seed, a non-negative integer
+        (deterministic planners record it and ignore it). Planning outcomes are statuses in the
+        result, never exceptions.
         """
-        start, goal = self._as_configuration(start, "start"), self._as_configuration(goal, "goal")
-        if not time_limit_s > 0:
-            raise ValueError(f"planner '{self.name}': time_limit_s must be positive, got {time_limit_s}")
+        ctx = self.context
+        start = ctx.configuration(start, f"planner '{self.name}': start")
+        goal = ctx.configuration(goal, f"planner '{self.name}': goal")
+        seed = check_seed(seed)
+        if not (isinstance(time_limit_s, (int, float)) and np.isfinite(time_limit_s) and time_limit_s > 0):
+            raise ValueError(f"planner '{self.name}': time_limit_s must be a positive number of seconds, "
+                             f"got {time_limit_s!r}")
         checker = self.checker
         states_before = checker.states_checked
+        random_before = random_source_state()
         t0 = time.perf_counter()
         if not checker.is_valid(start):
             outcome = SolveOutcome(PlanStatus.INVALID_START, message=f"start is invalid: {checker.explain(start)}")
@@ -102,40 +128,26 @@ class BasePlanner:
                 outcome = SolveOutcome(PlanStatus.ERROR, message=f"{type(exc).__name__}: {exc}")
         planning_time = time.perf_counter() - t0
         states = checker.states_checked - states_before
+        took_effect = seed_took_effect(random_before, seed)
+        if not took_effect:
+            _warn_seed_once(self.name, seed)
         path = np.empty((0, self.robot.dof)) if outcome.path is None else np.asarray(outcome.path, dtype=float)
         status, message, revalidated = outcome.status, outcome.message, None
         details = dict(outcome.details)
         if len(path):
-            revalidated, problem, details["revalidation_time_s"] = self._revalidate(path, start, goal)
-            if status is PlanStatus.SOLVED and not revalidated:
+            check = ctx.validate_path(path, start, goal)
+            revalidated = check.valid
+            details.update(revalidation_time_s=check.time_s, revalidation_states_checked=check.states_checked)
+            if status is PlanStatus.SOLVED and not check.valid:
                 status = PlanStatus.INVALID_PATH
-                message = f"{message}; but the path failed the fine re-validation: {problem}"
-                log.warning("planner %s returned a path that fails re-validation: %s", self.name, problem)
+                message = f"{message}; but the path failed the fine re-validation: {check.problem}"
+                log.warning("planner %s returned a path that fails re-validation: %s", self.name, check.problem)
         result = PlanResult(status=status, path=path, planning_time_s=planning_time, states_checked=states,
                             iterations=outcome.iterations, message=message, planner=self.name, seed=seed,
-                            revalidated=revalidated, details=details)
+                            revalidated=revalidated, details=details, seed_took_effect=took_effect,
+                            reproducible=self.is_reproducible)
         log.debug("%s", result)
         return result
-
-    def _revalidate(self, path: np.ndarray, start: np.ndarray, goal: np.ndarray) -> tuple[bool, str, float]:
-        """(passed, problem, seconds): ends at start and goal, every segment valid at a finer resolution."""
-        t0 = time.perf_counter()
-        if self._fine_checker is None:
-            self._fine_checker = revalidation_checker(self.checker)
-        problem = ""
-        if not np.allclose(path[0], start, atol=1e-9):
-            problem = "the path does not begin at the start"
-        elif not np.allclose(path[-1], goal, atol=1e-9):
-            problem = "the path does not end at the goal"
-        else:
-            fine = self._fine_checker
-            for k, (a, b) in enumerate(zip(path[:-1], path[1:])):
-                if not fine.is_motion_valid(a, b):
-                    ok, t = fine.last_valid_on_motion(a, b)
-                    q = a + min(1.0, t + 1.0 / fine.motion_steps(a, b)) * (b - a)
-                    problem = f"segment {k} collides ({fine.explain(q)})"
-                    break
-        return not problem, problem, time.perf_counter() - t0
 
     def _solve(self, start: np.ndarray, goal: np.ndarray, deadline: float, seed: int) -> SolveOutcome:
         """Plan between a valid start and goal before `deadline` (a `time.perf_counter()` value)."""

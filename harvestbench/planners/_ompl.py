@@ -1,9 +1,17 @@
 """OMPL's geometric planners behind harvestbench's planner interface.
 
 Every planner here plans on the same `OmplProblem`: the joint-limit box, and a validity checker and
-motion validator that delegate to the shared `CollisionChecker` (motions at the checker's
-resolution, the one A* uses). Options left at None keep OMPL's defaults; the values in effect are
-recorded in `result.details['ompl_settings']`.
+motion validator that delegate to the context's planning checker (motions at the checker's
+resolution, the one A* uses). The KPIECE planners need the last valid state of a blocked motion,
+which a motion validator written in Python cannot hand back in the ompl 2.0.1 wheel, so they check
+motions with OMPL's own discrete validator (state by state through the same checker, at least as
+finely). Options left at None keep OMPL's defaults; the values in effect are recorded in
+`result.details['ompl_settings']`.
+
+Reproducibility: PRM and PRM* grow their roadmap while a second thread looks for a solution, so
+where they stop depends on wall time, and an optimising planner that uses its whole budget
+(`stop_at_first_solution=False`) returns whatever it has when the time is up: those are marked
+`reproducible = False`. Every other planner gives the same path from the same seed in a fresh process.
 
 Distances (`range`) are in joint-space units: the Euclidean norm over radians and metres.
 """
@@ -15,10 +23,10 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
-from ..collision import CollisionChecker
-from .._robot import Robot
+from .._context import PlanningContext
 from ._base import BasePlanner, SolveOutcome
-from ._ompl_adapter import OmplProblem, count_call, forward_ompl_log, ompl_modules, process_seed_info, seed_process
+from ._ompl_adapter import (OmplProblem, forward_ompl_log, note_random_use, ompl_modules, process_seed_info,
+                            seed_process)
 from ._result import PlanStatus
 
 
@@ -168,13 +176,16 @@ _SETTERS = {
 
 @dataclass(frozen=True)
 class OmplPlannerSpec:
-    """A registered OMPL planner: harvestbench name, OMPL class, options, and whether it optimises."""
+    """A registered OMPL planner: harvestbench name, OMPL class, options, whether it optimises, whether
+    its result depends on wall time, and whether it needs the last valid state of blocked motions."""
 
     name: str
     ompl_class: str
     options: type
     optimizing: bool
     description: str
+    time_dependent: bool = False
+    needs_last_valid: bool = False
 
 
 OMPL_PLANNERS = (
@@ -183,13 +194,16 @@ OMPL_PLANNERS = (
     OmplPlannerSpec("rrt_star", "RRTstar", RRTStarOptions, True, "RRT* (asymptotically optimal)"),
     OmplPlannerSpec("informed_rrt_star", "InformedRRTstar", RRTStarOptions, True, "Informed RRT*"),
     OmplPlannerSpec("sorrt_star", "SORRTstar", RRTStarOptions, True, "Sorted Informed RRT* (SORRT*)"),
-    OmplPlannerSpec("prm", "PRM", PRMOptions, False, "Probabilistic roadmap"),
-    OmplPlannerSpec("prm_star", "PRMstar", PRMStarOptions, True, "PRM* (asymptotically optimal)"),
+    OmplPlannerSpec("prm", "PRM", PRMOptions, False, "Probabilistic roadmap", time_dependent=True),
+    OmplPlannerSpec("prm_star", "PRMstar", PRMStarOptions, True, "PRM* (asymptotically optimal)",
+                    time_dependent=True),
     OmplPlannerSpec("bit_star", "BITstar", BITStarOptions, True, "Batch Informed Trees (BIT*)"),
     OmplPlannerSpec("aorrtc", "AORRTC", AORRTCOptions, True, "Asymptotically optimal RRT-Connect"),
-    OmplPlannerSpec("kpiece", "KPIECE1", KPIECEOptions, False, "KPIECE1 (projection-based exploration)"),
-    OmplPlannerSpec("bkpiece", "BKPIECE1", BKPIECEOptions, False, "Bi-directional KPIECE1"),
-    OmplPlannerSpec("lbkpiece", "LBKPIECE1", BKPIECEOptions, False, "Lazy bi-directional KPIECE1"),
+    OmplPlannerSpec("kpiece", "KPIECE1", KPIECEOptions, False, "KPIECE1 (projection-based exploration)",
+                    needs_last_valid=True),
+    OmplPlannerSpec("bkpiece", "BKPIECE1", BKPIECEOptions, False, "Bi-directional KPIECE1", needs_last_valid=True),
+    OmplPlannerSpec("lbkpiece", "LBKPIECE1", BKPIECEOptions, False, "Lazy bi-directional KPIECE1",
+                    needs_last_valid=True),
     OmplPlannerSpec("fmt", "FMT", FMTOptions, False, "Fast Marching Tree (FMT*)"),
     OmplPlannerSpec("bfmt", "BFMT", FMTOptions, False, "Bi-directional FMT*"),
 )
@@ -198,21 +212,26 @@ OMPL_PLANNERS = (
 class OmplPlanner(BasePlanner):
     """One OMPL geometric planner on the shared checker (see `OMPL_PLANNERS`)."""
 
-    def __init__(self, spec: OmplPlannerSpec, robot: Robot, checker: CollisionChecker, options=None):
+    def __init__(self, spec: OmplPlannerSpec, context: PlanningContext, options=None):
         self.spec = spec
         self.name = spec.name  # type: ignore[misc]
         self.Options = spec.options  # type: ignore[misc]
-        super().__init__(robot, checker, options)
+        super().__init__(context, options)
         ompl_modules()  # import OMPL (about 20 ms) when the planner is made, not inside its first plan
+
+    @property
+    def is_reproducible(self) -> bool:
+        """False for planners whose result depends on wall time (see the module docstring)."""
+        anytime = self.spec.optimizing and not getattr(self.options, "stop_at_first_solution", True)
+        return not (self.spec.time_dependent or anytime)
 
     def _solve(self, start: np.ndarray, goal: np.ndarray, deadline: float, seed: int) -> SolveOutcome:
         ob, og, _ = ompl_modules()
-        seeded = seed_process(seed)
-        details = {**process_seed_info(), "seed_took_effect": seeded}
-        if not seeded:
-            self._warn_seed(seed, details["ompl_process_seed"])
-        count_call()
-        problem = OmplProblem(self.checker)
+        seed_process(seed)
+        details = process_seed_info()
+        note_random_use()
+        problem = OmplProblem(self.checker, discrete_motions=self.spec.needs_last_valid)
+        details["motion_validator"] = "ompl_discrete" if problem.discrete_motions else "delegating"
         ss = og.SimpleSetup(problem.si)
         ss.setStartAndGoalStates(problem.state(start), problem.state(goal))
         planner = getattr(og, self.spec.ompl_class)(problem.si)
@@ -296,13 +315,6 @@ class OmplPlanner(BasePlanner):
                     pass
         return out
 
-    def _warn_seed(self, seed: int, process_seed) -> None:
-        import logging
-
-        logging.getLogger(__name__).warning(
-            "OMPL was already seeded with %s in this process; seed %s cannot take effect. Run each seed in "
-            "a fresh process (the benchmark does) to reproduce it.", process_seed, seed)
-
 
 def classify_ompl_outcome(exact: bool, approximate: bool, status_name: str, out_of_time: bool) -> PlanStatus:
     """harvestbench's status for an OMPL outcome; an approximate solution is never a success.
@@ -330,8 +342,8 @@ def classify_ompl_outcome(exact: bool, approximate: bool, status_name: str, out_
 def ompl_factory(spec: OmplPlannerSpec):
     """A registry factory for one OMPL planner."""
 
-    def factory(robot: Robot, checker: CollisionChecker, options=None) -> OmplPlanner:
-        return OmplPlanner(spec, robot, checker, options)
+    def factory(context: PlanningContext, options=None) -> OmplPlanner:
+        return OmplPlanner(spec, context, options)
 
     factory.__doc__ = f"{spec.description} (OMPL {spec.ompl_class})"
     return factory

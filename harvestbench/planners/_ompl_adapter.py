@@ -1,13 +1,15 @@
 """The bridge to OMPL: a bounded real-vector space, and validity / motion checkers that only delegate.
 
 OMPL's console output goes to a temporary file and is forwarded to the 'harvestbench.ompl' logger
-after each call (OMPL's Python output handler cannot be subclassed).
+after each call (OMPL's Python output handler cannot be subclassed). The file is unlinked as soon as
+OMPL has opened it, so nothing is left behind however the process ends.
 
 Seeding: OMPL has one global random source per process, and `ompl.util.RNG.setSeed` only takes
 effect before the first OMPL random generator exists. harvestbench therefore seeds OMPL once, with
-the seed of the first OMPL planning call in the process (or of an explicit `seed_process` call), and
-records in every result the process seed and how many OMPL calls came before. The same seed in a
-fresh process reproduces the same path; the benchmark runs every trial in a fresh worker process.
+the seed of the first OMPL planning call in the process (or of an explicit `seed_process` call),
+counts every later use of OMPL's random numbers, and records in each result whether its seed took
+effect (`seed_took_effect`): only a process's first random use runs from its seed alone. The
+benchmark runs every trial in a fresh interpreter, so there it always does.
 """
 
 from __future__ import annotations
@@ -17,16 +19,19 @@ import logging
 import os
 import tempfile
 from functools import lru_cache
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from .._context import check_seed
 from ..collision import CollisionChecker
 
 log = logging.getLogger("harvestbench.ompl")
 
-_state: dict[str, Any] = {"log_file": None, "log_offset": 0, "process_seed": None, "solves": 0}
+#: reader: our handle on OMPL's (unlinked) log file; process_seed: harvestbench's seed of OMPL's
+#: random source in this process; uses: OMPL calls that drew random numbers; foreign: OMPL's random
+#: numbers were used before harvestbench could seed them (by code outside harvestbench).
+_state: dict[str, Any] = {"reader": None, "handler": None, "process_seed": None, "uses": 0, "foreign": False}
 
 
 @lru_cache(maxsize=1)
@@ -37,9 +42,11 @@ def ompl_modules() -> tuple[Any, Any, Any]:
     from ompl import util as ou
 
     fd, path = tempfile.mkstemp(prefix="harvestbench-ompl-", suffix=".log")
-    os.close(fd)
-    _state["log_file"] = Path(path)
-    _state["handler"] = ou.OutputHandlerFile(path)  # kept alive: OMPL holds only a raw pointer
+    try:
+        _state["handler"] = ou.OutputHandlerFile(path)  # OMPL opens the file here; it holds a raw pointer
+    finally:
+        os.unlink(path)  # the open handles keep the file; its name is gone at once
+    _state["reader"] = os.fdopen(fd, "r", errors="replace")
     ou.useOutputHandler(_state["handler"])
     ou.setLogLevel(ou.LOG_INFO)
     atexit.register(release_ompl_output)
@@ -47,7 +54,7 @@ def ompl_modules() -> tuple[Any, Any, Any]:
 
 
 def release_ompl_output() -> None:
-    """Forward OMPL's last messages, give OMPL its own output handler back and remove the log file."""
+    """Forward OMPL's last messages and give OMPL its own output handler back."""
     if _state.get("handler") is None:
         return
     from ompl import util as ou
@@ -55,20 +62,16 @@ def release_ompl_output() -> None:
     forward_ompl_log()
     ou.restorePreviousOutputHandler()
     _state["handler"] = None
-    path = _state["log_file"]
-    if path is not None and path.exists():
-        path.unlink()
+    _state["reader"].close()
+    _state["reader"] = None
 
 
-def forward_ompl_log() -> None:
-    """Send OMPL's messages written since the last call to the 'harvestbench.ompl' logger."""
-    path = _state["log_file"]
-    if path is None or not path.exists():
-        return
-    with open(path, "r", errors="replace") as fh:
-        fh.seek(_state["log_offset"])
-        text = fh.read()
-        _state["log_offset"] = fh.tell()
+def forward_ompl_log() -> str:
+    """Send OMPL's messages written since the last call to the 'harvestbench.ompl' logger; returns them."""
+    reader = _state["reader"]
+    if reader is None:
+        return ""
+    text = reader.read()
     for line in text.splitlines():
         line = line.strip()
         if not line:
@@ -79,6 +82,7 @@ def forward_ompl_log() -> None:
             log.warning("%s", line)
         else:
             log.debug("%s", line)
+    return text
 
 
 def seed_process(seed: int) -> bool:
@@ -87,25 +91,43 @@ def seed_process(seed: int) -> bool:
     OMPL itself is given `seed + 1`, since it refuses 0 (seed 0 is a seed here, distinct from 1).
 
     Returns True when OMPL runs with `seed` (now or from an earlier call), False when the process
-    was already seeded with another value (then the seed cannot take effect: use a fresh process).
+    was already seeded with another value or OMPL's random numbers were used before harvestbench
+    could seed them (then the seed cannot take effect: use a fresh process).
     """
+    seed = check_seed(seed)
     _, _, ou = ompl_modules()
-    if int(seed) < 0:
-        raise ValueError(f"seeds are non-negative integers, got {seed}")
     if _state["process_seed"] is None:
-        ou.RNG.setSeed(int(seed) + 1)  # OMPL refuses 0 (it would silently use 1): seed k -> OMPL k + 1
-        _state["process_seed"] = int(seed)
-        forward_ompl_log()
-    return _state["process_seed"] == int(seed)
+        ou.RNG.setSeed(seed + 1)  # OMPL refuses 0 (it would silently use 1): seed k -> OMPL k + 1
+        _state["process_seed"] = seed
+        _state["foreign"] = "already started" in forward_ompl_log()
+    return _state["process_seed"] == seed and not _state["foreign"]
+
+
+def note_random_use() -> None:
+    """Count one OMPL call that draws from OMPL's random source (a planner solve, a simplification)."""
+    _state["uses"] += 1
+
+
+def random_source_state() -> tuple[int | None, int]:
+    """(the process's OMPL seed or None, OMPL random uses so far): what `seed_took_effect` compares."""
+    return _state["process_seed"], _state["uses"]
+
+
+def seed_took_effect(before: tuple[int | None, int], seed: int) -> bool:
+    """Whether a call that began at random-source state `before` ran from `seed` alone.
+
+    True when the call drew nothing from OMPL's random source, or when its draws were the process's
+    first and OMPL was seeded with `seed`; False when earlier OMPL use had already moved the source on.
+    """
+    process_seed, uses = _state["process_seed"], _state["uses"]
+    if uses == before[1]:
+        return True
+    return before[1] == 0 and process_seed == seed and not _state["foreign"]
 
 
 def process_seed_info() -> dict[str, Any]:
-    """The process's OMPL seed and the number of OMPL calls made so far."""
-    return {"ompl_process_seed": _state["process_seed"], "ompl_calls_before": _state["solves"]}
-
-
-def count_call() -> None:
-    _state["solves"] += 1
+    """The process's OMPL seed and the number of OMPL random uses so far."""
+    return {"ompl_process_seed": _state["process_seed"], "ompl_calls_before": _state["uses"]}
 
 
 @lru_cache(maxsize=1)
@@ -142,9 +164,17 @@ def _adapter_classes() -> tuple[type, type]:
 
 
 class OmplProblem:
-    """OMPL's view of one shared checker: state space bounded by the joint limits, and its validators."""
+    """OMPL's view of one shared checker: state space bounded by the joint limits, and its validators.
 
-    def __init__(self, checker: CollisionChecker):
+    discrete_motions : leave motions to OMPL's own `DiscreteMotionValidator`, which checks the
+        states of a motion one by one with the delegating validity checker and, unlike a validator
+        written in Python, hands back the last valid state of a blocked motion (the ompl 2.0.1 wheel
+        never calls a Python `checkMotion(s1, s2, lastValid)`). Its step is set so that no joint
+        moves more than the checker's resolution between checked states (the Euclidean step is the
+        smallest per-joint step), so it checks at least as finely as the checker's own motions.
+    """
+
+    def __init__(self, checker: CollisionChecker, discrete_motions: bool = False):
         ob, og, _ = ompl_modules()
         self.checker = checker
         robot = checker.robot
@@ -159,9 +189,15 @@ class OmplProblem:
         self.si = ob.SpaceInformation(self.space)
         validity_cls, motion_cls = _adapter_classes()
         self._validity = validity_cls(self.si, checker)
-        self._motion = motion_cls(self.si, checker)
         self.si.setStateValidityChecker(self._validity)
-        self.si.setMotionValidator(self._motion)
+        self.discrete_motions = discrete_motions
+        self._motion = None
+        if discrete_motions:
+            step = float(np.min(checker.resolution.joint_steps(robot)))
+            self.si.setStateValidityCheckingResolution(step / self.space.getMaximumExtent())
+        else:
+            self._motion = motion_cls(self.si, checker)
+            self.si.setMotionValidator(self._motion)
         self.si.setup()
         self._og = og
 

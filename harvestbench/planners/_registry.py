@@ -8,21 +8,24 @@ from dataclasses import dataclass
 from typing import Any, Callable
 
 from ..collision import CollisionChecker
+from .._context import PlanningContext, as_context
 from .._robot import Robot
 from ._base import Planner
 from ._options import PlannerOptionError, build_options, describe_options
 
-PlannerFactory = Callable[[Robot, CollisionChecker, Any], Planner]
+PlannerFactory = Callable[[PlanningContext, Any], Planner]
 
 
 @dataclass(frozen=True)
 class PlannerEntry:
-    """A registered planner: `factory(robot, checker, options)` builds it; `options` is its dataclass."""
+    """A registered planner: `factory(context, options)` builds it; `options` is its dataclass;
+    `builtin` marks the planners harvestbench itself registers."""
 
     name: str
     factory: PlannerFactory
     options: type
     description: str
+    builtin: bool = False
 
 
 _REGISTRY: dict[str, PlannerEntry] = {}
@@ -32,7 +35,8 @@ def register_planner(name: str, factory: PlannerFactory, options: type | None = 
                      description: str = "", replace: bool = False) -> None:
     """Add a planner under `name`.
 
-    factory : called as `factory(robot, checker, options)`; a planner class works as its own factory.
+    factory : called as `factory(context, options)` with a `PlanningContext`; a `BasePlanner`
+        subclass works as its own factory.
     options : its options dataclass (default: `factory.Options`).
     """
     if name in _REGISTRY and not replace:
@@ -43,6 +47,12 @@ def register_planner(name: str, factory: PlannerFactory, options: type | None = 
                          "on the class; an empty @dataclass works for a planner without options)")
     doc = description or (inspect.getdoc(factory) or "").split("\n")[0]
     _REGISTRY[name] = PlannerEntry(name, factory, options, doc)
+
+
+def mark_builtin() -> None:
+    """Mark every planner registered so far as harvestbench's own (called once, by the package)."""
+    for name, entry in _REGISTRY.items():
+        _REGISTRY[name] = dataclasses.replace(entry, builtin=True)
 
 
 def unregister_planner(name: str) -> None:
@@ -57,10 +67,21 @@ def planner_entry(name: str) -> PlannerEntry:
     return _REGISTRY[name]
 
 
-def make_planner(name: str, robot: Robot, checker: CollisionChecker, **options: Any) -> Planner:
-    """Build the planner registered as `name` for `robot` and `checker`, with validated `options`."""
+def restore_entry(entry: PlannerEntry) -> None:
+    """Register `entry` as it is unless its name is taken (trial processes receive the user's planners)."""
+    _REGISTRY.setdefault(entry.name, entry)
+
+
+def make_planner(name: str, context: PlanningContext | Robot, checker: CollisionChecker | None = None,
+                 **options: Any) -> Planner:
+    """Build the planner registered as `name` with validated `options`.
+
+    For a `PlanningContext`, or for a robot and the checker built for it (the context is made from
+    the checker: the planner then counts on that checker).
+    """
     entry = planner_entry(name)
-    return entry.factory(robot, checker, build_options(entry.options, name, options))
+    built = build_options(entry.options, name, options)
+    return entry.factory(as_context(context, checker, f"planner '{name}'"), built)
 
 
 def available_planners() -> dict[str, dict[str, Any]]:

@@ -56,7 +56,12 @@ class PlanResult:
     message : a sentence for people.
     planner : the registry name; seed : the seed used.
     revalidated : whether the path passed the re-check at a finer resolution (None: no path).
-    details : planner-specific extras (A*: expanded nodes, grid size, cost).
+    details : planner-specific extras (A*: expanded nodes, grid size, cost; the re-validation's
+        `revalidation_time_s`).
+    seed_took_effect : False when the call drew random numbers from a source that earlier calls in
+        the process had already used (OMPL's), so that the result is not reproducible from `seed`.
+    reproducible : whether the planner, with its options, gives this result again from the same
+        seed (False for planners whose result depends on wall time, e.g. PRM).
     """
 
     status: PlanStatus
@@ -69,6 +74,8 @@ class PlanResult:
     seed: int | None = None
     revalidated: bool | None = None
     details: dict[str, Any] = field(default_factory=dict)
+    seed_took_effect: bool = True
+    reproducible: bool = True
 
     @property
     def success(self) -> bool:

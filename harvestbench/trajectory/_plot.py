@@ -6,20 +6,17 @@ from pathlib import Path
 
 import numpy as np
 
-from .._render import save_figure
+from .._render import new_figure, save_figure
 from .._robot import Robot
 from ._trajectory import Trajectory
 
 
 def plot_trajectory(robot: Robot, trajectory: Trajectory, out: str | Path, title: str = "") -> Path:
     """Two rows per joint column: position with its position limits, velocity with its (scaled) limit."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
     t = trajectory.times
     dof = robot.dof
-    fig, axes = plt.subplots(2, dof, figsize=(2.6 * dof, 5.2), sharex=True, squeeze=False)
+    fig = new_figure(figsize=(2.6 * dof, 5.2))
+    axes = fig.subplots(2, dof, sharex=True, squeeze=False)
     for j in range(dof):
         prismatic = robot.joint_types[j] == "prismatic"
         scale = 1.0 if prismatic else 180.0 / np.pi

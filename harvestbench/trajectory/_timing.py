@@ -3,14 +3,15 @@
 The path is a polyline of waypoints that the shared checker validated segment by segment. The
 trajectory must stay on it closely enough to stay collision-free, so:
 
-1. optionally, the path is shortcut (`simplify_path`, which checks at the re-validation resolution);
+1. optionally, the path is shortcut (`simplify_path`, on the context's shortcut checker);
 2. the polyline is densified (a waypoint every `densify_step` of joint-space length) and a cubic
    spline through the dense points is parametrised with TOPPRA; dense knots keep the spline within
    a small fraction of the spacing of the polyline, corners included;
 3. the result is re-checked: limits on a fine time grid, collisions of the sampled motion against
-   the exact geometry at 4x the planning resolution (`revalidation_checker`). A spline that fails is retried with half the spacing (and a stricter
-   limit margin), and as a last resort the polyline itself is followed exactly, stopping at every
-   corner (`method='polyline'`: time-optimal trapezoidal profiles per straight segment);
+   the exact geometry at 4x the planning resolution (the context's validation checker). A spline
+   that fails is retried with denser knots and a stricter limit margin, and as a last resort the
+   polyline itself is followed exactly, stopping at every corner (time-optimal trapezoidal profiles
+   per straight segment): the `ATTEMPTS`, in order;
 4. whatever is returned says what it passed: a trajectory that collides or exceeds its limits is
    never a success.
 
@@ -22,12 +23,13 @@ from __future__ import annotations
 
 import logging
 import time
+from dataclasses import dataclass
 
 import numpy as np
 
 from ..collision import CollisionChecker
+from .._context import PlanningContext, as_context
 from .._errors import HarvestBenchError
-from ..planners._base import revalidation_checker
 from ..planners._result import path_length
 from .._robot import Robot
 from ._trajectory import Trajectory, TrajectoryStatus
@@ -126,42 +128,68 @@ def _polyline(path: np.ndarray, vmax: np.ndarray, amax: np.ndarray):
     return evaluate, t
 
 
-def time_parametrize(robot: Robot, path: np.ndarray, checker: CollisionChecker | None = None, *,
-                     velocity_scale: float = 1.0, acceleration_scale: float = 1.0, smooth: bool = False,
-                     smooth_time_s: float = 1.0, seed: int = 0, sample_dt: float = 0.01,
+@dataclass(frozen=True)
+class Attempt:
+    """One way to parametrise a path: TOPPRA on a spline with knots every `knot_step_factor` x the
+    densify step against `limit_margin` of the limits, or (`knot_step_factor` None) the polyline."""
+
+    name: str
+    knot_step_factor: float | None
+    limit_margin: float
+
+
+#: What `method='auto'` tries, in order, until one passes the limit and collision checks.
+ATTEMPTS = (
+    Attempt("toppra_spline", 1.0, LIMIT_MARGIN),
+    Attempt("toppra_spline", 0.5, 0.85),      # denser knots hug the polyline closer
+    Attempt("toppra_spline", 0.25, 0.75),
+    Attempt("polyline", None, 1.0),           # exact: rest-to-rest along every straight segment
+)
+
+
+def time_parametrize(context: PlanningContext | Robot, path: np.ndarray, checker: CollisionChecker | None = None, *,
+                     velocity_scale: float | None = None, acceleration_scale: float | None = None,
+                     smooth: bool = False, smooth_time_s: float = 1.0, seed: int = 0, sample_dt: float = 0.01,
                      densify_step: float = 0.05, method: str = "auto") -> Trajectory:
     """Time-optimal trajectory along `path` (N, dof) under the robot's velocity and acceleration limits.
 
     Parameters
     ----------
-    robot : limits come from `robot.velocity` and `robot.acceleration`.
+    context : the problem's `PlanningContext`: limits come from its robot, the sampled motion is
+        re-checked with `context.validation` (exact geometry, fine resolution) and smoothing checks
+        its shortcuts with `context.shortcut`. A bare `Robot` (with or without the `checker` built for
+        it) also works; without a checker `collision_free` is None.
     path : waypoints (N, dof), rad / m; repeated waypoints are dropped; one distinct waypoint gives a
         zero-duration trajectory at rest.
-    checker : the shared checker: used to shortcut (`smooth`) and to re-check the sampled motion for
-        collisions at 4x its resolution. Without it `collision_free` is None.
-    velocity_scale, acceleration_scale : fractions (0, 1] of the limits (e.g. a slower retreat with fruit).
-    smooth : shortcut the path first (needs `checker`; `smooth_time_s` budget; `seed`).
+    velocity_scale, acceleration_scale : fractions (0, 1] of the limits (default: the context's
+        `speed_scale`, 1 for a bare robot), e.g. a slower retreat with fruit.
+    smooth : shortcut the path first (needs collision checking; `smooth_time_s` budget; `seed`).
     sample_dt : spacing of the returned samples [s]. densify_step : knot spacing of the spline
-        (joint-space length). method : 'auto' (spline, then polyline if needed), 'spline' or 'polyline'.
+        (joint-space length). method : 'auto' (the `ATTEMPTS` in order), 'spline' or 'polyline'.
     """
     t0 = time.perf_counter()
+    ctx = None if isinstance(context, Robot) and checker is None else as_context(context, checker, "time_parametrize")
+    robot = context if ctx is None else ctx.robot
+    default_scale = 1.0 if ctx is None else ctx.speed_scale
+    velocity_scale = default_scale if velocity_scale is None else velocity_scale
+    acceleration_scale = default_scale if acceleration_scale is None else acceleration_scale
     for name, value in (("velocity_scale", velocity_scale), ("acceleration_scale", acceleration_scale)):
-        if not 0.0 < value <= 1.0:
-            raise TrajectoryError(f"time_parametrize: {name} must be in (0, 1], got {value}")
+        if not (isinstance(value, (int, float)) and 0.0 < value <= 1.0):
+            raise TrajectoryError(f"time_parametrize: {name} must be in (0, 1], got {value!r}")
     if method not in ("auto", "spline", "polyline"):
         raise TrajectoryError(f"time_parametrize: method must be auto, spline or polyline, got '{method}'")
     path = _clean_path(robot, path)
     vlim = robot.velocity * velocity_scale
     alim = robot.acceleration * acceleration_scale
     details: dict = {"raw_path_length": path_length(path)}
-    if smooth and checker is not None and len(path) >= 3:
+    if smooth and ctx is not None and len(path) >= 3:
         from ..planners._simplify import simplify_path
 
-        simplified = simplify_path(checker, path, time_limit_s=smooth_time_s, seed=seed)
+        simplified = simplify_path(ctx, path, time_limit_s=smooth_time_s, seed=seed)
         details.update(smoothing_time_s=simplified.time_s, smoothing_accepted=simplified.revalidated)
         path = _clean_path(robot, simplified.path)
     details["path_length"] = path_length(path)
-    fine = revalidation_checker(checker) if checker else None
+    fine = None if ctx is None else ctx.validation
 
     if len(path) == 1:
         q = path[:1]
@@ -169,21 +197,18 @@ def time_parametrize(robot: Robot, path: np.ndarray, checker: CollisionChecker |
         return _finish(q, vlim, alim, np.zeros(1), q, np.zeros_like(q), np.zeros_like(q), None, free, "rest",
                        "a single configuration: at rest, zero duration", t0, details)
 
-    attempts = []
-    if method in ("auto", "spline"):
-        attempts += [("toppra_spline", densify_step, LIMIT_MARGIN), ("toppra_spline", densify_step / 2, 0.85),
-                     ("toppra_spline", densify_step / 4, 0.75)]
-    if method in ("auto", "polyline"):
-        attempts.append(("polyline", None, 1.0))
+    attempts = [a for a in ATTEMPTS if method == "auto" or (method == "spline") == (a.knot_step_factor is not None)]
     last = None
-    for kind, step, margin in attempts:
-        if kind == "toppra_spline":
-            knots = densify(path, step)
-            evaluate, duration = _toppra_spline(knots, vlim * margin, alim * margin)
+    for attempt in attempts:
+        if attempt.knot_step_factor is not None:
+            knot_step = densify_step * attempt.knot_step_factor
+            evaluate, duration = _toppra_spline(densify(path, knot_step), vlim * attempt.limit_margin,
+                                                alim * attempt.limit_margin)
             if evaluate is None:
-                last = ("failed", kind, "TOPPRA found no feasible parametrisation")
+                last = ("failed", attempt.name, "TOPPRA found no feasible parametrisation")
                 continue
         else:
+            knot_step = None
             evaluate, duration = _polyline(path, vlim, alim)
         times = _time_grid(duration, sample_dt)
         q, qd, qdd = evaluate(times)
@@ -194,13 +219,14 @@ def time_parametrize(robot: Robot, path: np.ndarray, checker: CollisionChecker |
         a_frac = float(np.max(np.abs(cqdd) / alim))
         free = None if fine is None else fine.is_path_valid(q)
         details.setdefault("attempts", []).append(
-            {"method": kind, "knot_step": step, "limit_margin": margin, "duration_s": duration,
-             "velocity_fraction": v_frac, "acceleration_fraction": a_frac, "collision_free": free})
+            {"method": attempt.name, "knot_step": knot_step, "limit_margin": attempt.limit_margin,
+             "duration_s": duration, "velocity_fraction": v_frac, "acceleration_fraction": a_frac,
+             "collision_free": free})
         within = v_frac <= 1.0 + LIMIT_TOLERANCE and a_frac <= 1.0 + LIMIT_TOLERANCE
         if within and free is not False:
-            return _finish(path, vlim, alim, times, q, qd, qdd, evaluate, free, kind,
-                           f"{kind}: {duration:.3f} s", t0, details, v_frac, a_frac)
-        last = (kind, times, q, qd, qdd, evaluate, free, v_frac, a_frac)
+            return _finish(path, vlim, alim, times, q, qd, qdd, evaluate, free, attempt.name,
+                           f"{attempt.name}: {duration:.3f} s", t0, details, v_frac, a_frac)
+        last = (attempt.name, times, q, qd, qdd, evaluate, free, v_frac, a_frac)
     if last is None or last[0] == "failed":
         message = last[2] if last else "no method was tried"
         q = path[:1]

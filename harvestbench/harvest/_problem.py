@@ -1,0 +1,201 @@
+"""The planning problems of one fruit's pick cycle, built in one place for the cycle and the benchmark.
+
+`prepare_pick` places the robot at the fruit's vehicle stop, builds the three planning contexts of
+the cycle (the target fruit an obstacle; the gripper allowed to touch it; the fruit carried), solves
+the IK of the pre-grasp, grasp and crate poses over the approach directions, and tracks the straight
+final approach. `PickProblem.leg(name)` then gives each leg's context, start and goal: the pick
+cycle plans exactly these, and the benchmark's `greenhouse_row` family benchmarks exactly these.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from .._context import PlanningContext
+from ..collision import MotionResolution
+from .._robot import Robot
+from ._fruit import Fruit, approach_direction
+from ._ik import IKResult, solve_ik
+from ._row import GreenhouseRow, RowFruit
+
+#: The robot of the greenhouse rows: the paper's 6-DOF arm on its linear slide.
+ROW_ROBOT = "rv_e2_slide"
+#: Retreat with the fruit at this fraction of the velocity and acceleration limits (fruit quality;
+#: an assumption, the paper gives no number).
+FRUIT_CARRY_SCALE = 0.5
+#: The straight final approach runs at this fraction of the limits (a careful, tracked move; assumption).
+GRASP_SPEED_SCALE = 0.5
+#: The legs of a pick cycle, in order: planned (approach, retreat, home) or a straight tool line (grasp).
+LEGS = ("approach", "grasp", "retreat", "home")
+PLANNED_LEGS = ("approach", "retreat", "home")
+
+
+@dataclass(frozen=True)
+class CycleSettings:
+    """How a pick cycle is planned and timed.
+
+    planner, options, time_limit_s, seed : the planner of every planned leg and its budget per leg [s];
+    `seed` also seeds the IK's random starts.
+    smooth : shortcut planned paths before parametrisation. carry_scale : speed/acceleration scale with
+    the fruit. cut_time_s, release_time_s : fixed task times [s] (assumptions: the paper gives none).
+    approach_angles_deg : approach directions tried, turned about the vertical from +y (into the row).
+    grasp_steps : IK-tracked points of the straight final approach. padding_m, resolution, backend :
+    checker settings.
+    """
+
+    planner: str = "rrt_connect"
+    options: dict[str, Any] = field(default_factory=dict)
+    time_limit_s: float = 5.0
+    seed: int = 0
+    smooth: bool = False
+    carry_scale: float = FRUIT_CARRY_SCALE
+    cut_time_s: float = 1.0
+    release_time_s: float = 0.5
+    approach_angles_deg: tuple[float, ...] = (0.0, 30.0, -30.0)
+    grasp_steps: int = 12
+    padding_m: float = 0.005
+    resolution: MotionResolution = field(default_factory=lambda: MotionResolution(0.01, 0.005))
+    backend: str = "fcl"
+
+
+@dataclass(frozen=True, eq=False)
+class LegProblem:
+    """One leg to move: its context (scene, carried object, speed scale), start and goal (dof,)."""
+
+    name: str
+    context: PlanningContext
+    start: np.ndarray
+    goal: np.ndarray
+
+
+@dataclass(frozen=True, eq=False)
+class PickProblem:
+    """Everything one fruit's pick cycle moves through, or why it cannot be picked.
+
+    robot : placed at the fruit's vehicle stop. contexts : 'full' (the target fruit is an obstacle),
+    'touch' (the gripper may touch the target), 'carrying' (the fruit held by the gripper, at the
+    carry speed scale). configurations : home, pregrasp, grasp (the end of the tracked line), drop.
+    grasp_line : (K, dof) the IK-tracked straight final approach. outcome / reason : 'ready', or why
+    not ('unreachable', 'colliding', 'no_drop_pose', 'planning_failed') with a sentence.
+    ik_time_s : time spent on IK and line tracking.
+    """
+
+    fruit: Fruit
+    item: RowFruit
+    robot: Robot
+    settings: CycleSettings
+    contexts: dict[str, PlanningContext]
+    outcome: str
+    reason: str
+    ik_time_s: float
+    configurations: dict[str, np.ndarray] = field(default_factory=dict)
+    grasp_line: np.ndarray | None = None
+    approach_angle_deg: float | None = None
+
+    @property
+    def ready(self) -> bool:
+        return self.outcome == "ready"
+
+    def leg(self, name: str) -> LegProblem:
+        """The leg `name` (one of `LEGS`) of a ready problem."""
+        if not self.ready:
+            raise ValueError(f"fruit {self.fruit.name} has no legs: {self.outcome} ({self.reason})")
+        c = self.configurations
+        legs = {
+            "approach": ("full", c["home"], c["pregrasp"]),
+            "grasp": ("touch", c["pregrasp"], c["grasp"]),
+            "retreat": ("carrying", c["grasp"], c["drop"]),
+            "home": ("touch", c["drop"], c["home"]),
+        }
+        if name not in legs:
+            raise ValueError(f"unknown leg '{name}'; the legs are {', '.join(LEGS)}")
+        context, start, goal = legs[name]
+        return LegProblem(name, self.contexts[context], start, goal)
+
+
+def cartesian_line(robot: Robot, context: PlanningContext, q_start: np.ndarray, start: np.ndarray,
+                   goal: np.ndarray, steps: int) -> np.ndarray | None:
+    """Joint path (steps + 1, dof) that moves the tool in a straight line from `start` to `goal` poses
+    (same orientation), tracked by IK from the previous point; None if tracking or checking fails."""
+    checker = context.planning
+    path = [q_start]
+    for k in range(1, steps + 1):
+        target = goal.copy()
+        target[:3, 3] = start[:3, 3] + (k / steps) * (goal[:3, 3] - start[:3, 3])
+        result = solve_ik(robot, checker, target, path[-1], seeds=0)
+        if not result.success or not checker.is_motion_valid(path[-1], result.q):
+            return None
+        path.append(result.q)
+    return np.array(path)
+
+
+def prepare_pick(robot: Robot, row: GreenhouseRow, item: RowFruit, settings: CycleSettings,
+                 home: np.ndarray | None = None) -> PickProblem:
+    """The pick problem of one fruit of `row`, from the vehicle stop that serves it.
+
+    `robot` is placed at the stop (its URDF root on the vehicle); `home` defaults to its home posture.
+    The approach directions are tried in order; the first whose pre-grasp, grasp and straight line
+    are collision-free is taken.
+    """
+    fruit = item.fruit
+    s = settings
+    robot = robot.with_base_pose(row.vehicle_pose(item.stop))
+    home = robot.home if home is None else np.asarray(home, dtype=float)
+    touch_scene = row.scene_at(item.stop, without=(fruit.name,))
+    base = PlanningContext(robot, row.scene_at(item.stop), resolution=s.resolution, padding_m=s.padding_m,
+                           backend=s.backend)
+    contexts = {
+        "full": base,                                          # the target is an obstacle too
+        "touch": base.replace(scene=touch_scene),              # the gripper may touch the target
+        "carrying": base.replace(scene=touch_scene, attached=fruit.held(robot.tool_links),
+                                 speed_scale=s.carry_scale),
+    }
+    rng = np.random.default_rng(s.seed)
+    t0 = time.perf_counter()
+
+    def problem(outcome: str, reason: str, **found: Any) -> PickProblem:
+        return PickProblem(fruit, item, robot, s, contexts, outcome, reason, time.perf_counter() - t0, **found)
+
+    failures: list[tuple[str, float, IKResult | None]] = []
+    for angle in s.approach_angles_deg:
+        approach = approach_direction(angle)
+        pre = solve_ik(robot, contexts["full"].planning, fruit.pregrasp_pose(approach), home, rng=rng)
+        if not pre.success:
+            failures.append(("pre-grasp", angle, pre))
+            continue
+        grasp = solve_ik(robot, contexts["carrying"].planning, fruit.grasp_pose(approach), pre.q, seeds=8, rng=rng)
+        if not grasp.success:
+            failures.append(("grasp", angle, grasp))
+            continue
+        line = cartesian_line(robot, contexts["touch"], pre.q, fruit.pregrasp_pose(approach),
+                              fruit.grasp_pose(approach), s.grasp_steps)
+        if line is None or not contexts["carrying"].planning.is_valid(line[-1]):
+            failures.append(("grasp line", angle, None))
+            continue
+        drop = solve_ik(robot, contexts["carrying"].planning, row.drop_pose(item.stop), line[-1], rng=rng)
+        if not drop.success:
+            return problem("no_drop_pose", f"crate: {drop.message}")
+        configurations = {"home": home, "pregrasp": pre.q, "grasp": line[-1], "drop": drop.q}
+        return problem("ready", "", configurations=configurations, grasp_line=line, approach_angle_deg=angle)
+    return problem(*_why(failures))
+
+
+def _why(failures: list[tuple[str, float, IKResult | None]]) -> tuple[str, str]:
+    """(outcome, reason) of a fruit for which no approach direction worked."""
+    if not failures:
+        return "unreachable", "no approach direction to try (approach_angles_deg is empty)"
+    ik = [(stage, angle, r) for stage, angle, r in failures if r is not None]
+    if ik and len(ik) == len(failures) and all(r.status.value == "unreachable" for _, _, r in ik):
+        stage, _, r = ik[0]
+        return "unreachable", f"{stage}: {r.message}"
+    colliding = next(((st, a, r) for st, a, r in ik if r.status.value == "colliding"), None)
+    if colliding is not None:
+        stage, angle, r = colliding
+        return "colliding", f"{stage} (approach {angle:+.0f} deg): {r.message}"
+    stage, angle, _ = next(f for f in failures if f[2] is None)
+    return "planning_failed", (f"grasp (approach {angle:+.0f} deg): the straight final approach cannot be "
+                               "tracked collision-free")
