@@ -13,6 +13,7 @@ import numpy as np
 
 from ._errors import HarvestBenchError
 from ._resources import scenarios_dir
+from .collision import BACKENDS, DEFAULT_BACKEND
 
 log = logging.getLogger("harvestbench.cli")
 
@@ -399,7 +400,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--smooth", choices=("yes", "both"), help="shortcut paths in the trajectory stage "
                    "(both: each planner with and without, under two labels)")
     p.add_argument("--no-trajectory", action="store_true", help="skip time parametrisation")
-    p.add_argument("--backend", choices=("fcl", "fast"), help="collision checker backend (default fcl)")
+    p.add_argument("--backend", choices=BACKENDS, help=f"collision checker backend (default {DEFAULT_BACKEND})")
     p.add_argument("--workers", type=int, help="trials run in parallel, each in its own process")
     p.add_argument("--executor", choices=("local", "dask"), default="local",
                    help="local child processes (default) or Dask (a LocalCluster of --workers processes)")

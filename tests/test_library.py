@@ -191,3 +191,43 @@ def test_a_plugin_file_brings_its_planner_into_harvestbench_bench(tmp_path, caps
         assert main(["bench", str(tmp_path / "nope.yaml")]) == 2
     finally:
         hb.unregister_planner("plugin_line")
+
+
+PLUGIN_ONCE = PLUGIN.replace('"plugin_line", Line, replace=True', '"plugin_once", Line')
+
+
+def test_a_spec_plugin_registers_its_planner_once_however_often_the_spec_is_read(tmp_path, capsys):
+    from harvestbench.benchmark import RunStore, load_spec
+    from harvestbench.cli import main
+
+    (tmp_path / "plugin.py").write_text(PLUGIN_ONCE)  # registers without replace=True
+    spec = tmp_path / "spec.yaml"
+    spec.write_text("imports: [plugin.py]\nscenarios: [paper_2dof]\nplanners: [plugin_once]\nruns: 1\n"
+                    "trajectory: false\n")
+    try:
+        assert load_spec(spec).with_overrides(runs=2).runs == 2
+        assert main(["bench", str(spec), "--no-report", "--out", str(tmp_path / "run")]) == 0
+        assert [r["status"] for r in RunStore(tmp_path / "run").rows()] == ["no_solution"]  # the line collides
+    finally:
+        hb.unregister_planner("plugin_once")
+
+
+class _Refuses(_StraightLine):
+    name = "refuses"
+
+    def _solve(self, start, goal, deadline, seed):
+        return hb.SolveOutcome(hb.PlanStatus.NO_SOLUTION, None, 0, "replaced by the caller")
+
+
+def test_a_planner_the_caller_replaced_is_the_one_its_trials_run(tmp_path):
+    from harvestbench.planners._registry import planner_entry, restore_entry
+
+    builtin = planner_entry("astar")
+    hb.register_planner("astar", _Refuses, replace=True)
+    try:
+        spec = spec_from_mapping({"scenarios": ["paper_2dof"], "planners": ["astar"], "runs": 1, "trajectory": False})
+        row = run_benchmark(spec, tmp_path / "run").iloc[0]
+        assert row["status"] == "no_solution" and row["message"] == "replaced by the caller"
+    finally:
+        restore_entry(builtin)
+    assert planner_entry("astar").builtin

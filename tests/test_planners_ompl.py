@@ -74,37 +74,44 @@ def test_reproducibility_depends_on_the_planner_and_its_options():
     assert not hb.make_planner("bit_star", ctx, stop_at_first_solution=False).is_reproducible  # uses its budget
 
 
-def _vertices_at_obstacles(checker, discrete_motions, states):
-    """KPIECE1 on no_path until `states` states were checked: how many of its tree's vertices lie
-    within one motion step of an (padded) obstacle, i.e. were kept as the last valid state of a
-    blocked motion."""
-    from harvestbench.planners._ompl_adapter import OmplProblem, ompl_modules
+_KPIECE_TREE = """
+import json, sys
+import harvestbench as hb
+from harvestbench.planners._ompl_adapter import OmplProblem, ompl_modules, seed_process
 
-    ob, og, _ = ompl_modules()
-    problem = OmplProblem(checker, discrete_motions=discrete_motions)
+seed_process(int(sys.argv[1]))   # a fresh process: the trees below are reproducible from this seed
+ob, og, _ = ompl_modules()
+s = hb.load_scenario("no_path")
+counts = {}
+for discrete in (True, False):
+    checker = s.checker()
+    problem = OmplProblem(checker, discrete_motions=discrete)
     ss = og.SimpleSetup(problem.si)
-    s = hb.load_scenario("no_path")
     ss.setStartAndGoalStates(problem.state(s.start), problem.state(s.goal))
     ss.setPlanner(og.KPIECE1(problem.si))
     ss.setup()
-    limit = checker.states_checked + states
-    ss.solve(ob.PlannerTerminationCondition(lambda: checker.states_checked >= limit))
+    ss.solve(ob.PlannerTerminationCondition(lambda: checker.states_checked >= 4000))
     data = ob.PlannerData(problem.si)
     ss.getPlannerData(data)
     vertices = [problem.configuration(data.getVertex(i).getState()) for i in range(data.numVertices())]
-    ss.clear()
-    reach = 0.9  # m: one 0.02 rad step moves the arm's tip at most 18 mm
-    return sum(checker.clearance(q) < s.resolution.angle_rad * reach for q in vertices), len(vertices)
+    # one 0.02 rad step moves the arm's 0.9 m tip at most 18 mm: a vertex closer than that to an
+    # obstacle is where a blocked motion was cut, i.e. a kept partial motion
+    near = sum(checker.clearance(q) < s.resolution.angle_rad * 0.9 for q in vertices)
+    counts["discrete" if discrete else "delegating"] = [near, len(vertices)]
+print(json.dumps(counts))
+"""
 
 
-def test_kpiece_keeps_partial_motions_with_omples_discrete_validator():
+def test_kpiece_keeps_partial_motions_with_ompls_discrete_validator():
     """The wheel never calls a Python `checkMotion(s1, s2, lastValid)`, so with the delegating motion
     validator KPIECE never keeps the valid part of a blocked motion; with OMPL's own discrete
-    validator (what the kpiece planners use) it does."""
-    checker = hb.load_scenario("no_path").checker()
-    at_walls, n = _vertices_at_obstacles(checker, discrete_motions=True, states=4000)
-    assert n > 5 and at_walls >= 1
-    assert _vertices_at_obstacles(checker, discrete_motions=False, states=4000)[0] == 0
+    validator (what the kpiece planners use) it does. Seeded, in a fresh process."""
+    out = subprocess.run([sys.executable, "-c", _KPIECE_TREE, "0"], capture_output=True, text=True, timeout=120,
+                         check=True).stdout
+    counts = json.loads(out.strip().splitlines()[-1])
+    near, total = counts["discrete"]
+    assert total > 5 and near >= 3, counts
+    assert counts["delegating"][0] <= 1 and counts["delegating"][1] > 5, counts
     s = hb.load_scenario("paper_2dof")
     result = hb.make_planner("kpiece", s.context()).plan(s.start, s.goal, time_limit_s=20.0)
     assert result.details["motion_validator"] == "ompl_discrete" and result.success

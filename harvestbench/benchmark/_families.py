@@ -5,8 +5,9 @@ A family member is named by a reference string, so that a trial can be matched a
 (home -> pre-grasp, the fruit an obstacle), 'retreat' (the end of the straight grasp line -> the
 crate, carrying the fruit at the carry speed scale) or 'home' (crate -> home). The problems are the
 harvest task's own (`harvestbench.harvest.prepare_pick` with the cycle's default settings and the
-row's seed), so a family benchmarks exactly what `harvest-row` moves through. Fruits that cannot be
-picked (out of reach, every posture colliding) give no problem; `family_report` says why.
+row's seed as the cycle's seed), so a family benchmarks exactly what `harvestbench harvest-row
+--seed SEED` moves through with its default settings. Fruits that cannot be picked (out of reach,
+every posture colliding) give no problem; `family_report` says why (the spec records it).
 """
 
 from __future__ import annotations
@@ -16,12 +17,12 @@ from functools import lru_cache
 from pathlib import Path
 
 from .._errors import HarvestBenchError
+from ..harvest import PLANNED_LEGS as LEGS
 from .._scenario import Scenario, load_scenario
 
 log = logging.getLogger(__name__)
 
 ROW_PREFIX = "row:"
-LEGS = ("approach", "retreat", "home")
 DEFAULT_LEGS = ("approach", "retreat")
 
 #: family references resolved in this process (a trial process receives its scenario from the parent)

@@ -23,6 +23,7 @@ import logging
 import multiprocessing as mp
 import pickle
 import sys
+import threading
 import time
 import traceback
 from dataclasses import dataclass
@@ -95,6 +96,9 @@ def process_context() -> mp.context.BaseContext:
     return mp.get_context("spawn")
 
 
+_MAIN_LOCK = threading.Lock()
+
+
 @contextlib.contextmanager
 def _main_module_hidden():
     """While a trial process starts, hide the caller's main module from multiprocessing.
@@ -103,29 +107,31 @@ def _main_module_hidden():
     before its trial: slow, and a script without an `if __name__ == "__main__":` guard would start
     its benchmark again in every trial. Trials need nothing from it: what they use is sent with them.
     """
-    main = sys.modules.get("__main__")
-    saved = {k: main.__dict__[k] for k in ("__spec__", "__file__") if main is not None and k in main.__dict__}
-    try:
-        if main is not None:
-            main.__dict__["__spec__"] = None
-            main.__dict__.pop("__file__", None)
-        yield
-    finally:
-        if main is not None:
-            main.__dict__.update(saved)
-            if "__file__" not in saved:
+    with _MAIN_LOCK:  # threads that start trials (a Dask worker's) take turns
+        main = sys.modules.get("__main__")
+        saved = {k: main.__dict__[k] for k in ("__spec__", "__file__") if main is not None and k in main.__dict__}
+        try:
+            if main is not None:
+                main.__dict__["__spec__"] = None
                 main.__dict__.pop("__file__", None)
+            yield
+        finally:
+            if main is not None:
+                main.__dict__.update(saved)
 
 
 def user_planners(names: Iterable[str]) -> tuple[bytes, ...]:
-    """The registry entries of the planners in `names` that the caller registered itself, pickled.
+    """The registry entries of the planners in `names` that the caller registered itself, pickled
+    (those from plugin files the trial process imports itself are left out).
 
     A planner that cannot be pickled is an error before any trial runs.
     """
+    from ._spec import PLUGIN_PREFIX
+
     blobs = []
     for name in sorted(set(names)):
         entry = planner_entry(name)
-        if entry.builtin:
+        if entry.builtin or getattr(entry.factory, "__module__", "").startswith(PLUGIN_PREFIX):
             continue
         try:
             blobs.append(cloudpickle.dumps(entry))

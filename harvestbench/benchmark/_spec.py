@@ -23,7 +23,7 @@ from ..collision import BACKENDS, DEFAULT_BACKEND
 from ..planners._options import build_options
 from ..planners._registry import planner_entry
 from .._scenario import load_scenario, resolve_scenario_path
-from ._families import DEFAULT_LEGS, greenhouse_row_family
+from ._families import DEFAULT_LEGS, family_report, greenhouse_row_family
 from ._trial import TrialSpec
 
 
@@ -77,7 +77,7 @@ class BenchSpec:
         return {
             "name": self.name, "imports": list(self.imports),
             "scenarios": [s for s in self.scenarios if not any(s in f["members"] for f in self.families)],
-            "families": [{k: v for k, v in f.items() if k != "members"} for f in self.families],
+            "families": [{k: v for k, v in f.items() if k not in ("members", "skipped")} for f in self.families],
             "planners": [{"planner": p.planner, "label": p.label, "options": dict(p.options),
                           **({"smooth": p.smooth} if p.smooth is not None else {})} for p in self.planners],
             "runs": self.runs, "seed": self.seed, "time_limit_s": self.time_limit_s, "simplify_s": self.simplify_s,
@@ -206,12 +206,21 @@ def _families(items: list[Any], where: Fields) -> tuple[list[str], tuple[dict, .
         except HarvestBenchError as exc:
             raise BenchSpecError(f"{where.source}: field '{ff.where}': {exc}") from None
         refs += members
-        described.append({"type": kind, "seed": seed, "length_m": length, "legs": list(legs), "members": members})
+        described.append({"type": kind, "seed": seed, "length_m": length, "legs": list(legs), "members": members,
+                          "skipped": family_report(seed, length)})
     return refs, tuple(described)
 
 
+#: plugin files already run in this process, by resolved path (a file registers its planners once)
+_PLUGIN_FILES: dict[Path, Any] = {}
+PLUGIN_PREFIX = "harvestbench_plugin_"
+
+
 def import_plugins(names: list[str], base: Path | None = None, source: str = "<flags>") -> None:
-    """Import modules (dotted names) or Python files (paths, relative to `base`) that register planners."""
+    """Import modules (dotted names) or Python files (paths, relative to `base`) that register planners.
+
+    Each file runs once per process, however often a spec naming it is read.
+    """
     import importlib
     import importlib.util
 
@@ -221,9 +230,12 @@ def import_plugins(names: list[str], base: Path | None = None, source: str = "<f
             if name.endswith(".py"):
                 if not path.is_file():
                     raise FileNotFoundError(f"no file {path}")
-                module_spec = importlib.util.spec_from_file_location(f"harvestbench_plugin_{path.stem}", path)
+                if path.resolve() in _PLUGIN_FILES:
+                    continue
+                module_spec = importlib.util.spec_from_file_location(f"{PLUGIN_PREFIX}{path.stem}", path)
                 module = importlib.util.module_from_spec(module_spec)
                 module_spec.loader.exec_module(module)
+                _PLUGIN_FILES[path.resolve()] = module
             else:
                 importlib.import_module(name)
         except Exception as exc:

@@ -46,8 +46,8 @@ def summarize(trials: pd.DataFrame) -> pd.DataFrame:
     out["statuses"] = statuses
     if "revalidated" in df:
         out["revalidation_failures"] = groups["revalidated"].agg(lambda s: int((s == False).sum()))  # noqa: E712
-    if "reproducible" in df:  # a planner is reproducible when every trial of it says so
-        out["reproducible"] = groups["reproducible"].agg(lambda s: bool(s.notna().all() and s.astype(bool).all()))
+    if "reproducible" in df:  # a planner is reproducible when every trial that ran it says so
+        out["reproducible"] = groups["reproducible"].agg(lambda s: bool(s.dropna().astype(bool).all()))
     if "seed_took_effect" in df:
         out["seed_not_effective"] = groups["seed_took_effect"].agg(lambda s: int((s == False).sum()))  # noqa: E712
     order = ["runs", "solved", "success_rate", "planning_time_median_s", "planning_time_q1_s", "planning_time_q3_s",

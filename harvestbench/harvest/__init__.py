@@ -5,11 +5,11 @@ from ._cycle import (CYCLE_BUDGET_S, PAPER_FIELD_CYCLE_S, PAPER_FIELD_SUCCESS, P
 from ._fruit import Fruit
 from ._ik import IKResult, IKStatus, solve_ik
 from ._leg import Leg, plan_leg
-from ._problem import (FRUIT_CARRY_SCALE, GRASP_SPEED_SCALE, LEGS, ROW_ROBOT, CycleSettings, LegProblem,
-                       PickProblem, prepare_pick)
+from ._problem import (FRUIT_CARRY_SCALE, GRASP_SPEED_SCALE, LEGS, PLANNED_LEGS, ROW_ROBOT, CycleSettings,
+                       LegProblem, PickProblem, prepare_pick)
 from ._row import GreenhouseRow, RowFruit, generate_row
 
 __all__ = ["CYCLE_BUDGET_S", "CycleSettings", "FRUIT_CARRY_SCALE", "Fruit", "GRASP_SPEED_SCALE", "GreenhouseRow",
-           "IKResult", "IKStatus", "LEGS", "Leg", "LegProblem", "PAPER_FIELD_CYCLE_S", "PAPER_FIELD_SUCCESS",
+           "IKResult", "IKStatus", "LEGS", "Leg", "LegProblem", "PLANNED_LEGS", "PAPER_FIELD_CYCLE_S", "PAPER_FIELD_SUCCESS",
            "PickProblem", "PickResult", "ROW_ROBOT", "RowFruit", "RowResult", "generate_row", "holding_links",
            "pick_fruit", "plan_leg", "prepare_pick", "run_pick", "simulate_row", "solve_ik"]

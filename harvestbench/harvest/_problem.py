@@ -16,7 +16,7 @@ from typing import Any
 import numpy as np
 
 from .._context import PlanningContext
-from ..collision import MotionResolution
+from ..collision import DEFAULT_BACKEND, MotionResolution
 from .._robot import Robot
 from ._fruit import Fruit, approach_direction
 from ._ik import IKResult, solve_ik
@@ -59,7 +59,7 @@ class CycleSettings:
     grasp_steps: int = 12
     padding_m: float = 0.005
     resolution: MotionResolution = field(default_factory=lambda: MotionResolution(0.01, 0.005))
-    backend: str = "fcl"
+    backend: str = DEFAULT_BACKEND
 
 
 @dataclass(frozen=True, eq=False)
@@ -117,11 +117,12 @@ class PickProblem:
         return LegProblem(name, self.contexts[context], start, goal)
 
 
-def cartesian_line(robot: Robot, context: PlanningContext, q_start: np.ndarray, start: np.ndarray,
-                   goal: np.ndarray, steps: int) -> np.ndarray | None:
-    """Joint path (steps + 1, dof) that moves the tool in a straight line from `start` to `goal` poses
-    (same orientation), tracked by IK from the previous point; None if tracking or checking fails."""
-    checker = context.planning
+def cartesian_line(context: PlanningContext, q_start: np.ndarray, start: np.ndarray, goal: np.ndarray,
+                   steps: int) -> np.ndarray | None:
+    """Joint path (steps + 1, dof) that moves the tool of the context's robot in a straight line from
+    `start` to `goal` poses (same orientation), tracked by IK from the previous point; None if
+    tracking or checking fails."""
+    robot, checker = context.robot, context.planning
     path = [q_start]
     for k in range(1, steps + 1):
         target = goal.copy()
@@ -171,8 +172,8 @@ def prepare_pick(robot: Robot, row: GreenhouseRow, item: RowFruit, settings: Cyc
         if not grasp.success:
             failures.append(("grasp", angle, grasp))
             continue
-        line = cartesian_line(robot, contexts["touch"], pre.q, fruit.pregrasp_pose(approach),
-                              fruit.grasp_pose(approach), s.grasp_steps)
+        line = cartesian_line(contexts["touch"], pre.q, fruit.pregrasp_pose(approach), fruit.grasp_pose(approach),
+                              s.grasp_steps)
         if line is None or not contexts["carrying"].planning.is_valid(line[-1]):
             failures.append(("grasp line", angle, None))
             continue

@@ -109,7 +109,8 @@ def generate_row(seed: int, length_m: float = 3.2, stop_spacing_m: float = 0.8,
             continue
         category = CATEGORIES[int(rng.choice(3, p=weights))]
         length, diameter = round(float(rng.uniform(0.26, 0.34)), 3), round(float(rng.uniform(0.040, 0.050)), 3)
-        lowest = max(REACHABLE_PEDUNCLE_M[0], FRUIT_ZONE_M[0] + length)  # the bottom stays in the fruit zone
+        # the bottom stays in the fruit zone (1e-4 m: the rounding of the peduncle below)
+        lowest = max(REACHABLE_PEDUNCLE_M[0], FRUIT_ZONE_M[0] + length + 1e-4)
         dx = rng.choice([-1.0, 1.0]) * rng.uniform(0.04, 0.07)
         if category == "easy":
             peduncle = [sx + dx, sy - rng.uniform(0.05, 0.08), rng.uniform(lowest, REACHABLE_PEDUNCLE_M[1])]

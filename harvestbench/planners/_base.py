@@ -24,13 +24,14 @@ from ._result import PlanResult, PlanStatus
 log = logging.getLogger(__name__)
 
 
-_seed_warned: list[bool] = []
+_seed_warned = False
 
 
 def _warn_seed_once(planner: str, seed: int) -> None:
     """Say once per process (at WARNING; later at DEBUG) that a seed could not take effect."""
+    global _seed_warned
     level = logging.DEBUG if _seed_warned else logging.WARNING
-    _seed_warned.append(True)
+    _seed_warned = True
     log.log(level, "planner %s: OMPL's random source was used before in this process, so seed %s did not take "
             "effect (result.seed_took_effect is False); run each seed in a fresh process, as the benchmark does, "
             "to reproduce a path from its seed", planner, seed)

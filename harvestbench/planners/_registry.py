@@ -68,8 +68,9 @@ def planner_entry(name: str) -> PlannerEntry:
 
 
 def restore_entry(entry: PlannerEntry) -> None:
-    """Register `entry` as it is unless its name is taken (trial processes receive the user's planners)."""
-    _REGISTRY.setdefault(entry.name, entry)
+    """Register `entry` as it is, replacing whatever has its name: a trial process receives the
+    planners its caller registered (or replaced) itself."""
+    _REGISTRY[entry.name] = entry
 
 
 def make_planner(name: str, context: PlanningContext | Robot, checker: CollisionChecker | None = None,
