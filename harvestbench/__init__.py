@@ -12,7 +12,7 @@ import logging
 
 from .collision import CollisionChecker, Contact, MotionResolution
 from ._context import ContextError, PathCheck, PlanningContext
-from ._errors import HarvestBenchError, RobotModelError, ScenarioError
+from ._errors import HarvestBenchError, InputError, RobotModelError, ScenarioError
 from ._geometry import Box, Capsule, Cylinder, Sphere, pose
 from .planners import (BasePlanner, Planner, PlannerOptionError, PlanResult, PlanStatus, SimplifiedPath,
                        SolveOutcome, available_planners, make_planner, register_planner, simplify_path,
@@ -28,7 +28,7 @@ __version__ = "0.1.0"
 
 __all__ = [
     "AttachedObject", "BasePlanner", "Box", "Capsule", "CollisionChecker", "Contact", "ContextError", "Cylinder",
-    "HarvestBenchError", "LinkGeometry", "MotionResolution", "OBSTACLE_KINDS", "Obstacle", "PathCheck", "PlanResult",
+    "HarvestBenchError", "InputError", "LinkGeometry", "MotionResolution", "OBSTACLE_KINDS", "Obstacle", "PathCheck", "PlanResult",
     "PlanStatus", "PlanningContext", "Planner", "PlannerOptionError", "Robot", "RobotModelError", "Scenario", "ScenarioError", "Scene",
     "SimplifiedPath", "SolveOutcome", "Sphere", "Trajectory", "TrajectoryError", "TrajectoryStatus",
     "available_planners", "load_robot", "load_scenario", "make_planner", "pose", "register_planner",

@@ -26,7 +26,8 @@ from typing import Any
 
 import numpy as np
 
-from ._errors import HarvestBenchError
+from ._errors import HarvestBenchError, InputError
+from ._limits import MAX_PADDING_M, MAX_REFINEMENT, MAX_SEED
 from ._robot import Robot
 from ._scene import AttachedObject, Scene
 from .collision import BACKENDS, DEFAULT_BACKEND, CollisionChecker, MotionResolution
@@ -40,7 +41,7 @@ SHORTCUT_CLEARANCE_M = 0.005
 REVALIDATION_FACTOR = 4.0
 
 
-class ContextError(HarvestBenchError):
+class ContextError(InputError):
     """A context built from parts that do not fit (another robot, bad settings)."""
 
 
@@ -97,14 +98,16 @@ class PlanningContext:
             raise ContextError(f"PlanningContext: scene must be a Scene, got {type(self.scene).__name__}")
         if self.backend not in BACKENDS:
             raise ContextError(f"PlanningContext: backend '{self.backend}' is not one of {', '.join(BACKENDS)}")
-        for name, low in (("padding_m", 0.0), ("shortcut_clearance_m", 0.0)):
+        for name in ("padding_m", "shortcut_clearance_m"):
             value = getattr(self, name)
-            if not (isinstance(value, (int, float)) and np.isfinite(value) and value >= low):
-                raise ContextError(f"PlanningContext: {name} must be a finite number >= {low:g} m, got {value!r}")
+            if not (isinstance(value, (int, float)) and np.isfinite(value) and 0.0 <= value <= MAX_PADDING_M):
+                raise ContextError(f"PlanningContext: {name} must be a finite number of metres in [0, "
+                                   f"{MAX_PADDING_M:g}], got {value!r}")
         if not (isinstance(self.speed_scale, (int, float)) and 0.0 < self.speed_scale <= 1.0):
             raise ContextError(f"PlanningContext: speed_scale must be in (0, 1], got {self.speed_scale!r}")
-        if not (isinstance(self.revalidation_factor, (int, float)) and self.revalidation_factor >= 1.0):
-            raise ContextError(f"PlanningContext: revalidation_factor must be >= 1, got {self.revalidation_factor!r}")
+        if not (isinstance(self.revalidation_factor, (int, float)) and 1.0 <= self.revalidation_factor <= MAX_REFINEMENT):
+            raise ContextError(f"PlanningContext: revalidation_factor must be in [1, {MAX_REFINEMENT:g}], got "
+                               f"{self.revalidation_factor!r}")
 
     # ----------------------------------------------------------------- construction
     @classmethod
@@ -152,12 +155,8 @@ class PlanningContext:
         return self.robot.dof
 
     def configuration(self, q: Any, what: str = "configuration") -> np.ndarray:
-        """`q` as a (dof,) float array of finite values, or a ValueError that names `what`."""
-        arr = np.asarray(q, dtype=float)
-        if arr.shape != (self.dof,) or not np.all(np.isfinite(arr)):
-            raise ValueError(f"{what} must be {self.dof} finite joint values for robot '{self.robot.name}', "
-                             f"got shape {arr.shape}")
-        return arr
+        """`q` as a (dof,) float array of finite values, or an `InputError` that names `what`."""
+        return self.planning.configuration(q, what)
 
     def validate_path(self, path: np.ndarray, start: np.ndarray | None = None,
                       goal: np.ndarray | None = None) -> PathCheck:
@@ -166,10 +165,15 @@ class PlanningContext:
         t0 = time.perf_counter()
         fine = self.validation
         before = fine.states_checked
-        path = np.asarray(path, dtype=float)
+        try:
+            path = np.asarray(path, dtype=float)
+        except (TypeError, ValueError, OverflowError):
+            path = np.empty((0, 0))
         problem = ""
         if path.ndim != 2 or path.shape[1] != self.dof or len(path) == 0:
             problem = f"expected a path of shape (N, {self.dof}), got {path.shape}"
+        elif not np.all(np.isfinite(path)):
+            problem = "the path holds NaN or infinite values"
         elif start is not None and not np.allclose(path[0], start, atol=1e-9):
             problem = "the path does not begin at the start"
         elif goal is not None and not np.allclose(path[-1], goal, atol=1e-9):
@@ -193,9 +197,9 @@ class PlanningContext:
 
 
 def check_seed(seed: Any) -> int:
-    """`seed` as an int, or a ValueError: seeds are non-negative integers (0 is a seed)."""
-    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
-        raise ValueError(f"seeds are non-negative integers, got {seed!r}")
+    """`seed` as an int, or an `InputError`: seeds are integers in [0, MAX_SEED] (0 is a seed)."""
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or not 0 <= seed <= MAX_SEED:
+        raise InputError(f"seeds are non-negative integers of at most {MAX_SEED}, got {seed!r}"[:160])
     return int(seed)
 
 

@@ -13,3 +13,8 @@ class RobotModelError(HarvestBenchError):
 
 class ScenarioError(HarvestBenchError):
     """A scenario file is malformed: the message names the file, the field and what was expected."""
+
+
+class InputError(HarvestBenchError, ValueError):
+    """A bad argument to the Python API (a wrong shape, NaN, a value outside its range): a `ValueError`
+    that the command line reports as an error rather than a traceback."""

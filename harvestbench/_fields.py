@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+import reprlib
 from pathlib import Path
 from typing import Any
 
@@ -9,43 +11,124 @@ import numpy as np
 import yaml
 
 from ._errors import HarvestBenchError
+from ._limits import MAX_FILE_BYTES, MAX_NESTING, MAX_TEXT_CHARS, MAX_YAML_NODES
 
 _MISSING = object()
 
 
-class _DuplicateKey(yaml.YAMLError):
-    pass
+class _Refused(yaml.YAMLError):
+    """A file that is valid YAML but not acceptable input (a repeated key, too deep, too large)."""
 
 
-class _StrictLoader(yaml.SafeLoader):
-    """A safe loader that rejects a key given twice in one mapping (YAML would keep the last silently)."""
+#: libyaml's parser where PyYAML was built with it (fast, and it refuses runaway nesting itself)
+_Loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
-    def construct_mapping(self, node, deep=False):
-        seen = set()
-        for key_node, _ in node.value:
-            key = self.construct_object(key_node, deep=deep)
-            if key in seen:
-                line = key_node.start_mark.line + 1
-                raise _DuplicateKey(f"field '{key}' is given twice (line {line}); give each field once")
-            seen.add(key)
-        return super().construct_mapping(node, deep=deep)
+
+def _check_nodes(root: yaml.Node) -> None:
+    """Walk the composed YAML (without recursion): nesting at most `MAX_NESTING` deep, at most
+    `MAX_YAML_NODES` nodes once aliases are followed, no key given twice in one mapping."""
+    expanded: dict[int, int] = {}
+    stack: list[tuple[yaml.Node, int, bool]] = [(root, 1, False)]
+    while stack:
+        node, depth, children_done = stack.pop()
+        key = id(node)
+        if children_done:
+            kids = (node.value if isinstance(node, yaml.SequenceNode)
+                    else [n for pair in node.value for n in pair] if isinstance(node, yaml.MappingNode) else [])
+            expanded[key] = min(MAX_YAML_NODES + 1, 1 + sum(expanded[id(k)] for k in kids))
+            continue
+        if key in expanded:
+            continue
+        if depth > MAX_NESTING:
+            raise _Refused(f"lists and mappings are nested more than {MAX_NESTING} levels deep "
+                           f"(line {node.start_mark.line + 1})")
+        if isinstance(node, yaml.MappingNode):
+            seen = set()
+            for k, _ in node.value:
+                if isinstance(k, yaml.ScalarNode) and k.tag != "tag:yaml.org,2002:merge":
+                    if (k.tag, k.value) in seen:
+                        raise _Refused(f"field '{short(k.value)}' is given twice (line {k.start_mark.line + 1}); "
+                                       "give each field once")
+                    seen.add((k.tag, k.value))
+            kids = [n for pair in node.value for n in pair]
+        elif isinstance(node, yaml.SequenceNode):
+            kids = node.value
+        else:
+            expanded[key] = 1
+            continue
+        stack.append((node, depth, True))
+        stack.extend((k, depth + 1, False) for k in kids if id(k) not in expanded)
+    if expanded[id(root)] > MAX_YAML_NODES:
+        raise _Refused(f"the file expands to more than {MAX_YAML_NODES:,} values through its aliases "
+                       "(anchors and *references) or its size; write fewer values")
+
+
+def read_text(path: Path, error: type[HarvestBenchError], what: str = "file") -> str:
+    """The UTF-8 text of `path` (at most `MAX_FILE_BYTES`), or `error` naming the file and the problem."""
+    try:
+        size = Path(path).stat().st_size
+        if size > MAX_FILE_BYTES:
+            raise error(f"{path}: the {what} is larger than {MAX_FILE_BYTES // 2 ** 20} MB ({size / 2 ** 20:.1f} MB)")
+        raw = Path(path).read_bytes()
+    except OSError as exc:
+        raise error(f"{path}: cannot read the {what} ({exc.strerror or exc})") from None
+    try:
+        return raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = raw[:exc.start].count(b"\n") + 1
+        raise error(f"{path}: the {what} is not UTF-8 text (byte {exc.start}, line {line}: "
+                    f"0x{raw[exc.start]:02x})") from None
 
 
 def load_yaml_mapping(path: Path, error: type[HarvestBenchError]) -> dict[str, Any]:
-    """Read `path` as a YAML mapping, raising `error` (naming the file) when it is not one."""
+    """Read `path` as a YAML mapping, raising `error` (naming the file) when it is not one.
+
+    Refused: files over `MAX_FILE_BYTES`, text that is not UTF-8, nesting deeper than `MAX_NESTING`,
+    more than `MAX_YAML_NODES` values once aliases are followed (a 'billion laughs'), repeated keys.
+    The document is composed and checked before any Python object is built from it.
+    """
+    text = read_text(path, error)
+    loader = _Loader(text)
     try:
-        text = Path(path).read_text()
-    except OSError as exc:
-        raise error(f"{path}: cannot read file ({exc.strerror})") from None
-    try:
-        data = yaml.load(text, Loader=_StrictLoader)
-    except _DuplicateKey as exc:
+        node = loader.get_single_node()
+        if node is None:
+            raise error(f"{path}: expected a mapping of fields at the top level, got an empty file")
+        _check_nodes(node)
+        data = loader.construct_document(node)
+    except _Refused as exc:
         raise error(f"{path}: {exc}") from None
+    except RecursionError:
+        raise error(f"{path}: lists and mappings are nested too deeply") from None
+    except (ValueError, OverflowError) as exc:  # e.g. an integer of more digits than Python converts
+        raise error(f"{path}: a value cannot be read ({short(str(exc), 200)})") from None
     except yaml.YAMLError as exc:
-        raise error(f"{path}: not valid YAML ({exc})") from None
+        if "maximum nesting depth" in str(exc):  # libyaml's own limit, deeper than ours
+            raise error(f"{path}: lists and mappings are nested more than {MAX_NESTING} levels deep") from None
+        raise error(f"{path}: not valid YAML ({short(str(exc), 300)})") from None
+    finally:
+        loader.dispose()
     if not isinstance(data, dict):
-        raise error(f"{path}: expected a mapping of fields at the top level, got {type(data).__name__}")
+        raise error(f"{path}: expected a mapping of fields at the top level, got {describe(data)}")
     return data
+
+
+_REPR = reprlib.Repr()
+_REPR.maxstring = _REPR.maxother = 60
+_REPR.maxlist = _REPR.maxdict = _REPR.maxtuple = 4
+_REPR.maxlevel = 2
+
+
+def short(value: Any, limit: int = 80) -> str:
+    """A bounded repr-like text of `value` for messages (never builds the repr of a huge value)."""
+    text = value if isinstance(value, str) else _REPR.repr(value)
+    return text if len(text) <= limit else text[:limit - 3] + "..."
+
+
+def describe(value: Any) -> str:
+    """'type value' of a value for messages, bounded in length."""
+    if value is None:
+        return "nothing (null)"
+    return f"{type(value).__name__} {short(value if not isinstance(value, str) else repr(value[:70]))}"
 
 
 class Fields:
@@ -67,7 +150,7 @@ class Fields:
         self.where = where
         self.error = error
         if not isinstance(data, dict):
-            self.fail(where or "<top level>", f"expected a mapping, got {_describe(data)}")
+            self.fail(where or "<top level>", f"expected a mapping, got {describe(data)}")
         self._data = dict(data)
 
     def path(self, key: str | int) -> str:
@@ -92,45 +175,79 @@ class Fields:
             return default
         return self._data.pop(key)
 
-    def string(self, key: str, default: Any = _MISSING, choices: tuple[str, ...] | None = None) -> str:
+    def string(self, key: str, default: Any = _MISSING, choices: tuple[str, ...] | None = None,
+               max_chars: int = MAX_TEXT_CHARS) -> str:
         value = self.raw(key, default)
         if value is default and default is not _MISSING:
             return value
         if not isinstance(value, str):
-            self.fail(self.path(key), f"expected a string, got {_describe(value)}")
+            self.fail(self.path(key), f"expected a string, got {describe(value)}")
+        if len(value) > max_chars:
+            self.fail(self.path(key), f"expected at most {max_chars} characters, got {len(value):,}")
         if choices is not None and value not in choices:
-            self.fail(self.path(key), f"expected one of {', '.join(choices)}; got '{value}'")
+            self.fail(self.path(key), f"expected one of {', '.join(choices)}; got {short(value)!r}")
         return value
 
-    def number(self, key: str, default: Any = _MISSING, positive: bool = False) -> float:
+    def number(self, key: str, default: Any = _MISSING, positive: bool = False, low: float | None = None,
+               high: float | None = None, unit: str = "") -> float:
         value = self.raw(key, default)
         if value is default and default is not _MISSING:
             return value
-        return self.check_number(value, self.path(key), positive)
+        return self.check_number(value, self.path(key), positive, low, high, unit)
 
-    def check_number(self, value: Any, field: str, positive: bool = False) -> float:
+    def integer(self, key: str, default: Any = _MISSING, low: int | None = None, high: int | None = None) -> int:
+        """An integer field (a float with a fractional part is refused, never truncated)."""
+        value = self.raw(key, default)
+        if value is default and default is not _MISSING:
+            return value
+        return self.check_integer(value, self.path(key), low, high)
+
+    def check_integer(self, value: Any, field: str, low: int | None = None, high: int | None = None) -> int:
+        if isinstance(value, float) and math.isfinite(value) and value.is_integer():
+            value = int(value)
+        if isinstance(value, bool) or not isinstance(value, int):
+            self.fail(field, f"expected an integer, got {describe(value)}")
+        if low is not None and value < low:
+            self.fail(field, f"expected an integer of at least {low}, got {short(value)}")
+        if high is not None and value > high:
+            self.fail(field, f"expected an integer of at most {high:,}, got {short(value)}")
+        return value
+
+    def check_number(self, value: Any, field: str, positive: bool = False, low: float | None = None,
+                     high: float | None = None, unit: str = "") -> float:
+        """A finite number within [low, high] (and > 0 when `positive`), as a float."""
         if isinstance(value, bool) or not isinstance(value, (int, float)):
-            self.fail(field, f"expected a number, got {_describe(value)}")
-        if not np.isfinite(value):
-            self.fail(field, f"expected a finite number, got {value}")
-        if positive and value <= 0:
-            self.fail(field, f"expected a positive number, got {value}")
-        return float(value)
+            self.fail(field, f"expected a number, got {describe(value)}")
+        unit = f" {unit}" if unit else ""
+        try:
+            number = float(value)
+        except OverflowError:
+            self.fail(field, f"expected a number{' of at most ' + format(high, 'g') + unit if high is not None else ''}"
+                             f", got an integer of {len(str(abs(value)))} digits")
+        if not math.isfinite(number):
+            self.fail(field, f"expected a finite number, got {number}")
+        if positive and number <= 0:
+            self.fail(field, f"expected a positive number, got {number:g}")
+        if low is not None and number < low:
+            self.fail(field, f"expected at least {low:g}{unit}, got {number:g}")
+        if high is not None and number > high:
+            self.fail(field, f"expected at most {high:g}{unit}, got {number:g}")
+        return number
 
-    def vector(self, key: str, length: int | None = None, default: Any = _MISSING,
-               positive: bool = False) -> np.ndarray:
+    def vector(self, key: str, length: int | None = None, default: Any = _MISSING, positive: bool = False,
+               low: float | None = None, high: float | None = None, unit: str = "") -> np.ndarray:
         value = self.raw(key, default)
         if value is default and default is not _MISSING:
             return value
-        return self.check_vector(value, self.path(key), length, positive)
+        return self.check_vector(value, self.path(key), length, positive, low, high, unit)
 
-    def check_vector(self, value: Any, field: str, length: int | None = None,
-                     positive: bool = False) -> np.ndarray:
+    def check_vector(self, value: Any, field: str, length: int | None = None, positive: bool = False,
+                     low: float | None = None, high: float | None = None, unit: str = "") -> np.ndarray:
         if not isinstance(value, (list, tuple)):
-            self.fail(field, f"expected a list of numbers, got {_describe(value)}")
+            self.fail(field, f"expected a list of numbers, got {describe(value)}")
         if length is not None and len(value) != length:
             self.fail(field, f"expected {length} numbers, got {len(value)}")
-        return np.array([self.check_number(v, f"{field}[{i}]", positive) for i, v in enumerate(value)])
+        return np.array([self.check_number(v, f"{field}[{i}]", positive, low, high, unit) for i, v in enumerate(value)])
 
     def mapping(self, key: str, default: Any = _MISSING) -> "Fields | Any":
         value = self.raw(key, default)
@@ -138,23 +255,34 @@ class Fields:
             return value
         return Fields(value, self.source, self.path(key), self.error)
 
-    def items(self, key: str, default: Any = _MISSING) -> list[Any]:
+    def texts(self, key: str) -> dict[str, str]:
+        """An optional mapping of topic: text (e.g. `assumptions`); {} when absent."""
+        value = self.raw(key, default={}) or {}
+        if not isinstance(value, dict):
+            self.fail(self.path(key), f"expected a mapping of topic: text, got {describe(value)}")
+        if len(value) > 1000:
+            self.fail(self.path(key), f"expected at most 1,000 topics, got {len(value):,}")
+        out = {}
+        for topic, text in value.items():
+            if not isinstance(text, (str, int, float)) or len(str(text)) > MAX_TEXT_CHARS:
+                self.fail(self.path(f"{key}.{short(topic, 60)}"),
+                          f"expected a text of at most {MAX_TEXT_CHARS} characters, got {describe(text)}")
+            out[str(topic)] = str(text)
+        return out
+
+    def items(self, key: str, default: Any = _MISSING, max_items: int | None = None) -> list[Any]:
         value = self.raw(key, default)
         if value is default and default is not _MISSING:
             return value
         if not isinstance(value, list):
-            self.fail(self.path(key), f"expected a list, got {_describe(value)}")
+            self.fail(self.path(key), f"expected a list, got {describe(value)}")
+        if max_items is not None and len(value) > max_items:
+            self.fail(self.path(key), f"expected at most {max_items:,} entries, got {len(value):,}")
         return value
 
     def finish(self) -> None:
         """Reject every field that no accessor read."""
         if self._data:
-            unknown = ", ".join(f"'{self.path(k)}'" for k in self._data)
-            self.fail(self.path(next(iter(self._data))),
+            unknown = ", ".join(f"'{self.path(short(k, 60))}'" for k in list(self._data)[:10])
+            self.fail(self.path(short(next(iter(self._data)), 60)),
                       f"unknown field(s) {unknown}; check the spelling")
-
-
-def _describe(value: Any) -> str:
-    if value is None:
-        return "nothing (null)"
-    return f"{type(value).__name__} {value!r}"[:80]

@@ -11,6 +11,9 @@ from typing import Union
 
 import numpy as np
 
+from ._errors import InputError
+from ._limits import MAX_COORDINATE_M, MAX_SIZE_M, MIN_SIZE_M
+
 
 @dataclass(frozen=True)
 class Box:
@@ -19,7 +22,7 @@ class Box:
     size: tuple[float, float, float]
 
     def __post_init__(self) -> None:
-        _check_positive("Box.size", *self.size)
+        _check_size("Box.size", *self.size)
 
 
 @dataclass(frozen=True)
@@ -30,7 +33,7 @@ class Cylinder:
     length: float
 
     def __post_init__(self) -> None:
-        _check_positive("Cylinder", self.radius, self.length)
+        _check_size("Cylinder (radius, length)", self.radius, self.length)
 
 
 @dataclass(frozen=True)
@@ -41,7 +44,7 @@ class Capsule:
     length: float
 
     def __post_init__(self) -> None:
-        _check_positive("Capsule", self.radius, self.length)
+        _check_size("Capsule (radius, length)", self.radius, self.length)
 
 
 @dataclass(frozen=True)
@@ -51,17 +54,21 @@ class Sphere:
     radius: float
 
     def __post_init__(self) -> None:
-        _check_positive("Sphere.radius", self.radius)
+        _check_size("Sphere.radius", self.radius)
 
 
 Shape = Union[Box, Cylinder, Capsule, Sphere]
 SHAPE_NAMES = ("box", "cylinder", "capsule", "sphere")
 
 
-def _check_positive(what: str, *values: float) -> None:
+def _check_size(what: str, *values: float) -> None:
+    """Every dimension finite and within [MIN_SIZE_M, MAX_SIZE_M] metres, else an `InputError`."""
     for v in values:
-        if not (np.isfinite(v) and v > 0):
-            raise ValueError(f"{what}: dimensions must be positive finite metres, got {values}")
+        if isinstance(v, bool) or not isinstance(v, (int, float, np.floating, np.integer)):
+            raise InputError(f"{what}: dimensions are numbers of metres, got {type(v).__name__}")
+        if not (np.isfinite(float(v)) and MIN_SIZE_M <= v <= MAX_SIZE_M):
+            raise InputError(f"{what}: dimensions must be finite, at least {MIN_SIZE_M:g} m and at most "
+                             f"{MAX_SIZE_M:g} m, got {float(v):g}")
 
 
 def rotation_rpy(rpy: np.ndarray | tuple[float, float, float]) -> np.ndarray:
@@ -99,7 +106,7 @@ def inflate(shape: Shape, margin: float) -> Shape:
     if margin == 0:
         return shape
     if margin < 0:
-        raise ValueError(f"inflate: margin must be >= 0, got {margin}")
+        raise InputError(f"inflate: margin must be >= 0, got {margin}")
     if isinstance(shape, Box):
         return Box(tuple(v + 2 * margin for v in shape.size))
     if isinstance(shape, Sphere):
@@ -107,3 +114,21 @@ def inflate(shape: Shape, margin: float) -> Shape:
     if isinstance(shape, Cylinder):
         return Cylinder(shape.radius + margin, shape.length + 2 * margin)
     return Capsule(shape.radius + margin, shape.length)
+
+
+def checked_pose(value: np.ndarray, name: str) -> np.ndarray:
+    """`value` as a read-only finite (4, 4) rigid transform within `MAX_COORDINATE_M`, or an `InputError`."""
+    try:
+        T = np.array(value, dtype=float)
+    except (TypeError, ValueError, OverflowError):
+        raise InputError(f"'{name}': pose must be a (4, 4) array of numbers") from None
+    if T.shape != (4, 4) or not np.all(np.isfinite(T)) or not np.allclose(T[3], [0, 0, 0, 1]):
+        raise InputError(f"'{name}': pose must be a finite (4, 4) homogeneous transform")
+    if np.max(np.abs(T[:3, 3])) > MAX_COORDINATE_M:
+        raise InputError(f"'{name}': position {np.round(T[:3, 3], 3).tolist()} m: each coordinate must be at most "
+                         f"{MAX_COORDINATE_M:g} m from the origin")
+    R = T[:3, :3]
+    if not np.allclose(R @ R.T, np.eye(3), atol=1e-6) or np.linalg.det(R) < 0:
+        raise InputError(f"'{name}': pose rotation must be orthonormal and right-handed")
+    T.setflags(write=False)
+    return T

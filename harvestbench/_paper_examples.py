@@ -14,6 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ._errors import InputError
 from .planners import PlanResult, make_planner
 from ._render import new_figure, save_figure
 from ._scenario import Scenario, load_scenario
@@ -39,7 +40,7 @@ def configuration_map(scenario: Scenario, resolution_deg: float = 5.0) -> tuple[
     """Full scan of a 2-DOF scenario's grid: (n1, n2) bool map of collisions, and the two axes in degrees."""
     robot = scenario.robot
     if robot.dof != 2:
-        raise ValueError(f"configuration_map needs a 2-DOF robot, '{robot.name}' has {robot.dof}")
+        raise InputError(f"configuration_map needs a 2-DOF robot, '{robot.name}' has {robot.dof}")
     context = scenario.context()
     checker = context.planning
     grid = make_planner("astar", context, resolution_deg=resolution_deg).grid

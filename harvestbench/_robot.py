@@ -15,9 +15,11 @@ from typing import Any
 import numpy as np
 import pinocchio as pin
 
-from ._fields import Fields, load_yaml_mapping
-from ._errors import RobotModelError
-from ._geometry import Box, Capsule, Cylinder, Shape, Sphere
+from ._fields import Fields, load_yaml_mapping, read_text, short
+from ._errors import InputError, RobotModelError
+from ._geometry import Box, Capsule, Cylinder, Shape, Sphere, checked_pose
+from ._limits import (MAX_ACCELERATION, MAX_DOF, MAX_NAME_CHARS, MAX_PRISMATIC_LIMIT_M, MAX_REVOLUTE_LIMIT_RAD,
+                      MAX_SIZE_M, MAX_VELOCITY, MIN_SIZE_M)
 from ._resources import resolve_package_url, robots_dir
 
 log = logging.getLogger(__name__)
@@ -74,7 +76,7 @@ class Robot:
         self.acceleration = np.asarray(acceleration, dtype=float)
         self.home = np.asarray(home, dtype=float)
         self._lower_tol, self._upper_tol = self.lower - JOINT_LIMIT_TOLERANCE, self.upper + JOINT_LIMIT_TOLERANCE
-        self.base_pose = np.eye(4) if base_pose is None else np.array(base_pose, dtype=float)
+        self.base_pose = np.eye(4) if base_pose is None else checked_pose(base_pose, f"robot {name}: base_pose").copy()
         self._base_is_identity = bool(np.array_equal(self.base_pose, np.eye(4)))
         if not model.existFrame(tcp_frame):
             raise RobotModelError(f"{source}: field 'tcp_frame': no frame named '{tcp_frame}' in the URDF")
@@ -86,7 +88,7 @@ class Robot:
         self._check_limits()
 
         self.geometries = tuple(
-            LinkGeometry(g.name, model.frames[g.parentFrame].name, _shape_of(g, source))
+            LinkGeometry(g.name, model.frames[g.parentFrame].name, _shape_of(g, model.frames[g.parentFrame].name, source))
             for g in geom_model.geometryObjects)
         self._geom_joint = np.array([g.parentJoint for g in geom_model.geometryObjects], dtype=int)
         self._geom_placement = np.array([g.placement.homogeneous for g in geom_model.geometryObjects])
@@ -97,14 +99,17 @@ class Robot:
     def _check_limits(self) -> None:
         for i, name in enumerate(self.joint_names):
             lo, hi, v = self.lower[i], self.upper[i], self.velocity[i]
-            if not (np.isfinite(lo) and np.isfinite(hi) and lo < hi):
+            bound, unit = ((MAX_PRISMATIC_LIMIT_M, "m") if self.joint_types[i] == "prismatic"
+                           else (MAX_REVOLUTE_LIMIT_RAD, "rad"))
+            if not (np.isfinite(lo) and np.isfinite(hi) and -bound <= lo < hi <= bound):
                 raise RobotModelError(f"{self.source}: joint '{name}': expected finite position limits "
-                                      f"lower < upper, got [{lo}, {hi}]")
-            if not (np.isfinite(v) and v > 0):
-                raise RobotModelError(f"{self.source}: joint '{name}': expected a positive velocity limit, got {v}")
-            if not (np.isfinite(self.acceleration[i]) and self.acceleration[i] > 0):
-                raise RobotModelError(f"{self.source}: joint '{name}': expected a positive acceleration "
-                                      f"limit, got {self.acceleration[i]}")
+                                      f"lower < upper within +-{bound:g} {unit}, got [{lo:g}, {hi:g}]")
+            if not (np.isfinite(v) and 0 < v <= MAX_VELOCITY):
+                raise RobotModelError(f"{self.source}: joint '{name}': expected a velocity limit in (0, "
+                                      f"{MAX_VELOCITY:g}], got {v:g}")
+            if not (np.isfinite(self.acceleration[i]) and 0 < self.acceleration[i] <= MAX_ACCELERATION):
+                raise RobotModelError(f"{self.source}: joint '{name}': expected an acceleration limit in (0, "
+                                      f"{MAX_ACCELERATION:g}], got {self.acceleration[i]:g}")
         if self.home.shape != (self.dof,):
             raise RobotModelError(f"{self.source}: field 'home': expected {self.dof} values, got {self.home.size}")
         if not self.within_limits(self.home):
@@ -134,7 +139,7 @@ class Robot:
     def _fk(self, q: np.ndarray) -> None:
         q = np.asarray(q, dtype=float)
         if q.shape != (self.dof,):
-            raise ValueError(f"robot '{self.name}': expected a configuration of shape ({self.dof},), got {q.shape}")
+            raise InputError(f"robot '{self.name}': expected a configuration of shape ({self.dof},), got {q.shape}")
         pin.forwardKinematics(self._model, self._data, q)
 
     def joint_poses(self, q: np.ndarray) -> np.ndarray:
@@ -155,7 +160,7 @@ class Robot:
     def frame_pose(self, q: np.ndarray, frame: str) -> np.ndarray:
         """World pose (4, 4) of a named URDF frame (link or joint) at `q`."""
         if not self._model.existFrame(frame):
-            raise ValueError(f"robot '{self.name}': no frame named '{frame}'")
+            raise InputError(f"robot '{self.name}': no frame named '{frame}'")
         self._fk(q)
         fid = self._model.getFrameId(frame)
         return self.base_pose @ pin.updateFramePlacement(self._model, self._data, fid).homogeneous
@@ -239,19 +244,81 @@ def _joint_type(model: "pin.Model", j: int, source: str) -> str:
     raise RobotModelError(f"{source}: joint '{name}' ({kind}) is not supported: only revolute and prismatic")
 
 
-def _shape_of(geometry_object: Any, source: str) -> Shape:
+def _shape_of(geometry_object: Any, link: str, source: str) -> Shape:
     g = geometry_object.geometry
     kind = type(g).__name__
-    if kind == "Box":
-        return Box(tuple(float(2 * h) for h in g.halfSide))
-    if kind == "Sphere":
-        return Sphere(float(g.radius))
-    if kind == "Cylinder":
-        return Cylinder(float(g.radius), float(2 * g.halfLength))
-    if kind == "Capsule":
-        return Capsule(float(g.radius), float(2 * g.halfLength))
+    try:
+        if kind == "Box":
+            return Box(tuple(float(2 * h) for h in g.halfSide))
+        if kind == "Sphere":
+            return Sphere(float(g.radius))
+        if kind == "Cylinder":
+            return Cylinder(float(g.radius), float(2 * g.halfLength))
+        if kind == "Capsule":
+            return Capsule(float(g.radius), float(2 * g.halfLength))
+    except InputError as exc:
+        raise RobotModelError(f"{source}: collision geometry '{geometry_object.name}' of link '{link}': {exc}") from None
     raise RobotModelError(f"{source}: collision geometry '{geometry_object.name}' is a {kind}; only box, "
                           "cylinder, capsule and sphere primitives are supported")
+
+
+#: URDF geometry attributes that hold lengths [m], checked before any geometry library sees them
+_URDF_LENGTHS = {"box": ("size",), "cylinder": ("radius", "length"), "sphere": ("radius",), "capsule": ("radius", "length")}
+
+
+def check_urdf(urdf: Path, locked: set[str] = frozenset()) -> None:
+    """Refuse what the model builder would misread, crash on or drop silently, naming the element.
+
+    The file must be UTF-8 XML of at most `MAX_FILE_BYTES`; joints must be revolute, prismatic or fixed
+    (continuous, floating and planar joints have no single bounded coordinate), none may mimic
+    another unless it is locked (the coupling would be dropped: two independent joints), at least one
+    must move; primitive collision sizes must lie in [MIN_SIZE_M, MAX_SIZE_M]. `locked` : the names
+    of the joints the robot's config locks.
+    """
+    text = read_text(urdf, RobotModelError, "URDF")
+    try:
+        root = ET.fromstring(text)
+    except ET.ParseError as exc:
+        raise RobotModelError(f"{urdf}: not valid URDF XML ({exc})") from None
+    if root.tag != "robot":
+        raise RobotModelError(f"{urdf}: not valid URDF (the top element is <{short(root.tag, 40)}>, not <robot>)")
+    movable = 0
+    for joint in root.iter("joint"):
+        name, kind = short(joint.get("name", "?"), MAX_NAME_CHARS), joint.get("type", "?")
+        if kind in ("continuous", "floating", "planar"):
+            raise RobotModelError(f"{urdf}: joint '{name}' is {kind}: not supported (only revolute, prismatic and "
+                                  "fixed joints, each with limits; a continuous joint can be written as a revolute "
+                                  "joint with limits)")
+        if kind not in JOINT_TYPES + ("fixed",):
+            raise RobotModelError(f"{urdf}: joint '{name}' has type '{short(kind, 40)}'; expected revolute, "
+                                  "prismatic or fixed")
+        mimic = joint.find("mimic")
+        if mimic is not None and joint.get("name") not in locked:
+            raise RobotModelError(f"{urdf}: joint '{name}' mimics joint '{short(mimic.get('joint', '?'), 60)}': "
+                                  "mimic joints are not supported (harvestbench would plan them as independent "
+                                  "joints); lock one of them or remove the coupling")
+        movable += kind != "fixed" and joint.get("name") not in locked
+    if movable == 0:
+        raise RobotModelError(f"{urdf}: the robot has no movable joint (revolute or prismatic)")
+    if movable > MAX_DOF:
+        raise RobotModelError(f"{urdf}: {movable} movable joints; at most {MAX_DOF} are supported")
+    for link in root.iter("link"):
+        for collision in link.iter("collision"):
+            for shape in collision.iter():
+                for attribute in _URDF_LENGTHS.get(shape.tag, ()):
+                    _check_urdf_lengths(urdf, link.get("name", "?"), shape.tag, attribute, shape.get(attribute, ""))
+
+
+def _check_urdf_lengths(urdf: Path, link: str, shape: str, attribute: str, text: str) -> None:
+    where = f"{urdf}: collision geometry of link '{short(link, MAX_NAME_CHARS)}': <{shape} {attribute}>"
+    try:
+        values = [float(v) for v in text.split()]
+    except ValueError:
+        raise RobotModelError(f"{where}: expected numbers, got {short(text)!r}") from None
+    for v in values:
+        if not (np.isfinite(v) and MIN_SIZE_M <= v <= MAX_SIZE_M):
+            raise RobotModelError(f"{where}: {attribute} must be at least {MIN_SIZE_M:g} m and at most "
+                                  f"{MAX_SIZE_M:g} m, got {v:g}")
 
 
 # --------------------------------------------------------------------------- loading
@@ -270,7 +337,7 @@ def _resolve_file(value: str, folder: Path, config: Path, field: str) -> Path:
 
 def _srdf_disabled_pairs(path: Path) -> set[frozenset[str]]:
     try:
-        root = ET.parse(path).getroot()
+        root = ET.fromstring(read_text(path, RobotModelError, "SRDF"))
     except ET.ParseError as exc:
         raise RobotModelError(f"{path}: not valid SRDF XML ({exc})") from None
     return {frozenset((e.get("link1"), e.get("link2"))) for e in root.iter("disable_collisions")}
@@ -283,7 +350,7 @@ def _per_joint(fields: Fields, key: str, joint_names: tuple[str, ...], default: 
             fields.fail(fields.path(key), "missing (required)")
         return default
     table = fields.mapping(key)
-    values = np.array([table.number(name, positive=True) for name in joint_names])
+    values = np.array([table.number(name, positive=True, high=MAX_ACCELERATION) for name in joint_names])
     table.finish()
     return values
 
@@ -332,20 +399,20 @@ def load_robot(name_or_path: str | Path, base_pose: np.ndarray | None = None) ->
         return _build(urdf_path, None, {}, set(), name=urdf_path.stem, base_pose=base_pose, source=str(urdf_path))
     f = Fields(load_yaml_mapping(config_path, RobotModelError), config_path, "", RobotModelError)
     folder = config_path.parent
-    name = f.string("name", default=folder.name)
+    name = f.string("name", default=folder.name, max_chars=MAX_NAME_CHARS)
     urdf = _resolve_file(f.string("urdf"), folder, config_path, "urdf")
     allowed: set[frozenset[str]] = set()
     if f.has("srdf"):
         allowed |= _srdf_disabled_pairs(_resolve_file(f.string("srdf"), folder, config_path, "srdf"))
-    for i, pair in enumerate(f.items("allowed_collisions", default=[])):
+    for i, pair in enumerate(f.items("allowed_collisions", default=[], max_items=10_000)):
         if not (isinstance(pair, list) and len(pair) == 2 and all(isinstance(p, str) for p in pair)):
-            f.fail(f"allowed_collisions[{i}]", f"expected a pair of link names, got {pair!r}")
+            f.fail(f"allowed_collisions[{i}]", f"expected a pair of link names, got {short(pair)}")
         allowed.add(frozenset(pair))
     locked: dict[str, float] = {}
     if f.has("locked_joints"):
         lf = f.mapping("locked_joints")
         for key in lf.keys():
-            locked[key] = lf.number(key)
+            locked[key] = lf.number(key, low=-MAX_PRISMATIC_LIMIT_M, high=MAX_PRISMATIC_LIMIT_M)
         lf.finish()
     return _build(urdf, f, locked, allowed, name=name, base_pose=base_pose, source=str(config_path))
 
@@ -353,6 +420,7 @@ def load_robot(name_or_path: str | Path, base_pose: np.ndarray | None = None) ->
 def _build(urdf: Path, config: Fields | None, locked: dict[str, float], allowed: set[frozenset[str]], *,
            name: str, base_pose: np.ndarray | None, source: str) -> Robot:
     """Build the model from `urdf`, then read the config fields that need it (and reject the rest)."""
+    check_urdf(urdf, set(locked))
     try:
         model = pin.buildModelFromUrdf(str(urdf))
         geom_model = pin.buildGeomFromUrdf(model, str(urdf), pin.GeometryType.COLLISION)
@@ -368,11 +436,13 @@ def _build(urdf: Path, config: Fields | None, locked: dict[str, float], allowed:
             q_ref[model.idx_qs[jid]] = value
             ids.append(jid)
         model, geom_model = pin.buildReducedModel(model, geom_model, ids, q_ref)
+    if model.nq == 0:
+        raise RobotModelError(f"{source}: the robot has no movable joint left (every joint is fixed or locked)")
     joint_names = tuple(model.names[j] for j in range(1, model.njoints))
     f = config if config is not None else Fields({}, source, "", RobotModelError)
     description = f.string("description", default="")
-    tcp_frame = f.string("tcp_frame", default=model.frames[len(model.frames) - 1].name)
-    assumptions = {str(k): str(v) for k, v in (f.raw("assumptions", default={}) or {}).items()}
+    tcp_frame = f.string("tcp_frame", default=model.frames[len(model.frames) - 1].name, max_chars=MAX_NAME_CHARS)
+    assumptions = f.texts("assumptions")
     if f.has("acceleration"):
         acceleration = _per_joint(f, "acceleration", joint_names, None)
     else:

@@ -13,10 +13,13 @@ from typing import Any
 import numpy as np
 
 from ._context import PlanningContext
-from ._fields import Fields, load_yaml_mapping
+from ._fields import Fields, describe, load_yaml_mapping, short
 from .collision import DEFAULT_BACKEND, CollisionChecker, MotionResolution
 from ._errors import RobotModelError, ScenarioError
 from ._geometry import SHAPE_NAMES, Box, Capsule, Cylinder, Shape, Sphere, pose
+from ._limits import (MAX_ANGLE_RAD, MAX_ANGLE_STEP_RAD, MAX_COORDINATE_M, MAX_DISTANCE_STEP_M, MAX_NAME_CHARS,
+                      MAX_OBSTACLES, MAX_PADDING_M, MAX_SIZE_M, MAX_TEXT_CHARS, MIN_ANGLE_STEP_RAD,
+                      MIN_DISTANCE_STEP_M, MIN_SIZE_M)
 from ._resources import scenarios_dir
 from ._robot import JOINT_LIMIT_TOLERANCE, Robot, load_robot
 from ._scene import OBSTACLE_KINDS, AttachedObject, Obstacle, Scene
@@ -84,9 +87,9 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
     """Load and validate a scenario file (a path, or the name of a shipped scenario)."""
     path = resolve_scenario_path(name_or_path)
     f = Fields(load_yaml_mapping(path, ScenarioError), path, "", ScenarioError)
-    name = f.string("name", default=path.stem)
+    name = f.string("name", default=path.stem, max_chars=MAX_NAME_CHARS)
     description = f.string("description", default="")
-    robot_ref = f.string("robot")
+    robot_ref = f.string("robot", max_chars=MAX_TEXT_CHARS)
     base = _base_pose(f)
     robot = _load_robot_for(robot_ref, path, base)
     units = f.string("joint_units", default="rad", choices=("rad", "deg"))
@@ -101,9 +104,9 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
     goal = _configuration(f, "goal", robot, units, configurations)
 
     obstacles = []
-    for i, item in enumerate(f.items("obstacles", default=[])):
+    for i, item in enumerate(f.items("obstacles", default=[], max_items=MAX_OBSTACLES)):
         of = Fields(item, path, f"obstacles[{i}]", ScenarioError)
-        obstacle_name = of.string("name")
+        obstacle_name = of.string("name", max_chars=MAX_NAME_CHARS)
         kind = of.string("kind", choices=OBSTACLE_KINDS)
         shape = _shape_fields(of)
         T = _pose_fields(of)
@@ -117,24 +120,26 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
     attached = None
     if f.has("attached"):
         af = f.mapping("attached")
-        attached_name = af.string("name")
+        attached_name = af.string("name", max_chars=MAX_NAME_CHARS)
         kind = af.string("kind", default="fruit", choices=OBSTACLE_KINDS)
         shape = _shape_fields(af)
         T = _pose_fields(af)
-        touch = af.items("touch_links", default=[])
+        touch = af.items("touch_links", default=[], max_items=1000)
         for j, link in enumerate(touch):
             if link not in robot.link_names:
                 af.fail(af.path(f"touch_links[{j}]"),
-                        f"expected a link of robot '{robot.name}' ({', '.join(robot.link_names)}); got {link!r}")
+                        f"expected a link of robot '{robot.name}' ({', '.join(robot.link_names)}); got {short(link)}")
         af.finish()
         attached = AttachedObject(attached_name, shape, T, kind, tuple(touch))
 
     resolution = MotionResolution()
     if f.has("resolution"):
         rf = f.mapping("resolution")
-        resolution = MotionResolution(angle_rad=rf.number("angle_rad", default=resolution.angle_rad, positive=True),
-                                      distance_m=rf.number("distance_m", default=resolution.distance_m,
-                                                           positive=True))
+        resolution = MotionResolution(
+            angle_rad=rf.number("angle_rad", default=resolution.angle_rad, low=MIN_ANGLE_STEP_RAD,
+                                high=MAX_ANGLE_STEP_RAD, unit="rad"),
+            distance_m=rf.number("distance_m", default=resolution.distance_m, low=MIN_DISTANCE_STEP_M,
+                                 high=MAX_DISTANCE_STEP_M, unit="m"))
         rf.finish()
 
     expected: dict[str, Any] = {}
@@ -144,23 +149,17 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
             if ef.has(key):
                 value = ef.raw(key)
                 if not isinstance(value, bool):
-                    ef.fail(ef.path(key), f"expected true or false, got {value!r}")
+                    ef.fail(ef.path(key), f"expected true or false, got {describe(value)}")
                 expected[key] = value
         ef.finish()
-    padding = f.number("padding_m", default=0.0)
-    if padding < 0:
-        f.fail("padding_m", f"expected a clearance >= 0 in metres, got {padding}")
-    speed_scale = f.number("speed_scale", default=1.0, positive=True)
-    if speed_scale > 1.0:
-        f.fail("speed_scale", f"expected a fraction of the limits in (0, 1], got {speed_scale}")
-    assumptions = f.raw("assumptions", default={}) or {}
-    if not isinstance(assumptions, dict):
-        f.fail("assumptions", "expected a mapping of topic: text")
+    padding = f.number("padding_m", default=0.0, low=0.0, high=MAX_PADDING_M, unit="m")
+    speed_scale = f.number("speed_scale", default=1.0, positive=True, high=1.0)
+    assumptions = f.texts("assumptions")
     f.finish()
     return Scenario(name=name, path=path, robot=robot, scene=Scene(obstacles), start=start, goal=goal,
                     attached=attached, resolution=resolution, configurations=configurations,
                     expected=expected, description=description, speed_scale=speed_scale, padding_m=padding,
-                    assumptions={str(k): str(v) for k, v in assumptions.items()})
+                    assumptions=assumptions)
 
 
 def _load_robot_for(ref: str, scenario_path: Path, base: np.ndarray | None) -> Robot:
@@ -180,7 +179,7 @@ def _configuration(f: Fields, key: str, robot: Robot, units: str, named: dict[st
         if value in named:
             return named[value].copy()
         f.fail(field_name, f"expected a list of {robot.dof} joint values or a configuration name "
-                           f"(home{''.join(', ' + n for n in named)}); got '{value}'")
+                           f"(home{''.join(', ' + n for n in named)}); got {short(value)!r}")
     q = f.check_vector(value, field_name, length=robot.dof)
     if units == "deg":
         revolute = np.array([t == "revolute" for t in robot.joint_types])
@@ -195,17 +194,18 @@ def _configuration(f: Fields, key: str, robot: Robot, units: str, named: dict[st
 
 def _shape_fields(f: Fields) -> Shape:
     kind = f.string("shape", choices=SHAPE_NAMES)
+    size = dict(low=MIN_SIZE_M, high=MAX_SIZE_M, unit="m")
     if kind == "box":
-        return Box(tuple(f.vector("size", length=3, positive=True)))
+        return Box(tuple(f.vector("size", length=3, **size)))
     if kind == "sphere":
-        return Sphere(f.number("radius", positive=True))
-    radius, length = f.number("radius", positive=True), f.number("length", positive=True)
+        return Sphere(f.number("radius", **size))
+    radius, length = f.number("radius", **size), f.number("length", **size)
     return Cylinder(radius, length) if kind == "cylinder" else Capsule(radius, length)
 
 
 def _pose_fields(f: Fields) -> np.ndarray:
-    xyz = f.vector("xyz", length=3, default=np.zeros(3))
-    rpy = f.vector("rpy", length=3, default=np.zeros(3))
+    xyz = f.vector("xyz", length=3, default=np.zeros(3), low=-MAX_COORDINATE_M, high=MAX_COORDINATE_M, unit="m")
+    rpy = f.vector("rpy", length=3, default=np.zeros(3), low=-MAX_ANGLE_RAD, high=MAX_ANGLE_RAD, unit="rad")
     return pose(xyz, rpy)
 
 

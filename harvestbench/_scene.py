@@ -11,7 +11,8 @@ from typing import Iterable, Iterator
 
 import numpy as np
 
-from ._geometry import Shape
+from ._errors import InputError
+from ._geometry import Shape, checked_pose
 
 OBSTACLE_KINDS = ("stem", "leaf", "fruit", "pipe", "vehicle", "camera", "crate", "construction",
                   "floor", "post", "other")
@@ -28,8 +29,8 @@ class Obstacle:
 
     def __post_init__(self) -> None:
         if self.kind not in OBSTACLE_KINDS:
-            raise ValueError(f"obstacle '{self.name}': kind '{self.kind}' is not one of {', '.join(OBSTACLE_KINDS)}")
-        object.__setattr__(self, "pose", _checked_pose(self.pose, self.name))
+            raise InputError(f"obstacle '{self.name}': kind '{self.kind}' is not one of {', '.join(OBSTACLE_KINDS)}")
+        object.__setattr__(self, "pose", checked_pose(self.pose, self.name))
 
 
 @dataclass(frozen=True, eq=False)
@@ -47,7 +48,7 @@ class AttachedObject:
     touch_links: tuple[str, ...] = ()
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "pose", _checked_pose(self.pose, self.name))
+        object.__setattr__(self, "pose", checked_pose(self.pose, self.name))
         object.__setattr__(self, "touch_links", tuple(self.touch_links))
 
 
@@ -59,7 +60,7 @@ class Scene:
         names = [o.name for o in self.obstacles]
         duplicates = sorted({n for n in names if names.count(n) > 1})
         if duplicates:
-            raise ValueError(f"scene: obstacle names must be unique; repeated: {', '.join(duplicates)}")
+            raise InputError(f"scene: obstacle names must be unique; repeated: {', '.join(duplicates)}")
 
     def __iter__(self) -> Iterator[Obstacle]:
         return iter(self.obstacles)
@@ -83,14 +84,3 @@ class Scene:
 
     def __repr__(self) -> str:
         return f"Scene({len(self.obstacles)} obstacles)"
-
-
-def _checked_pose(value: np.ndarray, name: str) -> np.ndarray:
-    T = np.array(value, dtype=float)
-    if T.shape != (4, 4) or not np.allclose(T[3], [0, 0, 0, 1]):
-        raise ValueError(f"'{name}': pose must be a (4, 4) homogeneous transform")
-    R = T[:3, :3]
-    if not np.allclose(R @ R.T, np.eye(3), atol=1e-6) or np.linalg.det(R) < 0:
-        raise ValueError(f"'{name}': pose rotation must be orthonormal and right-handed")
-    T.setflags(write=False)
-    return T

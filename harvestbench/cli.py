@@ -12,6 +12,9 @@ from pathlib import Path
 import numpy as np
 
 from ._errors import HarvestBenchError
+from ._paths import writable_file, writable_folder
+from ._limits import (DEFAULT_MEMORY_MB, MAX_MEMORY_MB, MAX_ROW_LENGTH_M, MAX_RUNS, MAX_SEED, MAX_TIME_LIMIT_S,
+                      MAX_WORKERS, MIN_MEMORY_MB)
 from ._resources import scenarios_dir
 from .collision import BACKENDS, DEFAULT_BACKEND
 
@@ -41,7 +44,7 @@ def cmd_show(args: argparse.Namespace) -> int:
     checker = scenario.checker()
     for q, label in zip(configs, labels):
         print(f"{label}: {np.round(q, 4).tolist()}  -> {checker.explain(q)}")
-    out = args.out or Path("reports") / f"{scenario.name}.png"
+    out = writable_file(args.out or Path("reports") / f"{scenario.name}.png", "--out")
     attached = scenario.attached if not args.no_attached else None
     draw_scene(scenario.robot, scenario.scene, configs, out, attached=attached,
                title=f"{scenario.name}: {scenario.description}", labels=labels)
@@ -119,9 +122,12 @@ def _parse_options(pairs: list[str]) -> dict:
     options = {}
     for pair in pairs:
         key, sep, value = pair.partition("=")
-        if not sep or not key:
-            raise HarvestBenchError(f"--option expects KEY=VALUE, got '{pair}'")
-        options[key.strip()] = yaml.safe_load(value)
+        if not sep or not key.strip() or len(pair) > 1000:
+            raise HarvestBenchError(f"--option expects KEY=VALUE (at most 1000 characters), got {pair[:80]!r}")
+        try:
+            options[key.strip()] = yaml.safe_load(value)  # numbers, true/false, lists as YAML writes them
+        except yaml.YAMLError:
+            options[key.strip()] = value  # a text; the planner's options say whether it fits
     return options
 
 
@@ -141,6 +147,8 @@ def cmd_plan(args: argparse.Namespace) -> int:
     from ._scenario import load_scenario
 
     scenario = load_scenario(args.scenario)
+    if args.out:
+        writable_file(args.out, "--out")
     context = scenario.context()
     planner = make_planner(args.planner, context, **_parse_options(args.option))
     print(f"{args.planner} on {scenario.name} ({scenario.robot.dof} DOF), time limit {args.time_limit} s, "
@@ -179,7 +187,7 @@ def cmd_paper(args: argparse.Namespace) -> int:
     from . import _paper_examples as paper_examples
 
     if args.example == "fig7":
-        fig = paper_examples.figure7(args.out, resolution_deg=args.resolution_deg)
+        fig = paper_examples.figure7(writable_folder(args.out, "--out"), resolution_deg=args.resolution_deg)
         print("Fig. 7 (paper_2dof, grid A* at {:g} deg)".format(args.resolution_deg))
         print(f"{'search':10s} {'iterations':>10s} {'paper':>7s} {'states checked':>15s} {'path length [rad]':>18s}")
         for name, result in (("forward", fig.forward), ("backward", fig.backward)):
@@ -215,8 +223,8 @@ def cmd_bench(args: argparse.Namespace) -> int:
         options=_parse_options(args.option), smooth=args.smooth,
         trajectory=False if args.no_trajectory else None, runs=args.runs, seed=args.seed,
         time_limit_s=args.time_limit, workers=args.workers, simplify_s=args.simplify, backend=args.backend,
-        source=args.spec or "<flags>")
-    out = args.out or default_out_dir(spec)
+        memory_limit_mb=args.memory_limit, source=args.spec or "<flags>")
+    out = writable_folder(args.out or default_out_dir(spec), "--out")
     trials = spec.trials()
     print(f"benchmark '{spec.name}': {len(spec.scenarios)} scenarios x {len(spec.planners)} planners x "
           f"{spec.runs} runs = {len(trials)} trials, {spec.time_limit_s:g} s limit, "
@@ -258,6 +266,8 @@ def cmd_cycle(args: argparse.Namespace) -> int:
     from ._scenario import load_scenario
 
     approach, retreat = load_scenario(args.approach), load_scenario(args.retreat)
+    if args.plot_dir:
+        writable_folder(args.plot_dir, "--plot-dir")
     planners = [p for item in args.planner for p in item.split(",") if p] or ["rrt_connect"]
     retreat_scale = args.retreat_scale if args.retreat_scale is not None else retreat.speed_scale
     from .harvest import CYCLE_BUDGET_S as budget
@@ -302,6 +312,8 @@ def cmd_harvest_row(args: argparse.Namespace) -> int:
 
     options = _parse_options(args.option)
     build_options(planner_entry(args.planner).options, args.planner, options)
+    if args.out:
+        writable_folder(args.out, "--out")
     row = generate_row(args.seed, length_m=args.length)
     settings = CycleSettings(planner=args.planner, options=options, time_limit_s=args.time_limit, seed=args.seed,
                              smooth=args.smooth)
@@ -340,6 +352,30 @@ def cmd_harvest_row(args: argparse.Namespace) -> int:
     return 0
 
 
+def _number(kind: type, low: float | None = None, high: float | None = None, low_open: bool = False,
+            what: str = "number"):
+    """An argparse type: a finite `kind` (int or float) in its range; else an error that says what it expects."""
+    def parse(text: str):
+        try:
+            value = kind(text)
+        except (TypeError, ValueError):
+            raise argparse.ArgumentTypeError(f"expected {what}, got {text!r}") from None
+        if kind is float and not np.isfinite(value):
+            raise argparse.ArgumentTypeError(f"expected {what}, got {text!r}")
+        if low is not None and (value <= low if low_open else value < low):
+            raise argparse.ArgumentTypeError(f"expected {what}, got {text!r}")
+        if high is not None and value > high:
+            raise argparse.ArgumentTypeError(f"expected {what} of at most {high:g}, got {text!r}")
+        return value
+    return parse
+
+
+SECONDS = _number(float, 0.0, MAX_TIME_LIMIT_S, low_open=True, what="a positive number of seconds")
+SECONDS_OR_ZERO = _number(float, 0.0, MAX_TIME_LIMIT_S, what="a number of seconds of at least 0")
+SEED = _number(int, 0, MAX_SEED, what="an integer seed of at least 0")
+COUNT = _number(int, 1, 10_000_000, what="a positive integer")
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="harvestbench", description=__doc__)
     parser.add_argument("-v", "--verbose", action="store_true", help="log debug messages")
@@ -355,20 +391,22 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("check-speed", help="print the collision checker's throughput on a scenario")
     p.add_argument("scenario", help="scenario file or shipped scenario name")
-    p.add_argument("--samples", type=int, default=5000, help="random configurations to check")
-    p.add_argument("--seed", type=int, default=0, help="random seed")
+    p.add_argument("--samples", type=COUNT, default=5000, help="random configurations to check")
+    p.add_argument("--seed", type=SEED, default=0, help="random seed")
     p.add_argument("--backend", default="fcl,fast", help="backends to measure, comma-separated")
-    p.add_argument("--repeats", type=int, default=3, help="repeats (medians are printed)")
+    p.add_argument("--repeats", type=_number(int, 1, 1000, what="a positive integer"), default=3,
+                   help="repeats (medians are printed)")
     p.set_defaults(func=cmd_check_speed)
 
     p = sub.add_parser("speed", help="both checker backends on the speed targets (throughput, RRT-Connect, A*)")
-    p.add_argument("--runs", type=int, default=20, help="seeded runs per measure")
-    p.add_argument("--astar-limit", type=float, default=10.0, help="A* budget on paper_6dof [s]")
+    p.add_argument("--runs", type=_number(int, 1, MAX_RUNS, what="a positive integer"), default=20,
+                   help="seeded runs per measure")
+    p.add_argument("--astar-limit", type=SECONDS, default=10.0, help="A* budget on paper_6dof [s]")
     p.set_defaults(func=cmd_speed)
 
     p = sub.add_parser("check-agreement", help="fast backend vs python-fcl on every shipped scenario")
-    p.add_argument("--samples", type=int, default=10000, help="random configurations per scenario")
-    p.add_argument("--seed", type=int, default=0, help="random seed")
+    p.add_argument("--samples", type=COUNT, default=10000, help="random configurations per scenario")
+    p.add_argument("--seed", type=SEED, default=0, help="random seed")
     p.set_defaults(func=cmd_check_agreement)
 
     p = sub.add_parser("scenarios", help="list the shipped scenarios")
@@ -378,9 +416,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("scenario", help="scenario file or shipped scenario name")
     p.add_argument("--planner", default="astar", help="registered planner name (see `harvestbench planners`)")
     p.add_argument("--option", action="append", default=[], metavar="KEY=VALUE", help="planner option (repeatable)")
-    p.add_argument("--time-limit", type=float, default=10.0, help="planning time budget [s]")
-    p.add_argument("--seed", type=int, default=0, help="random seed")
-    p.add_argument("--simplify", type=float, default=0.0, metavar="SECONDS",
+    p.add_argument("--time-limit", type=SECONDS, default=10.0, help="planning time budget [s]")
+    p.add_argument("--seed", type=SEED, default=0, help="random seed")
+    p.add_argument("--simplify", type=SECONDS_OR_ZERO, default=0.0, metavar="SECONDS",
                    help="then simplify the path with OMPL's simplifier for up to SECONDS (reported separately)")
     p.add_argument("--out", type=Path, help="draw postures along the path into this PNG")
     p.set_defaults(func=cmd_plan)
@@ -393,15 +431,18 @@ def build_parser() -> argparse.ArgumentParser:
                    help="import a module or .py file that registers your own planners (repeatable)")
     p.add_argument("--option", action="append", default=[], metavar="KEY=VALUE",
                    help="planner option, applied to the planners that have it")
-    p.add_argument("--runs", type=int, help="seeds per scenario x planner")
-    p.add_argument("--seed", type=int, help="first seed")
-    p.add_argument("--time-limit", type=float, help="planning time budget per trial [s]")
-    p.add_argument("--simplify", type=float, metavar="SECONDS", help="simplify solved paths")
+    p.add_argument("--runs", type=_number(int, 1, MAX_RUNS, what="a positive integer"), help="seeds per scenario x planner")
+    p.add_argument("--seed", type=SEED, help="first seed")
+    p.add_argument("--time-limit", type=SECONDS, help="planning time budget per trial [s]")
+    p.add_argument("--simplify", type=SECONDS_OR_ZERO, metavar="SECONDS", help="simplify solved paths")
     p.add_argument("--smooth", choices=("yes", "both"), help="shortcut paths in the trajectory stage "
                    "(both: each planner with and without, under two labels)")
     p.add_argument("--no-trajectory", action="store_true", help="skip time parametrisation")
     p.add_argument("--backend", choices=BACKENDS, help=f"collision checker backend (default {DEFAULT_BACKEND})")
-    p.add_argument("--workers", type=int, help="trials run in parallel, each in its own process")
+    p.add_argument("--workers", type=_number(int, 1, MAX_WORKERS, what="a positive integer"),
+                   help="trials run in parallel, each in its own process")
+    p.add_argument("--memory-limit", type=_number(int, MIN_MEMORY_MB, MAX_MEMORY_MB, what=f"megabytes, at least {MIN_MEMORY_MB}"),
+                   metavar="MB", help=f"address-space limit of each trial process (default {DEFAULT_MEMORY_MB} MB)")
     p.add_argument("--executor", choices=("local", "dask"), default="local",
                    help="local child processes (default) or Dask (a LocalCluster of --workers processes)")
     p.add_argument("--scheduler", metavar="ADDRESS", help="run the trials on the Dask cluster at this address")
@@ -420,19 +461,20 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--planner", action="append", default=[], help="planner(s), comma-separated")
     p.add_argument("--approach", default="harvest_approach", help="approach scenario")
     p.add_argument("--retreat", default="harvest_retreat", help="retreat scenario (carrying the fruit)")
-    p.add_argument("--time-limit", type=float, default=10.0, help="planning budget per leg [s]")
-    p.add_argument("--seed", type=int, default=0, help="random seed")
-    p.add_argument("--retreat-scale", type=float, help="velocity/acceleration scale with the fruit "
-                   "(default: the retreat scenario's speed_scale)")
+    p.add_argument("--time-limit", type=SECONDS, default=10.0, help="planning budget per leg [s]")
+    p.add_argument("--seed", type=SEED, default=0, help="random seed")
+    p.add_argument("--retreat-scale", type=_number(float, 0.0, 1.0, low_open=True, what="a fraction in (0, 1]"),
+                   help="velocity/acceleration scale with the fruit (default: the retreat scenario's speed_scale)")
     p.add_argument("--plot-dir", type=Path, help="write joint position/velocity figures here")
     p.set_defaults(func=cmd_cycle)
 
     p = sub.add_parser("harvest-row", help="harvest a seeded greenhouse row, fruit by fruit")
-    p.add_argument("--seed", type=int, default=0, help="row and planner seed")
-    p.add_argument("--length", type=float, default=3.2, help="row length [m]")
+    p.add_argument("--seed", type=SEED, default=0, help="row and planner seed")
+    p.add_argument("--length", type=_number(float, 0.0, MAX_ROW_LENGTH_M, low_open=True,
+                                            what="a positive length in metres"), default=3.2, help="row length [m]")
     p.add_argument("--planner", default="rrt_connect", help="planner of every planned leg")
     p.add_argument("--option", action="append", default=[], metavar="KEY=VALUE", help="planner option")
-    p.add_argument("--time-limit", type=float, default=5.0, help="planning budget per leg [s]")
+    p.add_argument("--time-limit", type=SECONDS, default=5.0, help="planning budget per leg [s]")
     p.add_argument("--smooth", action="store_true", help="shortcut planned paths before parametrisation")
     p.add_argument("--out", type=Path, help="folder for fruits.csv, row.png and pick_cycle.png")
     p.set_defaults(func=cmd_harvest_row)
@@ -443,8 +485,9 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("paper", help="reproduce the paper's examples")
     p.add_argument("example", choices=("fig7", "example2"), help="fig7: the 2-DOF Fig. 7; example2: 6-DOF A*")
     p.add_argument("--out", type=Path, default=Path("reports/paper_fig7"), help="folder for the Fig. 7 PNGs")
-    p.add_argument("--resolution-deg", type=float, default=5.0, help="A* grid step [deg]")
-    p.add_argument("--time-limit", type=float, default=10.0, help="example2: time budget [s]")
+    p.add_argument("--resolution-deg", type=_number(float, 0.0, 90.0, low_open=True, what="a positive angle in degrees"),
+                   default=5.0, help="A* grid step [deg]")
+    p.add_argument("--time-limit", type=SECONDS, default=10.0, help="example2: time budget [s]")
     p.add_argument("--direction", choices=("forward", "backward"), default="forward", help="example2: search direction")
     p.set_defaults(func=cmd_paper)
     return parser
@@ -462,24 +505,28 @@ def main(argv: list[str] | None = None) -> int:
     except HarvestBenchError as exc:
         print(f"harvestbench: error: {exc}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        print("harvestbench: interrupted", file=sys.stderr)
+        return 130
 
 
 def run() -> None:
     """Console-script entry point.
 
-    OMPL's BIT* binding leaks a few objects by design of its C++ graph, and nanobind then prints
-    leak warnings at interpreter exit; a command line that used OMPL therefore exits right after
-    flushing its output and OMPL's log.
+    OMPL's Python bindings keep a few objects alive by design (BIT*'s graph), and nanobind reports
+    them as leaks at interpreter exit; after a command that used OMPL, stderr is closed for that last
+    moment. The exit itself is a normal one, so every exit handler runs (trial servers stop, temporary
+    folders go).
     """
     code = main()
     if "harvestbench.planners._ompl_adapter" in sys.modules:
         from .planners._ompl_adapter import release_ompl_output
 
         release_ompl_output()
+        logging.shutdown()
         sys.stdout.flush()
         sys.stderr.flush()
-        logging.shutdown()
-        os._exit(code)
+        os.dup2(os.open(os.devnull, os.O_WRONLY), 2)
     sys.exit(code)
 
 

@@ -1,6 +1,7 @@
 """The Dask executor: the same table as the local executor, and a lost worker loses no finished row."""
 
 import os
+import time
 
 import pytest
 
@@ -27,34 +28,46 @@ def test_local_cluster_gives_the_same_table_as_the_local_executor(tmp_path):
     assert set(on_dask["executor"]) == {"dask"}
 
 
-def test_a_worker_killed_mid_sweep_loses_no_finished_row(tmp_path):
+def test_a_worker_killed_mid_sweep_is_restarted_and_every_trial_completes_once(tmp_path):
+    """harvestbench's own LocalCluster: one worker is killed when the first row arrives; its nanny
+    restarts it (still allowed to start trial processes), Dask re-runs the lost trial, and every trial
+    ends exactly once, none as a crash."""
     from harvestbench.benchmark._dask import run_trials_dask
 
-    spec = spec_from_mapping({"scenarios": ["no_path"], "planners": ["rrt_connect"], "runs": 6,
-                              "time_limit_s": 1.5, "trajectory": False})
+    spec = spec_from_mapping({"scenarios": ["no_path"], "planners": ["rrt_connect"], "runs": 4,
+                              "time_limit_s": 1.0, "trajectory": False})
     store = RunStore(tmp_path / "run")
     store.start(spec, resume=False)
-    with dask.config.set({"distributed.worker.daemon": False}):
-        cluster = distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None)
-    killer = distributed.Client(cluster)
-    killed = []
+    killed, first_workers, restarted_daemonic = [], [], []
 
     def on_row(row):
         store.append(row)
-        if not killed:
-            victim = sorted(killer.scheduler_info()["workers"])[0]
-            killed.append(victim)
-            try:
-                killer.run(os._exit, 1, workers=[victim])
-            except Exception:  # the worker dies before it can answer
-                pass
+        if killed:
+            return
+        client = distributed.get_client()
+        first_workers.extend(client.scheduler_info()["workers"])
+        victim = sorted(first_workers)[0]
+        killed.append(victim)
+        try:
+            client.run(os._exit, 1, workers=[victim])
+        except Exception:  # the worker dies before it can answer
+            pass
+        for _ in range(600):  # wait for the nanny's new worker, then ask it what it is
+            new = set(client.scheduler_info()["workers"]) - set(first_workers)
+            if new:
+                restarted_daemonic.extend(client.run(_is_daemonic, workers=list(new)).values())
+                return
+            time.sleep(0.1)
 
-    try:
-        produced = run_trials_dask(spec.trials(), on_row, scheduler=cluster.scheduler_address, grace_s=5.0)
-    finally:
-        killer.close()
-        cluster.close()
+    produced = run_trials_dask(spec.trials(), on_row, workers=2, grace_s=5.0)
     rows = store.rows()
-    assert killed and produced == len(rows) == 6
+    assert killed and produced == len(store.all_rows()) == len(rows) == 4  # each trial exactly once
     assert {r["trial_id"] for r in rows} == {t.trial_id for t in spec.trials()}
-    assert all(r["status"] in ("timeout", "crash") for r in rows)
+    assert {r["status"] for r in rows} == {"timeout"}, [r["message"] for r in rows if r["status"] != "timeout"]
+    assert restarted_daemonic == [False]  # the restarted worker may start trial processes
+
+
+def _is_daemonic():
+    import multiprocessing
+
+    return multiprocessing.current_process().daemon

@@ -6,8 +6,11 @@ survives). The client receives rows as tasks finish and hands each to `on_row` (
 a lost worker loses only its running trial: Dask retries it (`retries`), and a trial that still
 cannot finish is recorded as a crash.
 
-Workers must be allowed to start child processes: harvestbench's own LocalCluster sets this; for a
-cluster you start yourself, give the workers `DASK_DISTRIBUTED__WORKER__DAEMON=False`.
+Workers must be allowed to start child processes (`distributed.worker.daemon: False`). A nanny reads
+that setting from the configuration of its own process each time it (re)starts a worker, so
+harvestbench keeps it set for the whole life of its LocalCluster (a worker the nanny restarts after a
+crash may start trial processes too); for workers you start yourself, set
+`DASK_DISTRIBUTED__WORKER__DAEMON=False` in the environment of the `dask worker` command.
 """
 
 from __future__ import annotations
@@ -39,6 +42,12 @@ def watched_trial(job: TrialJob, grace_s: float) -> dict:
     run_jobs([job], rows.append, workers=1, grace_s=grace_s)
     row = rows[0]
     row["executor"] = "dask"
+    try:
+        from dask.distributed import get_worker
+
+        row["dask_worker"] = get_worker().address
+    except (ImportError, ValueError):  # not on a worker (called directly)
+        pass
     return row
 
 
@@ -54,12 +63,17 @@ def run_trials_dask(specs: Iterable[TrialSpec], on_row: Callable[[dict], None], 
     if not specs:
         return 0
     jobs = trial_jobs(specs, trial_fn, imports)
+    with dask.config.set({"distributed.worker.daemon": False}):  # for restarted workers too: the whole run
+        return _run_on_cluster(distributed, jobs, on_row, scheduler, workers, grace_s, retries)
+
+
+def _run_on_cluster(distributed, jobs: list[TrialJob], on_row: Callable[[dict], None], scheduler: str | None,
+                    workers: int, grace_s: float, retries: int) -> int:
     cluster = None
-    with dask.config.set({"distributed.worker.daemon": False}):
-        if scheduler is None:
-            cluster = distributed.LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                                               dashboard_address=None)
-        client = distributed.Client(scheduler or cluster)
+    if scheduler is None:
+        cluster = distributed.LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                                           dashboard_address=None)
+    client = distributed.Client(scheduler or cluster)
     try:
         run_id = uuid.uuid4().hex[:8]
         futures = {client.submit(watched_trial, job, grace_s, key=f"trial-{run_id}-{i}",

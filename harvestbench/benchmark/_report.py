@@ -12,21 +12,31 @@ import pandas as pd
 from .._render import new_figure, save_figure
 from ._arena import build_database, write_logs
 from ._store import RunStore
-from ._summary import format_table, harvest_cycle_table, seed_warning, summarize
+from ._summary import format_table, harvest_cycle_table, normalized, seed_warning, summarize
 
 log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True)
 class Report:
-    """What `build_report` wrote, and the tables themselves; `warning` flags trials whose seed did not
-    take effect ('' when every seed did)."""
+    """What `build_report` wrote, and the tables themselves; `warning` names lines of the run that are
+    not rows and trials whose seed did not take effect ('' when there are none)."""
 
     trials: pd.DataFrame
     summary: pd.DataFrame
     markdown: str
     files: list[Path]
     warning: str = ""
+
+
+def unreadable_warning(store: RunStore) -> str:
+    """A warning naming the lines of `trials.jsonl` that the last read left out ('' when none)."""
+    if not store.unreadable:
+        return ""
+    lines = ", ".join(f"{n} ({why})" for n, why in store.unreadable[:8])
+    more = f" and {len(store.unreadable) - 8} more" if len(store.unreadable) > 8 else ""
+    return (f"WARNING: {len(store.unreadable)} line(s) of {store.trials_path} are not trial rows and are left "
+            f"out of this report: line {lines}{more}.")
 
 
 def _latex(summary: pd.DataFrame) -> str:
@@ -122,8 +132,11 @@ def build_report(run_dir: str | Path, figures: bool = True, arena: bool = True) 
     store = RunStore(run_dir)
     meta = store.meta()
     trials = pd.DataFrame(store.rows())
+    if not trials.empty:
+        trials = normalized(trials)
     summary = summarize(trials)
-    warning = seed_warning(trials)
+    warnings = [w for w in (unreadable_warning(store), seed_warning(trials)) if w]
+    warning = " ".join(warnings)
     markdown = format_table(summary)
     if warning:
         markdown = f"**{warning}**\n\n{markdown}"

@@ -3,13 +3,13 @@
 from __future__ import annotations
 
 import logging
-
 import time
 from pathlib import Path
 from typing import Callable, TextIO
 
 import pandas as pd
 
+from .._errors import HarvestBenchError, InputError
 from ._runner import run_trials
 from ._spec import BenchSpec
 from ._store import RunStore
@@ -52,7 +52,7 @@ def run_benchmark(spec: BenchSpec, out_dir: str | Path, workers: int | None = No
     its trial ends, whichever executor ran it.
     """
     if executor not in ("local", "dask"):
-        raise ValueError(f"run_benchmark: executor must be 'local' or 'dask', got '{executor}'")
+        raise InputError(f"run_benchmark: executor must be 'local' or 'dask', got '{executor}'")
     store = RunStore(out_dir)
     done = store.start(spec, resume)
     todo = [t for t in spec.trials() if t.trial_id not in done]
@@ -61,8 +61,12 @@ def run_benchmark(spec: BenchSpec, out_dir: str | Path, workers: int | None = No
         log.info("resuming %s: %d of %d trials already done; %d crashed trial(s) run again", out_dir, len(done),
                  len(spec.trials()), len(crashed))
         if progress is not None:
+            torn = (f"; dropped a torn last line of {len(store.torn)} characters (a row cut short when the run "
+                    "was interrupted), its trial runs again" if store.torn else "")
+            unreadable = (f"; {len(store.unreadable)} unreadable line(s) left out: "
+                          + ", ".join(str(n) for n, _ in store.unreadable[:10]) if store.unreadable else "")
             progress.write(f"resuming: {len(done)} of {len(spec.trials())} trials done, {len(todo)} to run "
-                           f"({len(crashed)} of them crashed before and run again)\n")
+                           f"({len(crashed)} of them crashed before and run again){torn}{unreadable}\n")
     bar = Progress(len(todo), progress)
 
     def on_row(row: dict) -> None:
@@ -77,6 +81,10 @@ def run_benchmark(spec: BenchSpec, out_dir: str | Path, workers: int | None = No
     else:
         run_trials(todo, on_row, workers=workers or spec.workers, grace_s=grace_s, trial_fn=trial_fn,
                    imports=spec.imports)
+    if store.unwritten:
+        rescued = store.rescue()
+        raise HarvestBenchError(f"{store.trials_path}: {len(store.unwritten)} row(s) could not be written there; "
+                                f"they are saved in {rescued}")
     rows = {row["trial_id"]: row for row in store.rows()}
     return pd.DataFrame([rows[t.trial_id] for t in spec.trials() if t.trial_id in rows])
 

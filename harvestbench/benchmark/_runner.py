@@ -67,15 +67,38 @@ class TrialJob:
             remember(self.spec.scenario, self.scenario)
 
 
+def limit_memory(megabytes: int) -> None:
+    """Cap this process's address space at `megabytes` (where the platform allows it): an allocation
+    beyond it fails with MemoryError instead of taking the machine down."""
+    try:
+        import resource
+    except ImportError:  # not on this platform
+        return
+    limit = int(megabytes) * 2 ** 20
+    _, hard = resource.getrlimit(resource.RLIMIT_AS)
+    if hard != resource.RLIM_INFINITY:
+        limit = min(limit, hard)
+    resource.setrlimit(resource.RLIMIT_AS, (limit, hard))
+
+
 def _child(conn, payload: bytes) -> None:
+    memory = None
     try:
         job: TrialJob = pickle.loads(payload)
+        memory = job.spec.memory_limit_mb
+        limit_memory(memory)
         job.prepare()
         row = job.trial_fn(job.spec)
+    except MemoryError:
+        row = {"status": PlanStatus.MEMORY_LIMIT.value,
+               "message": f"the trial ran out of memory (its limit: {memory} MB, the spec's memory_limit_mb)"}
     except Exception as exc:  # bad input surfaces here too: the parent records it as an error row
         row = {"status": PlanStatus.ERROR.value, "message": f"{type(exc).__name__}: {exc}",
                "traceback": traceback.format_exc(limit=5)}
-    conn.send(row)
+    try:
+        conn.send(row)
+    except MemoryError:  # the row itself does not fit any more: say so in a small one
+        conn.send({"status": PlanStatus.MEMORY_LIMIT.value, "message": f"the trial ran out of memory ({memory} MB)"})
     conn.close()
 
 

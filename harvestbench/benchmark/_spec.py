@@ -13,12 +13,15 @@ from __future__ import annotations
 
 import hashlib
 import json
+import re
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
-from .._fields import Fields, load_yaml_mapping
+from .._fields import Fields, describe, load_yaml_mapping, short
 from .._errors import HarvestBenchError
+from .._limits import (DEFAULT_MEMORY_MB, MAX_MEMORY_MB, MAX_NAME_CHARS, MAX_ROW_LENGTH_M, MAX_RUNS, MAX_SEED,
+                       MAX_TIME_LIMIT_S, MAX_TRIALS, MAX_WORKERS, MIN_MEMORY_MB)
 from ..collision import BACKENDS, DEFAULT_BACKEND
 from ..planners._options import build_options
 from ..planners._registry import planner_entry
@@ -58,13 +61,14 @@ class BenchSpec:
     families: tuple[dict[str, Any], ...] = ()
     backend: str = DEFAULT_BACKEND
     imports: tuple[str, ...] = ()
+    memory_limit_mb: int = DEFAULT_MEMORY_MB
 
     def trials(self) -> list[TrialSpec]:
         """Every trial, scenario-major, in a fixed order."""
         return [TrialSpec(scenario=sc, planner=p.planner, seed=self.seed + k, time_limit_s=self.time_limit_s,
                           options=dict(p.options), label=p.label, simplify_s=self.simplify_s,
                           trajectory=self.trajectory, smooth=self.smooth if p.smooth is None else p.smooth,
-                          backend=self.backend)
+                          backend=self.backend, memory_limit_mb=self.memory_limit_mb)
                 for sc in self.scenarios for p in self.planners for k in range(self.runs)]
 
     def to_dict(self) -> dict[str, Any]:
@@ -82,6 +86,7 @@ class BenchSpec:
                           **({"smooth": p.smooth} if p.smooth is not None else {})} for p in self.planners],
             "runs": self.runs, "seed": self.seed, "time_limit_s": self.time_limit_s, "simplify_s": self.simplify_s,
             "trajectory": self.trajectory, "smooth": self.smooth, "workers": self.workers, "backend": self.backend,
+            "memory_limit_mb": self.memory_limit_mb,
         }
 
     def with_overrides(self, *, scenarios: list[str] | None = None, planners: list[str] | None = None,
@@ -112,7 +117,7 @@ class BenchSpec:
         elif smooth not in (None, False):
             raise BenchSpecError(f"{source}: smooth must be 'yes' or 'both', got {smooth!r}")
         unknown = sorted(set(settings) - {"runs", "seed", "time_limit_s", "simplify_s", "trajectory", "workers",
-                                          "backend", "name"})
+                                          "backend", "name", "memory_limit_mb"})
         if unknown:
             raise BenchSpecError(f"{source}: unknown setting(s) {', '.join(unknown)}")
         data.update({k: v for k, v in settings.items() if v is not None})
@@ -153,14 +158,14 @@ def _planners(items: list[Any], where: Fields) -> tuple[PlannerConfig, ...]:
         if isinstance(item, str):
             item = {"planner": item}
         pf = Fields(item, where.source, where.path(f"planners[{i}]"), BenchSpecError)
-        name = pf.string("planner")
-        label = pf.string("label", default=name)
+        name = pf.string("planner", max_chars=MAX_NAME_CHARS)
+        label = pf.string("label", default=name, max_chars=MAX_NAME_CHARS)
         options = pf.raw("options", default={}) or {}
         if not isinstance(options, dict):
-            pf.fail(pf.path("options"), "expected a mapping of option: value")
+            pf.fail(pf.path("options"), f"expected a mapping of option: value, got {describe(options)}")
         smooth = pf.raw("smooth", default=None)
         if smooth is not None and not isinstance(smooth, bool):
-            pf.fail(pf.path("smooth"), f"expected true or false, got {smooth!r}")
+            pf.fail(pf.path("smooth"), f"expected true or false, got {describe(smooth)}")
         pf.finish()
         try:
             build_options(planner_entry(name).options, name, options)
@@ -181,7 +186,7 @@ def _scenarios(items: list[Any], base: Path | None, where: Fields) -> list[str]:
     out = []
     for i, item in enumerate(items):
         if not isinstance(item, str):
-            where.fail(where.path(f"scenarios[{i}]"), f"expected a scenario file or name, got {item!r}")
+            where.fail(where.path(f"scenarios[{i}]"), f"expected a scenario file or name, got {describe(item)}")
         candidate = (base / item) if base is not None and (base / item).is_file() else Path(item)
         try:
             path = resolve_scenario_path(candidate)
@@ -197,9 +202,12 @@ def _families(items: list[Any], where: Fields) -> tuple[list[str], tuple[dict, .
     for i, item in enumerate(items):
         ff = Fields(item, where.source, where.path(f"families[{i}]"), BenchSpecError)
         kind = ff.string("type", choices=("greenhouse_row",))
-        seed = int(ff.number("seed", default=0))
-        length = ff.number("length_m", default=1.6, positive=True)
-        legs = tuple(ff.items("legs", default=list(DEFAULT_LEGS)))
+        seed = ff.integer("seed", default=0, low=0, high=MAX_SEED)
+        length = ff.number("length_m", default=1.6, positive=True, high=MAX_ROW_LENGTH_M, unit="m")
+        legs = tuple(ff.items("legs", default=list(DEFAULT_LEGS), max_items=10))
+        for j, leg in enumerate(legs):
+            if not isinstance(leg, str):
+                ff.fail(ff.path(f"legs[{j}]"), f"expected a leg name, got {describe(leg)}")
         ff.finish()
         try:
             members = greenhouse_row_family(seed, length, legs)
@@ -238,9 +246,9 @@ def import_plugins(names: list[str], base: Path | None = None, source: str = "<f
                 _PLUGIN_FILES[path.resolve()] = module
             else:
                 importlib.import_module(name)
-        except Exception as exc:
-            raise BenchSpecError(f"{source}: field 'imports[{i}]': cannot import '{name}' ({type(exc).__name__}: {exc})") \
-                from None
+        except (Exception, SystemExit) as exc:  # a plugin that exits is a plugin that failed to import
+            raise BenchSpecError(f"{source}: field 'imports[{i}]': cannot import '{short(name)}' "
+                                 f"({type(exc).__name__}: {short(str(exc), 200)})") from None
 
 
 def spec_from_mapping(data: dict[str, Any], source: str = "<flags>", base: Path | None = None) -> BenchSpec:
@@ -249,31 +257,46 @@ def spec_from_mapping(data: dict[str, Any], source: str = "<flags>", base: Path 
     `imports` (modules or .py files) are imported first, so that the planners they register can be named.
     """
     f = Fields(data, source, "", BenchSpecError)
-    imports = f.items("imports", default=[])
-    import_plugins([str(i) for i in imports], base, source)
-    name = f.string("name", default="bench")
-    scenarios = _scenarios(f.items("scenarios", default=[]), base, f)
-    family_refs, families = _families(f.items("families", default=[]), f)
-    planners = _planners(f.items("planners"), f)
-    runs = int(f.number("runs", default=3, positive=True))
-    seed = int(f.number("seed", default=0))
-    if seed < 0:
-        f.fail("seed", "expected a non-negative integer")
-    time_limit = f.number("time_limit_s", default=5.0, positive=True)
-    simplify = f.number("simplify_s", default=0.0)
+    imports = f.items("imports", default=[], max_items=100)
+    for i, item in enumerate(imports):
+        if not isinstance(item, str):
+            f.fail(f"imports[{i}]", f"expected a module name or a .py file, got {describe(item)}")
+    import_plugins(list(imports), base, source)
+    name = f.string("name", default="bench", max_chars=MAX_NAME_CHARS)
+    if not re.fullmatch(r"[A-Za-z0-9_+-][A-Za-z0-9_.+-]*", name):
+        f.fail("name", f"expected letters, digits and _ . + - only (it names the run folder), got {short(name)!r}")
+    # counts first: nothing is loaded or allocated for a spec that asks for too much
+    runs = f.integer("runs", default=3, low=1, high=MAX_RUNS)
+    seed = f.integer("seed", default=0, low=0, high=MAX_SEED - runs + 1)
+    workers = f.integer("workers", default=1, low=1, high=MAX_WORKERS)
+    time_limit = f.number("time_limit_s", default=5.0, positive=True, high=MAX_TIME_LIMIT_S, unit="s")
+    simplify = f.number("simplify_s", default=0.0, low=0.0, high=MAX_TIME_LIMIT_S, unit="s")
+    memory = f.integer("memory_limit_mb", default=DEFAULT_MEMORY_MB, low=MIN_MEMORY_MB, high=MAX_MEMORY_MB)
     trajectory = f.raw("trajectory", default=True)
     smooth = f.raw("smooth", default=False)
     for key, value in (("trajectory", trajectory), ("smooth", smooth)):
         if not isinstance(value, bool):
-            f.fail(key, f"expected true or false, got {value!r}")
-    workers = int(f.number("workers", default=1, positive=True))
+            f.fail(key, f"expected true or false, got {describe(value)}")
     backend = f.string("backend", default=DEFAULT_BACKEND, choices=BACKENDS)
+    scenario_items = f.items("scenarios", default=[], max_items=MAX_TRIALS)
+    family_items = f.items("families", default=[], max_items=100)
+    planner_items = f.items("planners", max_items=1000)
     f.finish()
+    planners = _planners(planner_items, f)
+    if len(scenario_items) * len(planners) * runs > MAX_TRIALS:
+        raise BenchSpecError(f"{source}: fields 'scenarios', 'planners', 'runs': {len(scenario_items)} x "
+                             f"{len(planners)} x {runs} trials; a run holds at most {MAX_TRIALS:,}")
+    scenarios = _scenarios(scenario_items, base, f)
+    family_refs, families = _families(family_items, f)
     if not scenarios and not family_refs:
         raise BenchSpecError(f"{source}: fields 'scenarios' / 'families': expected at least one scenario")
+    trials = (len(scenarios) + len(family_refs)) * len(planners) * runs
+    if trials > MAX_TRIALS:
+        raise BenchSpecError(f"{source}: {trials:,} trials (scenarios and family members x planners x runs); a run "
+                             f"holds at most {MAX_TRIALS:,}")
     return BenchSpec(name=name, scenarios=tuple(scenarios + family_refs), planners=planners, runs=runs, seed=seed,
                      time_limit_s=time_limit, simplify_s=simplify, trajectory=trajectory, smooth=smooth,
-                     workers=workers, families=families, backend=backend,
+                     workers=workers, families=families, backend=backend, memory_limit_mb=memory,
                      imports=tuple(str((base / i) if base is not None and (base / i).is_file() else i) for i in imports))
 
 

@@ -8,6 +8,7 @@ old one, and the latest row of each trial is the one that counts (`rows`); `all_
 from __future__ import annotations
 
 import json
+import logging
 import os
 import platform
 import socket
@@ -18,7 +19,10 @@ from pathlib import Path
 from typing import Any
 
 from .._errors import HarvestBenchError
+from .._paths import writable_folder
 from ._spec import BenchSpec
+
+log = logging.getLogger(__name__)
 
 TRIALS_FILE = "trials.jsonl"
 META_FILE = "meta.json"
@@ -26,6 +30,8 @@ _PACKAGES = ("harvestbench", "numpy", "pandas", "pin", "python-fcl", "ompl", "to
              "numba", "cloudpickle", "matplotlib", "pyyaml", "scipy")
 #: statuses of trials that `--resume` runs again
 RERUN_STATUSES = ("crash",)
+#: what a line of trials.jsonl must hold to count as a row
+REQUIRED_COLUMNS = ("trial_id", "scenario", "planner_label", "seed", "status", "success", "time_limit_s")
 
 
 def _versions() -> dict[str, str]:
@@ -66,10 +72,18 @@ def provenance(spec: BenchSpec) -> dict[str, Any]:
 
 
 class RunStore:
-    """The files of one benchmark run in `folder`."""
+    """The files of one benchmark run in `folder`.
+
+    `unreadable` lists the (line number, reason) of every line of `trials.jsonl` that the last read
+    could not use; `unwritten` holds rows that could not be written (disk full, folder gone) until
+    `rescue` puts them somewhere safe.
+    """
 
     def __init__(self, folder: str | Path):
         self.folder = Path(folder)
+        self.unreadable: list[tuple[int, str]] = []
+        self.unwritten: list[dict[str, Any]] = []
+        self.torn = ""  # the fragment a resume dropped from the end of trials.jsonl
 
     @property
     def trials_path(self) -> Path:
@@ -83,46 +97,101 @@ class RunStore:
         """Prepare the folder; returns the ids of trials already done (when resuming).
 
         A new run refuses a folder that already holds trials (nothing is overwritten); resuming
-        refuses a folder whose spec differs.
+        refuses a folder whose spec differs, and repairs a last line cut short by an interruption
+        (dropped; its trial runs again). The folder must be writable before any trial runs.
         """
-        self.folder.mkdir(parents=True, exist_ok=True)
+        writable_folder(self.folder, "run folder")
         if resume:
             if not self.meta_path.exists():
                 raise HarvestBenchError(f"{self.folder}: nothing to resume (no {META_FILE})")
-            meta = json.loads(self.meta_path.read_text())
+            meta = self.meta()
             if meta.get("fingerprint") != spec.fingerprint():
                 raise HarvestBenchError(f"{self.folder}: the run was started with another spec "
                                         f"(fingerprint {meta.get('fingerprint')}, now {spec.fingerprint()}); "
                                         "resume it with the same spec or use a new folder")
+            self.torn = self.repair_torn_line()
             meta.setdefault("resumed", []).append(time.strftime("%Y-%m-%d %H:%M:%S %z"))
-            self.meta_path.write_text(json.dumps(meta, indent=2))
+            self._write_meta(meta)
             return {row["trial_id"] for row in self.rows() if row.get("status") not in RERUN_STATUSES}
         if self.trials_path.exists() and self.trials_path.stat().st_size > 0:
             raise HarvestBenchError(f"{self.folder}: already holds trials; pass --resume to continue it "
                                     "or choose another --out folder")
-        self.meta_path.write_text(json.dumps(provenance(spec), indent=2, default=str))
+        self._write_meta(provenance(spec))
         return set()
 
+    def _write_meta(self, meta: dict[str, Any]) -> None:
+        """Write `meta.json` whole or not at all (a temporary file renamed over it)."""
+        tmp = self.meta_path.with_name(META_FILE + ".tmp")
+        tmp.write_text(json.dumps(meta, indent=2, default=str))
+        os.replace(tmp, self.meta_path)
+
+    def repair_torn_line(self) -> str:
+        """Drop a last line of `trials.jsonl` that an interruption cut in half (no newline at its end);
+        returns what was dropped ('' when nothing was)."""
+        if not self.trials_path.exists():
+            return ""
+        with open(self.trials_path, "rb+") as fh:
+            data = fh.read()
+            if not data or data.endswith(b"\n"):
+                return ""
+            cut = data.rfind(b"\n") + 1
+            fh.truncate(cut)
+        fragment = data[cut:].decode("utf-8", errors="replace")
+        log.warning("%s: dropped a torn last line (%d bytes, written when the run was interrupted); its trial "
+                    "runs again", self.trials_path, len(data) - cut)
+        return fragment
+
     def append(self, row: dict[str, Any]) -> None:
-        """Write one row and make sure it is on disk before returning."""
-        with open(self.trials_path, "a") as fh:
-            fh.write(json.dumps(row, default=str) + "\n")
-            fh.flush()
-            os.fsync(fh.fileno())
+        """Write one row and make sure it is on disk before returning; a row that cannot be written is
+        kept in `unwritten` (and logged) instead of being lost."""
+        try:
+            with open(self.trials_path, "a") as fh:
+                fh.write(json.dumps(row, default=str) + "\n")
+                fh.flush()
+                os.fsync(fh.fileno())
+        except OSError as exc:
+            self.unwritten.append(row)
+            log.error("%s: cannot write the row of trial %s (%s); it is kept to be saved elsewhere",
+                      self.trials_path, row.get("trial_id"), exc.strerror or exc)
+
+    def rescue(self) -> Path | None:
+        """Save `unwritten` rows to a new file in the temporary folder (None when there are none)."""
+        if not self.unwritten:
+            return None
+        import tempfile
+
+        fd, name = tempfile.mkstemp(prefix="harvestbench-unwritten-rows-", suffix=".jsonl")
+        with os.fdopen(fd, "w") as fh:
+            fh.writelines(json.dumps(row, default=str) + "\n" for row in self.unwritten)
+        return Path(name)
 
     def all_rows(self) -> list[dict[str, Any]]:
-        """Every complete row written so far, in order, re-runs included (a line cut short by an
-        interruption is ignored)."""
+        """Every complete row written so far, in order, re-runs included. A line that is not a row (cut
+        short by an interruption, edited by hand) is left out and listed in `unreadable`."""
+        self.unreadable = []
         if not self.trials_path.exists():
             return []
         rows = []
-        for line in self.trials_path.read_text().splitlines():
+        try:
+            text = self.trials_path.read_bytes().decode("utf-8", errors="replace")
+        except OSError as exc:
+            raise HarvestBenchError(f"{self.trials_path}: cannot read ({exc.strerror or exc})") from None
+        for number, line in enumerate(text.splitlines(), start=1):
+            if not line.strip():
+                continue
             try:
                 row = json.loads(line)
-            except json.JSONDecodeError:
+            except (json.JSONDecodeError, RecursionError):
+                self.unreadable.append((number, "not JSON (cut short or edited)"))
                 continue
-            if isinstance(row, dict) and "trial_id" in row:
-                rows.append(row)
+            if not isinstance(row, dict) or not isinstance(row.get("trial_id"), str):
+                self.unreadable.append((number, "not a trial row (no trial_id)"))
+                continue
+            missing = [c for c in REQUIRED_COLUMNS if c not in row]
+            if missing:
+                self.unreadable.append((number, f"a row without {', '.join(missing)}"))
+                continue
+            rows.append(row)
         return rows
 
     def rows(self) -> list[dict[str, Any]]:
@@ -137,6 +206,14 @@ class RunStore:
         return {row["trial_id"] for row in self.rows() if row.get("status") in RERUN_STATUSES}
 
     def meta(self) -> dict[str, Any]:
+        """The run's provenance (`meta.json`); a missing or corrupt file is an error naming it."""
         if not self.meta_path.exists():
             raise HarvestBenchError(f"{self.folder}: not a benchmark run (no {META_FILE})")
-        return json.loads(self.meta_path.read_text())
+        try:
+            meta = json.loads(self.meta_path.read_text(errors="replace"))
+        except (OSError, json.JSONDecodeError, RecursionError) as exc:
+            raise HarvestBenchError(f"{self.meta_path}: not a readable run description ({type(exc).__name__}: "
+                                    f"{str(exc)[:120]}); the run's rows are in {TRIALS_FILE}") from None
+        if not isinstance(meta, dict):
+            raise HarvestBenchError(f"{self.meta_path}: expected a JSON object, got {type(meta).__name__}")
+        return meta

@@ -13,6 +13,21 @@ def rows_frame(rows: list[dict]) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+#: the row columns the summary computes with, read as numbers
+NUMERIC_COLUMNS = ("time_limit_s", "planning_time_s", "states_checked", "path_length_raw", "path_length_simplified",
+                   "trajectory_duration_s", "trajectory_compute_time_s", "cycle_time_s")
+
+
+def normalized(trials: pd.DataFrame) -> pd.DataFrame:
+    """The rows with `NUMERIC_COLUMNS` as numbers (text a hand-edited row holds counts as missing) and
+    `success` as a bool (only a real `true` is a success)."""
+    df = trials.copy()
+    for column in NUMERIC_COLUMNS:
+        df[column] = pd.to_numeric(df[column], errors="coerce") if column in df else np.nan
+    df["success"] = df["success"].map(lambda v: v is True) if "success" in df else False
+    return df
+
+
 def summarize(trials: pd.DataFrame) -> pd.DataFrame:
     """Per scenario x planner label: runs, successes, success rate and time statistics.
 
@@ -21,10 +36,10 @@ def summarize(trials: pd.DataFrame) -> pd.DataFrame:
     """
     if trials.empty:
         return pd.DataFrame()
-    df = trials.copy()
-    limit = df["time_limit_s"].astype(float)
-    measured = pd.to_numeric(df["planning_time_s"], errors="coerce")
-    df["time_at_limit_s"] = np.where(df["success"].astype(bool), measured, np.maximum(limit, measured.fillna(limit)))
+    df = normalized(trials)
+    limit = df["time_limit_s"]
+    measured = df["planning_time_s"]
+    df["time_at_limit_s"] = np.where(df["success"], measured, np.maximum(limit, measured.fillna(limit)))
     groups = df.groupby(["scenario", "planner_label"], sort=False)
     out = groups.agg(
         runs=("success", "size"),

@@ -13,6 +13,7 @@ from dataclasses import asdict, dataclass, field
 from typing import Any
 
 from ..collision import DEFAULT_BACKEND
+from .._limits import DEFAULT_MEMORY_MB
 from ..planners import PlanStatus, make_planner, simplify_path
 from ._families import reference_name, resolve_scenario
 from ..trajectory import time_parametrize
@@ -27,6 +28,7 @@ class TrialSpec:
     time_limit_s : planning budget; simplify_s : simplification budget in seconds (0: no simplification).
     trajectory : time-parametrise a solved path (at the scenario's `speed_scale`); smooth : shortcut
     it first (the trajectory stage's smoothing). backend : the checker backend ('fcl' or 'fast').
+    memory_limit_mb : the trial process's address-space limit (a trial over it ends in `memory_limit`).
     """
 
     scenario: str
@@ -39,6 +41,7 @@ class TrialSpec:
     trajectory: bool = True
     smooth: bool = False
     backend: str = DEFAULT_BACKEND
+    memory_limit_mb: int = DEFAULT_MEMORY_MB
 
     @property
     def planner_label(self) -> str:

@@ -13,6 +13,9 @@ from functools import lru_cache
 
 import numpy as np
 
+from .._errors import InputError
+from .._limits import (MAX_ANGLE_STEP_RAD, MAX_DISTANCE_STEP_M, MAX_MOTION_STEPS, MAX_PADDING_M, MAX_REFINEMENT,
+                       MIN_ANGLE_STEP_RAD, MIN_DISTANCE_STEP_M)
 from .._robot import JOINT_LIMIT_TOLERANCE, Robot
 from .._scene import AttachedObject, Scene
 from ._contact import Contact
@@ -38,8 +41,15 @@ class MotionResolution:
     distance_m: float = 0.01
 
     def __post_init__(self) -> None:
-        if not (self.angle_rad > 0 and self.distance_m > 0):
-            raise ValueError(f"MotionResolution: steps must be positive, got {self}")
+        for name, value, low, high, unit in (
+                ("angle_rad", self.angle_rad, MIN_ANGLE_STEP_RAD / MAX_REFINEMENT, MAX_ANGLE_STEP_RAD, "rad"),
+                ("distance_m", self.distance_m, MIN_DISTANCE_STEP_M / MAX_REFINEMENT, MAX_DISTANCE_STEP_M, "m")):
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or not np.isfinite(value):
+                raise InputError(f"MotionResolution: {name} must be a finite number of {unit}, got {value!r}")
+            if value < low:
+                raise InputError(f"MotionResolution: {name} must be at least {low:g} {unit}, got {value:g}")
+            if value > high:
+                raise InputError(f"MotionResolution: {name} must be at most {high:g} {unit}, got {value:g}")
 
     def joint_steps(self, robot: Robot) -> np.ndarray:
         """Per-joint step (dof,) in the joints' own units."""
@@ -91,14 +101,15 @@ class CollisionChecker:
     def __init__(self, robot: Robot, scene: Scene, attached: AttachedObject | None = None,
                  resolution: MotionResolution | None = None, backend: str = DEFAULT_BACKEND, padding_m: float = 0.0):
         if backend not in BACKENDS:
-            raise ValueError(f"CollisionChecker: backend '{backend}' is not one of {', '.join(BACKENDS)}")
+            raise InputError(f"CollisionChecker: backend '{backend}' is not one of {', '.join(BACKENDS)}")
         self.robot = robot
         self.scene = scene
         self.attached = attached
         self.backend = backend
         self.resolution = resolution or MotionResolution()
-        if not padding_m >= 0:
-            raise ValueError(f"CollisionChecker: padding_m must be >= 0, got {padding_m}")
+        if not (isinstance(padding_m, (int, float)) and 0 <= padding_m <= MAX_PADDING_M):
+            raise InputError(f"CollisionChecker: padding_m must be at least 0 and at most {MAX_PADDING_M:g} m, "
+                             f"got {padding_m!r}")
         self.padding_m = float(padding_m)
         self._steps = self.resolution.joint_steps(robot)
         self._fcl: FclWorld | None = None
@@ -160,17 +171,48 @@ class CollisionChecker:
             self.states_checked += evaluated
         return valid, evaluated
 
+    # ----------------------------------------------------------------- checked arguments
+    def configuration(self, q: np.ndarray, what: str = "configuration") -> np.ndarray:
+        """`q` as a (dof,) float array of finite values, or an `InputError` that says what is wrong."""
+        try:
+            arr = np.asarray(q, dtype=float)
+        except (TypeError, ValueError, OverflowError):
+            raise InputError(f"{what} must be {self.robot.dof} finite joint values, got {type(q).__name__}") from None
+        if arr.shape != (self.robot.dof,) or not np.all(np.isfinite(arr)):
+            raise InputError(f"{what} must be {self.robot.dof} finite joint values for robot '{self.robot.name}', "
+                             f"got shape {arr.shape}{'' if np.all(np.isfinite(arr)) else ' with NaN or inf'}")
+        return arr
+
+    def configurations(self, Q: np.ndarray, what: str = "configurations") -> np.ndarray:
+        """`Q` as an (N, dof) float array of finite values, or an `InputError`."""
+        try:
+            arr = np.asarray(Q, dtype=float)
+        except (TypeError, ValueError, OverflowError):
+            raise InputError(f"{what} must be an (N, {self.robot.dof}) array of numbers") from None
+        if arr.ndim != 2 or arr.shape[1] != self.robot.dof:
+            raise InputError(f"{what}: expected configurations of shape (N, {self.robot.dof}) for robot "
+                             f"'{self.robot.name}', got {arr.shape}")
+        if not np.all(np.isfinite(arr)):
+            raise InputError(f"{what}: every joint value must be finite (NaN or inf found)")
+        return arr
+
+    # ----------------------------------------------------------------- states
     def is_valid(self, q: np.ndarray) -> bool:
         """True when configuration `q` (dof,) is within limits and collision-free."""
+        return self.is_valid_trusted(self.configuration(q))
+
+    def is_valid_trusted(self, q: np.ndarray) -> bool:
+        """`is_valid` for a caller that guarantees a finite (dof,) float array (the OMPL adapters): no
+        argument checks on this hot path."""
         t0 = time.perf_counter()
         try:
-            return self._valid(np.asarray(q, dtype=float))
+            return self._valid(q)
         finally:
             self.check_time_s += time.perf_counter() - t0
 
     def is_valid_batch(self, Q: np.ndarray) -> np.ndarray:
         """Validity (N,) bool of every row of `Q` (N, dof)."""
-        Q = np.asarray(Q, dtype=float).reshape(-1, self.robot.dof)
+        Q = self.configurations(Q)
         t0 = time.perf_counter()
         try:
             if self._fast is not None:
@@ -181,18 +223,41 @@ class CollisionChecker:
 
     # ----------------------------------------------------------------- motions
     def motion_steps(self, q1: np.ndarray, q2: np.ndarray) -> int:
-        """Number of equal steps the segment q1 -> q2 is split into at this checker's resolution."""
-        delta = np.abs(np.asarray(q2, dtype=float) - np.asarray(q1, dtype=float))
-        return max(1, int(math.ceil(float(np.max(delta / self._steps)) - 1e-9)))
+        """Number of equal steps the segment q1 -> q2 is split into at this checker's resolution
+        (at most `MAX_MOTION_STEPS`: a longer motion is an `InputError`)."""
+        return self._steps_of(self.configuration(q1, "q1"), self.configuration(q2, "q2"))
+
+    def _steps_of(self, q1: np.ndarray, q2: np.ndarray) -> int:
+        n = max(1, int(math.ceil(float(np.max(np.abs(q2 - q1) / self._steps)) - 1e-9)))
+        if n > MAX_MOTION_STEPS:
+            raise InputError(f"a motion of {n:,} steps at resolution ({self.resolution.angle_rad:g} rad, "
+                             f"{self.resolution.distance_m:g} m): at most {MAX_MOTION_STEPS:,} are checked; "
+                             "coarsen the resolution or split the motion")
+        return n
+
+    def _outside_limits(self, q1: np.ndarray, q2: np.ndarray) -> bool:
+        """True (and one state counted) when an end of the motion is outside the joint limits: then the
+        motion is invalid, and no step is taken."""
+        if self.robot.within_limits(q1) and self.robot.within_limits(q2):
+            return False
+        self.states_checked += 1
+        self.motions_checked += 1
+        return True
 
     def is_motion_valid(self, q1: np.ndarray, q2: np.ndarray, check_end: bool = True) -> bool:
         """True when every state of the straight joint-space segment q1 -> q2 is valid.
 
         States are checked at `motion_steps` equal steps (q1 assumed already checked; q2 too when
         `check_end` is False), end first and then by bisection, so a collision shows after few checks.
+        A motion with an end outside the joint limits is invalid at once.
         """
-        q1, q2 = np.asarray(q1, dtype=float), np.asarray(q2, dtype=float)
-        n = self.motion_steps(q1, q2)
+        return self.is_motion_valid_trusted(self.configuration(q1, "q1"), self.configuration(q2, "q2"), check_end)
+
+    def is_motion_valid_trusted(self, q1: np.ndarray, q2: np.ndarray, check_end: bool = True) -> bool:
+        """`is_motion_valid` for a caller that guarantees finite (dof,) float arrays (the OMPL adapters)."""
+        if self._outside_limits(q1, q2):
+            return False
+        n = self._steps_of(q1, q2)
         t0 = time.perf_counter()
         self.motions_checked += 1
         order = _bisection_order(n) if check_end else _bisection_order(n)[1:]
@@ -214,26 +279,30 @@ class CollisionChecker:
         count what checking the motions one by one (stopping at each one's first invalid state) would
         evaluate, so that `states_checked` means the same on both backends.
         """
-        q1 = np.asarray(q1, dtype=float)
-        targets = np.asarray(targets, dtype=float).reshape(-1, self.robot.dof)
+        q1 = self.configuration(q1, "q1")
+        targets = self.configurations(targets, "targets")
         if self._fast is None:
-            return np.array([self.is_motion_valid(q1, q2, check_end) for q2 in targets], dtype=bool)
+            return np.array([self.is_motion_valid_trusted(q1, q2, check_end) for q2 in targets], dtype=bool)
         t0 = time.perf_counter()
         try:
-            blocks, sizes = [], []
-            for q2 in targets:
-                n = self.motion_steps(q1, q2)
+            out = np.zeros(len(targets), dtype=bool)
+            blocks, sizes, inside = [], [], []
+            for i, q2 in enumerate(targets):
+                if self._outside_limits(q1, q2):
+                    continue
+                n = self._steps_of(q1, q2)
                 order = _bisection_order(n) if check_end else _bisection_order(n)[1:]
                 blocks.append(q1 + (np.array(order, dtype=float)[:, None] / n) * (q2 - q1))
                 sizes.append(len(order))
-            self.motions_checked += len(targets)
+                inside.append(i)
+            self.motions_checked += len(inside)
             if not sum(sizes):
-                return np.ones(len(targets), dtype=bool)
+                out[inside] = True
+                return out
             valid, _ = self._check(np.vstack(blocks), stop_at_first=False, count=False)
-            out, start = np.ones(len(targets), dtype=bool), 0
-            for i, size in enumerate(sizes):
-                block = valid[start:start + size]
-                bad = np.flatnonzero(~block)
+            start = 0
+            for i, size in zip(inside, sizes):
+                bad = np.flatnonzero(~valid[start:start + size])
                 out[i] = not len(bad)
                 self.states_checked += int(bad[0]) + 1 if len(bad) else size
                 start += size
@@ -243,8 +312,11 @@ class CollisionChecker:
 
     def last_valid_on_motion(self, q1: np.ndarray, q2: np.ndarray) -> tuple[bool, float]:
         """(valid, t): walk q1 -> q2 in order; t in [0, 1] is the fraction reached by the last valid state."""
-        q1, q2 = np.asarray(q1, dtype=float), np.asarray(q2, dtype=float)
-        n = self.motion_steps(q1, q2)
+        q1, q2 = self.configuration(q1, "q1"), self.configuration(q2, "q2")
+        if not self.robot.within_limits(q1):
+            self.states_checked += 1
+            return False, 0.0
+        n = self._steps_of(q1, q2)
         t0 = time.perf_counter()
         self.motions_checked += 1
         try:
@@ -261,9 +333,9 @@ class CollisionChecker:
 
     def motion_states(self, q1: np.ndarray, q2: np.ndarray) -> np.ndarray:
         """The states strictly between q1 and q2 that `is_motion_valid` checks, (n - 1, dof)."""
-        n = self.motion_steps(q1, q2)
-        ts = np.arange(1, n, dtype=float)[:, None] / n
-        return np.asarray(q1, dtype=float) + ts * (np.asarray(q2, dtype=float) - np.asarray(q1, dtype=float))
+        q1, q2 = self.configuration(q1, "q1"), self.configuration(q2, "q2")
+        n = self._steps_of(q1, q2)
+        return q1 + (np.arange(1, n, dtype=float)[:, None] / n) * (q2 - q1)
 
     def variant(self, *, resolution: MotionResolution | None = None, padding_m: float | None = None,
                 backend: str | None = None) -> "CollisionChecker":
@@ -290,14 +362,17 @@ class CollisionChecker:
 
         `resolution` overrides this checker's (e.g. a finer one to re-validate a planner's path).
         """
-        path = np.asarray(path, dtype=float).reshape(-1, self.robot.dof)
+        path = self.configurations(path, "path")
+        if not len(path):
+            raise InputError("path: expected at least one waypoint")
         if resolution is None:
-            return self.is_valid(path[0]) and all(self.is_motion_valid(a, b) for a, b in zip(path[:-1], path[1:]))
+            return self.is_valid_trusted(path[0]) and all(self.is_motion_valid_trusted(a, b) for a, b in zip(path[:-1], path[1:]))
         return self.with_resolution(resolution).is_path_valid(path)
 
     # ----------------------------------------------------------------- diagnostics
     def limit_violations(self, q: np.ndarray) -> list[str]:
         """A sentence for every joint of `q` outside its limits."""
+        q = self.configuration(q)
         out = []
         r = self.robot
         for i, name in enumerate(r.joint_names):
@@ -310,23 +385,23 @@ class CollisionChecker:
 
     def contacts(self, q: np.ndarray) -> list[Contact]:
         """Every contact at `q`: which link (or the attached object) touches which obstacle or link."""
-        self._pose(np.asarray(q, dtype=float))
+        self._pose(self.configuration(q))
         return self._world.contacts()
 
     def explain(self, q: np.ndarray) -> str:
         """Why `q` is invalid (limits, then contacts), or 'valid'."""
-        q = np.asarray(q, dtype=float)
+        q = self.configuration(q)
         problems = self.limit_violations(q) + [str(c) for c in self.contacts(q)]
         return "; ".join(problems) if problems else "valid"
 
     def clearance(self, q: np.ndarray) -> float:
         """Smallest distance in metres from any link (or the attached object) to any obstacle; 0 in contact."""
-        self._pose(np.asarray(q, dtype=float))
+        self._pose(self.configuration(q))
         return self._world.clearance()[0]
 
     def closest_obstacle(self, q: np.ndarray) -> tuple[float, str, str]:
         """(distance m, link or object name, obstacle name) of the closest pair at `q`."""
-        self._pose(np.asarray(q, dtype=float))
+        self._pose(self.configuration(q))
         return self._world.clearance()
 
     def __repr__(self) -> str:

@@ -11,6 +11,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .._errors import InputError
+from .._limits import MAX_COORDINATE_M, MAX_SIZE_M, MIN_SIZE_M, require
 from .._geometry import Cylinder, pose
 from .._scene import AttachedObject, Obstacle
 
@@ -38,13 +40,17 @@ class Fruit:
 
     def __post_init__(self) -> None:
         axis = np.array([0.0, 0.0, -1.0]) if self.axis is None else np.asarray(self.axis, dtype=float)
-        norm = np.linalg.norm(axis)
+        norm = np.linalg.norm(axis) if axis.shape == (3,) and np.all(np.isfinite(axis)) else 0.0
         if not norm > 0:
-            raise ValueError(f"fruit '{self.name}': axis must be a non-zero vector")
+            raise InputError(f"fruit '{self.name}': axis must be a non-zero vector")
         object.__setattr__(self, "axis", axis / norm)
-        object.__setattr__(self, "peduncle", np.asarray(self.peduncle, dtype=float))
-        if not (self.length > 0 and self.diameter > 0):
-            raise ValueError(f"fruit '{self.name}': length and diameter must be positive")
+        peduncle = np.asarray(self.peduncle, dtype=float)
+        if peduncle.shape != (3,) or not np.all(np.isfinite(peduncle)) or np.max(np.abs(peduncle)) > MAX_COORDINATE_M:
+            raise InputError(f"fruit '{self.name}': peduncle must be 3 finite coordinates within "
+                             f"+-{MAX_COORDINATE_M:g} m, got {self.peduncle!r}"[:200])
+        object.__setattr__(self, "peduncle", peduncle)
+        require(f"fruit '{self.name}': length", self.length, MIN_SIZE_M, MAX_SIZE_M, unit="m")
+        require(f"fruit '{self.name}': diameter", self.diameter, MIN_SIZE_M, MAX_SIZE_M, unit="m")
 
     @property
     def centre(self) -> np.ndarray:
@@ -71,7 +77,7 @@ class Fruit:
         a = np.asarray(approach, dtype=float)
         a = a - np.dot(a, self.axis) * self.axis
         if np.linalg.norm(a) < 1e-9:
-            raise ValueError(f"fruit '{self.name}': the approach cannot be parallel to the fruit axis")
+            raise InputError(f"fruit '{self.name}': the approach cannot be parallel to the fruit axis")
         z = a / np.linalg.norm(a)
         x = self.axis
         T = np.eye(4)

@@ -18,7 +18,10 @@ from dataclasses import dataclass, field
 import numpy as np
 import pinocchio as pin
 
+from .._context import same_robot
 from ..collision import CollisionChecker, Contact
+from .._errors import InputError
+from .._limits import require
 from .._robot import Robot
 
 #: Position tolerance of a solution [m] and orientation tolerance [rad].
@@ -94,9 +97,17 @@ def solve_ik(robot: Robot, checker: CollisionChecker, target: np.ndarray, q_curr
     q_current : the configuration to stay close to (and the first seed); default the robot's home.
     seeds : random seeds tried after it, drawn from `rng` (default: `numpy.random.default_rng(0)`).
     """
+    require("solve_ik: seeds", seeds, 0, 10_000, integer=True)
+    require("solve_ik: iterations", iterations, 1, 100_000, integer=True)
+    if not same_robot(robot, checker.robot):
+        raise InputError(f"solve_ik: the checker was built for robot '{checker.robot.name}', not for '{robot.name}'"
+                         + (" at another base pose" if robot.source == checker.robot.source else ""))
     rng = rng if rng is not None else np.random.default_rng(0)
-    q_current = robot.home if q_current is None else np.asarray(q_current, dtype=float)
-    target_se3 = pin.SE3(np.asarray(target, dtype=float))
+    q_current = robot.home if q_current is None else checker.configuration(q_current, "solve_ik: q_current")
+    target = np.asarray(target, dtype=float)
+    if target.shape != (4, 4) or not np.all(np.isfinite(target)):
+        raise InputError(f"solve_ik: target must be a finite (4, 4) pose, got shape {target.shape}")
+    target_se3 = pin.SE3(target)
     starts = [q_current] + list(robot.random_configurations(seeds, rng))
     valid, colliding = [], []
     best = (np.inf, np.inf, None)

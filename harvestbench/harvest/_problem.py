@@ -16,6 +16,8 @@ from typing import Any
 import numpy as np
 
 from .._context import PlanningContext
+from .._errors import InputError
+from .._limits import MAX_PADDING_M, MAX_SEED, MAX_TIME_LIMIT_S, require
 from ..collision import DEFAULT_BACKEND, MotionResolution
 from .._robot import Robot
 from ._fruit import Fruit, approach_direction
@@ -61,6 +63,21 @@ class CycleSettings:
     resolution: MotionResolution = field(default_factory=lambda: MotionResolution(0.01, 0.005))
     backend: str = DEFAULT_BACKEND
 
+    def __post_init__(self) -> None:
+        require("CycleSettings.time_limit_s", self.time_limit_s, high=MAX_TIME_LIMIT_S, positive=True, unit="s")
+        require("CycleSettings.seed", self.seed, 0, MAX_SEED, integer=True)
+        require("CycleSettings.carry_scale", self.carry_scale, high=1.0, positive=True)
+        for name in ("cut_time_s", "release_time_s"):
+            require(f"CycleSettings.{name}", getattr(self, name), 0.0, 3600.0, unit="s")
+        require("CycleSettings.grasp_steps", self.grasp_steps, 1, 1000, integer=True)
+        require("CycleSettings.padding_m", self.padding_m, 0.0, MAX_PADDING_M, unit="m")
+        if not self.approach_angles_deg or len(self.approach_angles_deg) > 36:
+            raise InputError("CycleSettings.approach_angles_deg: expected 1 to 36 angles in degrees")
+        for angle in self.approach_angles_deg:
+            require("CycleSettings.approach_angles_deg", angle, -180.0, 180.0, unit="deg")
+        if not isinstance(self.options, dict):
+            raise InputError(f"CycleSettings.options: expected a mapping of option: value, got {self.options!r}"[:200])
+
 
 @dataclass(frozen=True, eq=False)
 class LegProblem:
@@ -103,7 +120,7 @@ class PickProblem:
     def leg(self, name: str) -> LegProblem:
         """The leg `name` (one of `LEGS`) of a ready problem."""
         if not self.ready:
-            raise ValueError(f"fruit {self.fruit.name} has no legs: {self.outcome} ({self.reason})")
+            raise InputError(f"fruit {self.fruit.name} has no legs: {self.outcome} ({self.reason})")
         c = self.configurations
         legs = {
             "approach": ("full", c["home"], c["pregrasp"]),
@@ -112,7 +129,7 @@ class PickProblem:
             "home": ("touch", c["drop"], c["home"]),
         }
         if name not in legs:
-            raise ValueError(f"unknown leg '{name}'; the legs are {', '.join(LEGS)}")
+            raise InputError(f"unknown leg '{name}'; the legs are {', '.join(LEGS)}")
         context, start, goal = legs[name]
         return LegProblem(name, self.contexts[context], start, goal)
 

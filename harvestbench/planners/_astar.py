@@ -58,8 +58,10 @@ class AStarOptions:
     record_nodes: bool = True
 
     def __post_init__(self) -> None:
-        if not self.resolution_deg > 0 or not self.slide_step_m > 0:
-            raise ValueError("resolution_deg and slide_step_m must be positive")
+        if not (0 < self.resolution_deg <= 90):
+            raise ValueError(f"resolution_deg must be in (0, 90] degrees, got {self.resolution_deg!r}")
+        if not (0 < self.slide_step_m <= 1):
+            raise ValueError(f"slide_step_m must be in (0, 1] m, got {self.slide_step_m!r}")
         if self.direction not in ("forward", "backward"):
             raise ValueError(f"direction must be 'forward' or 'backward', got '{self.direction}'")
         if self.max_iterations is not None and not (isinstance(self.max_iterations, int) and self.max_iterations > 0):
@@ -67,6 +69,9 @@ class AStarOptions:
         for name in ("grid_lower", "grid_upper"):
             value = getattr(self, name)
             if value is not None:
+                if isinstance(value, (str, bytes)) or not all(
+                        isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) for v in value):
+                    raise ValueError(f"{name} must be a list of finite joint values, got {value!r}"[:200])
                 object.__setattr__(self, name, tuple(float(v) for v in value))
 
 

@@ -17,6 +17,9 @@ import numpy as np
 
 from ..collision import CollisionChecker
 from .._context import ContextError, PlanningContext, check_seed
+from .._errors import InputError
+from .._fields import short
+from .._limits import MAX_TIME_LIMIT_S
 from .._robot import Robot
 from ._ompl_adapter import random_source_state, seed_took_effect
 from ._result import PlanResult, PlanStatus
@@ -110,9 +113,10 @@ class BasePlanner:
         start = ctx.configuration(start, f"planner '{self.name}': start")
         goal = ctx.configuration(goal, f"planner '{self.name}': goal")
         seed = check_seed(seed)
-        if not (isinstance(time_limit_s, (int, float)) and np.isfinite(time_limit_s) and time_limit_s > 0):
-            raise ValueError(f"planner '{self.name}': time_limit_s must be a positive number of seconds, "
-                             f"got {time_limit_s!r}")
+        if not (isinstance(time_limit_s, (int, float)) and np.isfinite(time_limit_s)
+                and 0 < time_limit_s <= MAX_TIME_LIMIT_S):
+            raise InputError(f"planner '{self.name}': time_limit_s must be a positive number of seconds of at most "
+                             f"{MAX_TIME_LIMIT_S:g}, got {time_limit_s!r}")
         checker = self.checker
         states_before = checker.states_checked
         random_before = random_source_state()
@@ -124,6 +128,8 @@ class BasePlanner:
         else:
             try:
                 outcome = self._solve(start, goal, t0 + time_limit_s, seed)
+            except MemoryError:
+                outcome = SolveOutcome(PlanStatus.MEMORY_LIMIT, message="the planner ran out of memory")
             except Exception as exc:  # a planner failure is an outcome, recorded with its reason
                 log.exception("planner %s failed", self.name)
                 outcome = SolveOutcome(PlanStatus.ERROR, message=f"{type(exc).__name__}: {exc}")
@@ -132,7 +138,7 @@ class BasePlanner:
         took_effect = seed_took_effect(random_before, seed)
         if not took_effect:
             _warn_seed_once(self.name, seed)
-        path = np.empty((0, self.robot.dof)) if outcome.path is None else np.asarray(outcome.path, dtype=float)
+        outcome, path = self._checked_outcome(outcome)
         status, message, revalidated = outcome.status, outcome.message, None
         details = dict(outcome.details)
         if len(path):
@@ -149,6 +155,26 @@ class BasePlanner:
                             reproducible=self.is_reproducible)
         log.debug("%s", result)
         return result
+
+    def _checked_outcome(self, outcome: Any) -> tuple[SolveOutcome, np.ndarray]:
+        """The outcome and its path as an (N, dof) array; what a planner returned that is not one is an
+        `error` (no outcome) or an `invalid_path` (a path of the wrong shape or with NaN), never a crash."""
+        dof = self.robot.dof
+        if not isinstance(outcome, SolveOutcome) or not isinstance(outcome.status, PlanStatus):
+            return SolveOutcome(PlanStatus.ERROR, message=f"the planner returned {short(outcome)}, not a "
+                                                           "SolveOutcome"), np.empty((0, dof))
+        if outcome.path is None:
+            return outcome, np.empty((0, dof))
+        try:
+            path = np.asarray(outcome.path, dtype=float)
+        except (TypeError, ValueError, OverflowError):
+            path = None
+        if path is None or path.ndim != 2 or path.shape[1] != dof or not np.all(np.isfinite(path)):
+            shape = "?" if path is None else path.shape
+            return SolveOutcome(PlanStatus.INVALID_PATH, None, outcome.iterations,
+                                f"the planner returned a path that is not a finite (N, {dof}) array (shape {shape})",
+                                outcome.details), np.empty((0, dof))
+        return outcome, path
 
     def _solve(self, start: np.ndarray, goal: np.ndarray, deadline: float, seed: int) -> SolveOutcome:
         """Plan between a valid start and goal before `deadline` (a `time.perf_counter()` value)."""

@@ -18,12 +18,14 @@ Distances (`range`) are in joint-space units: the Euclidean norm over radians an
 
 from __future__ import annotations
 
+import math
 import time
 from dataclasses import dataclass, fields
 
 import numpy as np
 
 from .._context import PlanningContext
+from .._fields import short
 from ._base import BasePlanner, SolveOutcome
 from ._ompl_adapter import (OmplProblem, forward_ompl_log, note_random_use, ompl_modules, process_seed_info,
                             seed_process)
@@ -34,14 +36,25 @@ def _positive(name: str, value, integer: bool = False) -> None:
     if value is None:
         return
     if integer and not (isinstance(value, int) and not isinstance(value, bool)):
-        raise ValueError(f"{name} must be a positive integer, got {value!r}")
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not value > 0:
-        raise ValueError(f"{name} must be positive, got {value!r}")
+        raise ValueError(f"{name}: expected a positive integer, got {short(value)!r}")
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ValueError(f"{name}: expected a number, got {short(value)!r}")
+    if not (math.isfinite(value) and value > 0):
+        raise ValueError(f"{name} must be positive and finite, got {value!r}")
 
 
 def _fraction(name: str, value) -> None:
-    if value is not None and not (isinstance(value, (int, float)) and 0.0 <= value <= 1.0):
+    if value is None:
+        return
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ValueError(f"{name}: expected a number in [0, 1], got {short(value)!r}")
+    if not 0.0 <= value <= 1.0:
         raise ValueError(f"{name} must be in [0, 1], got {value!r}")
+
+
+def _flag(name: str, value) -> None:
+    if value is not None and not isinstance(value, bool):
+        raise ValueError(f"{name}: expected true or false, got {short(value)!r}")
 
 
 @dataclass(frozen=True)

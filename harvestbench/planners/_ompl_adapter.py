@@ -144,8 +144,8 @@ def _adapter_classes() -> tuple[type, type]:
             self._checker = checker
             self._dof = checker.robot.dof
 
-        def isValid(self, state) -> bool:
-            return self._checker.is_valid(np.array([state[i] for i in range(self._dof)]))
+        def isValid(self, state) -> bool:  # OMPL's states are well formed: the unchecked, timed path
+            return self._checker.is_valid_trusted(np.array([state[i] for i in range(self._dof)]))
 
     class DelegatingMotionValidator(ob.MotionValidator):
         """OMPL motion validity -> the shared checker's `is_motion_valid` (same resolution as A*)."""
@@ -157,8 +157,8 @@ def _adapter_classes() -> tuple[type, type]:
 
         def checkMotion(self, s1, s2, *last_valid) -> bool:
             n = self._dof
-            return self._checker.is_motion_valid(np.array([s1[i] for i in range(n)]),
-                                                 np.array([s2[i] for i in range(n)]))
+            return self._checker.is_motion_valid_trusted(np.array([s1[i] for i in range(n)]),
+                                               np.array([s2[i] for i in range(n)]))
 
     return DelegatingValidityChecker, DelegatingMotionValidator
 

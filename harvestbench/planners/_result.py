@@ -19,6 +19,7 @@ class PlanStatus(str, enum.Enum):
     - invalid_start / invalid_goal: the start / goal is outside the limits or in collision
     - invalid_path: the planner returned a path that failed the fine re-validation
     - error: the planner failed (the message says how)
+    - memory_limit: the planner ran out of memory (in the benchmark: its trial's memory limit)
     - crash: the process running the planner died (recorded by the benchmark's watchdog)
     """
 
@@ -30,6 +31,7 @@ class PlanStatus(str, enum.Enum):
     INVALID_GOAL = "invalid_goal"
     INVALID_PATH = "invalid_path"
     ERROR = "error"
+    MEMORY_LIMIT = "memory_limit"
     CRASH = "crash"
 
 

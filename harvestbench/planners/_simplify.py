@@ -14,6 +14,7 @@ import numpy as np
 
 from ..collision import CollisionChecker
 from .._context import PlanningContext, as_context
+from .._errors import InputError
 from ._ompl_adapter import OmplProblem, forward_ompl_log, note_random_use, ompl_modules, seed_process
 from ._result import path_length
 
@@ -48,9 +49,9 @@ def simplify_path(context: PlanningContext | CollisionChecker, path: np.ndarray,
     B-spline smoothing, bounded by `time_limit_s`).
     """
     if method not in ("shortcut", "full"):
-        raise ValueError(f"simplify_path: method must be 'shortcut' or 'full', got '{method}'")
+        raise InputError(f"simplify_path: method must be 'shortcut' or 'full', got '{method}'")
     ctx = as_context(context, what="simplify_path")
-    path = np.asarray(path, dtype=float)
+    path = ctx.planning.configurations(path, "simplify_path: path")
     raw = path_length(path)
     t0 = time.perf_counter()
     if len(path) < 3:

@@ -29,7 +29,8 @@ import numpy as np
 
 from ..collision import CollisionChecker
 from .._context import PlanningContext, as_context
-from .._errors import HarvestBenchError
+from .._errors import InputError
+from .._limits import MAX_TIME_LIMIT_S
 from ..planners._result import path_length
 from .._robot import Robot
 from ._trajectory import Trajectory, TrajectoryStatus
@@ -40,9 +41,11 @@ log = logging.getLogger(__name__)
 LIMIT_MARGIN = 0.95
 #: A trajectory may exceed a limit by this fraction between TOPPRA's grid points.
 LIMIT_TOLERANCE = 0.01
+#: The most samples a trajectory holds (sample_dt is raised for a longer one by the caller).
+MAX_SAMPLES = 2_000_000
 
 
-class TrajectoryError(HarvestBenchError):
+class TrajectoryError(InputError):
     """A path that cannot be parametrised at all (wrong shape, not finite) or bad limit scales."""
 
 
@@ -177,7 +180,11 @@ def time_parametrize(context: PlanningContext | Robot, path: np.ndarray, checker
         if not (isinstance(value, (int, float)) and 0.0 < value <= 1.0):
             raise TrajectoryError(f"time_parametrize: {name} must be in (0, 1], got {value!r}")
     if method not in ("auto", "spline", "polyline"):
-        raise TrajectoryError(f"time_parametrize: method must be auto, spline or polyline, got '{method}'")
+        raise TrajectoryError(f"time_parametrize: method must be auto, spline or polyline, got {method!r}"[:120])
+    for name, value, low, high in (("sample_dt", sample_dt, 1e-4, 10.0), ("densify_step", densify_step, 1e-4, 10.0),
+                                   ("smooth_time_s", smooth_time_s, 1e-3, MAX_TIME_LIMIT_S)):
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not low <= value <= high:
+            raise TrajectoryError(f"time_parametrize: {name} must be a number in [{low:g}, {high:g}], got {value!r}")
     path = _clean_path(robot, path)
     vlim = robot.velocity * velocity_scale
     alim = robot.acceleration * acceleration_scale
@@ -239,6 +246,9 @@ def time_parametrize(context: PlanningContext | Robot, path: np.ndarray, checker
 
 def _time_grid(duration: float, dt: float) -> np.ndarray:
     n = max(2, int(np.ceil(duration / dt)) + 1)
+    if n > MAX_SAMPLES:
+        raise TrajectoryError(f"time_parametrize: a {duration:.1f} s trajectory sampled every {dt:g} s would hold "
+                              f"{n:,} samples, more than {MAX_SAMPLES:,}; raise sample_dt")
     return np.linspace(0.0, duration, n)
 
 

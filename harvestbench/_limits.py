@@ -1,0 +1,80 @@
+"""The physically sensible range of every input, in one place.
+
+Values outside these ranges are refused by name before any geometry library, planner or allocation
+sees them (`scenarios/README.md` and the README's "What harvestbench refuses" list them).
+"""
+
+import math
+
+# ------------------------------------------------------------------ geometry [m, rad]
+#: Smallest and largest dimension of a shape (box side, radius, length) [m].
+MIN_SIZE_M, MAX_SIZE_M = 1e-4, 100.0
+#: Largest |x|, |y|, |z| of a position (an obstacle, a base pose, a fruit) [m].
+MAX_COORDINATE_M = 1000.0
+#: Largest |roll|, |pitch|, |yaw| of a pose [rad] (two turns).
+MAX_ANGLE_RAD = 4 * math.pi
+#: Largest obstacle padding and shortcut clearance [m].
+MAX_PADDING_M = 0.5
+#: The largest number of obstacles in one scene.
+MAX_OBSTACLES = 10_000
+
+# ------------------------------------------------------------------ robots
+#: Largest |limit| of a revolute joint [rad] and of a prismatic joint [m].
+MAX_REVOLUTE_LIMIT_RAD, MAX_PRISMATIC_LIMIT_M = 100.0, MAX_COORDINATE_M
+#: Largest joint velocity [rad/s | m/s] and acceleration [rad/s^2 | m/s^2] limits.
+MAX_VELOCITY, MAX_ACCELERATION = 1e3, 1e5
+#: The most degrees of freedom a robot may have.
+MAX_DOF = 64
+
+# ------------------------------------------------------------------ motion checking
+#: Range of the motion resolution's revolute step [rad] and prismatic step [m].
+MIN_ANGLE_STEP_RAD, MAX_ANGLE_STEP_RAD = 1e-4, 0.2
+MIN_DISTANCE_STEP_M, MAX_DISTANCE_STEP_M = 1e-5, 0.1
+#: The most states one straight motion may be split into (a longer one is an error, not 1e8 steps).
+MAX_MOTION_STEPS = 1_000_000
+#: Re-validation may refine the resolution at most this much (so a resolution object may be that much
+#: finer than what a scenario file may ask for).
+MAX_REFINEMENT = 16.0
+
+# ------------------------------------------------------------------ files
+#: Largest YAML or URDF file [bytes].
+MAX_FILE_BYTES = 10 * 2 ** 20
+#: Deepest nesting of lists and mappings in a YAML file.
+MAX_NESTING = 50
+#: Most YAML nodes a file may expand to once its aliases are followed.
+MAX_YAML_NODES = 1_000_000
+#: Longest name (robot, scenario, obstacle, planner label) and longest free text [characters].
+MAX_NAME_CHARS, MAX_TEXT_CHARS = 200, 20_000
+
+# ------------------------------------------------------------------ benchmark
+#: Most seeds per scenario x planner, trials per run and parallel workers.
+MAX_RUNS, MAX_TRIALS, MAX_WORKERS = 10_000, 100_000, 256
+#: Largest seed (OMPL takes seed + 1 as a 32-bit unsigned integer).
+MAX_SEED = 2 ** 32 - 2
+#: Longest planning budget of a trial, and of a simplification [s].
+MAX_TIME_LIMIT_S = 86_400.0
+#: Longest generated greenhouse row [m].
+MAX_ROW_LENGTH_M = 100.0
+#: Memory (address-space) limit of one trial process [MB]: its range and its default (a trial process
+#: starts at about 0.7 GB of address space: the libraries it has loaded).
+MIN_MEMORY_MB, MAX_MEMORY_MB, DEFAULT_MEMORY_MB = 1024, 2 ** 20, 8192
+
+
+def require(name: str, value, low: float | None = None, high: float | None = None, *, positive: bool = False,
+            integer: bool = False, unit: str = "") -> float:
+    """`value` if it is a finite number (an integer when `integer`) within [low, high] (and > 0 when
+    `positive`), else an `InputError` that names `name` and the range. For arguments of the Python API."""
+    from ._errors import InputError
+
+    unit = f" {unit}" if unit else ""
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or (integer and not float(value).is_integer()):
+        raise InputError(f"{name}: expected {'an integer' if integer else 'a number'}{unit}, got {value!r}"[:200])
+    if not math.isfinite(value):
+        raise InputError(f"{name}: expected a finite number{unit}, got {value!r}")
+    if positive and value <= 0:
+        raise InputError(f"{name}: expected a positive number{unit}, got {value!r}")
+    if low is not None and value < low:
+        raise InputError(f"{name}: expected at least {low:g}{unit}, got {value!r}")
+    if high is not None and value > high:
+        raise InputError(f"{name}: expected at most {high:g}{unit}, got {value!r}")
+    return value

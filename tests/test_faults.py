@@ -1,0 +1,142 @@
+"""Faults lose nothing: a torn last line is repaired by a resume, unreadable lines are named by the
+report, a corrupt meta.json is an error, an unwritable folder is refused before any trial, a row that
+cannot be written is saved elsewhere, a trial over its memory limit is recorded as such, and trial
+processes leave nothing in $TMPDIR. (A killed Dask worker: tests/test_dask.py.)"""
+
+import json
+import os
+import subprocess
+import sys
+import tempfile
+from dataclasses import dataclass
+
+import numpy as np
+import pytest
+
+import harvestbench as hb
+from harvestbench.benchmark import RunStore, build_report, run_benchmark, spec_from_mapping
+from harvestbench.benchmark import _store
+from harvestbench.cli import main
+
+SPEC = {"scenarios": ["paper_2dof"], "planners": ["astar"], "runs": 3, "trajectory": False}
+
+
+@pytest.fixture
+def finished_run(tmp_path):
+    spec = spec_from_mapping(dict(SPEC))
+    run_benchmark(spec, tmp_path / "run")
+    return spec, tmp_path / "run"
+
+
+def test_a_resume_repairs_a_torn_last_line_and_runs_its_trial_again(finished_run, capsys):
+    spec, folder = finished_run
+    path = folder / "trials.jsonl"
+    text = path.read_text()
+    path.write_text(text[: len(text) - len(text.splitlines()[-1]) // 2 - 1])  # a power cut mid-row
+    torn_trial = json.loads(text.splitlines()[-1])["trial_id"]
+    assert len(RunStore(folder).rows()) == 2
+    resumed = run_benchmark(spec, folder, resume=True, progress=sys.stdout)
+    assert "dropped a torn last line" in capsys.readouterr().out
+    lines = path.read_text().splitlines()
+    assert len(lines) == 3 and all(json.loads(line)["status"] == "solved" for line in lines)
+    assert json.loads(lines[-1])["trial_id"] == torn_trial and list(resumed["seed"]) == [0, 1, 2]
+    assert build_report(folder, figures=False, arena=False).warning == ""
+
+
+def test_the_report_names_lines_that_are_not_rows(finished_run):
+    _, folder = finished_run
+    with open(folder / "trials.jsonl", "a") as fh:
+        fh.write("{}\n[1, 2]\nnot json at all\n")
+    report = build_report(folder, figures=False, arena=False)
+    assert "3 line(s)" in report.warning and "line 4" in report.warning and "6 (not JSON" in report.warning
+    assert len(report.trials) == 3 and report.summary["runs"].iloc[0] == 3
+
+
+def test_a_corrupt_meta_json_is_an_error_that_names_it(finished_run, capsys):
+    spec, folder = finished_run
+    (folder / "meta.json").write_text("{not json")
+    with pytest.raises(hb.HarvestBenchError, match=r"meta.json: not a readable run description"):
+        build_report(folder)
+    with pytest.raises(hb.HarvestBenchError, match=r"meta.json"):
+        run_benchmark(spec, folder, resume=True)
+    assert main(["report", str(folder)]) == 2 and "meta.json" in capsys.readouterr().err
+    (folder / "meta.json").write_text("[1, 2]")
+    with pytest.raises(hb.HarvestBenchError, match=r"expected a JSON object"):
+        build_report(folder)
+
+
+def never(spec):  # a trial function that must not run
+    raise AssertionError("a trial ran")
+
+
+def test_an_unwritable_run_folder_is_refused_before_any_trial(tmp_path, capsys):
+    spec = spec_from_mapping(dict(SPEC))
+    with pytest.raises(hb.HarvestBenchError, match=r"run folder /proc/harvestbench-x/run: cannot write"):
+        run_benchmark(spec, "/proc/harvestbench-x/run", trial_fn=never)
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    with pytest.raises(hb.HarvestBenchError, match=r"exists and is not a folder"):
+        run_benchmark(spec, blocker, trial_fn=never)
+
+
+def test_a_row_that_cannot_be_written_is_saved_elsewhere(tmp_path, monkeypatch):
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path))  # where the rescue file goes
+    real_open, calls = open, []
+
+    def disk_full_on_the_second_row(path, mode="r", *args, **kwargs):
+        if str(path).endswith("trials.jsonl") and mode == "a":
+            calls.append(path)
+            if len(calls) == 2:
+                raise OSError(28, "No space left on device")
+        return real_open(path, mode, *args, **kwargs)
+
+    monkeypatch.setattr(_store, "open", disk_full_on_the_second_row, raising=False)
+    spec = spec_from_mapping(dict(SPEC))
+    with pytest.raises(hb.HarvestBenchError, match=r"1 row\(s\) could not be written.*saved in (\S+)") as err:
+        run_benchmark(spec, tmp_path / "run")
+    rescued = err.value.args[0].rsplit("saved in ", 1)[1]
+    kept = [json.loads(line) for line in real_open(rescued)]
+    written = RunStore(tmp_path / "run").rows()
+    assert len(kept) == 1 and len(written) == 2
+    assert {r["trial_id"] for r in kept + written} == {t.trial_id for t in spec.trials()}  # nothing lost
+
+
+@dataclass(frozen=True)
+class _NoOptions:
+    pass
+
+
+class _Greedy(hb.BasePlanner):
+    """Asks for 8 GB at once."""
+
+    name = "test_greedy"
+    Options = _NoOptions
+
+    def _solve(self, start, goal, deadline, seed):
+        hog = np.ones(10 ** 9)  # 8 GB
+        return hb.SolveOutcome(hb.PlanStatus.SOLVED, np.array([start, goal]) + hog[:1], 1, "")
+
+
+def test_a_trial_over_its_memory_limit_is_recorded_as_such(tmp_path):
+    hb.register_planner("test_greedy", _Greedy)
+    try:
+        spec = spec_from_mapping({**SPEC, "planners": ["test_greedy", "astar"], "runs": 1, "memory_limit_mb": 2048})
+        trials = run_benchmark(spec, tmp_path / "run").set_index("planner_label")
+    finally:
+        hb.unregister_planner("test_greedy")
+    assert trials.loc["test_greedy", "status"] == "memory_limit"
+    assert "out of memory" in trials.loc["test_greedy", "message"]
+    assert trials.loc["astar", "status"] == "solved"  # the limit leaves a real planner its room
+
+
+def test_trial_processes_leave_nothing_in_the_temporary_folder(tmp_path):
+    """A command-line sweep whose trials plan, simplify and time-parametrise with OMPL, and which ends
+    as the command line always does: no OMPL log files, no multiprocessing folders left behind."""
+    scratch = tmp_path / "tmp"
+    scratch.mkdir()
+    cli = subprocess.run([sys.executable, "-m", "harvestbench.cli", "bench", "--scenario", "paper_2dof", "--planner",
+                          "rrt_connect,kpiece", "--runs", "1", "--simplify", "0.2", "--workers", "2", "--out", "run"],
+                         cwd=tmp_path, timeout=300, capture_output=True, text=True, env=dict(os.environ, TMPDIR=str(scratch)))
+    assert cli.returncode == 0 and "Traceback" not in cli.stderr, cli.stderr
+    assert len(RunStore(tmp_path / "run").rows()) == 2
+    assert sorted(os.listdir(scratch)) == []  # no OMPL logs, no multiprocessing folders
