@@ -27,7 +27,7 @@ from typing import Any
 import numpy as np
 
 from ._errors import HarvestBenchError, InputError
-from ._limits import MAX_PADDING_M, MAX_REFINEMENT, MAX_SEED
+from ._limits import MAX_PADDING_M, MAX_REFINEMENT, MAX_SEED, MIN_SPEED_SCALE
 from ._robot import Robot
 from ._scene import AttachedObject, Scene
 from .collision import BACKENDS, DEFAULT_BACKEND, CollisionChecker, MotionResolution
@@ -96,6 +96,11 @@ class PlanningContext:
             raise ContextError(f"PlanningContext: robot must be a Robot, got {type(self.robot).__name__}")
         if not isinstance(self.scene, Scene):
             raise ContextError(f"PlanningContext: scene must be a Scene, got {type(self.scene).__name__}")
+        if not isinstance(self.resolution, MotionResolution):
+            raise ContextError(f"PlanningContext: resolution must be a MotionResolution, got "
+                               f"{type(self.resolution).__name__}")
+        if self.attached is not None and not isinstance(self.attached, AttachedObject):
+            raise ContextError(f"PlanningContext: attached must be an AttachedObject, got {type(self.attached).__name__}")
         if self.backend not in BACKENDS:
             raise ContextError(f"PlanningContext: backend '{self.backend}' is not one of {', '.join(BACKENDS)}")
         for name in ("padding_m", "shortcut_clearance_m"):
@@ -103,8 +108,9 @@ class PlanningContext:
             if not (isinstance(value, (int, float)) and np.isfinite(value) and 0.0 <= value <= MAX_PADDING_M):
                 raise ContextError(f"PlanningContext: {name} must be a finite number of metres in [0, "
                                    f"{MAX_PADDING_M:g}], got {value!r}")
-        if not (isinstance(self.speed_scale, (int, float)) and 0.0 < self.speed_scale <= 1.0):
-            raise ContextError(f"PlanningContext: speed_scale must be in (0, 1], got {self.speed_scale!r}")
+        if not (isinstance(self.speed_scale, (int, float)) and MIN_SPEED_SCALE <= self.speed_scale <= 1.0):
+            raise ContextError(f"PlanningContext: speed_scale must be in [{MIN_SPEED_SCALE:g}, 1], got "
+                               f"{self.speed_scale!r}")
         if not (isinstance(self.revalidation_factor, (int, float)) and 1.0 <= self.revalidation_factor <= MAX_REFINEMENT):
             raise ContextError(f"PlanningContext: revalidation_factor must be in [1, {MAX_REFINEMENT:g}], got "
                                f"{self.revalidation_factor!r}")
@@ -178,15 +184,15 @@ class PlanningContext:
             problem = "the path does not begin at the start"
         elif goal is not None and not np.allclose(path[-1], goal, atol=1e-9):
             problem = "the path does not end at the goal"
-        elif not fine.is_valid(path[0]):
-            problem = f"its first state is invalid ({fine.explain(path[0])})"
         else:
-            for k, (a, b) in enumerate(zip(path[:-1], path[1:])):
-                if not fine.is_motion_valid(a, b):
-                    _, t = fine.last_valid_on_motion(a, b)
-                    q = a + min(1.0, t + 1.0 / fine.motion_steps(a, b)) * (b - a)
-                    problem = f"segment {k} collides ({fine.explain(q)})"
-                    break
+            bad = fine.first_invalid_segment(path)  # one compiled call on the fast backend
+            if bad == -2:
+                problem = f"its first state is invalid ({fine.explain_invalid(path[0])})"
+            elif bad >= 0:
+                a, b = path[bad], path[bad + 1]
+                _, t = fine.last_valid_on_motion(a, b)
+                q = a + min(1.0, t + 1.0 / fine.motion_steps(a, b)) * (b - a)
+                problem = f"segment {bad} collides ({fine.explain_invalid(q)})"
         return PathCheck(not problem, problem, time.perf_counter() - t0, fine.states_checked - before)
 
     def __repr__(self) -> str:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import re
 import reprlib
 from pathlib import Path
 from typing import Any
@@ -20,8 +21,19 @@ class _Refused(yaml.YAMLError):
     """A file that is valid YAML but not acceptable input (a repeated key, too deep, too large)."""
 
 
-#: libyaml's parser where PyYAML was built with it (fast, and it refuses runaway nesting itself)
-_Loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+class _Loader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):  # type: ignore[misc]
+    """libyaml's parser where PyYAML was built with it (fast, and it refuses runaway nesting itself),
+    reading numbers as YAML 1.2 does: `5e-3` and `1e6` are floats, not text (YAML 1.1 wants a dot)."""
+
+
+_Loader.add_implicit_resolver("tag:yaml.org,2002:float",
+                              re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)[eE][-+]?[0-9]+$"),
+                              list("-+0123456789."))
+
+
+def parse_value(text: str):
+    """One YAML value from a command-line flag (`--option range=1e-1`), read like the files are."""
+    return yaml.load(text, Loader=_Loader)
 
 
 def _check_nodes(root: yaml.Node) -> None:
@@ -63,15 +75,27 @@ def _check_nodes(root: yaml.Node) -> None:
                        "(anchors and *references) or its size; write fewer values")
 
 
-def read_text(path: Path, error: type[HarvestBenchError], what: str = "file") -> str:
-    """The UTF-8 text of `path` (at most `MAX_FILE_BYTES`), or `error` naming the file and the problem."""
+def is_regular_file(path: Path) -> bool:
+    """True for an existing regular file (not a folder, device or pipe); False also when the path cannot
+    even be looked at (a name longer than the file system allows)."""
     try:
-        size = Path(path).stat().st_size
-        if size > MAX_FILE_BYTES:
-            raise error(f"{path}: the {what} is larger than {MAX_FILE_BYTES // 2 ** 20} MB ({size / 2 ** 20:.1f} MB)")
-        raw = Path(path).read_bytes()
+        return Path(path).is_file()
+    except OSError:
+        return False
+
+
+def read_text(path: Path, error: type[HarvestBenchError], what: str = "file") -> str:
+    """The UTF-8 text of the regular file `path` (at most `MAX_FILE_BYTES`), or `error` naming the file
+    and the problem. Devices and pipes are refused, and no more than the limit is ever read."""
+    if not is_regular_file(path):
+        raise error(f"{short(str(path), 300)}: not a {what} (no regular file of that name)")
+    try:
+        with open(path, "rb") as fh:
+            raw = fh.read(MAX_FILE_BYTES + 1)
     except OSError as exc:
-        raise error(f"{path}: cannot read the {what} ({exc.strerror or exc})") from None
+        raise error(f"{short(str(path), 300)}: cannot read the {what} ({exc.strerror or exc})") from None
+    if len(raw) > MAX_FILE_BYTES:
+        raise error(f"{path}: the {what} is larger than {MAX_FILE_BYTES // 2 ** 20} MB")
     try:
         return raw.decode("utf-8")
     except UnicodeDecodeError as exc:

@@ -12,7 +12,7 @@ from typing import Union
 import numpy as np
 
 from ._errors import InputError
-from ._limits import MAX_COORDINATE_M, MAX_SIZE_M, MIN_SIZE_M
+from ._limits import MAX_COORDINATE_M, MAX_SHAPE_M, MIN_SIZE_M
 
 
 @dataclass(frozen=True)
@@ -22,6 +22,8 @@ class Box:
     size: tuple[float, float, float]
 
     def __post_init__(self) -> None:
+        if isinstance(self.size, (str, bytes)) or not hasattr(self.size, "__len__") or len(self.size) != 3:
+            raise InputError(f"Box.size: expected 3 side lengths in metres, got {self.size!r}"[:160])
         _check_size("Box.size", *self.size)
 
 
@@ -58,17 +60,18 @@ class Sphere:
 
 
 Shape = Union[Box, Cylinder, Capsule, Sphere]
+SHAPE_TYPES = (Box, Cylinder, Capsule, Sphere)
 SHAPE_NAMES = ("box", "cylinder", "capsule", "sphere")
 
 
 def _check_size(what: str, *values: float) -> None:
-    """Every dimension finite and within [MIN_SIZE_M, MAX_SIZE_M] metres, else an `InputError`."""
+    """Every dimension finite and within [MIN_SIZE_M, MAX_SHAPE_M] metres, else an `InputError`."""
     for v in values:
         if isinstance(v, bool) or not isinstance(v, (int, float, np.floating, np.integer)):
             raise InputError(f"{what}: dimensions are numbers of metres, got {type(v).__name__}")
-        if not (np.isfinite(float(v)) and MIN_SIZE_M <= v <= MAX_SIZE_M):
+        if not (np.isfinite(float(v)) and MIN_SIZE_M <= v <= MAX_SHAPE_M):
             raise InputError(f"{what}: dimensions must be finite, at least {MIN_SIZE_M:g} m and at most "
-                             f"{MAX_SIZE_M:g} m, got {float(v):g}")
+                             f"{MAX_SHAPE_M:g} m, got {float(v):g}")
 
 
 def rotation_rpy(rpy: np.ndarray | tuple[float, float, float]) -> np.ndarray:

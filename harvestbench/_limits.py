@@ -7,8 +7,10 @@ sees them (`scenarios/README.md` and the README's "What harvestbench refuses" li
 import math
 
 # ------------------------------------------------------------------ geometry [m, rad]
-#: Smallest and largest dimension of a shape (box side, radius, length) [m].
+#: Smallest and largest dimension of a shape (box side, radius, length) in an input file [m]; shapes
+#: built in code (grown by padding, the pipes of a generated row) may reach `MAX_SHAPE_M`.
 MIN_SIZE_M, MAX_SIZE_M = 1e-4, 100.0
+MAX_SHAPE_M = 1000.0
 #: Largest |x|, |y|, |z| of a position (an obstacle, a base pose, a fruit) [m].
 MAX_COORDINATE_M = 1000.0
 #: Largest |roll|, |pitch|, |yaw| of a pose [rad] (two turns).
@@ -21,10 +23,13 @@ MAX_OBSTACLES = 10_000
 # ------------------------------------------------------------------ robots
 #: Largest |limit| of a revolute joint [rad] and of a prismatic joint [m].
 MAX_REVOLUTE_LIMIT_RAD, MAX_PRISMATIC_LIMIT_M = 100.0, MAX_COORDINATE_M
-#: Largest joint velocity [rad/s | m/s] and acceleration [rad/s^2 | m/s^2] limits.
-MAX_VELOCITY, MAX_ACCELERATION = 1e3, 1e5
-#: The most degrees of freedom a robot may have.
-MAX_DOF = 64
+#: Range of a joint's velocity [rad/s | m/s] and acceleration [rad/s^2 | m/s^2] limits.
+MIN_VELOCITY, MAX_VELOCITY = 1e-3, 1e3
+MIN_ACCELERATION, MAX_ACCELERATION = 1e-3, 1e5
+#: The most degrees of freedom, and the most primitive collision shapes, a robot may have.
+MAX_DOF, MAX_GEOMETRIES = 64, 256
+#: The smallest fraction of the velocity and acceleration limits a trajectory may run at.
+MIN_SPEED_SCALE = 0.01
 
 # ------------------------------------------------------------------ motion checking
 #: Range of the motion resolution's revolute step [rad] and prismatic step [m].

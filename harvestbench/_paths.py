@@ -7,28 +7,41 @@ import os
 from pathlib import Path
 
 from ._errors import HarvestBenchError
+from ._fields import short
 
 
 def writable_folder(folder: str | Path, what: str) -> Path:
     """Create `folder` if needed and make sure a file can be written in it; else a `HarvestBenchError`
     naming `what` (e.g. '--out') and the reason. Nothing is left behind."""
     folder = Path(folder)
-    if folder.exists() and not folder.is_dir():
-        raise HarvestBenchError(f"{what} {folder}: exists and is not a folder")
     try:
+        if folder.exists() and not folder.is_dir():
+            raise HarvestBenchError(f"{what} {short(str(folder), 200)}: exists and is not a folder")
         folder.mkdir(parents=True, exist_ok=True)
         probe = folder / f".harvestbench-write-test-{os.getpid()}"
         probe.write_text("")
         probe.unlink()
     except OSError as exc:
-        raise HarvestBenchError(f"{what} {folder}: cannot write there ({exc.strerror or exc})") from None
+        raise HarvestBenchError(f"{what} {short(str(folder), 200)}: cannot write there ({exc.strerror or exc})") from None
     return folder
 
 
-def writable_file(path: str | Path, what: str) -> Path:
-    """`path` as a file that can be written (its folder created if needed); else a `HarvestBenchError`."""
+#: the figure formats the figure commands write
+FIGURE_SUFFIXES = (".png", ".pdf", ".svg")
+
+
+def writable_file(path: str | Path, what: str, suffixes: tuple[str, ...] = ()) -> Path:
+    """`path` as a file that can be written (its folder created if needed), with one of `suffixes`
+    when given; else a `HarvestBenchError`."""
     path = Path(path)
-    if path.is_dir():
+    if suffixes and path.suffix.lower() not in suffixes:
+        raise HarvestBenchError(f"{what} {short(str(path), 200)}: expected a file name ending in "
+                                f"{', '.join(suffixes)}")
+    try:
+        folder_given = path.is_dir()
+    except OSError as exc:
+        raise HarvestBenchError(f"{what} {short(str(path), 200)}: cannot write there ({exc.strerror or exc})") from None
+    if folder_given:
         raise HarvestBenchError(f"{what} {path}: is a folder, expected a file name")
     writable_folder(path.parent if str(path.parent) else Path("."), what)
     return path

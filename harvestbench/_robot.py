@@ -18,8 +18,8 @@ import pinocchio as pin
 from ._fields import Fields, load_yaml_mapping, read_text, short
 from ._errors import InputError, RobotModelError
 from ._geometry import Box, Capsule, Cylinder, Shape, Sphere, checked_pose
-from ._limits import (MAX_ACCELERATION, MAX_DOF, MAX_NAME_CHARS, MAX_PRISMATIC_LIMIT_M, MAX_REVOLUTE_LIMIT_RAD,
-                      MAX_SIZE_M, MAX_VELOCITY, MIN_SIZE_M)
+from ._limits import (MAX_ACCELERATION, MAX_DOF, MAX_GEOMETRIES, MAX_NAME_CHARS, MAX_PRISMATIC_LIMIT_M,
+                      MAX_REVOLUTE_LIMIT_RAD, MAX_SIZE_M, MAX_VELOCITY, MIN_ACCELERATION, MIN_SIZE_M, MIN_VELOCITY)
 from ._resources import resolve_package_url, robots_dir
 
 log = logging.getLogger(__name__)
@@ -104,12 +104,12 @@ class Robot:
             if not (np.isfinite(lo) and np.isfinite(hi) and -bound <= lo < hi <= bound):
                 raise RobotModelError(f"{self.source}: joint '{name}': expected finite position limits "
                                       f"lower < upper within +-{bound:g} {unit}, got [{lo:g}, {hi:g}]")
-            if not (np.isfinite(v) and 0 < v <= MAX_VELOCITY):
-                raise RobotModelError(f"{self.source}: joint '{name}': expected a velocity limit in (0, "
+            if not (np.isfinite(v) and MIN_VELOCITY <= v <= MAX_VELOCITY):
+                raise RobotModelError(f"{self.source}: joint '{name}': expected a velocity limit in [{MIN_VELOCITY:g}, "
                                       f"{MAX_VELOCITY:g}], got {v:g}")
-            if not (np.isfinite(self.acceleration[i]) and 0 < self.acceleration[i] <= MAX_ACCELERATION):
-                raise RobotModelError(f"{self.source}: joint '{name}': expected an acceleration limit in (0, "
-                                      f"{MAX_ACCELERATION:g}], got {self.acceleration[i]:g}")
+            if not (np.isfinite(self.acceleration[i]) and MIN_ACCELERATION <= self.acceleration[i] <= MAX_ACCELERATION):
+                raise RobotModelError(f"{self.source}: joint '{name}': expected an acceleration limit in "
+                                      f"[{MIN_ACCELERATION:g}, {MAX_ACCELERATION:g}], got {self.acceleration[i]:g}")
         if self.home.shape != (self.dof,):
             raise RobotModelError(f"{self.source}: field 'home': expected {self.dof} values, got {self.home.size}")
         if not self.within_limits(self.home):
@@ -262,18 +262,21 @@ def _shape_of(geometry_object: Any, link: str, source: str) -> Shape:
                           "cylinder, capsule and sphere primitives are supported")
 
 
-#: URDF geometry attributes that hold lengths [m], checked before any geometry library sees them
-_URDF_LENGTHS = {"box": ("size",), "cylinder": ("radius", "length"), "sphere": ("radius",), "capsule": ("radius", "length")}
+#: URDF geometry attributes that hold lengths [m] and how many numbers each holds
+_URDF_LENGTHS = {"box": (("size", 3),), "cylinder": (("radius", 1), ("length", 1)), "sphere": (("radius", 1),),
+                 "capsule": (("radius", 1), ("length", 1))}
 
 
-def check_urdf(urdf: Path, locked: set[str] = frozenset()) -> None:
-    """Refuse what the model builder would misread, crash on or drop silently, naming the element.
+def check_urdf(urdf: Path, locked: set[str] = frozenset()) -> int:
+    """Refuse what the model builder would misread, crash on or drop silently, naming the element;
+    returns the number of primitive collision shapes the file declares.
 
     The file must be UTF-8 XML of at most `MAX_FILE_BYTES`; joints must be revolute, prismatic or fixed
     (continuous, floating and planar joints have no single bounded coordinate), none may mimic
-    another unless it is locked (the coupling would be dropped: two independent joints), at least one
-    must move; primitive collision sizes must lie in [MIN_SIZE_M, MAX_SIZE_M]. `locked` : the names
-    of the joints the robot's config locks.
+    another unless it is locked (the coupling would be dropped: two independent joints), each
+    movable joint needs a unit axis, at least one must move; primitive collision shapes need all their
+    numbers, sizes in [MIN_SIZE_M, MAX_SIZE_M], finite origins; at most `MAX_GEOMETRIES` shapes.
+    `locked` : the names of the joints the robot's config locks.
     """
     text = read_text(urdf, RobotModelError, "URDF")
     try:
@@ -283,42 +286,70 @@ def check_urdf(urdf: Path, locked: set[str] = frozenset()) -> None:
     if root.tag != "robot":
         raise RobotModelError(f"{urdf}: not valid URDF (the top element is <{short(root.tag, 40)}>, not <robot>)")
     movable = 0
-    for joint in root.iter("joint"):
+    for joint in root.findall("joint"):  # the robot's own joints (not those of <transmission> elements)
         name, kind = short(joint.get("name", "?"), MAX_NAME_CHARS), joint.get("type", "?")
+        where = f"{urdf}: joint '{name}'"
         if kind in ("continuous", "floating", "planar"):
-            raise RobotModelError(f"{urdf}: joint '{name}' is {kind}: not supported (only revolute, prismatic and "
-                                  "fixed joints, each with limits; a continuous joint can be written as a revolute "
-                                  "joint with limits)")
+            raise RobotModelError(f"{where} is {kind}: not supported (only revolute, prismatic and fixed joints, "
+                                  "each with limits; a continuous joint can be written as a revolute joint with limits)")
         if kind not in JOINT_TYPES + ("fixed",):
-            raise RobotModelError(f"{urdf}: joint '{name}' has type '{short(kind, 40)}'; expected revolute, "
-                                  "prismatic or fixed")
+            raise RobotModelError(f"{where} has type '{short(kind, 40)}'; expected revolute, prismatic or fixed")
         mimic = joint.find("mimic")
         if mimic is not None and joint.get("name") not in locked:
-            raise RobotModelError(f"{urdf}: joint '{name}' mimics joint '{short(mimic.get('joint', '?'), 60)}': "
-                                  "mimic joints are not supported (harvestbench would plan them as independent "
-                                  "joints); lock one of them or remove the coupling")
-        movable += kind != "fixed" and joint.get("name") not in locked
+            raise RobotModelError(f"{where} mimics joint '{short(mimic.get('joint', '?'), 60)}': mimic joints are not "
+                                  "supported (harvestbench would plan them as independent joints); lock one of them "
+                                  "or remove the coupling")
+        origin = joint.find("origin")
+        if origin is not None:
+            for attribute in ("xyz", "rpy"):
+                _urdf_numbers(f"{where}: <origin {attribute}>", origin.get(attribute, "0 0 0"), 3)
+        if kind != "fixed":
+            axis_element = joint.find("axis")
+            axis = _urdf_numbers(f"{where}: <axis xyz>", axis_element.get("xyz", "1 0 0") if axis_element is not None
+                                 else "1 0 0", 3)
+            length = float(np.linalg.norm(axis)) if np.max(np.abs(axis)) <= 2.0 else np.inf
+            if abs(length - 1.0) > 1e-3:
+                raise RobotModelError(f"{where}: <axis xyz> must be a unit vector, got {short(axis.tolist())} "
+                                      f"(length {length:g})")
+            movable += joint.get("name") not in locked
     if movable == 0:
         raise RobotModelError(f"{urdf}: the robot has no movable joint (revolute or prismatic)")
     if movable > MAX_DOF:
         raise RobotModelError(f"{urdf}: {movable} movable joints; at most {MAX_DOF} are supported")
-    for link in root.iter("link"):
-        for collision in link.iter("collision"):
-            for shape in collision.iter():
-                for attribute in _URDF_LENGTHS.get(shape.tag, ()):
-                    _check_urdf_lengths(urdf, link.get("name", "?"), shape.tag, attribute, shape.get(attribute, ""))
+    shapes = 0
+    for link in root.findall("link"):
+        link_name = short(link.get("name", "?"), MAX_NAME_CHARS)
+        for collision in link.findall("collision"):
+            where = f"{urdf}: collision geometry of link '{link_name}'"
+            origin = collision.find("origin")
+            if origin is not None:
+                for attribute in ("xyz", "rpy"):
+                    _urdf_numbers(f"{where}: <origin {attribute}>", origin.get(attribute, "0 0 0"), 3)
+            geometry = collision.find("geometry")
+            shape = None if geometry is None or len(geometry) != 1 else geometry[0]
+            if shape is None:
+                raise RobotModelError(f"{where}: expected one shape in <geometry>")
+            for attribute, count in _URDF_LENGTHS.get(shape.tag, ()):
+                values = _urdf_numbers(f"{where}: <{shape.tag} {attribute}>", shape.get(attribute, ""), count)
+                for v in values:
+                    if not MIN_SIZE_M <= v <= MAX_SIZE_M:
+                        raise RobotModelError(f"{where}: <{shape.tag} {attribute}> must be at least {MIN_SIZE_M:g} m "
+                                              f"and at most {MAX_SIZE_M:g} m, got {v:g}")
+            shapes += 1
+    if shapes > MAX_GEOMETRIES:
+        raise RobotModelError(f"{urdf}: {shapes} collision shapes; at most {MAX_GEOMETRIES} are supported")
+    return shapes
 
 
-def _check_urdf_lengths(urdf: Path, link: str, shape: str, attribute: str, text: str) -> None:
-    where = f"{urdf}: collision geometry of link '{short(link, MAX_NAME_CHARS)}': <{shape} {attribute}>"
+def _urdf_numbers(where: str, text: str, count: int) -> np.ndarray:
+    """The `count` finite numbers of a URDF attribute, or a `RobotModelError` naming it."""
     try:
-        values = [float(v) for v in text.split()]
+        values = np.array([float(v) for v in str(text).split()])
     except ValueError:
-        raise RobotModelError(f"{where}: expected numbers, got {short(text)!r}") from None
-    for v in values:
-        if not (np.isfinite(v) and MIN_SIZE_M <= v <= MAX_SIZE_M):
-            raise RobotModelError(f"{where}: {attribute} must be at least {MIN_SIZE_M:g} m and at most "
-                                  f"{MAX_SIZE_M:g} m, got {v:g}")
+        raise RobotModelError(f"{where}: expected {count} numbers, got {short(text)!r}") from None
+    if len(values) != count or not np.all(np.isfinite(values)):
+        raise RobotModelError(f"{where}: expected {count} finite numbers, got {short(text)!r}")
+    return values
 
 
 # --------------------------------------------------------------------------- loading
@@ -355,22 +386,40 @@ def _per_joint(fields: Fields, key: str, joint_names: tuple[str, ...], default: 
     return values
 
 
+def _is_file(path: Path) -> bool:
+    try:
+        return path.is_file()
+    except OSError:
+        return False
+
+
+def _is_dir(path: Path) -> bool:
+    try:
+        return path.is_dir()
+    except OSError:  # e.g. a name longer than the file system allows
+        return False
+
+
 def _locate_config(name_or_path: str | Path) -> tuple[Path | None, Path | None]:
     """(config.yaml, urdf) for a robot name, a folder, a config file or a bare URDF file."""
     path = Path(name_or_path)
+    if len(str(name_or_path)) > 4096:
+        raise RobotModelError(f"robot {short(str(name_or_path))!r}: the path is longer than 4096 characters")
     if path.suffix.lower() == ".urdf":
-        if not path.is_file():
-            raise RobotModelError(f"{path}: URDF file does not exist")
+        if not _is_file(path):
+            raise RobotModelError(f"{short(str(path), 300)}: URDF file does not exist")
         return None, path
     if path.suffix.lower() in (".yaml", ".yml"):
-        if not path.is_file():
-            raise RobotModelError(f"{path}: robot config file does not exist")
+        if not _is_file(path):
+            raise RobotModelError(f"{short(str(path), 300)}: robot config file does not exist")
         return path, None
-    folder = path if (path.is_dir() and (len(path.parts) > 1 or path.is_absolute())) else robots_dir() / str(name_or_path)
-    if not folder.is_dir():
+    explicit = isinstance(name_or_path, Path) or "/" in str(name_or_path) or str(name_or_path).startswith(".")
+    shipped = robots_dir() / str(name_or_path)
+    folder = path if explicit or not _is_dir(shipped) else shipped  # a bare name is a shipped robot first
+    if not _is_dir(folder):
         known = sorted(p.name for p in robots_dir().iterdir() if (p / "config.yaml").is_file()) \
             if robots_dir().is_dir() else []
-        raise RobotModelError(f"unknown robot '{name_or_path}': not a folder, URDF or config file, and not one of "
+        raise RobotModelError(f"unknown robot '{short(str(name_or_path), 300)}': not a folder, URDF or config file, and not one of "
                               f"the shipped robots ({', '.join(known) or 'none found in ' + str(robots_dir())})")
     if (folder / "config.yaml").is_file():
         return folder / "config.yaml", None
@@ -420,12 +469,22 @@ def load_robot(name_or_path: str | Path, base_pose: np.ndarray | None = None) ->
 def _build(urdf: Path, config: Fields | None, locked: dict[str, float], allowed: set[frozenset[str]], *,
            name: str, base_pose: np.ndarray | None, source: str) -> Robot:
     """Build the model from `urdf`, then read the config fields that need it (and reject the rest)."""
-    check_urdf(urdf, set(locked))
+    declared = check_urdf(urdf, set(locked))
     try:
         model = pin.buildModelFromUrdf(str(urdf))
         geom_model = pin.buildGeomFromUrdf(model, str(urdf), pin.GeometryType.COLLISION)
     except Exception as exc:  # pinocchio raises plain RuntimeError/ValueError with its own text
         raise RobotModelError(f"{urdf}: cannot build the model ({exc})") from None
+    if geom_model.ngeoms != declared:  # the builder skips what it cannot parse, with only a print
+        raise RobotModelError(f"{urdf}: {declared} collision elements declared but {geom_model.ngeoms} could be "
+                              "read; check each <collision> element's shape and origin")
+    for joint, value in locked.items():
+        if model.existJointName(joint):
+            jid = model.getJointId(joint)
+            lo, hi = model.lowerPositionLimit[model.idx_qs[jid]], model.upperPositionLimit[model.idx_qs[jid]]
+            if not lo - JOINT_LIMIT_TOLERANCE <= value <= hi + JOINT_LIMIT_TOLERANCE:
+                raise RobotModelError(f"{source}: field 'locked_joints.{joint}': {value:g} is outside the joint's "
+                                      f"limits [{lo:g}, {hi:g}]")
     if locked:
         q_ref = pin.neutral(model)
         ids = []

@@ -6,6 +6,7 @@ field strictly and raises `ScenarioError` naming the file, the field and what wa
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -13,13 +14,13 @@ from typing import Any
 import numpy as np
 
 from ._context import PlanningContext
-from ._fields import Fields, describe, load_yaml_mapping, short
+from ._fields import Fields, describe, is_regular_file, load_yaml_mapping, short
 from .collision import DEFAULT_BACKEND, CollisionChecker, MotionResolution
 from ._errors import RobotModelError, ScenarioError
 from ._geometry import SHAPE_NAMES, Box, Capsule, Cylinder, Shape, Sphere, pose
 from ._limits import (MAX_ANGLE_RAD, MAX_ANGLE_STEP_RAD, MAX_COORDINATE_M, MAX_DISTANCE_STEP_M, MAX_NAME_CHARS,
                       MAX_OBSTACLES, MAX_PADDING_M, MAX_SIZE_M, MAX_TEXT_CHARS, MIN_ANGLE_STEP_RAD,
-                      MIN_DISTANCE_STEP_M, MIN_SIZE_M)
+                      MIN_DISTANCE_STEP_M, MIN_SIZE_M, MIN_SPEED_SCALE)
 from ._resources import scenarios_dir
 from ._robot import JOINT_LIMIT_TOLERANCE, Robot, load_robot
 from ._scene import OBSTACLE_KINDS, AttachedObject, Obstacle, Scene
@@ -72,15 +73,22 @@ class Scenario:
         return named[name]
 
 
+#: configuration names a scenario's `configurations` may not take
+RESERVED_CONFIGURATIONS = ("start", "goal", "home")
+
+
 def resolve_scenario_path(name_or_path: str | Path) -> Path:
     """A scenario file path from a path or a shipped scenario's name ('paper_2dof' or 'paper_2dof.yaml')."""
+    text = str(name_or_path)
+    if len(text) > 4096:
+        raise ScenarioError(f"{short(text)!r}: the scenario path is longer than 4096 characters")
     path = Path(name_or_path)
-    if path.is_file():
+    if is_regular_file(path):
         return path
     for candidate in (scenarios_dir() / path.name, scenarios_dir() / f"{path.name}.yaml"):
-        if len(path.parts) == 1 and candidate.is_file():
+        if len(path.parts) == 1 and is_regular_file(candidate):
             return candidate
-    raise ScenarioError(f"{name_or_path}: scenario file does not exist (shipped scenarios are in {scenarios_dir()})")
+    raise ScenarioError(f"{short(text, 300)}: scenario file does not exist (shipped scenarios are in {scenarios_dir()})")
 
 
 def load_scenario(name_or_path: str | Path) -> Scenario:
@@ -97,7 +105,13 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
     configurations: dict[str, np.ndarray] = {}
     if f.has("configurations"):
         cf = f.mapping("configurations")
+        if len(cf.keys()) > 1000:
+            f.fail("configurations", f"expected at most 1,000 named configurations, got {len(cf.keys()):,}")
         for key in cf.keys():
+            if not isinstance(key, str) or not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_-]{0,63}", key) \
+                    or key in RESERVED_CONFIGURATIONS:
+                cf.fail(cf.path(short(key, 60)), "expected a name of letters, digits, _ and - (not start, goal or "
+                                                 f"home: those are the scenario's own), got {short(key)!r}")
             configurations[key] = _configuration(cf, key, robot, units, configurations)
         cf.finish()
     start = _configuration(f, "start", robot, units, configurations)
@@ -153,7 +167,7 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
                 expected[key] = value
         ef.finish()
     padding = f.number("padding_m", default=0.0, low=0.0, high=MAX_PADDING_M, unit="m")
-    speed_scale = f.number("speed_scale", default=1.0, positive=True, high=1.0)
+    speed_scale = f.number("speed_scale", default=1.0, low=MIN_SPEED_SCALE, high=1.0)
     assumptions = f.texts("assumptions")
     f.finish()
     return Scenario(name=name, path=path, robot=robot, scene=Scene(obstacles), start=start, goal=goal,
@@ -165,7 +179,11 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
 def _load_robot_for(ref: str, scenario_path: Path, base: np.ndarray | None) -> Robot:
     local = scenario_path.parent / ref
     try:
-        return load_robot(local if (local.exists() and ref not in ("", ".")) else ref, base_pose=base)
+        exists = ref not in ("", ".") and len(ref) < 4096 and local.exists()
+    except OSError:  # a name longer than the file system allows
+        exists = False
+    try:
+        return load_robot(local.resolve() if exists else ref, base_pose=base)
     except RobotModelError as exc:
         raise ScenarioError(f"{scenario_path}: field 'robot': {exc}") from None
 

@@ -12,7 +12,8 @@ from typing import Iterable, Iterator
 import numpy as np
 
 from ._errors import InputError
-from ._geometry import Shape, checked_pose
+from ._geometry import SHAPE_TYPES, Shape, checked_pose
+from ._limits import MAX_OBSTACLES
 
 OBSTACLE_KINDS = ("stem", "leaf", "fruit", "pipe", "vehicle", "camera", "crate", "construction",
                   "floor", "post", "other")
@@ -28,6 +29,9 @@ class Obstacle:
     pose: np.ndarray = field(default_factory=lambda: np.eye(4))
 
     def __post_init__(self) -> None:
+        if not isinstance(self.shape, SHAPE_TYPES):
+            raise InputError(f"obstacle '{self.name}': shape must be a Box, Cylinder, Capsule or Sphere, got "
+                             f"{type(self.shape).__name__}")
         if self.kind not in OBSTACLE_KINDS:
             raise InputError(f"obstacle '{self.name}': kind '{self.kind}' is not one of {', '.join(OBSTACLE_KINDS)}")
         object.__setattr__(self, "pose", checked_pose(self.pose, self.name))
@@ -48,6 +52,9 @@ class AttachedObject:
     touch_links: tuple[str, ...] = ()
 
     def __post_init__(self) -> None:
+        if not isinstance(self.shape, SHAPE_TYPES):
+            raise InputError(f"attached object '{self.name}': shape must be a Box, Cylinder, Capsule or Sphere, got "
+                             f"{type(self.shape).__name__}")
         object.__setattr__(self, "pose", checked_pose(self.pose, self.name))
         object.__setattr__(self, "touch_links", tuple(self.touch_links))
 
@@ -57,6 +64,11 @@ class Scene:
 
     def __init__(self, obstacles: Iterable[Obstacle] = ()):
         self.obstacles: tuple[Obstacle, ...] = tuple(obstacles)
+        wrong = next((o for o in self.obstacles if not isinstance(o, Obstacle)), None)
+        if wrong is not None:
+            raise InputError(f"scene: expected Obstacle objects, got {type(wrong).__name__}")
+        if len(self.obstacles) > MAX_OBSTACLES:
+            raise InputError(f"scene: at most {MAX_OBSTACLES:,} obstacles, got {len(self.obstacles):,}")
         names = [o.name for o in self.obstacles]
         duplicates = sorted({n for n in names if names.count(n) > 1})
         if duplicates:

@@ -12,9 +12,9 @@ from pathlib import Path
 import numpy as np
 
 from ._errors import HarvestBenchError
-from ._paths import writable_file, writable_folder
+from ._paths import FIGURE_SUFFIXES, writable_file, writable_folder
 from ._limits import (DEFAULT_MEMORY_MB, MAX_MEMORY_MB, MAX_ROW_LENGTH_M, MAX_RUNS, MAX_SEED, MAX_TIME_LIMIT_S,
-                      MAX_WORKERS, MIN_MEMORY_MB)
+                      MAX_WORKERS, MIN_MEMORY_MB, MIN_SPEED_SCALE)
 from ._resources import scenarios_dir
 from .collision import BACKENDS, DEFAULT_BACKEND
 
@@ -44,7 +44,7 @@ def cmd_show(args: argparse.Namespace) -> int:
     checker = scenario.checker()
     for q, label in zip(configs, labels):
         print(f"{label}: {np.round(q, 4).tolist()}  -> {checker.explain(q)}")
-    out = writable_file(args.out or Path("reports") / f"{scenario.name}.png", "--out")
+    out = writable_file(args.out or Path("reports") / f"{scenario.name}.png", "--out", FIGURE_SUFFIXES)
     attached = scenario.attached if not args.no_attached else None
     draw_scene(scenario.robot, scenario.scene, configs, out, attached=attached,
                title=f"{scenario.name}: {scenario.description}", labels=labels)
@@ -91,16 +91,18 @@ def cmd_check_agreement(args: argparse.Namespace) -> int:
     from .collision._throughput import compare_backends
     from ._scenario import load_scenario
 
-    print(f"fast backend against python-fcl, {args.samples} seeded random configurations per scenario (seed {args.seed})")
-    print("| scenario | agree | misses | false positives | false-positive rate | invalid |")
-    print("|---|---|---|---|---|---|")
+    print(f"fast backend against python-fcl, {args.samples} seeded configurations per scenario and sampling "
+          f"(seed {args.seed}): uniform in the joint limits, and normal (0.05 rad / m) around the goal")
+    print("| scenario | sampling | agree | misses | false positives | false-positive rate | invalid |")
+    print("|---|---|---|---|---|---|---|")
     worst = 0
     for path in sorted(scenarios_dir().glob("*.yaml")):
         s = load_scenario(path)
-        a = compare_backends(s.checker(), samples=args.samples, seed=args.seed)
-        worst = max(worst, a["misses"])
-        print(f"| {s.name} | {a['agree']}/{a['samples']} | {a['misses']} | {a['false_positives']} | "
-              f"{100 * a['false_positive_rate']:.3f} % | {100 * a['invalid_fraction']:.1f} % |")
+        for label, around in (("uniform", None), ("near the goal", s.goal)):
+            a = compare_backends(s.checker(backend="fast"), samples=args.samples, seed=args.seed, around=around)
+            worst = max(worst, a["misses"])
+            print(f"| {s.name} | {label} | {a['agree']}/{a['samples']} | {a['misses']} | {a['false_positives']} | "
+                  f"{100 * a['false_positive_rate']:.3f} % | {100 * a['invalid_fraction']:.1f} % |")
     return 1 if worst else 0
 
 
@@ -119,13 +121,15 @@ def cmd_scenarios(args: argparse.Namespace) -> int:
 def _parse_options(pairs: list[str]) -> dict:
     import yaml
 
+    from ._fields import parse_value
+
     options = {}
     for pair in pairs:
         key, sep, value = pair.partition("=")
         if not sep or not key.strip() or len(pair) > 1000:
             raise HarvestBenchError(f"--option expects KEY=VALUE (at most 1000 characters), got {pair[:80]!r}")
         try:
-            options[key.strip()] = yaml.safe_load(value)  # numbers, true/false, lists as YAML writes them
+            options[key.strip()] = parse_value(value)  # numbers, true/false, lists as YAML writes them
         except yaml.YAMLError:
             options[key.strip()] = value  # a text; the planner's options say whether it fits
     return options
@@ -148,7 +152,7 @@ def cmd_plan(args: argparse.Namespace) -> int:
 
     scenario = load_scenario(args.scenario)
     if args.out:
-        writable_file(args.out, "--out")
+        writable_file(args.out, "--out", FIGURE_SUFFIXES)
     context = scenario.context()
     planner = make_planner(args.planner, context, **_parse_options(args.option))
     print(f"{args.planner} on {scenario.name} ({scenario.robot.dof} DOF), time limit {args.time_limit} s, "
@@ -218,8 +222,8 @@ def cmd_bench(args: argparse.Namespace) -> int:
     spec = load_spec(args.spec) if args.spec else default_spec()
     flagged = not args.spec and (args.scenario or args.planner or args.option)
     spec = spec.with_overrides(
-        name="bench" if flagged else None, scenarios=[s for item in (args.scenario or []) for s in item.split(",") if s],
-        planners=[p for item in (args.planner or []) for p in item.split(",") if p],
+        name="bench" if flagged else None, scenarios=_names(args.scenario, "--scenario"),
+        planners=_names(args.planner, "--planner"),
         options=_parse_options(args.option), smooth=args.smooth,
         trajectory=False if args.no_trajectory else None, runs=args.runs, seed=args.seed,
         time_limit_s=args.time_limit, workers=args.workers, simplify_s=args.simplify, backend=args.backend,
@@ -251,6 +255,16 @@ def _print_report(report) -> None:
     print(text)
 
 
+def _names(items: list[str] | None, flag: str) -> list[str]:
+    """The comma-separated names of a repeatable flag; a flag given with no name in it is an error."""
+    if not items:
+        return []
+    names = [n.strip() for item in items for n in item.split(",") if n.strip()]
+    if not names:
+        raise HarvestBenchError(f"{flag}: expected one or more names separated by commas, got {','.join(items)!r}")
+    return names
+
+
 def cmd_report(args: argparse.Namespace) -> int:
     from .benchmark import build_report
 
@@ -262,13 +276,17 @@ def cmd_report(args: argparse.Namespace) -> int:
 
 
 def cmd_cycle(args: argparse.Namespace) -> int:
+    from ._context import same_robot
     from .harvest import plan_leg
     from ._scenario import load_scenario
 
     approach, retreat = load_scenario(args.approach), load_scenario(args.retreat)
+    if not same_robot(approach.robot, retreat.robot):
+        raise HarvestBenchError(f"--approach {approach.name} and --retreat {retreat.name} move different robots "
+                                f"({approach.robot.name}, {retreat.robot.name}); a cycle needs one robot")
     if args.plot_dir:
         writable_folder(args.plot_dir, "--plot-dir")
-    planners = [p for item in args.planner for p in item.split(",") if p] or ["rrt_connect"]
+    planners = _names(args.planner, "--planner") or ["rrt_connect"]
     retreat_scale = args.retreat_scale if args.retreat_scale is not None else retreat.speed_scale
     from .harvest import CYCLE_BUDGET_S as budget
 
@@ -373,7 +391,7 @@ def _number(kind: type, low: float | None = None, high: float | None = None, low
 SECONDS = _number(float, 0.0, MAX_TIME_LIMIT_S, low_open=True, what="a positive number of seconds")
 SECONDS_OR_ZERO = _number(float, 0.0, MAX_TIME_LIMIT_S, what="a number of seconds of at least 0")
 SEED = _number(int, 0, MAX_SEED, what="an integer seed of at least 0")
-COUNT = _number(int, 1, 10_000_000, what="a positive integer")
+COUNT = _number(int, 1, 1_000_000, what="a positive integer")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -463,7 +481,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--retreat", default="harvest_retreat", help="retreat scenario (carrying the fruit)")
     p.add_argument("--time-limit", type=SECONDS, default=10.0, help="planning budget per leg [s]")
     p.add_argument("--seed", type=SEED, default=0, help="random seed")
-    p.add_argument("--retreat-scale", type=_number(float, 0.0, 1.0, low_open=True, what="a fraction in (0, 1]"),
+    p.add_argument("--retreat-scale", type=_number(float, MIN_SPEED_SCALE, 1.0, what=f"a fraction in [{MIN_SPEED_SCALE:g}, 1]"),
                    help="velocity/acceleration scale with the fruit (default: the retreat scenario's speed_scale)")
     p.add_argument("--plot-dir", type=Path, help="write joint position/velocity figures here")
     p.set_defaults(func=cmd_cycle)

@@ -420,8 +420,144 @@ def test_a_report_of_hand_edited_rows_counts_text_as_missing(tmp_path):
     store.start(spec, resume=False)
     for k, trial in enumerate(spec.trials()):
         row = base_row(trial)
-        row.update(status="solved", success=True if k else "yes", planning_time_s="fast" if k else 0.1,
-                   time_limit_s="5")
+        row.update(status="solved", success=True if k else "yes", planning_time_s="fast" if k else 0.1)
         store.append(row)
     report = build_report(tmp_path / "run")
-    assert report.summary["runs"].iloc[0] == 2 and report.summary["solved"].iloc[0] == 1  # "yes" is no success
+    assert "wrong type" in report.warning  # success "yes" is not a row harvestbench wrote: named, left out
+    assert report.summary["runs"].iloc[0] == 1 and report.summary["solved"].iloc[0] == 1
+    assert np.isnan(report.trials["planning_time_s"].iloc[0])  # "fast" counts as a missing time
+
+
+# ----------------------------------------------------------------------------- a second round (fresh cases)
+ROBOT_CASES_2 = {
+    "box with two sizes": (urdf("<box size='0.5 0.05'/>"), r"<box size>: expected 3 finite numbers"),
+    "sphere without radius": (urdf("<sphere/>"), r"<sphere radius>: expected 1 finite numbers"),
+    "cylinder without length": (urdf("<cylinder radius='0.05'/>"), r"<cylinder length>: expected 1"),
+    "NaN collision origin": (urdf("<box size='0.1 0.1 0.1'/>").replace("<collision>", "<collision><origin xyz='nan 0 0'/>"),
+                             r"<origin xyz>: expected 3 finite numbers"),
+    "zero axis": (urdf().replace('<axis xyz="0 0 1"/>', '<axis xyz="0 0 0"/>'), r"<axis xyz> must be a unit vector"),
+    "huge axis": (urdf().replace('<axis xyz="0 0 1"/>', '<axis xyz="0 0 1e300"/>'), r"<axis xyz> must be a unit vector"),
+    "joint inside a transmission": (urdf().replace("</robot>", "<transmission name='t'><joint name='x'/></transmission></robot>"),
+                                    None),
+    "600 boxes": (urdf("".join("<box size='0.1 0.1 0.1'/>" for _ in range(1))).replace(
+        "<link name=\"link1\">", "<link name=\"link1\">" + "<collision><geometry><box size='0.1 0.1 0.1'/></geometry></collision>" * 600),
+        r"601 collision shapes; at most 256"),
+    "tiny acceleration": (urdf().replace('velocity="2"', 'velocity="1e-300"'), r"velocity limit in \[0.001"),
+}
+
+
+@pytest.mark.parametrize("case", list(ROBOT_CASES_2))
+def test_robot_files_that_would_load_wrong_are_refused(tmp_path, case):
+    text, message = ROBOT_CASES_2[case]
+    (tmp_path / "arm.urdf").write_text(text)
+    if message is None:  # fine: a <transmission>'s joint is not a joint of the robot
+        assert hb.load_robot(tmp_path / "arm.urdf").dof == 1
+        return
+    with pytest.raises(hb.RobotModelError, match=message):
+        hb.load_robot(tmp_path / "arm.urdf")
+
+
+def test_a_locked_joint_outside_its_limits_is_refused(tmp_path):
+    (tmp_path / "arm.urdf").write_text(MIMIC)
+    (tmp_path / "config.yaml").write_text("urdf: arm.urdf\nlocked_joints: {k: 100.0}\n")
+    with pytest.raises(hb.RobotModelError, match=r"locked_joints.k.*outside the joint's limits"):
+        hb.load_robot(tmp_path)
+
+
+def test_a_relative_robot_folder_is_found_from_the_scenario_and_from_here(tmp_path, monkeypatch):
+    folder = tmp_path / "myrobot"
+    folder.mkdir()
+    (folder / "arm.urdf").write_text(urdf())
+    (tmp_path / "s.yaml").write_text("robot: myrobot\nstart: [0]\ngoal: [0.5]\n")
+    monkeypatch.chdir(tmp_path)
+    assert hb.load_scenario("s.yaml").robot.dof == 1
+    assert hb.load_robot("./myrobot").dof == 1
+
+
+@pytest.mark.parametrize("extra, message", [
+    ("configurations: {start: [1, 1]}\n", r"configurations.start.*not start, goal or home"),
+    ("configurations: {null: [1, 1]}\n", r"configurations.None"),
+    ("speed_scale: 1.0e-4\n", r"'speed_scale'.*at least 0.01"),
+])
+def test_more_scenario_fields_that_would_mislead(tmp_path, extra, message):
+    path = tmp_path / "s.yaml"
+    path.write_text(scenario(extra=extra))
+    with pytest.raises(hb.ScenarioError, match=message):
+        hb.load_scenario(path)
+
+
+def test_numbers_without_a_dot_are_numbers(tmp_path):
+    path = tmp_path / "s.yaml"
+    path.write_text(scenario({"padding_m": "padding_m: 5e-3"}))
+    assert hb.load_scenario(path).padding_m == 0.005
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["bench", "--scenario", ","], r"--scenario: expected one or more names"),
+    (["cycle", "--approach", "paper_2dof", "--retreat", "harvest_retreat"], r"move different robots"),
+    (["show", "paper_2dof", "--out", "x.xyz"], r"--out x.xyz: expected a file name ending in .png"),
+    (["plan", "a" * 300], r"scenario file does not exist"),
+    (["report", "/tmp/" + "b" * 300], r"not a benchmark run"),
+    (["bench", "/dev/zero"], r"not a file"),
+    (["bench", "--scheduler", "not a url", "--scenario", "paper_2dof", "--planner", "astar", "--runs", "1"],
+     r"--scheduler 'not a url': cannot reach"),
+    (["plan", "paper_2dof", "--planner", "bit_star", "--option", "samples_per_batch=4294967297"], r"at most 1e\+06"),
+])
+def test_more_command_lines_that_must_be_errors(argv, message, capsys, tmp_path):
+    if argv[0] == "bench" and "--out" not in argv:
+        argv = argv + ["--out", str(tmp_path / "run")]
+    code, _, err = _cli(argv, capsys)
+    assert code == 2 and __import__("re").search(message, err), err
+
+
+def test_more_api_arguments_that_must_be_named_errors(planar_context):
+    c = planar_context
+    calls = [
+        (lambda: hb.Box((0.1, 0.1)), r"3 side lengths"),
+        (lambda: hb.Obstacle("x", "post", "sphere"), r"shape must be a Box"),
+        (lambda: hb.CollisionChecker(c.robot, c.scene, resolution=(0.1, 0.1)), r"resolution must be a MotionResolution"),
+        (lambda: hb.CollisionChecker("planar_2r", c.scene), r"expected a Robot and a Scene"),
+        (lambda: hb.Scene(["abc"]), r"expected Obstacle objects"),
+        (lambda: c.replace(resolution="x"), r"resolution must be a MotionResolution"),
+        (lambda: c.planning.is_path_valid(np.zeros((2, 2)), resolution="fine"), r"resolution must be a MotionResolution"),
+        (lambda: hb.make_planner("astar", c).plan([0.0, 0.0], [1.0, 1.0], time_limit_s=True), r"time_limit_s"),
+        (lambda: hb.simplify_path(c, np.zeros((3, 2)), time_limit_s=-1), r"time_limit_s"),
+    ]
+    from harvestbench.harvest import CycleSettings, generate_row, solve_ik
+    calls += [
+        (lambda: generate_row(0, stem_spacing_m="ab"), r"stem_spacing_m"),
+        (lambda: solve_ik(c.robot, c.planning, np.eye(4), rng="x"), r"rng must be"),
+        (lambda: CycleSettings(smooth="no"), r"smooth: expected true or false"),
+        (lambda: CycleSettings(backend="gpu"), r"backend"),
+        (lambda: CycleSettings(planner="nope"), r"unknown planner 'nope'"),
+    ]
+    for call, message in calls:
+        with pytest.raises(hb.HarvestBenchError, match=message):
+            call()
+
+
+def test_a_straight_colliding_path_is_not_called_revalidated_by_simplify_path():
+    s = hb.load_scenario("paper_2dof")
+    result = hb.simplify_path(s.context(), np.array([s.start, s.goal]))  # the straight line hits a stem
+    assert not result.revalidated
+
+
+def test_rows_with_wrong_types_are_named_by_the_report(tmp_path):
+    from harvestbench.benchmark import RunStore, build_report, spec_from_mapping
+    from harvestbench.benchmark._trial import base_row
+
+    spec = spec_from_mapping(dict(SPEC, runs=3))
+    store = RunStore(tmp_path / "run")
+    store.start(spec, resume=False)
+    rows = []
+    for trial in spec.trials():
+        row = base_row(trial)
+        row.update(status="solved", success=True, planning_time_s=0.1)
+        rows.append(row)
+    rows[1]["scenario"] = None
+    rows[2]["planning_time_s"] = 10 ** 400  # an integer too large for a float
+    for row in rows:
+        store.append(row)
+    report = build_report(tmp_path / "run", figures=False, arena=False)
+    assert "1 line(s)" in report.warning and "wrong type" in report.warning
+    assert report.summary["runs"].iloc[0] == 2  # the huge time counts as missing, not as a crash

@@ -15,19 +15,73 @@ SCENARIOS = sorted(p.stem for p in scenarios_dir().glob("*.yaml"))
 def test_compiled_kinematics_match_pinocchio(name, rng):
     robot = hb.load_robot(name, base_pose=hb.pose([0.3, -0.2, 0.1], [0.1, 0.0, 0.7]))
     tree = robot.kinematic_tree()
-    out = np.empty((len(tree["parents"]), 4, 4))
+    out = np.empty((len(tree["parents"]), 3, 4))
+    placements = np.ascontiguousarray(tree["placements"][:, :3, :])
     for q in robot.random_configurations(20, rng):
-        K.forward_kinematics(q, tree["parents"], tree["placements"], tree["kinds"], tree["axes"], tree["qidx"],
-                             robot.base_pose, out)
-        assert np.abs(out - robot.joint_poses(q)).max() < 1e-12
+        K.forward_kinematics(q[None], 0, tree["parents"], placements, tree["kinds"], tree["axes"], tree["qidx"],
+                             np.ascontiguousarray(robot.base_pose[None, :3]), out)
+        assert np.abs(out - robot.joint_poses(q)[:, :3]).max() < 1e-12
 
 
 @pytest.mark.parametrize("name", SCENARIOS)
-def test_fast_backend_never_misses_a_contact(name):
+def test_the_backends_agree_on_every_shipped_scenario(name):
+    """Uniform samples, and samples around the goal (where the gripper is near the obstacles: the
+    can tops of cans_top_grasp, the stems of the harvest scenes)."""
     s = hb.load_scenario(name)
-    result = compare_backends(s.checker(), samples=1500, seed=7)
-    assert result["misses"] == 0
-    assert result["false_positive_rate"] < 0.02  # cylinders as capsules: rare, documented
+    for around in (None, s.goal):
+        result = compare_backends(s.checker(backend="fast"), samples=1500, seed=7, around=around)
+        assert result["misses"] == 0, result
+        assert result["false_positive_rate"] <= 0.0005, result
+
+
+def test_a_gripper_above_a_can_is_free_on_both_backends_and_was_not_on_the_first_kernels():
+    from harvestbench.collision._kernels_v1 import FirstKernelWorld
+
+    s = hb.load_scenario("cans_top_grasp")
+    fcl, fast = s.checker(backend="fcl"), s.checker(backend="fast")
+    assert fcl.clearance(s.goal) == pytest.approx(0.010, abs=1e-6)  # 10 mm above the can's flat top
+    assert fcl.is_valid(s.goal) and fast.is_valid(s.goal)
+    assert not FirstKernelWorld(fcl).check(s.goal[None])[0]  # a cylinder as a capsule: a false contact
+    for lift in (0.009, 0.011):  # raise the cans 1 mm short of the gripper, then 1 mm into it
+        cans = hb.Scene([hb.Obstacle(o.name, o.kind, o.shape, hb.pose(o.pose[:3, 3] + [0, 0, lift]))
+                         for o in s.scene if o.kind == "other"])
+        verdicts = {hb.CollisionChecker(s.robot, cans, backend=b).is_valid(s.goal) for b in ("fcl", "fast")}
+        assert verdicts == {lift < 0.010}, lift
+
+
+PAIR_SHAPES = {"box": hb.Box((0.12, 0.05, 0.2)), "sphere": hb.Sphere(0.04), "capsule": hb.Capsule(0.03, 0.15),
+               "cylinder": hb.Cylinder(0.035, 0.12), "disc": hb.Cylinder(0.06, 0.01), "rod": hb.Cylinder(0.005, 0.4)}
+
+
+@pytest.mark.parametrize("first", sorted(PAIR_SHAPES))
+def test_every_pair_of_primitives_agrees_with_python_fcl(first):
+    """Random poses of two shapes close to each other (half of them touching): the compiled pair
+    test against python-fcl's collide, for every pair of kinds."""
+    import fcl
+
+    from harvestbench.collision import _kernels as K
+    from harvestbench.collision._fast import kernel_shape
+    from harvestbench.collision._fcl import fcl_geometry
+
+    rng = np.random.default_rng(sorted(PAIR_SHAPES).index(first))
+    work, W = np.empty(K.WORK_SIZE), np.empty((4, 3))
+    for second in sorted(PAIR_SHAPES):
+        a, b = PAIR_SHAPES[first], PAIR_SHAPES[second]
+        (ka, da), (kb, db) = kernel_shape(a), kernel_shape(b)
+        misses = false_contacts = touching = 0
+        for _ in range(400):
+            T = [hb.pose(rng.uniform(-0.12, 0.12, 3) * (k == 1), rng.uniform(-np.pi, np.pi, 3)) for k in range(2)]
+            objs = [fcl.CollisionObject(fcl_geometry(shape), fcl.Transform(t[:3, :3], t[:3, 3])) for shape, t in zip((a, b), T)]
+            reference = fcl.collide(objs[0], objs[1], fcl.CollisionRequest(), fcl.CollisionResult()) > 0
+            poses = np.ascontiguousarray(np.array(T)[:, :3, :])
+            dims = np.array([da, db])
+            verdict = K.shapes_touch(ka, dims, 0, poses, kb, dims, 1, poses, work, W)
+            misses += reference and not verdict
+            false_contacts += verdict and not reference
+            touching += reference
+        assert misses == 0, (first, second)
+        assert false_contacts <= 2, (first, second, false_contacts)  # pairs within rounding of touching
+        assert 20 < touching < 380, (first, second, touching)  # the sample covers both outcomes
 
 
 def test_boxes_and_spheres_are_exact():
@@ -72,13 +126,15 @@ def test_motion_checks_and_counters_match(planar):
     ("paper_6dof", ["rrt_connect", "prm", "bit_star"]),
     ("harvest_approach", ["rrt_connect", "prm", "bit_star"]),
     ("harvest_retreat", ["rrt_connect", "prm", "bit_star"]),
+    ("panda_shelf", ["rrt_connect", "bit_star"]),
+    ("cans_top_grasp", ["rrt_connect", "bit_star"]),
 ])
 def test_every_planner_has_the_same_outcome_on_both_backends(name, planners):
     s = hb.load_scenario(name)
     for planner in planners:
         limit = 1.0 if name == "no_path" else 5.0
         options = {"resolution_deg": 10.0} if planner == "astar" and name == "no_path" else {}
-        outcomes = [hb.make_planner(planner, s.robot, s.checker(backend=b), **options).plan(
+        outcomes = [hb.make_planner(planner, s.context(backend=b), **options).plan(
             s.start, s.goal, time_limit_s=limit, seed=1).success for b in ("fcl", "fast")]
         assert outcomes[0] == outcomes[1] == s.expected.get("solvable", True), planner
 

@@ -19,6 +19,8 @@ STATUSES = [s.value for s in PlanStatus]
 #: (column in the trial rows, OMPL property name, type)
 PROPERTIES = (
     ("planning_time_s", "time", "REAL"),
+    ("solve_time_s", "solve time", "REAL"),
+    ("revalidation_time_s", "revalidation time", "REAL"),
     ("success", "solved", "BOOLEAN"),
     ("status", "status", "ENUM"),
     ("path_length_raw", "solution length", "REAL"),

@@ -26,6 +26,9 @@ from ._trial import TrialSpec, base_row, run_trial
 
 log = logging.getLogger(__name__)
 
+#: how long to try to reach a scheduler given by address [s]
+CONNECT_TIMEOUT_S = 10.0
+
 
 def _dask():
     try:
@@ -73,7 +76,13 @@ def _run_on_cluster(distributed, jobs: list[TrialJob], on_row: Callable[[dict], 
     if scheduler is None:
         cluster = distributed.LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
                                            dashboard_address=None)
-    client = distributed.Client(scheduler or cluster)
+        client = distributed.Client(cluster)
+    else:
+        try:
+            client = distributed.Client(scheduler, timeout=CONNECT_TIMEOUT_S)
+        except (OSError, ValueError, TimeoutError, TypeError) as exc:
+            raise HarvestBenchError(f"--scheduler {str(scheduler)[:200]!r}: cannot reach a Dask scheduler there "
+                                    f"({type(exc).__name__}: {str(exc)[:200]})") from None
     try:
         run_id = uuid.uuid4().hex[:8]
         futures = {client.submit(watched_trial, job, grace_s, key=f"trial-{run_id}-{i}",

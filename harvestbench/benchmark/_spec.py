@@ -18,7 +18,7 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
-from .._fields import Fields, describe, load_yaml_mapping, short
+from .._fields import Fields, describe, is_regular_file, load_yaml_mapping, short
 from .._errors import HarvestBenchError
 from .._limits import (DEFAULT_MEMORY_MB, MAX_MEMORY_MB, MAX_NAME_CHARS, MAX_ROW_LENGTH_M, MAX_RUNS, MAX_SEED,
                        MAX_TIME_LIMIT_S, MAX_TRIALS, MAX_WORKERS, MIN_MEMORY_MB)
@@ -183,14 +183,16 @@ def _planners(items: list[Any], where: Fields) -> tuple[PlannerConfig, ...]:
 
 
 def _scenarios(items: list[Any], base: Path | None, where: Fields) -> list[str]:
-    out = []
+    out, loaded = [], set()
     for i, item in enumerate(items):
         if not isinstance(item, str):
             where.fail(where.path(f"scenarios[{i}]"), f"expected a scenario file or name, got {describe(item)}")
-        candidate = (base / item) if base is not None and (base / item).is_file() else Path(item)
+        candidate = (base / item) if base is not None and is_regular_file(base / item) else Path(item)
         try:
             path = resolve_scenario_path(candidate)
-            load_scenario(path)  # every field checked now, not in the first trial
+            if path.resolve() not in loaded:
+                load_scenario(path)  # every field checked now, not in the first trial
+                loaded.add(path.resolve())
         except HarvestBenchError as exc:
             raise BenchSpecError(f"{where.source}: field '{where.path(f'scenarios[{i}]')}': {exc}") from None
         out.append(str(path))
@@ -198,7 +200,7 @@ def _scenarios(items: list[Any], base: Path | None, where: Fields) -> list[str]:
 
 
 def _families(items: list[Any], where: Fields) -> tuple[list[str], tuple[dict, ...]]:
-    refs, described = [], []
+    refs, described, total_length = [], [], 0.0
     for i, item in enumerate(items):
         ff = Fields(item, where.source, where.path(f"families[{i}]"), BenchSpecError)
         kind = ff.string("type", choices=("greenhouse_row",))
@@ -209,6 +211,11 @@ def _families(items: list[Any], where: Fields) -> tuple[list[str], tuple[dict, .
             if not isinstance(leg, str):
                 ff.fail(ff.path(f"legs[{j}]"), f"expected a leg name, got {describe(leg)}")
         ff.finish()
+        total_length += length
+        if total_length > MAX_ROW_LENGTH_M:
+            raise BenchSpecError(f"{where.source}: field 'families': rows of {total_length:g} m in all; a spec holds at "
+                                 f"most {MAX_ROW_LENGTH_M:g} m of generated rows (each fruit is a pick problem "
+                                 "to build)")
         try:
             members = greenhouse_row_family(seed, length, legs)
         except HarvestBenchError as exc:

@@ -1,46 +1,73 @@
-"""`harvestbench speed`: the two checker backends side by side, on the targets of the speed issue.
+"""`harvestbench speed`: the checker backends side by side, on the targets of the speed issues.
 
-1. checking throughput on harvest_approach (fcl one state per call vs fast batched), medians of runs;
-2. RRT-Connect on harvest_approach, one fresh process per seed, planning time and planning +
-   simplification time per backend;
+1. batched checking throughput per scenario: the fast backend's kernels, the first kernels they
+   replaced, and python-fcl (one state per call, as planners call it), medians of repeats;
+2. RRT-Connect (OMPL) on harvest_approach, one fresh process per seed, per backend: planning time,
+   re-validation time and their sum (solve time);
 3. grid A* on paper_6dof: nodes expanded per second per backend, and whether it solves in the budget.
 """
 
 from __future__ import annotations
 
 import tempfile
+import time
 from typing import Any
 
+import numpy as np
 
+from ..collision._kernels_v1 import FirstKernelWorld
 from ..collision._throughput import measure_throughput
 from ..planners import make_planner
 from .._scenario import load_scenario
 from ._run import run_benchmark
 from ._spec import spec_from_mapping
 
+#: The scenarios of the throughput table.
+THROUGHPUT_SCENARIOS = ("harvest_approach", "harvest_retreat", "paper_6dof", "panda_shelf", "cans_top_grasp")
 
-def speed_report(runs: int = 20, samples: int = 2000, astar_limit_s: float = 10.0, workers: int = 1) -> dict[str, Any]:
-    """Measure both backends; returns the figures (see the module docstring)."""
-    out: dict[str, Any] = {"runs": runs}
-    approach = load_scenario("harvest_approach")
-    for backend in ("fcl", "fast"):
-        out[f"throughput_{backend}"] = measure_throughput(approach.checker(backend=backend), samples=samples,
-                                                          seed=0, repeats=runs)
+
+def _first_kernel_rate(checker, Q: np.ndarray, repeats: int) -> float:
+    world = FirstKernelWorld(checker)
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        world.check(Q)
+        times.append(time.perf_counter() - t0)
+    return len(Q) / float(np.median(times))
+
+
+def throughput_table(samples: int = 20000, repeats: int = 5, scenarios=THROUGHPUT_SCENARIOS) -> list[dict[str, Any]]:
+    """Per scenario: states/s of the fast kernels (batched), the first kernels (batched) and python-fcl
+    (one per call), on the same seeded uniform configurations."""
+    rows = []
+    for name in scenarios:
+        s = load_scenario(name)
+        fast = measure_throughput(s.checker(backend="fast"), samples=samples, seed=0, repeats=repeats)
+        fcl = measure_throughput(s.checker(backend="fcl"), samples=max(500, samples // 20), seed=0, repeats=1)
+        Q = s.robot.random_configurations(samples, np.random.default_rng(0))
+        rows.append({"scenario": name, "obstacles": len(s.scene), "fast_states_per_s": fast["states_per_s_batch"],
+                     "first_kernel_states_per_s": _first_kernel_rate(s.checker(backend="fcl"), Q, repeats),
+                     "fcl_states_per_s": fcl["states_per_s_single"], "invalid_fraction": fast["collision_fraction"]})
+    return rows
+
+
+def speed_report(runs: int = 20, samples: int = 20000, astar_limit_s: float = 10.0, workers: int = 1) -> dict[str, Any]:
+    """Measure the backends; returns the figures (see the module docstring)."""
+    out: dict[str, Any] = {"runs": runs, "throughput": throughput_table(samples, repeats=max(3, min(runs, 7)))}
     with tempfile.TemporaryDirectory() as tmp:
-        for backend in ("fcl", "fast"):
+        for backend in ("fast", "fcl"):
             spec = spec_from_mapping({"name": f"speed-{backend}", "scenarios": ["harvest_approach"],
                                       "planners": ["rrt_connect"], "runs": runs, "time_limit_s": 10.0,
-                                      "simplify_s": 1.0, "trajectory": False, "backend": backend})
+                                      "trajectory": False, "backend": backend})
             trials = run_benchmark(spec, f"{tmp}/{backend}", workers=workers)
-            total = trials["planning_time_s"] + trials["simplify_time_s"].fillna(0.0)
             out[f"rrt_connect_{backend}"] = {
                 "solved": int(trials["success"].sum()), "runs": len(trials),
                 "planning_median_s": float(trials["planning_time_s"].median()),
-                "with_simplification_median_s": float(total.median()),
-                "revalidated": int(trials["revalidated"].fillna(False).astype(bool).sum()),
+                "revalidation_median_s": float(trials["revalidation_time_s"].median()),
+                "solve_median_s": float(trials["solve_time_s"].median()),
             }
     paper = load_scenario("paper_6dof")
-    for backend in ("fcl", "fast"):
+    for backend in ("fast", "fcl"):
         result = make_planner("astar", paper.context(backend=backend), record_nodes=False).plan(
             paper.start, paper.goal, time_limit_s=astar_limit_s)
         out[f"astar_{backend}"] = {"status": result.status.value, "iterations": result.iterations,
@@ -50,24 +77,25 @@ def speed_report(runs: int = 20, samples: int = 2000, astar_limit_s: float = 10.
 
 
 def format_speed(r: dict[str, Any]) -> str:
-    """The figures as a Markdown table with the ratios."""
-    tf, tq = r["throughput_fcl"], r["throughput_fast"]
-    rf, rq = r["rrt_connect_fcl"], r["rrt_connect_fast"]
-    af, aq = r["astar_fcl"], r["astar_fast"]
-    rows = [
-        ("checking throughput, harvest_approach [states/s]", f"{tf['states_per_s_single']:,.0f} (one per call)",
-         f"{tq['states_per_s_batch']:,.0f} (batched)", f"{tq['states_per_s_batch'] / tf['states_per_s_single']:.1f}x"),
-        ("RRT-Connect harvest_approach, median planning [ms]", f"{1000 * rf['planning_median_s']:.1f}",
-         f"{1000 * rq['planning_median_s']:.1f}", f"{rf['planning_median_s'] / rq['planning_median_s']:.1f}x"),
-        ("... including simplification [ms]", f"{1000 * rf['with_simplification_median_s']:.1f}",
-         f"{1000 * rq['with_simplification_median_s']:.1f}",
-         f"{rf['with_simplification_median_s'] / rq['with_simplification_median_s']:.1f}x"),
-        ("... success", f"{rf['solved']}/{rf['runs']}", f"{rq['solved']}/{rq['runs']}", ""),
-        ("A* paper_6dof, nodes expanded per second", f"{af['nodes_per_s']:,.0f}", f"{aq['nodes_per_s']:,.0f}",
-         f"{aq['nodes_per_s'] / af['nodes_per_s']:.1f}x"),
-        ("... outcome", f"{af['status']} ({af['iterations']:,} nodes, {af['time_s']:.1f} s)",
-         f"{aq['status']} ({aq['iterations']:,} nodes, {aq['time_s']:.1f} s)", ""),
-    ]
-    lines = ["| measure | fcl | fast | ratio |", "|---|---|---|---|"]
-    lines += [f"| {a} | {b} | {c} | {d} |" for a, b, c, d in rows]
-    return "\n".join(lines) + f"\n\n(medians of {r['runs']} seeded runs; RRT-Connect: one fresh process per seed)"
+    """The figures as Markdown tables with the ratios."""
+    lines = ["| scenario | obstacles | fast kernels [states/s] | first kernels [states/s] | python-fcl [states/s] "
+             "| fast / first | fast / fcl |", "|---|---|---|---|---|---|---|"]
+    for t in r["throughput"]:
+        lines.append(f"| {t['scenario']} | {t['obstacles']} | {t['fast_states_per_s']:,.0f} | "
+                     f"{t['first_kernel_states_per_s']:,.0f} | {t['fcl_states_per_s']:,.0f} | "
+                     f"{t['fast_states_per_s'] / t['first_kernel_states_per_s']:.1f}x | "
+                     f"{t['fast_states_per_s'] / t['fcl_states_per_s']:.0f}x |")
+    rq, rf = r["rrt_connect_fast"], r["rrt_connect_fcl"]
+    aq, af = r["astar_fast"], r["astar_fcl"]
+    lines += ["", "| measure | fast | fcl | ratio |", "|---|---|---|---|"]
+    for label, key in (("RRT-Connect harvest_approach, median planning [ms]", "planning_median_s"),
+                       ("... median re-validation [ms]", "revalidation_median_s"),
+                       ("... median solve (planning + re-validation) [ms]", "solve_median_s")):
+        lines.append(f"| {label} | {1000 * rq[key]:.2f} | {1000 * rf[key]:.2f} | {rf[key] / rq[key]:.1f}x |")
+    lines.append(f"| ... success | {rq['solved']}/{rq['runs']} | {rf['solved']}/{rf['runs']} | |")
+    lines.append(f"| A* paper_6dof, nodes expanded per second | {aq['nodes_per_s']:,.0f} | {af['nodes_per_s']:,.0f} | "
+                 f"{aq['nodes_per_s'] / af['nodes_per_s']:.1f}x |")
+    lines.append(f"| ... outcome | {aq['status']} ({aq['iterations']:,} nodes, {aq['time_s']:.1f} s) | "
+                 f"{af['status']} ({af['iterations']:,} nodes, {af['time_s']:.1f} s) | |")
+    return "\n".join(lines) + (f"\n\n(throughput: medians of repeated batches of seeded uniform configurations, one "
+                               f"thread; RRT-Connect: medians of {r['runs']} seeds, one fresh process per seed)")

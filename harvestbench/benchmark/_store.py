@@ -19,6 +19,7 @@ from pathlib import Path
 from typing import Any
 
 from .._errors import HarvestBenchError
+from .._fields import is_regular_file, short
 from .._paths import writable_folder
 from ._spec import BenchSpec
 
@@ -32,6 +33,9 @@ _PACKAGES = ("harvestbench", "numpy", "pandas", "pin", "python-fcl", "ompl", "to
 RERUN_STATUSES = ("crash",)
 #: what a line of trials.jsonl must hold to count as a row
 REQUIRED_COLUMNS = ("trial_id", "scenario", "planner_label", "seed", "status", "success", "time_limit_s")
+#: the types those columns must have (a row with other types is not one harvestbench wrote)
+REQUIRED_TYPES = {"trial_id": str, "scenario": str, "planner_label": str, "seed": int, "status": str, "success": bool,
+                  "time_limit_s": (int, float)}
 
 
 def _versions() -> dict[str, str]:
@@ -102,7 +106,7 @@ class RunStore:
         """
         writable_folder(self.folder, "run folder")
         if resume:
-            if not self.meta_path.exists():
+            if not is_regular_file(self.meta_path):
                 raise HarvestBenchError(f"{self.folder}: nothing to resume (no {META_FILE})")
             meta = self.meta()
             if meta.get("fingerprint") != spec.fingerprint():
@@ -191,6 +195,11 @@ class RunStore:
             if missing:
                 self.unreadable.append((number, f"a row without {', '.join(missing)}"))
                 continue
+            wrong = [c for c, kind in REQUIRED_TYPES.items() if not isinstance(row[c], kind) or isinstance(row[c], bool)
+                     and kind is not bool]
+            if wrong:
+                self.unreadable.append((number, f"a row whose {', '.join(wrong)} have the wrong type"))
+                continue
             rows.append(row)
         return rows
 
@@ -207,8 +216,8 @@ class RunStore:
 
     def meta(self) -> dict[str, Any]:
         """The run's provenance (`meta.json`); a missing or corrupt file is an error naming it."""
-        if not self.meta_path.exists():
-            raise HarvestBenchError(f"{self.folder}: not a benchmark run (no {META_FILE})")
+        if not is_regular_file(self.meta_path):
+            raise HarvestBenchError(f"{short(str(self.folder), 300)}: not a benchmark run (no {META_FILE})")
         try:
             meta = json.loads(self.meta_path.read_text(errors="replace"))
         except (OSError, json.JSONDecodeError, RecursionError) as exc:

@@ -14,8 +14,20 @@ def rows_frame(rows: list[dict]) -> pd.DataFrame:
 
 
 #: the row columns the summary computes with, read as numbers
-NUMERIC_COLUMNS = ("time_limit_s", "planning_time_s", "states_checked", "path_length_raw", "path_length_simplified",
+NUMERIC_COLUMNS = ("time_limit_s", "planning_time_s", "solve_time_s", "revalidation_time_s", "states_checked",
+                   "path_length_raw", "path_length_simplified",
                    "trajectory_duration_s", "trajectory_compute_time_s", "cycle_time_s")
+
+
+def _measure(value) -> float:
+    """A row's measured value as a float: a finite, non-negative number, else missing (NaN)."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        return np.nan
+    try:
+        value = float(value)
+    except OverflowError:
+        return np.nan
+    return value if np.isfinite(value) and value >= 0 else np.nan
 
 
 def normalized(trials: pd.DataFrame) -> pd.DataFrame:
@@ -23,7 +35,7 @@ def normalized(trials: pd.DataFrame) -> pd.DataFrame:
     `success` as a bool (only a real `true` is a success)."""
     df = trials.copy()
     for column in NUMERIC_COLUMNS:
-        df[column] = pd.to_numeric(df[column], errors="coerce") if column in df else np.nan
+        df[column] = df[column].map(_measure) if column in df else np.nan
     df["success"] = df["success"].map(lambda v: v is True) if "success" in df else False
     return df
 
@@ -48,6 +60,8 @@ def summarize(trials: pd.DataFrame) -> pd.DataFrame:
         planning_time_q1_s=("time_at_limit_s", lambda s: s.quantile(0.25)),
         planning_time_q3_s=("time_at_limit_s", lambda s: s.quantile(0.75)),
         planning_time_p95_s=("time_at_limit_s", lambda s: s.quantile(0.95)),
+        solve_time_median_s=("solve_time_s", "median"),
+        revalidation_time_median_s=("revalidation_time_s", "median"),
         states_checked_median=("states_checked", "median"),
         path_length_raw_median=("path_length_raw", "median"),
         path_length_simplified_median=("path_length_simplified", "median"),
@@ -66,7 +80,8 @@ def summarize(trials: pd.DataFrame) -> pd.DataFrame:
     if "seed_took_effect" in df:
         out["seed_not_effective"] = groups["seed_took_effect"].agg(lambda s: int((s == False).sum()))  # noqa: E712
     order = ["runs", "solved", "success_rate", "planning_time_median_s", "planning_time_q1_s", "planning_time_q3_s",
-             "planning_time_p95_s", "censored", "states_checked_median", "path_length_raw_median",
+             "planning_time_p95_s", "censored", "solve_time_median_s", "revalidation_time_median_s",
+             "states_checked_median", "path_length_raw_median",
              "path_length_simplified_median", "trajectory_duration_median_s", "trajectory_compute_median_s",
              "cycle_time_median_s", "revalidation_failures", "reproducible", "seed_not_effective", "statuses"]
     return out[[c for c in order if c in out]].reset_index()
@@ -83,6 +98,7 @@ def format_table(summary: pd.DataFrame) -> str:
         "time median [s]": summary["planning_time_median_s"].map(lambda v: f"{v:.3f}"),
         "time IQR [s]": [f"{a:.3f}-{b:.3f}" for a, b in zip(summary["planning_time_q1_s"], summary["planning_time_q3_s"])],
         "time p95 [s]": summary["planning_time_p95_s"].map(lambda v: f"{v:.3f}"),
+        "solve median [s]": summary["solve_time_median_s"].map(lambda v: "-" if pd.isna(v) else f"{v:.4f}"),
         "states median": summary["states_checked_median"].map(lambda v: "-" if pd.isna(v) else f"{v:.0f}"),
         "length raw": summary["path_length_raw_median"].map(lambda v: "-" if pd.isna(v) else f"{v:.2f}"),
         "length simpl.": summary["path_length_simplified_median"].map(lambda v: "-" if pd.isna(v) else f"{v:.2f}"),

@@ -23,7 +23,7 @@ from ._fcl import FclWorld
 
 BACKENDS = ("fcl", "fast")
 #: The backend a checker, context or benchmark uses unless told otherwise.
-DEFAULT_BACKEND = "fcl"
+DEFAULT_BACKEND = "fast"
 
 
 @dataclass(frozen=True)
@@ -101,7 +101,14 @@ class CollisionChecker:
     def __init__(self, robot: Robot, scene: Scene, attached: AttachedObject | None = None,
                  resolution: MotionResolution | None = None, backend: str = DEFAULT_BACKEND, padding_m: float = 0.0):
         if backend not in BACKENDS:
-            raise InputError(f"CollisionChecker: backend '{backend}' is not one of {', '.join(BACKENDS)}")
+            raise InputError(f"CollisionChecker: backend {backend!r} is not one of {', '.join(BACKENDS)}"[:200])
+        if not isinstance(robot, Robot) or not isinstance(scene, Scene):
+            raise InputError(f"CollisionChecker: expected a Robot and a Scene, got {type(robot).__name__} and "
+                             f"{type(scene).__name__}")
+        if attached is not None and not isinstance(attached, AttachedObject):
+            raise InputError(f"CollisionChecker: attached must be an AttachedObject, got {type(attached).__name__}")
+        if resolution is not None and not isinstance(resolution, MotionResolution):
+            raise InputError(f"CollisionChecker: resolution must be a MotionResolution, got {type(resolution).__name__}")
         self.robot = robot
         self.scene = scene
         self.attached = attached
@@ -163,12 +170,10 @@ class CollisionChecker:
         self._pose(q)
         return not self._world.in_collision()
 
-    def _check(self, Q: np.ndarray, stop_at_first: bool, count: bool = True) -> tuple[np.ndarray, int]:
-        """Fast backend: validity of the rows of Q and how many were evaluated (counted as checked
-        unless `count` is False: then the caller counts what a sequential check would have done)."""
+    def _check(self, Q: np.ndarray, stop_at_first: bool) -> tuple[np.ndarray, int]:
+        """Fast backend: validity of the rows of Q and how many were evaluated (counted as checked)."""
         valid, evaluated = self._fast.check(Q, stop_at_first)
-        if count:
-            self.states_checked += evaluated
+        self.states_checked += evaluated
         return valid, evaluated
 
     # ----------------------------------------------------------------- checked arguments
@@ -260,14 +265,12 @@ class CollisionChecker:
         n = self._steps_of(q1, q2)
         t0 = time.perf_counter()
         self.motions_checked += 1
-        order = _bisection_order(n) if check_end else _bisection_order(n)[1:]
         try:
-            if self._fast is not None:
-                if not order:
-                    return True
-                ts = np.array(order, dtype=float)[:, None] / n
-                valid, evaluated = self._check(q1 + ts * (q2 - q1), stop_at_first=True)
-                return bool(valid[evaluated - 1])
+            if self._fast is not None:  # the whole motion in one compiled call
+                valid, evaluated = self._fast.motion(q1, q2, n, not check_end)
+                self.states_checked += evaluated
+                return valid
+            order = _bisection_order(n) if check_end else _bisection_order(n)[1:]
             return all(self._valid(q1 + (k / n) * (q2 - q1)) for k in order)
         finally:
             self.check_time_s += time.perf_counter() - t0
@@ -275,9 +278,8 @@ class CollisionChecker:
     def are_motions_valid(self, q1: np.ndarray, targets: np.ndarray, check_end: bool = True) -> np.ndarray:
         """Validity (M,) of the motions q1 -> targets[i] (M, dof), each checked as `is_motion_valid` does.
 
-        The fast backend evaluates every state of every motion in one compiled call; the counters
-        count what checking the motions one by one (stopping at each one's first invalid state) would
-        evaluate, so that `states_checked` means the same on both backends.
+        The fast backend checks them all in one compiled call, each stopping at its first invalid
+        state as one-by-one checks would, so that `states_checked` means the same on both backends.
         """
         q1 = self.configuration(q1, "q1")
         targets = self.configurations(targets, "targets")
@@ -286,26 +288,13 @@ class CollisionChecker:
         t0 = time.perf_counter()
         try:
             out = np.zeros(len(targets), dtype=bool)
-            blocks, sizes, inside = [], [], []
-            for i, q2 in enumerate(targets):
-                if self._outside_limits(q1, q2):
-                    continue
-                n = self._steps_of(q1, q2)
-                order = _bisection_order(n) if check_end else _bisection_order(n)[1:]
-                blocks.append(q1 + (np.array(order, dtype=float)[:, None] / n) * (q2 - q1))
-                sizes.append(len(order))
-                inside.append(i)
-            self.motions_checked += len(inside)
-            if not sum(sizes):
-                out[inside] = True
-                return out
-            valid, _ = self._check(np.vstack(blocks), stop_at_first=False, count=False)
-            start = 0
-            for i, size in zip(inside, sizes):
-                bad = np.flatnonzero(~valid[start:start + size])
-                out[i] = not len(bad)
-                self.states_checked += int(bad[0]) + 1 if len(bad) else size
-                start += size
+            inside = [i for i, q2 in enumerate(targets) if not self._outside_limits(q1, q2)]
+            if inside:
+                steps = np.array([self._steps_of(q1, targets[i]) for i in inside], dtype=np.int64)
+                valid, evaluated = self._fast.motions_from(q1, targets[inside], steps, not check_end)
+                out[inside] = valid
+                self.states_checked += int(evaluated.sum())
+                self.motions_checked += len(inside)
             return out
         finally:
             self.check_time_s += time.perf_counter() - t0
@@ -362,12 +351,34 @@ class CollisionChecker:
 
         `resolution` overrides this checker's (e.g. a finer one to re-validate a planner's path).
         """
+        if resolution is not None and not isinstance(resolution, MotionResolution):
+            raise InputError(f"is_path_valid: resolution must be a MotionResolution, got {type(resolution).__name__}")
         path = self.configurations(path, "path")
         if not len(path):
             raise InputError("path: expected at least one waypoint")
-        if resolution is None:
-            return self.is_valid_trusted(path[0]) and all(self.is_motion_valid_trusted(a, b) for a, b in zip(path[:-1], path[1:]))
-        return self.with_resolution(resolution).is_path_valid(path)
+        if resolution is not None:
+            return self.with_resolution(resolution).is_path_valid(path)
+        return self.first_invalid_segment(path) == -1
+
+    def first_invalid_segment(self, path: np.ndarray) -> int:
+        """-1 when `path` (N, dof) is valid, -2 when its first waypoint is not, else the index of its
+        first invalid segment. The fast backend checks the whole path in one compiled call; both
+        backends count the states that checking waypoint 0 and then each segment in turn evaluates."""
+        path = self.configurations(path, "path")
+        if self._fast is None or not all(self.robot.within_limits(q) for q in path):
+            if not self.is_valid_trusted(path[0]):
+                return -2
+            return next((k for k, (a, b) in enumerate(zip(path[:-1], path[1:]))
+                         if not self.is_motion_valid_trusted(a, b)), -1)
+        t0 = time.perf_counter()
+        try:
+            steps = np.array([self._steps_of(a, b) for a, b in zip(path[:-1], path[1:])], dtype=np.int64)
+            result, evaluated = self._fast.path(path, steps)
+            self.states_checked += evaluated
+            self.motions_checked += len(steps) if result == -1 else max(0, result + 1)
+            return result
+        finally:
+            self.check_time_s += time.perf_counter() - t0
 
     # ----------------------------------------------------------------- diagnostics
     def limit_violations(self, q: np.ndarray) -> list[str]:
@@ -393,6 +404,18 @@ class CollisionChecker:
         q = self.configuration(q)
         problems = self.limit_violations(q) + [str(c) for c in self.contacts(q)]
         return "; ".join(problems) if problems else "valid"
+
+    def explain_invalid(self, q: np.ndarray) -> str:
+        """Why this checker finds `q` invalid, from python-fcl: its limits and contacts; when the fast
+        backend calls `q` invalid and python-fcl finds nothing, both verdicts are said."""
+        q = self.configuration(q)
+        why = self.explain(q)
+        if why != "valid":
+            return why
+        if self._fast is not None and not self._fast.check(q[None])[0][0]:
+            return ("the fast backend finds a contact that python-fcl does not (a pair within floating-point "
+                    "rounding of touching, counted as a contact: the fast backend never misses one)")
+        return "valid for this checker too (nothing to explain)"
 
     def clearance(self, q: np.ndarray) -> float:
         """Smallest distance in metres from any link (or the attached object) to any obstacle; 0 in contact."""

@@ -38,13 +38,25 @@ def measure_throughput(checker: CollisionChecker, samples: int = 5000, seed: int
     }
 
 
-def compare_backends(checker: CollisionChecker, samples: int = 10000, seed: int = 0) -> dict[str, float]:
-    """Validity of `samples` seeded random configurations on python-fcl and on the fast backend.
+def sample_configurations(robot, samples: int, seed: int, around: np.ndarray | None = None,
+                          spread: float = 0.05) -> np.ndarray:
+    """`samples` seeded configurations (samples, dof): uniform inside the limits, or (with `around`,
+    a (dof,) posture) normal around it with `spread` [rad | m] per joint, clipped to the limits."""
+    rng = np.random.default_rng(seed)
+    if around is None:
+        return robot.random_configurations(samples, rng)
+    return np.clip(around + rng.normal(0.0, spread, size=(samples, robot.dof)), robot.lower, robot.upper)
+
+
+def compare_backends(checker: CollisionChecker, samples: int = 10000, seed: int = 0,
+                     around: np.ndarray | None = None, spread: float = 0.05) -> dict[str, float]:
+    """Validity of `samples` seeded configurations (see `sample_configurations`) on python-fcl and on
+    the fast backend.
 
     misses : configurations python-fcl finds in collision that the fast backend calls free (must be 0);
-    false_positives : the fast backend's conservative extra contacts (cylinders tested as capsules).
+    false_positives : configurations python-fcl finds free that the fast backend calls a contact.
     """
-    Q = checker.robot.random_configurations(samples, np.random.default_rng(seed))
+    Q = sample_configurations(checker.robot, samples, seed, around, spread)
     reference = checker.with_backend("fcl").is_valid_batch(Q)
     fast = checker.with_backend("fast").is_valid_batch(Q)
     return {"samples": samples, "agree": int(np.sum(reference == fast)),

@@ -102,6 +102,8 @@ def solve_ik(robot: Robot, checker: CollisionChecker, target: np.ndarray, q_curr
     if not same_robot(robot, checker.robot):
         raise InputError(f"solve_ik: the checker was built for robot '{checker.robot.name}', not for '{robot.name}'"
                          + (" at another base pose" if robot.source == checker.robot.source else ""))
+    if rng is not None and not isinstance(rng, np.random.Generator):
+        raise InputError(f"solve_ik: rng must be a numpy.random.Generator, got {type(rng).__name__}")
     rng = rng if rng is not None else np.random.default_rng(0)
     q_current = robot.home if q_current is None else checker.configuration(q_current, "solve_ik: q_current")
     target = np.asarray(target, dtype=float)

@@ -17,8 +17,9 @@ import numpy as np
 
 from .._context import PlanningContext
 from .._errors import InputError
-from .._limits import MAX_PADDING_M, MAX_SEED, MAX_TIME_LIMIT_S, require
-from ..collision import DEFAULT_BACKEND, MotionResolution
+from .._limits import MAX_PADDING_M, MAX_SEED, MAX_TIME_LIMIT_S, MIN_SPEED_SCALE, require
+from ..collision import BACKENDS, DEFAULT_BACKEND, MotionResolution
+from ..planners import planner_entry
 from .._robot import Robot
 from ._fruit import Fruit, approach_direction
 from ._ik import IKResult, solve_ik
@@ -66,7 +67,14 @@ class CycleSettings:
     def __post_init__(self) -> None:
         require("CycleSettings.time_limit_s", self.time_limit_s, high=MAX_TIME_LIMIT_S, positive=True, unit="s")
         require("CycleSettings.seed", self.seed, 0, MAX_SEED, integer=True)
-        require("CycleSettings.carry_scale", self.carry_scale, high=1.0, positive=True)
+        require("CycleSettings.carry_scale", self.carry_scale, MIN_SPEED_SCALE, 1.0)
+        if not isinstance(self.smooth, bool):
+            raise InputError(f"CycleSettings.smooth: expected true or false, got {self.smooth!r}"[:160])
+        if self.backend not in BACKENDS:
+            raise InputError(f"CycleSettings.backend: expected one of {', '.join(BACKENDS)}, got {self.backend!r}"[:160])
+        if not isinstance(self.resolution, MotionResolution):
+            raise InputError(f"CycleSettings.resolution: expected a MotionResolution, got {type(self.resolution).__name__}")
+        planner_entry(self.planner)  # an unknown planner is an error that lists the known ones
         for name in ("cut_time_s", "release_time_s"):
             require(f"CycleSettings.{name}", getattr(self, name), 0.0, 3600.0, unit="s")
         require("CycleSettings.grasp_steps", self.grasp_steps, 1, 1000, integer=True)

@@ -87,11 +87,13 @@ def generate_row(seed: int, length_m: float = 3.2, stop_spacing_m: float = 0.8,
     require("generate_row: seed", seed, 0, MAX_SEED, integer=True)
     require("generate_row: length_m", length_m, high=MAX_ROW_LENGTH_M, positive=True, unit="m")
     require("generate_row: stop_spacing_m", stop_spacing_m, 0.1, 10.0, unit="m")
-    if len(stem_spacing_m) != 2 or not 0.05 <= stem_spacing_m[0] <= stem_spacing_m[1] <= 10.0:
+    if (not isinstance(stem_spacing_m, (tuple, list)) or len(stem_spacing_m) != 2
+            or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in stem_spacing_m)
+            or not 0.05 <= stem_spacing_m[0] <= stem_spacing_m[1] <= 10.0):
         raise InputError(f"generate_row: stem_spacing_m must be (low, high) with 0.05 <= low <= high <= 10 m, "
                          f"got {stem_spacing_m!r}"[:200])
     require("generate_row: fruit_probability", fruit_probability, 0.0, 1.0)
-    if len(category_weights) != 3 or any(require("generate_row: category_weights", w, 0.0) < 0
+    if not isinstance(category_weights, (tuple, list)) or len(category_weights) != 3 or any(require("generate_row: category_weights", w, 0.0) < 0
                                          for w in category_weights) or sum(category_weights) <= 0:
         raise InputError(f"generate_row: category_weights must be three weights >= 0 with a positive sum, "
                          f"got {category_weights!r}"[:200])

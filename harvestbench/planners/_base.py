@@ -113,7 +113,8 @@ class BasePlanner:
         start = ctx.configuration(start, f"planner '{self.name}': start")
         goal = ctx.configuration(goal, f"planner '{self.name}': goal")
         seed = check_seed(seed)
-        if not (isinstance(time_limit_s, (int, float)) and np.isfinite(time_limit_s)
+        if not (isinstance(time_limit_s, (int, float)) and not isinstance(time_limit_s, bool)
+                and np.isfinite(time_limit_s)
                 and 0 < time_limit_s <= MAX_TIME_LIMIT_S):
             raise InputError(f"planner '{self.name}': time_limit_s must be a positive number of seconds of at most "
                              f"{MAX_TIME_LIMIT_S:g}, got {time_limit_s!r}")
@@ -122,9 +123,9 @@ class BasePlanner:
         random_before = random_source_state()
         t0 = time.perf_counter()
         if not checker.is_valid(start):
-            outcome = SolveOutcome(PlanStatus.INVALID_START, message=f"start is invalid: {checker.explain(start)}")
+            outcome = SolveOutcome(PlanStatus.INVALID_START, message=f"start is invalid: {checker.explain_invalid(start)}")
         elif not checker.is_valid(goal):
-            outcome = SolveOutcome(PlanStatus.INVALID_GOAL, message=f"goal is invalid: {checker.explain(goal)}")
+            outcome = SolveOutcome(PlanStatus.INVALID_GOAL, message=f"goal is invalid: {checker.explain_invalid(goal)}")
         else:
             try:
                 outcome = self._solve(start, goal, t0 + time_limit_s, seed)

@@ -32,6 +32,12 @@ from ._ompl_adapter import (OmplProblem, forward_ompl_log, note_random_use, ompl
 from ._result import PlanStatus
 
 
+#: The largest value each numeric option takes (OMPL stores counts as 32-bit integers; beyond these a
+#: planner would not end within any sensible time limit).
+OPTION_MAXIMA = {"range": 1e3, "rewire_factor": 100.0, "radius_multiplier": 100.0, "max_nearest_neighbors": 10_000,
+                 "samples_per_batch": 1_000_000, "num_samples": 1_000_000}
+
+
 def _positive(name: str, value, integer: bool = False) -> None:
     if value is None:
         return
@@ -40,7 +46,9 @@ def _positive(name: str, value, integer: bool = False) -> None:
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise ValueError(f"{name}: expected a number, got {short(value)!r}")
     if not (math.isfinite(value) and value > 0):
-        raise ValueError(f"{name} must be positive and finite, got {value!r}")
+        raise ValueError(f"{name} must be positive and finite, got {short(value)!r}")
+    if value > OPTION_MAXIMA[name]:
+        raise ValueError(f"{name} must be at most {OPTION_MAXIMA[name]:g}, got {short(value)!r}")
 
 
 def _fraction(name: str, value) -> None:

@@ -15,6 +15,7 @@ import numpy as np
 from ..collision import CollisionChecker
 from .._context import PlanningContext, as_context
 from .._errors import InputError
+from .._limits import MAX_TIME_LIMIT_S, require
 from ._ompl_adapter import OmplProblem, forward_ompl_log, note_random_use, ompl_modules, seed_process
 from ._result import path_length
 
@@ -52,10 +53,12 @@ def simplify_path(context: PlanningContext | CollisionChecker, path: np.ndarray,
         raise InputError(f"simplify_path: method must be 'shortcut' or 'full', got '{method}'")
     ctx = as_context(context, what="simplify_path")
     path = ctx.planning.configurations(path, "simplify_path: path")
+    require("simplify_path: time_limit_s", time_limit_s, high=MAX_TIME_LIMIT_S, positive=True, unit="s")
     raw = path_length(path)
     t0 = time.perf_counter()
-    if len(path) < 3:
-        return SimplifiedPath(path.copy(), raw, raw, time.perf_counter() - t0, 0, True)
+    if len(path) < 3:  # nothing to shortcut; still only a valid path is called re-validated
+        return SimplifiedPath(path.copy(), raw, raw, time.perf_counter() - t0, 0, bool(len(path)) and
+                              ctx.validate_path(path).valid)
     _, og, _ = ompl_modules()
     seed_process(seed)
     note_random_use()

@@ -30,7 +30,7 @@ import numpy as np
 from ..collision import CollisionChecker
 from .._context import PlanningContext, as_context
 from .._errors import InputError
-from .._limits import MAX_TIME_LIMIT_S
+from .._limits import MAX_TIME_LIMIT_S, MIN_SPEED_SCALE
 from ..planners._result import path_length
 from .._robot import Robot
 from ._trajectory import Trajectory, TrajectoryStatus
@@ -177,8 +177,8 @@ def time_parametrize(context: PlanningContext | Robot, path: np.ndarray, checker
     velocity_scale = default_scale if velocity_scale is None else velocity_scale
     acceleration_scale = default_scale if acceleration_scale is None else acceleration_scale
     for name, value in (("velocity_scale", velocity_scale), ("acceleration_scale", acceleration_scale)):
-        if not (isinstance(value, (int, float)) and 0.0 < value <= 1.0):
-            raise TrajectoryError(f"time_parametrize: {name} must be in (0, 1], got {value!r}")
+        if isinstance(value, bool) or not (isinstance(value, (int, float)) and MIN_SPEED_SCALE <= value <= 1.0):
+            raise TrajectoryError(f"time_parametrize: {name} must be in [{MIN_SPEED_SCALE:g}, 1], got {value!r}")
     if method not in ("auto", "spline", "polyline"):
         raise TrajectoryError(f"time_parametrize: method must be auto, spline or polyline, got {method!r}"[:120])
     for name, value, low, high in (("sample_dt", sample_dt, 1e-4, 10.0), ("densify_step", densify_step, 1e-4, 10.0),
@@ -245,6 +245,9 @@ def time_parametrize(context: PlanningContext | Robot, path: np.ndarray, checker
 
 
 def _time_grid(duration: float, dt: float) -> np.ndarray:
+    if not np.isfinite(duration) or duration > MAX_TIME_LIMIT_S:
+        raise TrajectoryError(f"time_parametrize: the trajectory would last {duration:g} s, more than "
+                              f"{MAX_TIME_LIMIT_S:g} s")
     n = max(2, int(np.ceil(duration / dt)) + 1)
     if n > MAX_SAMPLES:
         raise TrajectoryError(f"time_parametrize: a {duration:.1f} s trajectory sampled every {dt:g} s would hold "
