@@ -180,9 +180,9 @@ class PlanningContext:
             problem = f"expected a path of shape (N, {self.dof}), got {path.shape}"
         elif not np.all(np.isfinite(path)):
             problem = "the path holds NaN or infinite values"
-        elif start is not None and not np.allclose(path[0], start, atol=1e-9):
+        elif start is not None and not _same_configuration(path[0], start):
             problem = "the path does not begin at the start"
-        elif goal is not None and not np.allclose(path[-1], goal, atol=1e-9):
+        elif goal is not None and not _same_configuration(path[-1], goal):
             problem = "the path does not end at the goal"
         else:
             bad = fine.first_invalid_segment(path)  # one compiled call on the fast backend
@@ -200,6 +200,13 @@ class PlanningContext:
         carried = f", carrying {self.attached.name}" if self.attached else ""
         return (f"PlanningContext({self.robot.name}, {len(self.scene)} obstacles{carried}, backend={self.backend}"
                 f"{padding})")
+
+
+def _same_configuration(a: np.ndarray, b: np.ndarray) -> bool:
+    """Whether two (dof,) configurations agree on every joint as `np.allclose(a, b, atol=1e-9)` has it
+    (without its overhead, which on the fast backend is a tenth of a re-validation)."""
+    b = np.asarray(b, dtype=float)
+    return bool(np.all(np.abs(a - b) <= 1e-9 + 1e-5 * np.abs(b)))
 
 
 def check_seed(seed: Any) -> int:

@@ -5,6 +5,7 @@ import pytest
 
 import harvestbench as hb
 from harvestbench.collision import _kernels as K
+from harvestbench.collision._fast import FastWorld, merge_capsules
 from harvestbench.collision._throughput import compare_backends
 from harvestbench._resources import scenarios_dir
 
@@ -14,12 +15,10 @@ SCENARIOS = sorted(p.stem for p in scenarios_dir().glob("*.yaml"))
 @pytest.mark.parametrize("name", ["rv_e2_slide", "rv_e2", "planar_2r", "panda"])
 def test_compiled_kinematics_match_pinocchio(name, rng):
     robot = hb.load_robot(name, base_pose=hb.pose([0.3, -0.2, 0.1], [0.1, 0.0, 0.7]))
-    tree = robot.kinematic_tree()
-    out = np.empty((len(tree["parents"]), 3, 4))
-    placements = np.ascontiguousarray(tree["placements"][:, :3, :])
-    for q in robot.random_configurations(20, rng):
-        K.forward_kinematics(q[None], 0, tree["parents"], placements, tree["kinds"], tree["axes"], tree["qidx"],
-                             np.ascontiguousarray(robot.base_pose[None, :3]), out)
+    world = FastWorld(robot, hb.Scene(), None).world
+    Q = robot.random_configurations(20, rng)
+    frames = K.joint_frames(Q, *world)
+    for q, out in zip(Q, frames):
         assert np.abs(out - robot.joint_poses(q)[:, :3]).max() < 1e-12
 
 
@@ -64,7 +63,6 @@ def test_every_pair_of_primitives_agrees_with_python_fcl(first):
     from harvestbench.collision._fcl import fcl_geometry
 
     rng = np.random.default_rng(sorted(PAIR_SHAPES).index(first))
-    work, W = np.empty(K.WORK_SIZE), np.empty((4, 3))
     for second in sorted(PAIR_SHAPES):
         a, b = PAIR_SHAPES[first], PAIR_SHAPES[second]
         (ka, da), (kb, db) = kernel_shape(a), kernel_shape(b)
@@ -74,8 +72,7 @@ def test_every_pair_of_primitives_agrees_with_python_fcl(first):
             objs = [fcl.CollisionObject(fcl_geometry(shape), fcl.Transform(t[:3, :3], t[:3, 3])) for shape, t in zip((a, b), T)]
             reference = fcl.collide(objs[0], objs[1], fcl.CollisionRequest(), fcl.CollisionResult()) > 0
             poses = np.ascontiguousarray(np.array(T)[:, :3, :])
-            dims = np.array([da, db])
-            verdict = K.shapes_touch(ka, dims, 0, poses, kb, dims, 1, poses, work, W)
+            verdict = K.shapes_touch(ka, K.pose_of(poses, 0), tuple(da), kb, K.pose_of(poses, 1), tuple(db))
             misses += reference and not verdict
             false_contacts += verdict and not reference
             touching += reference
@@ -164,3 +161,67 @@ def test_batched_motion_checks_count_like_one_by_one_checks(planar, rng):
         assert fast.states_checked == fcl.states_checked - before_fcl
         fast.reset_counters()
     assert 0 < expected.sum() < len(expected)
+
+
+def _frame(origin, z_axis=(0.0, 0.0, 1.0)) -> np.ndarray:
+    """A (3, 4) placement at `origin` whose z axis is `z_axis` (unit)."""
+    z = np.asarray(z_axis, dtype=float)
+    x = np.cross(z, [0.0, 1.0, 0.0] if abs(z[1]) < 0.9 else [1.0, 0.0, 0.0])
+    x /= np.linalg.norm(x)
+    return np.column_stack([x, np.cross(z, x), z, origin])
+
+
+def test_a_cylinder_capped_by_two_spheres_becomes_one_capsule_and_nothing_else_merges():
+    """Cylinder 0 (r 0.05, half length 0.1, along (0.6, 0.8, 0)) with spheres 1, 2 on its end centres
+    merges; sphere 4 is 1 micron off cylinder 3's end and sphere 5 has another radius: no merge there."""
+    axis = np.array([0.6, 0.8, 0.0])
+    c0, c3 = np.array([0.1, 0.2, 0.3]), np.array([-0.4, 0.0, 0.2])
+    kinds = np.array([K.CYLINDER, K.SPHERE, K.SPHERE, K.CYLINDER, K.SPHERE, K.SPHERE])
+    dims = np.array([[0.05, 0.1, 0], [0.05, 0, 0], [0.05, 0, 0], [0.04, 0.2, 0], [0.04, 0, 0], [0.041, 0, 0]])
+    local = np.array([_frame(c0, axis), _frame(c0 + 0.1 * axis), _frame(c0 - 0.1 * axis), _frame(c3),
+                      _frame(c3 + [0, 0, 0.2 + 1e-6]), _frame(c3 - [0, 0, 0.2])])
+    joint = np.array([1, 1, 1, 2, 2, 2])
+    all_pairs = np.array([(a, b) for a in range(3) for b in range(3, 6)])
+    k, d, j, loc, pairs, group = merge_capsules(kinds, dims, joint, local, all_pairs)
+    assert list(k) == [K.CAPSULE, K.CYLINDER, K.SPHERE, K.SPHERE]
+    assert np.allclose(d[0], [0.05, 0.1, 0]) and list(j) == [1, 2, 2, 2]
+    assert np.allclose(loc[0], local[0]) and list(group) == [0, 0, 0, 1, 2, 3]
+    assert sorted(map(tuple, pairs)) == [(0, 1), (0, 2), (0, 3)]
+    # a pair to only one member of the group: the groups do not fit the pairs, nothing merges
+    unchanged = merge_capsules(kinds, dims, joint, local, all_pairs[1:])
+    assert list(unchanged[0]) == list(kinds) and list(unchanged[5]) == list(range(6))
+
+
+def test_the_panda_s_capped_cylinders_are_capsules_with_the_same_verdicts(rng):
+    """The shipped Panda's collision model, merged (fewer shapes and pairs), against python-fcl."""
+    robot = hb.load_robot("panda")
+    fast = FastWorld(robot, hb.Scene(), None)
+    from harvestbench.collision._fcl import moving_shapes
+    _, shapes, pairs = moving_shapes(robot, None)
+    assert len(fast.arrays["m_kind"]) < len(shapes) and len(fast.arrays["pairs"]) < len(pairs)
+    assert (fast.arrays["m_kind"] == K.CAPSULE).sum() >= 5
+    Q = robot.random_configurations(3000, rng)
+    fcl = hb.CollisionChecker(robot, hb.Scene(), backend="fcl")
+    assert list(fast.check(Q)[0]) == [fcl.is_valid(q) for q in Q]
+
+
+def test_the_broadphase_grid_lists_every_static_a_moving_box_can_overlap(rng):
+    """Random static boxes and random moving boxes of half extent up to `reach`: every overlapping
+    (moving, static) pair is listed in the cell of the moving box's centre, and a centre outside the
+    grid overlaps nothing."""
+    from harvestbench.collision._fast import static_grid
+
+    centre = rng.uniform(-1, 1, (60, 3))
+    half = rng.uniform(0.001, 0.3, (60, 3))
+    lo, hi = centre - half, centre + half
+    reach = 0.15
+    grid, dims, start, items = static_grid(lo, hi, reach)
+    for _ in range(4000):
+        c, h = rng.uniform(-1.6, 1.6, 3), rng.uniform(0, reach, 3)
+        overlapping = set(np.flatnonzero(np.all((c - h <= hi) & (c + h >= lo), axis=1)))
+        cell = np.floor((c - grid[:3]) / grid[3]).astype(int)
+        if np.any(cell < 0) or np.any(cell >= dims):
+            assert not overlapping
+            continue
+        flat = (cell[0] * dims[1] + cell[1]) * dims[2] + cell[2]
+        assert overlapping <= set(items[start[flat]:start[flat + 1]].tolist())

@@ -162,9 +162,9 @@ class CollisionChecker:
         self._world.set_poses(poses)
 
     def _valid(self, q: np.ndarray) -> bool:
-        if self._fast is not None:
-            return bool(self._check(q[None], stop_at_first=True)[0][0])
         self.states_checked += 1
+        if self._fast is not None:
+            return self._fast.state(q)
         if not self.robot.within_limits(q):
             return False
         self._pose(q)
@@ -260,16 +260,21 @@ class CollisionChecker:
 
     def is_motion_valid_trusted(self, q1: np.ndarray, q2: np.ndarray, check_end: bool = True) -> bool:
         """`is_motion_valid` for a caller that guarantees finite (dof,) float arrays (the OMPL adapters)."""
+        if self._fast is not None:  # limits, steps and the whole motion in one compiled call
+            t0 = time.perf_counter()
+            valid, evaluated, n = self._fast.motion_at(q1, q2, self._steps, MAX_MOTION_STEPS, not check_end)
+            self.check_time_s += time.perf_counter() - t0
+            if n > MAX_MOTION_STEPS:
+                self._steps_of(q1, q2)  # the error that names the motion's steps
+            self.states_checked += evaluated
+            self.motions_checked += 1
+            return valid
         if self._outside_limits(q1, q2):
             return False
         n = self._steps_of(q1, q2)
         t0 = time.perf_counter()
         self.motions_checked += 1
         try:
-            if self._fast is not None:  # the whole motion in one compiled call
-                valid, evaluated = self._fast.motion(q1, q2, n, not check_end)
-                self.states_checked += evaluated
-                return valid
             order = _bisection_order(n) if check_end else _bisection_order(n)[1:]
             return all(self._valid(q1 + (k / n) * (q2 - q1)) for k in order)
         finally:

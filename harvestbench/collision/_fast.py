@@ -33,16 +33,132 @@ def kernel_shape(shape: Shape, padding: float = 0.0) -> tuple[int, np.ndarray]:
     raise TypeError(f"unsupported shape {shape!r}")
 
 
+def _translates_only(T: np.ndarray) -> np.ndarray:
+    """(K,) bool: which of the transforms T (K, 3, 4) have exactly the identity rotation."""
+    return np.all(T[:, :, :3] == np.eye(3), axis=(1, 2))
+
+
 def _rigid(T: np.ndarray) -> np.ndarray:
     """The (..., 3, 4) rows [R | t] of (..., 4, 4) homogeneous transforms, contiguous."""
     return np.ascontiguousarray(np.asarray(T, dtype=float)[..., :3, :])
 
 
+#: the broadphase grid's cells: at least this size [m], at most this many of them and of their entries
+MIN_CELL_M = 0.02
+MAX_GRID_CELLS = 1 << 21
+MAX_GRID_ENTRIES = 1 << 22
+
+
+def reach_of(kind: int, dims: np.ndarray) -> float:
+    """The radius [m] of the ball around a shape's centre that holds it: its AABB's half extent along
+    any axis, at any orientation, is at most this."""
+    if kind == K.BOX:
+        return float(np.linalg.norm(dims))
+    if kind == K.SPHERE:
+        return float(dims[0])
+    if kind == K.CAPSULE:
+        return float(dims[0] + dims[1])
+    return float(np.hypot(dims[0], dims[1]))  # cylinder
+
+
+def static_grid(lo: np.ndarray, hi: np.ndarray, reach: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The broadphase grid of static boxes lo, hi (S, 3) for moving boxes of half extent at most
+    `reach` [m]: (grid (4,) = origin xyz and cell size [m], cells per axis (3,), cell_start (C + 1,),
+    cell_items (E,)). Cell c lists every static whose box grown by `reach` overlaps it, so that a
+    moving box overlaps a static's box only if the cell of its centre lists that static; outside the
+    grid it overlaps none. Cells are half the reach (at least `MIN_CELL_M`), coarser where there would
+    be more than `MAX_GRID_CELLS` cells or `MAX_GRID_ENTRIES` entries."""
+    if not len(lo):
+        return np.array([0.0, 0.0, 0.0, 1.0]), np.zeros(3, dtype=np.int64), np.zeros(1, dtype=np.int64), \
+            np.zeros(0, dtype=np.int64)
+    origin, top = lo.min(axis=0) - reach - 1e-6, hi.max(axis=0) + reach + 1e-6
+    grown = reach + 1e-9 * (1.0 + reach)  # a centre on a cell boundary may round into either cell
+    cell = max(reach / 2, MIN_CELL_M)
+    while True:
+        dims = np.maximum(np.ceil((top - origin) / cell).astype(np.int64), 1)
+        first = np.clip(np.floor((lo - grown - origin) / cell).astype(np.int64), 0, dims - 1)
+        last = np.clip(np.floor((hi + grown - origin) / cell).astype(np.int64), 0, dims - 1)
+        entries = int(np.prod(last - first + 1, axis=1).sum())
+        if np.prod(dims) <= MAX_GRID_CELLS and (entries <= MAX_GRID_ENTRIES or np.all(dims == 1)):
+            break
+        cell *= 1.25
+    cells, items = [], []
+    for s in range(len(lo)):
+        ix, iy, iz = (np.arange(first[s, i], last[s, i] + 1) for i in range(3))
+        c = ((ix[:, None, None] * dims[1] + iy[None, :, None]) * dims[2] + iz[None, None, :]).ravel()
+        cells.append(c)
+        items.append(np.full(len(c), s, dtype=np.int64))
+    cells, items = np.concatenate(cells), np.concatenate(items)
+    order = np.lexsort((items, cells))
+    start = np.zeros(int(np.prod(dims)) + 1, dtype=np.int64)
+    np.add.at(start, cells + 1, 1)
+    return (np.array([*origin, cell]), dims, np.cumsum(start), np.ascontiguousarray(items[order]))
+
+
+_INT_FIELDS = ("parents", "kinds", "qidx", "placement_pure", "m_kind", "m_joint", "m_pure", "s_kind", "grid_dims",
+               "cell_start", "cell_items", "pairs")
+_FLOAT_FIELDS = ("lower", "upper", "placements", "axes", "base", "m_dims", "m_local", "s_dims", "s_pose", "s_lo", "s_hi",
+                 "grid")
+
+
+def pack_world(arrays: dict) -> tuple[np.ndarray, np.ndarray]:
+    """(F, I): the world's arrays flattened into one float64 and one int64 array, in the order that
+    `_kernels.unpack_world` reads them; I begins with (dof, joints, moving shapes, statics, pairs,
+    grid cells, grid entries)."""
+    sizes = [len(arrays["lower"]), len(arrays["parents"]), len(arrays["m_kind"]), len(arrays["s_kind"]),
+             len(arrays["pairs"]), len(arrays["cell_start"]) - 1, len(arrays["cell_items"])]
+    I = np.concatenate([np.array(sizes, dtype=np.int64)]
+                       + [np.asarray(arrays[k], dtype=np.int64).ravel() for k in _INT_FIELDS])
+    F = np.concatenate([np.asarray(arrays[k], dtype=float).ravel() for k in _FLOAT_FIELDS])
+    return np.ascontiguousarray(F), np.ascontiguousarray(I)
+
+
+def merge_capsules(kinds: np.ndarray, dims: np.ndarray, joint: np.ndarray, local: np.ndarray,
+                   pairs: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Each cylinder with a sphere of its radius centred on each end face, on the same joint, as the one
+    capsule they make up exactly (their union is the capsule: the Panda's links are modelled so).
+
+    kinds, dims, joint (M,) / (M, 3) / (M,), local (M, 3, 4): the moving shapes; pairs (P, 2): the
+    checked pairs. Returns the merged (kinds, dims, joint, local, pairs) and `group` (M,), the merged
+    index of every original shape. A group is merged only where the pairs allow it: every pair between
+    two groups must be checked for all their members or for none (else nothing is merged).
+    """
+    m = len(kinds)
+    group = np.arange(m)
+    for c in np.flatnonzero(kinds == K.CYLINDER):
+        r, h = dims[c, 0], dims[c, 1]
+        ends = [local[c, :, 3] + side * h * local[c, :, 2] for side in (-1.0, 1.0)]
+        found = []
+        for end in ends:
+            match = [i for i in range(m) if kinds[i] == K.SPHERE and joint[i] == joint[c] and group[i] == i
+                     and abs(dims[i, 0] - r) <= 1e-12 * max(r, 1.0) and np.linalg.norm(local[i, :, 3] - end) <= 1e-9]
+            found.append(match[0] if match else -1)
+        if min(found) >= 0 and found[0] != found[1]:
+            group[found] = c
+    members = {g: set(np.flatnonzero(group == g)) for g in set(group.tolist())}
+    checked = {(int(a), int(b)) for a, b in pairs} | {(int(b), int(a)) for a, b in pairs}
+    merged_pairs = set()
+    for a, b in pairs:
+        ga, gb = int(group[a]), int(group[b])
+        if ga == gb or not all((i, j) in checked for i in members[ga] for j in members[gb]):
+            return kinds, dims, joint, local, pairs, np.arange(m)  # the pairs do not follow the groups
+        merged_pairs.add((min(ga, gb), max(ga, gb)))
+    keep = np.array(sorted(members))
+    index = {int(g): k for k, g in enumerate(keep)}
+    kinds, dims = kinds[keep].copy(), dims[keep].copy()
+    for k, g in enumerate(keep):
+        if len(members[g]) > 1:
+            kinds[k] = K.CAPSULE  # (radius, half length) as the cylinder's
+    new_pairs = np.array(sorted((index[a], index[b]) for a, b in merged_pairs), dtype=np.int64).reshape(-1, 2)
+    return kinds, dims, joint[keep].copy(), np.ascontiguousarray(local[keep]), new_pairs, np.array([index[int(g)] for g in group])
+
+
 class FastWorld:
     """The arrays the kernels read, for one robot, scene, carried object and padding.
 
-    `world` is the tuple every kernel takes last: the robot (limits, kinematic tree, moving shapes and
-    their self-collision pairs) and the static shapes, sorted by the lower x of their boxes.
+    `arrays` names them; `world` is the pair of flat arrays (`pack_world`) every kernel takes last: the robot (limits, kinematic tree, moving shapes and
+    their self-collision pairs; cylinders capped by spheres merged into capsules), the static shapes
+    and their broadphase grid (`static_grid`).
     """
 
     def __init__(self, robot: Robot, scene: Scene, attached: AttachedObject | None, padding_m: float = 0.0):
@@ -51,9 +167,12 @@ class FastWorld:
         m = [kernel_shape(s) for s in shapes]
         m_kind = np.array([k for k, _ in m], dtype=np.int64)
         m_dims = np.array([d for _, d in m], dtype=float).reshape(-1, 3)
-        m_joint = np.array(list(tree["geom_joint"]) + ([-1] if attached is not None else []), dtype=np.int64)
-        m_local = _rigid(np.array(list(tree["geom_placement"]) + ([attached.pose] if attached is not None else []),
-                                  dtype=float).reshape(-1, 4, 4))
+        # a carried object rides on the TCP: its joint is the TCP's, its placement the TCP's times its pose
+        carried = [tree["tcp_placement"] @ attached.pose] if attached is not None else []
+        m_joint = np.array(list(tree["geom_joint"]) + [tree["tcp_joint"]] * len(carried), dtype=np.int64)
+        m_local = _rigid(np.array(list(tree["geom_placement"]) + carried, dtype=float).reshape(-1, 4, 4))
+        m_kind, m_dims, m_joint, m_local, pairs, _ = merge_capsules(
+            m_kind, m_dims, m_joint, m_local, np.array(pairs, dtype=np.int64).reshape(-1, 2))
         st = [kernel_shape(o.shape, padding_m) for o in scene]
         s_kind = np.array([k for k, _ in st], dtype=np.int64)
         s_dims = np.array([d for _, d in st], dtype=float).reshape(-1, 3)
@@ -61,23 +180,25 @@ class FastWorld:
         s_lo, s_hi = np.empty((len(st), 3)), np.empty((len(st), 3))
         for i in range(len(st)):
             K.aabb_into(s_kind, s_dims, s_pose, i, s_lo, s_hi)
-        order = np.argsort(s_lo[:, 0], kind="stable")  # the broadphase sweeps along x
-        s_kind, s_dims, s_pose, s_lo, s_hi = (np.ascontiguousarray(a[order]) for a in (s_kind, s_dims, s_pose, s_lo, s_hi))
-        s_width = float(np.max(s_hi[:, 0] - s_lo[:, 0])) if len(st) else 0.0
-        self.world = (
-            robot.lower - JOINT_LIMIT_TOLERANCE, robot.upper + JOINT_LIMIT_TOLERANCE,
-            tree["parents"], _rigid(tree["placements"]), tree["kinds"], np.ascontiguousarray(tree["axes"]),
-            tree["qidx"], _rigid(robot.base_pose[None]), m_kind, m_dims, m_joint, m_local, int(tree["tcp_joint"]),
-            _rigid(tree["tcp_placement"][None]), s_kind, s_dims, s_pose, s_lo, s_hi, s_width,
-            np.array(pairs, dtype=np.int64).reshape(-1, 2),
-        )
+        reach = max((reach_of(k, d) for k, d in zip(m_kind, m_dims)), default=0.0)
+        grid, grid_dims, cell_start, cell_items = static_grid(s_lo, s_hi, reach)
+        placements = _rigid(tree["placements"])
+        self.arrays = dict(
+            lower=robot.lower - JOINT_LIMIT_TOLERANCE, upper=robot.upper + JOINT_LIMIT_TOLERANCE,
+            parents=tree["parents"], placements=placements, placement_pure=_translates_only(placements),
+            kinds=tree["kinds"], axes=tree["axes"], qidx=tree["qidx"], base=_rigid(robot.base_pose[None]),
+            m_kind=m_kind, m_dims=m_dims, m_joint=m_joint, m_local=m_local, m_pure=_translates_only(m_local),
+            s_kind=s_kind, s_dims=s_dims, s_pose=s_pose, s_lo=s_lo, s_hi=s_hi, grid=grid, grid_dims=grid_dims,
+            cell_start=cell_start, cell_items=cell_items, pairs=pairs)
+        self.world = pack_world(self.arrays)
         self.dof = robot.dof
         self._warm_up(robot.home)
 
     def _warm_up(self, q: np.ndarray) -> None:
         """Compile (first time) or load (numba's disk cache) every kernel now, not in a planning call."""
         self.check(q[None])
-        self.motion(q, q, 1, False)
+        self.state(q)
+        self.motion_at(q, q, np.ones_like(q), 1, False)
         self.motions_from(q, q[None], np.ones(1, dtype=np.int64), True)
         self.path(np.array([q, q]), np.ones(1, dtype=np.int64))
 
@@ -88,10 +209,17 @@ class FastWorld:
         evaluated = K.check_states(Q, stop_at_first, out, *self.world)
         return out, int(evaluated)
 
-    def motion(self, q1: np.ndarray, q2: np.ndarray, steps: int, skip_end: bool) -> tuple[bool, int]:
-        """(valid, states evaluated) of the `steps`-step motion q1 -> q2 (end first, then bisection)."""
-        valid, evaluated = K.check_motion(q1, q2, steps, skip_end, *self.world)
-        return bool(valid), int(evaluated)
+    def state(self, q: np.ndarray) -> bool:
+        """Whether the configuration q (dof,) float array is valid (one state evaluated)."""
+        return bool(K.check_state(q, *self.world))
+
+    def motion_at(self, q1: np.ndarray, q2: np.ndarray, step: np.ndarray, max_steps: int,
+                  skip_end: bool) -> tuple[bool, int, int]:
+        """(valid, states evaluated, steps) of the motion q1 -> q2 at joint steps `step` (dof,): see
+        `_kernels.check_motion_at` (an end outside the limits: invalid, one state; more than
+        `max_steps` steps: nothing evaluated)."""
+        valid, evaluated, steps = K.check_motion_at(q1, q2, step, max_steps, skip_end, *self.world)
+        return bool(valid), int(evaluated), int(steps)
 
     def motions_from(self, q1: np.ndarray, targets: np.ndarray, steps: np.ndarray,
                      skip_end: bool) -> tuple[np.ndarray, np.ndarray]:

@@ -6,18 +6,24 @@ a contact where a test cannot decide):
 - box / box: separating-axis test (15 axes);
 - sphere and capsule among themselves: closest distance of their core points or segments;
 - sphere or capsule / box: closest distance of the core segment to the box, in closed form (the
-  squared distance is a convex piecewise quadratic in the segment parameter; it is minimised on each
-  piece between the parameters where the segment crosses a face plane);
+  squared distance is a convex piecewise quadratic in the segment parameter: the parameters where
+  the segment crosses a face plane bracket its minimum to one piece, solved there);
 - anything with a cylinder: GJK on the cores (cylinder, box, segment, point) with a certificate:
   a pair is called separate only when a support plane proves a gap larger than the summed radii;
   when GJK cannot decide within its iterations the pair counts as touching (never a miss).
 
-Poses are (3, 4) arrays [R | t] in metres. Shapes are centred on their frame's origin; cylinders and
-capsules run along their local z axis. The hot loops allocate nothing: every work array is made once
-per call of `check_states` / `check_motion`, not per shape pair.
+Poses are (3, 4) arrays [R | t] in metres, handed to the pair tests as 12-tuples. Shapes are centred
+on their frame's origin; cylinders and capsules run along their local z axis. The hot loops allocate
+nothing (only GJK, on the rare pairs that reach it, makes its simplex arrays).
 
-Broadphase: each moving shape's world AABB against the static shapes sorted by the lower x of their
-AABB (a sweep along x bounded by the widest static shape), then AABB overlap, then the exact test.
+What measured as fast in numba (`harvestbench speed`; see the README): stacks of poses indexed by
+(stack, index) rather than views, one stack for every frame (a branch between two arrays tripled the
+cost of the pose loop), plain values rather than arrays into the pair tests (an array argument costs
+reference counting on every call), small pose helpers inlined.
+
+Broadphase: a uniform grid built once per scene lists in each cell the statics whose box, grown by
+the largest moving shape's reach, overlaps the cell; each moving shape's world AABB is tested against
+the boxes listed in the cell of its centre (one lookup), then the exact test.
 """
 
 from __future__ import annotations
@@ -27,8 +33,8 @@ from numba import njit
 
 BOX, SPHERE, CAPSULE, CYLINDER = 0, 1, 2, 3
 REVOLUTE, PRISMATIC = 1, 2
-#: length of the `work` array of the pair tests
-WORK_SIZE = 40
+#: length of GJK's work array
+WORK_SIZE = 28
 #: GJK iterations before an undecided pair is called touching (converges in 3-8 on these shapes).
 GJK_ITERATIONS = 40
 #: GJK stops once its lower and upper distance bounds are this close [m].
@@ -38,7 +44,7 @@ GJK_TOLERANCE = 1e-9
 # --------------------------------------------------------------------------- rigid transforms (3, 4)
 # Stacks of (3, 4) transforms are read and written by (stack, index): taking a view of one transform
 # costs a reference count in numba, which in these loops costs more than the arithmetic.
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _compose(A, a, B, b, C, c):
     """C[c] = A[a] * B[b] for stacks (K, 3, 4) of rigid transforms (C[c] may not be A[a] or B[b])."""
     for i in range(3):
@@ -49,7 +55,19 @@ def _compose(A, a, B, b, C, c):
         C[c, i, 3] = a0 * B[b, 0, 3] + a1 * B[b, 1, 3] + a2 * B[b, 2, 3] + A[a, i, 3]
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
+def _place(A, a, B, b, pure, C, c):
+    """C[c] = A[a] * B[b] as `_compose`; when `pure` (B[b] only translates) the rotation is A[a]'s."""
+    if not pure:
+        _compose(A, a, B, b, C, c)
+        return
+    for i in range(3):
+        a0, a1, a2 = A[a, i, 0], A[a, i, 1], A[a, i, 2]
+        C[c, i, 0], C[c, i, 1], C[c, i, 2] = a0, a1, a2
+        C[c, i, 3] = a0 * B[b, 0, 3] + a1 * B[b, 1, 3] + a2 * B[b, 2, 3] + A[a, i, 3]
+
+
+@njit(cache=True, inline="always")
 def _apply_joint(T, j, kind, axes, value):
     """T[j] = T[j] * (the joint's motion): a rotation about its unit axis by `value` [rad] or a
     translation along it by `value` [m]. Axes along x, y or z take the short way."""
@@ -88,20 +106,21 @@ def _apply_joint(T, j, kind, axes, value):
         T[j, i, 2] = p0 * r02 + p1 * r12 + p2 * r22
 
 
-@njit(cache=True)
-def forward_kinematics(Q, n, parents, placements, kinds, axes, qidx, base, out):
+@njit(cache=True, inline="always")
+def forward_kinematics(Q, n, parents, placements, placement_pure, kinds, axes, qidx, base, out):
     """World poses (njoints, 3, 4) of the joint frames at configuration Q[n] into `out`; index 0 is
-    the URDF root at `base` (1, 3, 4); `placements` (njoints, 3, 4) place each joint in its parent."""
+    the URDF root at `base` (1, 3, 4); `placements` (njoints, 3, 4) place each joint in its parent,
+    `placement_pure` (njoints,) marks those that only translate."""
     for i in range(3):
         for k in range(4):
             out[0, i, k] = base[0, i, k]
     for j in range(1, parents.shape[0]):
-        _compose(out, parents[j], placements, j, out, j)
+        _place(out, parents[j], placements, j, placement_pure[j], out, j)
         _apply_joint(out, j, kinds[j], axes, Q[n, qidx[j]])
 
 
 # --------------------------------------------------------------------------- shape helpers
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def aabb_into(kinds, dims, T, m, lo, hi):
     """World axis-aligned box of shape m (kinds[m], dims[m]) at pose T[m] into lo[m], hi[m]."""
     kind = kinds[m]
@@ -155,91 +174,98 @@ def _segment_segment_d2(p1x, p1y, p1z, q1x, q1y, q1z, p2x, p2y, p2z, q2x, q2y, q
 
 
 @njit(cache=True)
-def _segment_box_d2(p0, p1, h, work):
+def _box_excess_slope(t, px, py, pz, dx, dy, dz, hx, hy, hz):
+    """Half the derivative at t of f(t) = sum_i max(0, |p_i + t d_i| - h_i)^2 (see `_segment_box_d2`)."""
+    g = 0.0
+    x, y, z = px + t * dx, py + t * dy, pz + t * dz
+    if x > hx:
+        g += (x - hx) * dx
+    elif x < -hx:
+        g += (x + hx) * dx
+    if y > hy:
+        g += (y - hy) * dy
+    elif y < -hy:
+        g += (y + hy) * dy
+    if z > hz:
+        g += (z - hz) * dz
+    elif z < -hz:
+        g += (z + hz) * dz
+    return g
+
+
+@njit(cache=True)
+def _box_excess(t, px, py, pz, dx, dy, dz, hx, hy, hz):
+    """f(t) = sum_i max(0, |p_i + t d_i| - h_i)^2: the squared distance of p + t d to the box."""
+    ex = max(0.0, abs(px + t * dx) - hx)
+    ey = max(0.0, abs(py + t * dy) - hy)
+    ez = max(0.0, abs(pz + t * dz) - hz)
+    return ex * ex + ey * ey + ez * ez
+
+
+@njit(cache=True)
+def _narrow_bracket(t, lo, hi, px, py, pz, dx, dy, dz, hx, hy, hz):
+    """The bracket [lo, hi] of the minimum, narrowed by the breakpoint t when it lies inside."""
+    if lo < t < hi:
+        g = _box_excess_slope(t, px, py, pz, dx, dy, dz, hx, hy, hz)
+        if g <= 0.0:
+            lo = t
+        if g >= 0.0:
+            hi = t
+    return lo, hi
+
+
+@njit(cache=True)
+def _segment_box_d2(p0x, p0y, p0z, p1x, p1y, p1z, hx, hy, hz):
     """Squared closest distance from segment p0-p1 (in the box's frame) to the box |x_i| <= h_i.
 
-    f(t) = sum_i max(0, |p0_i + t d_i| - h_i)^2 is convex and quadratic between the parameters at
-    which the segment crosses a face plane; each piece's minimum is found in closed form.
-    `work` (8,) holds the sorted breakpoints.
+    f(t) = sum_i max(0, |p0_i + t d_i| - h_i)^2 is convex, and quadratic between the breakpoints where
+    the segment crosses a face plane, so f' is continuous, non-decreasing and linear between them:
+    the breakpoints bracket the root of f' to one piece, where it is found in closed form.
     """
-    n = 0
-    work[n] = 0.0
-    n += 1
-    for i in range(3):
-        d = p1[i] - p0[i]
-        if d != 0.0:
-            for side in (-1.0, 1.0):
-                t = (side * h[i] - p0[i]) / d
-                if 0.0 < t < 1.0:
-                    work[n] = t
-                    n += 1
-    work[n] = 1.0
-    n += 1
-    for i in range(1, n):  # insertion sort of at most 8 values
-        v = work[i]
-        k = i - 1
-        while k >= 0 and work[k] > v:
-            work[k + 1] = work[k]
-            k -= 1
-        work[k + 1] = v
-    best = 1e300
-    for piece in range(n - 1):
-        a, b = work[piece], work[piece + 1]
-        m = 0.5 * (a + b)
-        qa, qb, qc = 0.0, 0.0, 0.0  # f(t) = qa t^2 + qb t + qc on this piece
-        for i in range(3):
-            d = p1[i] - p0[i]
-            x = p0[i] + m * d
-            if x > h[i]:
-                off = p0[i] - h[i]
-            elif x < -h[i]:
-                off = p0[i] + h[i]
-            else:
-                continue
-            qa += d * d
-            qb += 2.0 * d * off
-            qc += off * off
-        t = a if qa <= 0.0 else min(max(-qb / (2.0 * qa), a), b)
-        value = (qa * t + qb) * t + qc
-        if a == b:
-            value = (qa * a + qb) * a + qc
-        if value < best:
-            best = value
-            if best <= 0.0:
-                return 0.0
-    return max(best, 0.0)
+    dx, dy, dz = p1x - p0x, p1y - p0y, p1z - p0z
+    if _box_excess_slope(0.0, p0x, p0y, p0z, dx, dy, dz, hx, hy, hz) >= 0.0:
+        return _box_excess(0.0, p0x, p0y, p0z, dx, dy, dz, hx, hy, hz)
+    if _box_excess_slope(1.0, p0x, p0y, p0z, dx, dy, dz, hx, hy, hz) <= 0.0:
+        return _box_excess(1.0, p0x, p0y, p0z, dx, dy, dz, hx, hy, hz)
+    lo, hi = 0.0, 1.0
+    if dx != 0.0:
+        lo, hi = _narrow_bracket((-hx - p0x) / dx, lo, hi, p0x, p0y, p0z, dx, dy, dz, hx, hy, hz)
+        lo, hi = _narrow_bracket((hx - p0x) / dx, lo, hi, p0x, p0y, p0z, dx, dy, dz, hx, hy, hz)
+    if dy != 0.0:
+        lo, hi = _narrow_bracket((-hy - p0y) / dy, lo, hi, p0x, p0y, p0z, dx, dy, dz, hx, hy, hz)
+        lo, hi = _narrow_bracket((hy - p0y) / dy, lo, hi, p0x, p0y, p0z, dx, dy, dz, hx, hy, hz)
+    if dz != 0.0:
+        lo, hi = _narrow_bracket((-hz - p0z) / dz, lo, hi, p0x, p0y, p0z, dx, dy, dz, hx, hy, hz)
+        lo, hi = _narrow_bracket((hz - p0z) / dz, lo, hi, p0x, p0y, p0z, dx, dy, dz, hx, hy, hz)
+    g_lo = _box_excess_slope(lo, p0x, p0y, p0z, dx, dy, dz, hx, hy, hz)
+    g_hi = _box_excess_slope(hi, p0x, p0y, p0z, dx, dy, dz, hx, hy, hz)
+    t = lo if g_hi <= g_lo else min(max(lo - g_lo * (hi - lo) / (g_hi - g_lo), lo), hi)
+    return _box_excess(t, p0x, p0y, p0z, dx, dy, dz, hx, hy, hz)
 
 
 @njit(cache=True)
-def _to_local(T, px, py, pz, out):
-    """The world point p in the frame of pose T, into out (3,)."""
-    dx, dy, dz = px - T[0, 3], py - T[1, 3], pz - T[2, 3]
-    out[0] = dx * T[0, 0] + dy * T[1, 0] + dz * T[2, 0]
-    out[1] = dx * T[0, 1] + dy * T[1, 1] + dz * T[2, 1]
-    out[2] = dx * T[0, 2] + dy * T[1, 2] + dz * T[2, 2]
-
-
-@njit(cache=True)
-def _boxes_overlap(TA, ha, TB, hb):
-    """Separating-axis test of two oriented boxes (15 axes), exact up to 1e-12."""
-    R00 = TA[0, 0] * TB[0, 0] + TA[1, 0] * TB[1, 0] + TA[2, 0] * TB[2, 0]
-    R01 = TA[0, 0] * TB[0, 1] + TA[1, 0] * TB[1, 1] + TA[2, 0] * TB[2, 1]
-    R02 = TA[0, 0] * TB[0, 2] + TA[1, 0] * TB[1, 2] + TA[2, 0] * TB[2, 2]
-    R10 = TA[0, 1] * TB[0, 0] + TA[1, 1] * TB[1, 0] + TA[2, 1] * TB[2, 0]
-    R11 = TA[0, 1] * TB[0, 1] + TA[1, 1] * TB[1, 1] + TA[2, 1] * TB[2, 1]
-    R12 = TA[0, 1] * TB[0, 2] + TA[1, 1] * TB[1, 2] + TA[2, 1] * TB[2, 2]
-    R20 = TA[0, 2] * TB[0, 0] + TA[1, 2] * TB[1, 0] + TA[2, 2] * TB[2, 0]
-    R21 = TA[0, 2] * TB[0, 1] + TA[1, 2] * TB[1, 1] + TA[2, 2] * TB[2, 1]
-    R22 = TA[0, 2] * TB[0, 2] + TA[1, 2] * TB[1, 2] + TA[2, 2] * TB[2, 2]
+def _boxes_overlap(A, ha, B, hb):
+    """Separating-axis test (15 axes) of the box of half extents ha at pose A and the box hb at B,
+    exact up to 1e-12."""
+    R00 = A[0] * B[0] + A[4] * B[4] + A[8] * B[8]
+    R01 = A[0] * B[1] + A[4] * B[5] + A[8] * B[9]
+    R02 = A[0] * B[2] + A[4] * B[6] + A[8] * B[10]
+    R10 = A[1] * B[0] + A[5] * B[4] + A[9] * B[8]
+    R11 = A[1] * B[1] + A[5] * B[5] + A[9] * B[9]
+    R12 = A[1] * B[2] + A[5] * B[6] + A[9] * B[10]
+    R20 = A[2] * B[0] + A[6] * B[4] + A[10] * B[8]
+    R21 = A[2] * B[1] + A[6] * B[5] + A[10] * B[9]
+    R22 = A[2] * B[2] + A[6] * B[6] + A[10] * B[10]
     eps = 1e-12
     A00, A01, A02 = abs(R00) + eps, abs(R01) + eps, abs(R02) + eps
     A10, A11, A12 = abs(R10) + eps, abs(R11) + eps, abs(R12) + eps
     A20, A21, A22 = abs(R20) + eps, abs(R21) + eps, abs(R22) + eps
-    dx, dy, dz = TB[0, 3] - TA[0, 3], TB[1, 3] - TA[1, 3], TB[2, 3] - TA[2, 3]
-    t0 = dx * TA[0, 0] + dy * TA[1, 0] + dz * TA[2, 0]
-    t1 = dx * TA[0, 1] + dy * TA[1, 1] + dz * TA[2, 1]
-    t2 = dx * TA[0, 2] + dy * TA[1, 2] + dz * TA[2, 2]
-    a0, a1, a2, b0, b1, b2 = ha[0], ha[1], ha[2], hb[0], hb[1], hb[2]
+    dx, dy, dz = B[3] - A[3], B[7] - A[7], B[11] - A[11]
+    t0 = dx * A[0] + dy * A[4] + dz * A[8]
+    t1 = dx * A[1] + dy * A[5] + dz * A[9]
+    t2 = dx * A[2] + dy * A[6] + dz * A[10]
+    a0, a1, a2 = ha
+    b0, b1, b2 = hb
     if abs(t0) > a0 + b0 * A00 + b1 * A01 + b2 * A02:
         return False
     if abs(t1) > a1 + b0 * A10 + b1 * A11 + b2 * A12:
@@ -275,26 +301,26 @@ def _boxes_overlap(TA, ha, TB, hb):
 
 # --------------------------------------------------------------------------- GJK on the cores
 @njit(cache=True)
-def _core_support(kind, dims, T, dx, dy, dz, out):
-    """Support point of a shape's core (box; the point of a sphere; the segment of a capsule; the
-    cylinder itself) in world direction d, into out (3,)."""
-    l0 = dx * T[0, 0] + dy * T[1, 0] + dz * T[2, 0]
-    l1 = dx * T[0, 1] + dy * T[1, 1] + dz * T[2, 1]
-    l2 = dx * T[0, 2] + dy * T[1, 2] + dz * T[2, 2]
+def _core_support(kind, P, D, dx, dy, dz):
+    """Support point (x, y, z) in world direction d of a shape's core (box; the point of a sphere; the
+    segment of a capsule; the cylinder itself) of dims D at pose P."""
+    l0 = dx * P[0] + dy * P[4] + dz * P[8]
+    l1 = dx * P[1] + dy * P[5] + dz * P[9]
+    l2 = dx * P[2] + dy * P[6] + dz * P[10]
     s0, s1, s2 = 0.0, 0.0, 0.0
     if kind == BOX:
-        s0 = dims[0] if l0 >= 0.0 else -dims[0]
-        s1 = dims[1] if l1 >= 0.0 else -dims[1]
-        s2 = dims[2] if l2 >= 0.0 else -dims[2]
+        s0 = D[0] if l0 >= 0.0 else -D[0]
+        s1 = D[1] if l1 >= 0.0 else -D[1]
+        s2 = D[2] if l2 >= 0.0 else -D[2]
     elif kind == CAPSULE:
-        s2 = dims[1] if l2 >= 0.0 else -dims[1]
+        s2 = D[1] if l2 >= 0.0 else -D[1]
     elif kind == CYLINDER:
-        s2 = dims[1] if l2 >= 0.0 else -dims[1]
+        s2 = D[1] if l2 >= 0.0 else -D[1]
         n = np.sqrt(l0 * l0 + l1 * l1)
         if n > 1e-300:
-            s0, s1 = dims[0] * l0 / n, dims[0] * l1 / n
-    for i in range(3):
-        out[i] = T[i, 3] + T[i, 0] * s0 + T[i, 1] * s1 + T[i, 2] * s2
+            s0, s1 = D[0] * l0 / n, D[0] * l1 / n
+    return (P[3] + P[0] * s0 + P[1] * s1 + P[2] * s2, P[7] + P[4] * s0 + P[5] * s1 + P[6] * s2,
+            P[11] + P[8] * s0 + P[9] * s1 + P[10] * s2)
 
 
 @njit(cache=True)
@@ -411,26 +437,27 @@ def _closest_on_triangle(W, v):
 
 
 @njit(cache=True)
-def _gjk_touch(kind_a, dims_a, TA, kind_b, dims_b, TB, reach, W, work):
+def _gjk_touch(kind_a, Pa, Da, kind_b, Pb, Db, reach):
     """Whether the cores of two shapes are within `reach` (their summed radii) of each other.
 
     GJK on the Minkowski difference A - B: a support plane whose offset exceeds `reach` proves a gap
     (separate); a simplex point within `reach` of the origin proves a contact. Undecided after
-    `GJK_ITERATIONS` or converged without a proof of a gap: touching. `W` (4, 3) and `work`
-    (WORK_SIZE,) are work arrays.
+    `GJK_ITERATIONS` or converged without a proof of a gap: touching.
     """
-    sa, sb, v, lam, point = work[0:3], work[3:6], work[6:9], work[9:13], work[13:16]
-    T3 = work[16:25].reshape((3, 3))
-    keep = work[25:34].reshape((3, 3))
-    vx, vy, vz = TA[0, 3] - TB[0, 3], TA[1, 3] - TB[1, 3], TA[2, 3] - TB[2, 3]
+    W = np.empty((4, 3))
+    work = np.empty(WORK_SIZE)
+    v, lam, point = work[0:3], work[3:7], work[7:10]
+    T3 = work[10:19].reshape((3, 3))
+    keep = work[19:28].reshape((3, 3))
+    vx, vy, vz = Pa[3] - Pb[3], Pa[7] - Pb[7], Pa[11] - Pb[11]
     if vx * vx + vy * vy + vz * vz < 1e-24:
         vx = 1e-12
     k = 0
     reach2 = reach * reach
     for _ in range(GJK_ITERATIONS):
-        _core_support(kind_a, dims_a, TA, -vx, -vy, -vz, sa)
-        _core_support(kind_b, dims_b, TB, vx, vy, vz, sb)
-        wx, wy, wz = sa[0] - sb[0], sa[1] - sb[1], sa[2] - sb[2]
+        ax, ay, az = _core_support(kind_a, Pa, Da, -vx, -vy, -vz)
+        bx, by, bz = _core_support(kind_b, Pb, Db, vx, vy, vz)
+        wx, wy, wz = ax - bx, ay - by, az - bz
         vw = vx * wx + vy * wy + vz * wz
         vv = vx * vx + vy * vy + vz * vz
         if vw > 0.0 and vw * vw > reach2 * vv:
@@ -448,89 +475,163 @@ def _gjk_touch(kind_a, dims_a, TA, kind_b, dims_b, TB, reach, W, work):
 
 
 # --------------------------------------------------------------------------- the exact pair test
+# Poses are passed as 12-tuples (r00, r01, r02, tx, r10, r11, r12, ty, r20, r21, r22, tz) and dims as
+# 3-tuples: plain values, so the pair tests touch no array (and no reference count) in the hot loop.
 @njit(cache=True)
-def _round_touch(kind_a, Da, a, Ta, ra, ha, kind_b, Db, b, Tb, rb, hb, work):
-    """Whether two rounded cores touch: a BOX core (radius 0) or a segment core of half length h along
-    its local z (a point when h = 0) grown by radius r; shape a is Da[a] / Ta[a], shape b likewise."""
+def pose_of(T, i):
+    """Pose i of a stack T (K, 3, 4) as a 12-tuple, row by row."""
+    return (T[i, 0, 0], T[i, 0, 1], T[i, 0, 2], T[i, 0, 3], T[i, 1, 0], T[i, 1, 1], T[i, 1, 2], T[i, 1, 3],
+            T[i, 2, 0], T[i, 2, 1], T[i, 2, 2], T[i, 2, 3])
+
+
+@njit(cache=True)
+def dims_of(D, i):
+    """Dims i of D (K, 3) as a 3-tuple."""
+    return (D[i, 0], D[i, 1], D[i, 2])
+
+
+@njit(cache=True)
+def _rounded_segment_box_touch(Ps, r, h, Pb, hb):
+    """Whether the segment of half length h along the z axis of pose Ps, grown by radius r, touches the
+    box of half extents hb at pose Pb."""
+    dx, dy, dz = Ps[3] - Pb[3], Ps[7] - Pb[7], Ps[11] - Pb[11]  # the segment's centre and half axis
+    cx = dx * Pb[0] + dy * Pb[4] + dz * Pb[8]                     # in the box's frame
+    cy = dx * Pb[1] + dy * Pb[5] + dz * Pb[9]
+    cz = dx * Pb[2] + dy * Pb[6] + dz * Pb[10]
+    ux, uy, uz = Ps[2] * h, Ps[6] * h, Ps[10] * h
+    ax = ux * Pb[0] + uy * Pb[4] + uz * Pb[8]
+    ay = ux * Pb[1] + uy * Pb[5] + uz * Pb[9]
+    az = ux * Pb[2] + uy * Pb[6] + uz * Pb[10]
+    return _segment_box_d2(cx - ax, cy - ay, cz - az, cx + ax, cy + ay, cz + az, hb[0], hb[1], hb[2]) <= r * r
+
+
+@njit(cache=True)
+def _round_touch(kind_a, Pa, Da, ra, ha, kind_b, Pb, Db, rb, hb):
+    """Whether two rounded cores touch: a BOX core (half extents D, radius 0) or a segment core of half
+    length h along its local z (a point when h = 0) grown by radius r."""
     if kind_a == BOX and kind_b == BOX:
-        return _boxes_overlap(Ta[a], Da[a], Tb[b], Db[b])
-    if kind_a == BOX or kind_b == BOX:
-        if kind_a == BOX:  # make a the segment, b the box
-            Da, a, Ta, ra, ha, Db, b, Tb = Db, b, Tb, rb, hb, Da, a, Ta
-        p0, p1, sorted_t = work[0:3], work[3:6], work[6:14]
-        _to_local(Tb[b], Ta[a, 0, 3] - Ta[a, 0, 2] * ha, Ta[a, 1, 3] - Ta[a, 1, 2] * ha,
-                  Ta[a, 2, 3] - Ta[a, 2, 2] * ha, p0)
-        _to_local(Tb[b], Ta[a, 0, 3] + Ta[a, 0, 2] * ha, Ta[a, 1, 3] + Ta[a, 1, 2] * ha,
-                  Ta[a, 2, 3] + Ta[a, 2, 2] * ha, p1)
-        return _segment_box_d2(p0, p1, Db[b], sorted_t) <= ra * ra
-    d2 = _segment_segment_d2(Ta[a, 0, 3] - Ta[a, 0, 2] * ha, Ta[a, 1, 3] - Ta[a, 1, 2] * ha,
-                             Ta[a, 2, 3] - Ta[a, 2, 2] * ha, Ta[a, 0, 3] + Ta[a, 0, 2] * ha,
-                             Ta[a, 1, 3] + Ta[a, 1, 2] * ha, Ta[a, 2, 3] + Ta[a, 2, 2] * ha,
-                             Tb[b, 0, 3] - Tb[b, 0, 2] * hb, Tb[b, 1, 3] - Tb[b, 1, 2] * hb,
-                             Tb[b, 2, 3] - Tb[b, 2, 2] * hb, Tb[b, 0, 3] + Tb[b, 0, 2] * hb,
-                             Tb[b, 1, 3] + Tb[b, 1, 2] * hb, Tb[b, 2, 3] + Tb[b, 2, 2] * hb)
+        return _boxes_overlap(Pa, Da, Pb, Db)
+    if kind_b == BOX:
+        return _rounded_segment_box_touch(Pa, ra, ha, Pb, Db)
+    if kind_a == BOX:
+        return _rounded_segment_box_touch(Pb, rb, hb, Pa, Da)
+    d2 = _segment_segment_d2(Pa[3] - Pa[2] * ha, Pa[7] - Pa[6] * ha, Pa[11] - Pa[10] * ha,
+                             Pa[3] + Pa[2] * ha, Pa[7] + Pa[6] * ha, Pa[11] + Pa[10] * ha,
+                             Pb[3] - Pb[2] * hb, Pb[7] - Pb[6] * hb, Pb[11] - Pb[10] * hb,
+                             Pb[3] + Pb[2] * hb, Pb[7] + Pb[6] * hb, Pb[11] + Pb[10] * hb)
     r = ra + rb
     return d2 <= r * r
 
 
 @njit(cache=True)
-def _rounding(kind, D, i, inner):
-    """(radius, half length) of shape i as a rounded segment core: sphere (r, 0), capsule (r, h); a
-    cylinder (r, h) as the capsule around it, or (`inner`) the largest capsule inside it."""
+def _rounding(kind, D, inner):
+    """(radius, half length) of a shape of dims D as a rounded segment core: sphere (r, 0), capsule
+    (r, h); a cylinder (r, h) as the capsule around it, or (`inner`) the largest capsule inside it;
+    a box (0, 0) (its core is itself)."""
+    if kind == BOX:
+        return 0.0, 0.0
     if kind == SPHERE:
-        return D[i, 0], 0.0
+        return D[0], 0.0
     if kind == CAPSULE or not inner:
-        return D[i, 0], D[i, 1]
-    r = min(D[i, 0], D[i, 1])
-    return r, D[i, 1] - r
+        return D[0], D[1]
+    r = min(D[0], D[1])
+    return r, D[1] - r
 
 
 @njit(cache=True)
-def shapes_touch(kind_a, Da, a, Ta, kind_b, Db, b, Tb, work, W):
-    """Whether shape a (kind_a, dims Da[a], pose Ta[a]) and shape b overlap. dims: BOX half extents;
-    SPHERE (radius); CAPSULE and CYLINDER (radius, half length). `work` (WORK_SIZE,) and `W` (4, 3)
-    are work arrays.
+def shapes_touch(kind_a, Pa, Da, kind_b, Pb, Db):
+    """Whether shape a (kind_a, dims Da, pose Pa) and shape b overlap. Poses are 12-tuples (`pose_of`),
+    dims 3-tuples: BOX half extents; SPHERE (radius); CAPSULE and CYLINDER (radius, half length).
 
     A pair with a cylinder is first tried with each cylinder replaced by the capsule around it (no
     contact: separate) and by the largest capsule inside it (contact: touching), both in closed form;
     only a pair that lies between the two goes to GJK.
     """
-    ra = rb = ha = hb = 0.0
-    if kind_a != BOX:
-        ra, ha = _rounding(kind_a, Da, a, False)
-    if kind_b != BOX:
-        rb, hb = _rounding(kind_b, Db, b, False)
     core_a = BOX if kind_a == BOX else CAPSULE
     core_b = BOX if kind_b == BOX else CAPSULE
-    if not _round_touch(core_a, Da, a, Ta, ra, ha, core_b, Db, b, Tb, rb, hb, work):
+    ra, ha = _rounding(kind_a, Da, False)
+    rb, hb = _rounding(kind_b, Db, False)
+    if not _round_touch(core_a, Pa, Da, ra, ha, core_b, Pb, Db, rb, hb):
         return False
     if kind_a != CYLINDER and kind_b != CYLINDER:
         return True  # the closed form was exact
-    if kind_a == CYLINDER:
-        ra, ha = _rounding(kind_a, Da, a, True)
-    if kind_b == CYLINDER:
-        rb, hb = _rounding(kind_b, Db, b, True)
-    if _round_touch(core_a, Da, a, Ta, ra, ha, core_b, Db, b, Tb, rb, hb, work):
+    ra, ha = _rounding(kind_a, Da, True)
+    rb, hb = _rounding(kind_b, Db, True)
+    if _round_touch(core_a, Pa, Da, ra, ha, core_b, Pb, Db, rb, hb):
         return True
-    reach = (0.0 if kind_a in (BOX, CYLINDER) else Da[a, 0]) + (0.0 if kind_b in (BOX, CYLINDER) else Db[b, 0])
-    return _gjk_touch(kind_a, Da[a], Ta[a], kind_b, Db[b], Tb[b], reach, W, work)
+    reach = (0.0 if kind_a == BOX or kind_a == CYLINDER else Da[0]) + (0.0 if kind_b == BOX or kind_b == CYLINDER else Db[0])
+    return _gjk_touch(kind_a, Pa, Da, kind_b, Pb, Db, reach)
 
 
 # --------------------------------------------------------------------------- configurations
+# --------------------------------------------------------------------------- the packed world
+# The world travels as two flat arrays (floats F, integers I): handing numba a tuple of twenty arrays
+# costs about 4 microseconds a call, two arrays about 1, and OMPL calls once per state or motion.
 @njit(cache=True)
-def _validity(Q, stop_at_first, out, lower, upper, parents, placements, kinds, axes, qidx, base,
-              m_kind, m_dims, m_joint, m_local, tcp_joint, tcp_local,
-              s_kind, s_dims, s_pose, s_lo, s_hi, s_width, pairs):
+def unpack_world(F, I):
+    """The world's arrays as views into F (float64) and I (int64), laid out by `_fast.pack_world`:
+    (lower, upper, parents, placements, placement_pure, kinds, axes, qidx, base, m_kind, m_dims,
+    m_joint, m_local, m_pure, s_kind, s_dims, s_pose, s_lo, s_hi, grid, grid_dims, cell_start, cell_items,
+    pairs)."""
+    dof, J, M, S, P, C, E = I[0], I[1], I[2], I[3], I[4], I[5], I[6]
+    i = 7
+    parents = I[i:i + J]
+    kinds = I[i + J:i + 2 * J]
+    qidx = I[i + 2 * J:i + 3 * J]
+    placement_pure = I[i + 3 * J:i + 4 * J]
+    i += 4 * J
+    m_kind = I[i:i + M]
+    m_joint = I[i + M:i + 2 * M]
+    m_pure = I[i + 2 * M:i + 3 * M]
+    i += 3 * M
+    s_kind = I[i:i + S]
+    grid_dims = I[i + S:i + S + 3]
+    i += S + 3
+    cell_start = I[i:i + C + 1]
+    cell_items = I[i + C + 1:i + C + 1 + E]
+    i += C + 1 + E
+    pairs = I[i:i + 2 * P].reshape((P, 2))
+    lower = F[0:dof]
+    upper = F[dof:2 * dof]
+    f = 2 * dof
+    placements = F[f:f + 12 * J].reshape((J, 3, 4))
+    axes = F[f + 12 * J:f + 15 * J].reshape((J, 3))
+    base = F[f + 15 * J:f + 15 * J + 12].reshape((1, 3, 4))
+    f += 15 * J + 12
+    m_dims = F[f:f + 3 * M].reshape((M, 3))
+    m_local = F[f + 3 * M:f + 15 * M].reshape((M, 3, 4))
+    f += 15 * M
+    s_dims = F[f:f + 3 * S].reshape((S, 3))
+    s_pose = F[f + 3 * S:f + 15 * S].reshape((S, 3, 4))
+    s_lo = F[f + 15 * S:f + 18 * S].reshape((S, 3))
+    s_hi = F[f + 18 * S:f + 21 * S].reshape((S, 3))
+    grid = F[f + 21 * S:f + 21 * S + 4]
+    return (lower, upper, parents, placements, placement_pure, kinds, axes, qidx, base, m_kind, m_dims, m_joint,
+            m_local, m_pure, s_kind, s_dims, s_pose, s_lo, s_hi, grid, grid_dims, cell_start, cell_items, pairs)
+
+
+@njit(cache=True)
+def _validity(Q, stop_at_first, out, world):
     """Validity of every row of Q (N, dof) into out (N,); returns the rows evaluated (with
     `stop_at_first`, up to and with the first invalid one). The one loop over states: every entry
-    point builds its states and calls this once (a call per state would cost more than the state)."""
+    point builds its states and calls this once (a call per state would cost more than the state).
+
+    `world` (`unpack_world`): joint limits (dof,) lower and upper; the kinematic tree
+    (parents, placements (J, 3, 4), placement_pure, kinds, axes, qidx, base (1, 3, 4)); the moving
+    shapes (kinds, dims, joints, placements (M, 3, 4), pure); the static shapes (kinds, dims, poses,
+    boxes lo and hi (S, 3)), their grid (`_fast.static_grid`: origin and cell size [m], cells per
+    axis, each cell's statics as cell_start (C + 1,) into cell_items (E,)) and the checked
+    self-collision pairs (P, 2).
+    """
+    (lower, upper, parents, placements, placement_pure, kinds, axes, qidx, base, m_kind, m_dims, m_joint, m_local,
+     m_pure, s_kind, s_dims, s_pose, s_lo, s_hi, grid, grid_dims, cell_start, cell_items, pairs) = world
     joints = np.empty((parents.shape[0], 3, 4))
     poses = np.empty((m_kind.shape[0], 3, 4))
     m_lo = np.empty((m_kind.shape[0], 3))
     m_hi = np.empty((m_kind.shape[0], 3))
-    tcp = np.empty((1, 3, 4))
-    work, W = np.empty(WORK_SIZE), np.empty((4, 3))
     n_static, dof = s_kind.shape[0], Q.shape[1]
+    gx, gy, gz, per_cell = grid[0], grid[1], grid[2], 1.0 / grid[3]
+    nx, ny, nz = grid_dims[0], grid_dims[1], grid_dims[2]
     for n in range(Q.shape[0]):
         valid = True
         for i in range(dof):
@@ -539,34 +640,28 @@ def _validity(Q, stop_at_first, out, lower, upper, parents, placements, kinds, a
                 break
         if valid:
             # forward kinematics of the joint frames, then the shapes' poses and boxes
-            forward_kinematics(Q, n, parents, placements, kinds, axes, qidx, base, joints)
-            _compose(joints, tcp_joint, tcp_local, 0, tcp, 0)
+            forward_kinematics(Q, n, parents, placements, placement_pure, kinds, axes, qidx, base, joints)
             for m in range(m_kind.shape[0]):
-                if m_joint[m] >= 0:
-                    _compose(joints, m_joint[m], m_local, m, poses, m)
-                else:
-                    _compose(tcp, 0, m_local, m, poses, m)
+                _place(joints, m_joint[m], m_local, m, m_pure[m], poses, m)
                 aabb_into(m_kind, m_dims, poses, m, m_lo, m_hi)
-            # each shape against the statics in its window along x (statics sorted by lower x)
+            # each shape against the statics listed in the grid cell of its box's centre (every static
+            # whose box a moving shape's box there can overlap is listed in that cell)
             for m in range(m_kind.shape[0]):
                 if not valid:
                     break
-                x_lo, x_hi = m_lo[m, 0], m_hi[m, 0]
-                y_lo, y_hi, z_lo, z_hi = m_lo[m, 1], m_hi[m, 1], m_lo[m, 2], m_hi[m, 2]
-                lo_i, hi_i = 0, n_static
-                while lo_i < hi_i:  # the first static whose lower x >= x_lo - the widest static
-                    mid = (lo_i + hi_i) // 2
-                    if s_lo[mid, 0] < x_lo - s_width:
-                        lo_i = mid + 1
-                    else:
-                        hi_i = mid
-                for s in range(lo_i, n_static):
-                    if s_lo[s, 0] > x_hi:
-                        break
-                    if (s_hi[s, 0] < x_lo or y_lo > s_hi[s, 1] or y_hi < s_lo[s, 1] or z_lo > s_hi[s, 2]
-                            or z_hi < s_lo[s, 2]):
+                fx = (0.5 * (m_lo[m, 0] + m_hi[m, 0]) - gx) * per_cell
+                fy = (0.5 * (m_lo[m, 1] + m_hi[m, 1]) - gy) * per_cell
+                fz = (0.5 * (m_lo[m, 2] + m_hi[m, 2]) - gz) * per_cell
+                if not (0.0 <= fx < nx and 0.0 <= fy < ny and 0.0 <= fz < nz):
+                    continue  # out of every static's reach
+                cell = (int(fx) * ny + int(fy)) * nz + int(fz)
+                for e in range(cell_start[cell], cell_start[cell + 1]):
+                    s = cell_items[e]
+                    if (m_lo[m, 0] > s_hi[s, 0] or m_hi[m, 0] < s_lo[s, 0] or m_lo[m, 1] > s_hi[s, 1]
+                            or m_hi[m, 1] < s_lo[s, 1] or m_lo[m, 2] > s_hi[s, 2] or m_hi[m, 2] < s_lo[s, 2]):
                         continue
-                    if shapes_touch(m_kind[m], m_dims, m, poses, s_kind[s], s_dims, s, s_pose, work, W):
+                    if shapes_touch(m_kind[m], pose_of(poses, m), dims_of(m_dims, m), s_kind[s], pose_of(s_pose, s),
+                                    dims_of(s_dims, s)):
                         valid = False
                         break
             # the self-collision pairs
@@ -576,7 +671,8 @@ def _validity(Q, stop_at_first, out, lower, upper, parents, placements, kinds, a
                     if (m_lo[a, 0] > m_hi[b, 0] or m_hi[a, 0] < m_lo[b, 0] or m_lo[a, 1] > m_hi[b, 1]
                             or m_hi[a, 1] < m_lo[b, 1] or m_lo[a, 2] > m_hi[b, 2] or m_hi[a, 2] < m_lo[b, 2]):
                         continue
-                    if shapes_touch(m_kind[a], m_dims, a, poses, m_kind[b], m_dims, b, poses, work, W):
+                    if shapes_touch(m_kind[a], pose_of(poses, a), dims_of(m_dims, a), m_kind[b], pose_of(poses, b),
+                                    dims_of(m_dims, b)):
                         valid = False
                         break
         out[n] = valid
@@ -586,14 +682,29 @@ def _validity(Q, stop_at_first, out, lower, upper, parents, placements, kinds, a
 
 
 @njit(cache=True)
-def check_states(Q, stop_at_first, out, lower, upper, parents, placements, kinds, axes, qidx, base,
-                 m_kind, m_dims, m_joint, m_local, tcp_joint, tcp_local,
-                 s_kind, s_dims, s_pose, s_lo, s_hi, s_width, pairs):
-    """Validity of every row of Q (N, dof) into `out` (N,); returns how many rows were evaluated
-    (with `stop_at_first`, evaluation ends at the first invalid row)."""
-    return _validity(Q, stop_at_first, out, lower, upper, parents, placements, kinds, axes, qidx, base,
-                     m_kind, m_dims, m_joint, m_local, tcp_joint, tcp_local,
-                     s_kind, s_dims, s_pose, s_lo, s_hi, s_width, pairs)
+def check_states(Q, stop_at_first, out, F, I):
+    """Validity of every row of Q (N, dof) into `out` (N,) in the world (F, I); returns how many rows were
+    evaluated (with `stop_at_first`, evaluation ends at the first invalid row)."""
+    return _validity(Q, stop_at_first, out, unpack_world(F, I))
+
+
+@njit(cache=True)
+def check_state(q, F, I):
+    """Whether the configuration q (dof,) is valid (one state evaluated)."""
+    Q = q.reshape((1, q.shape[0]))
+    out = np.empty(1, dtype=np.bool_)
+    _validity(Q, True, out, unpack_world(F, I))
+    return out[0]
+
+
+@njit(cache=True)
+def joint_frames(Q, F, I):
+    """World poses (N, J, 3, 4) of the joint frames at every configuration of Q (N, dof)."""
+    parents, placements, placement_pure, kinds, axes, qidx, base = unpack_world(F, I)[2:9]
+    out = np.empty((Q.shape[0], parents.shape[0], 3, 4))
+    for n in range(Q.shape[0]):
+        forward_kinematics(Q, n, parents, placements, placement_pure, kinds, axes, qidx, base, out[n])
+    return out
 
 
 @njit(cache=True)
@@ -636,42 +747,52 @@ def _motion_states(q1, q2, n, skip_end, out, row):
 
 
 @njit(cache=True)
-def check_motion(q1, q2, n, skip_end, lower, upper, parents, placements, kinds, axes, qidx, base,
-                 m_kind, m_dims, m_joint, m_local, tcp_joint, tcp_local,
-                 s_kind, s_dims, s_pose, s_lo, s_hi, s_width, pairs):
+def check_motion(q1, q2, n, skip_end, F, I):
     """Whether the n-step straight motion q1 -> q2 is valid, checked end first and then by bisection
     (without its end when `skip_end`); returns (valid, states evaluated), stopping at the first
     invalid state."""
     Q = np.empty((n, q1.shape[0]))
     count = _motion_states(q1, q2, n, skip_end, Q, 0)
     out = np.empty(count, dtype=np.bool_)
-    evaluated = _validity(Q[:count], True, out, lower, upper, parents, placements, kinds, axes, qidx, base,
-                          m_kind, m_dims, m_joint, m_local, tcp_joint, tcp_local,
-                          s_kind, s_dims, s_pose, s_lo, s_hi, s_width, pairs)
+    evaluated = _validity(Q[:count], True, out, unpack_world(F, I))
     return evaluated == 0 or out[evaluated - 1], evaluated
 
 
 @njit(cache=True)
-def check_motions_from(q1, targets, steps, skip_end, valid, evaluated, lower, upper, parents, placements, kinds,
-                       axes, qidx, base, m_kind, m_dims, m_joint, m_local, tcp_joint, tcp_local,
-                       s_kind, s_dims, s_pose, s_lo, s_hi, s_width, pairs):
+def check_motion_at(q1, q2, step, max_steps, skip_end, F, I):
+    """The motion q1 -> q2 at the joint steps `step` (dof,), as the checker steps it: invalid at once
+    (one state) with an end outside the joint limits; else n = max(1, ceil(max_i |q2_i - q1_i| /
+    step_i)) steps, checked as `check_motion`. Returns (valid, states evaluated, n); with n above
+    `max_steps` nothing is evaluated (the caller refuses the motion)."""
+    lower, upper = F[0:q1.shape[0]], F[q1.shape[0]:2 * q1.shape[0]]
+    ratio = 0.0
+    for i in range(q1.shape[0]):
+        if q1[i] < lower[i] or q1[i] > upper[i] or q2[i] < lower[i] or q2[i] > upper[i]:
+            return False, 1, 0
+        ratio = max(ratio, abs(q2[i] - q1[i]) / step[i])
+    n = max(1, int(np.ceil(ratio - 1e-9)))
+    if n > max_steps:
+        return False, 0, n
+    valid, evaluated = check_motion(q1, q2, n, skip_end, F, I)
+    return valid, evaluated, n
+
+
+@njit(cache=True)
+def check_motions_from(q1, targets, steps, skip_end, valid, evaluated, F, I):
     """The motions q1 -> targets[i] (M, dof) of steps[i] steps, each as `check_motion` checks it, into
     valid (M,) and evaluated (M,) (the states each one evaluated up to its first invalid one)."""
     Q = np.empty((np.max(steps) if steps.shape[0] else 1, q1.shape[0]))
     out = np.empty(Q.shape[0], dtype=np.bool_)
+    world = unpack_world(F, I)
     for i in range(targets.shape[0]):
         count = _motion_states(q1, targets[i], steps[i], skip_end, Q, 0)
-        e = _validity(Q[:count], True, out[:count], lower, upper, parents, placements, kinds, axes, qidx, base,
-                      m_kind, m_dims, m_joint, m_local, tcp_joint, tcp_local,
-                      s_kind, s_dims, s_pose, s_lo, s_hi, s_width, pairs)
+        e = _validity(Q[:count], True, out[:count], world)
         valid[i] = e == 0 or out[e - 1]
         evaluated[i] = e
 
 
 @njit(cache=True)
-def check_path(path, steps, lower, upper, parents, placements, kinds, axes, qidx, base,
-               m_kind, m_dims, m_joint, m_local, tcp_joint, tcp_local,
-               s_kind, s_dims, s_pose, s_lo, s_hi, s_width, pairs):
+def check_path(path, steps, F, I):
     """Whether the path (N, dof) is valid: its first state, then each segment k (steps[k] steps, end
     first and by bisection) in order, all in one pass. Returns (-1 if valid, else the index of the
     first invalid segment, or -2 for an invalid first state; states evaluated)."""
@@ -684,9 +805,7 @@ def check_path(path, steps, lower, upper, parents, placements, kinds, axes, qidx
         first[k] = row
         row += _motion_states(path[k], path[k + 1], steps[k], False, Q, row)
     out = np.empty(row, dtype=np.bool_)
-    evaluated = _validity(Q[:row], True, out, lower, upper, parents, placements, kinds, axes, qidx, base,
-                          m_kind, m_dims, m_joint, m_local, tcp_joint, tcp_local,
-                          s_kind, s_dims, s_pose, s_lo, s_hi, s_width, pairs)
+    evaluated = _validity(Q[:row], True, out, unpack_world(F, I))
     if out[evaluated - 1]:
         return -1, evaluated
     bad = evaluated - 1

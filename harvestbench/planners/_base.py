@@ -119,6 +119,7 @@ class BasePlanner:
             raise InputError(f"planner '{self.name}': time_limit_s must be a positive number of seconds of at most "
                              f"{MAX_TIME_LIMIT_S:g}, got {time_limit_s!r}")
         checker = self.checker
+        ctx.validation  # the re-validation checker is built once per context, outside the timings
         states_before = checker.states_checked
         random_before = random_source_state()
         t0 = time.perf_counter()
