@@ -81,6 +81,45 @@ def test_every_pair_of_primitives_agrees_with_python_fcl(first):
         assert 20 < touching < 380, (first, second, touching)  # the sample covers both outcomes
 
 
+
+@pytest.mark.parametrize("cylinder", ["cylinder", "disc", "rod"])
+def test_cylinder_flat_ends_agree_with_python_fcl_within_a_tenth_of_a_millimetre(cylinder):
+    """Every kind of shape, at a random orientation and a random offset across the face, slid along a
+    cylinder's axis until python-fcl says it leaves the flat end (bisection): 0.1 mm inside the fast
+    backend reports the contact (never a miss), 0.1 mm outside it reports none (no false contact)."""
+    import fcl
+
+    from harvestbench.collision._fast import kernel_shape
+    from harvestbench.collision._fcl import fcl_geometry
+
+    rng = np.random.default_rng(11)
+    cyl = PAIR_SHAPES[cylinder]
+    kc, dc = kernel_shape(cyl)
+    identity = np.ascontiguousarray(np.eye(4)[:3])
+    for name, other in sorted(PAIR_SHAPES.items()):
+        ko, do = kernel_shape(other)
+        for _ in range(25):
+            rotation = hb.pose([0, 0, 0], rng.uniform(-np.pi, np.pi, 3))[:3, :3]
+            lateral = rng.uniform(-1, 1, 2) * cyl.radius * 0.7
+            side = rng.choice([-1.0, 1.0])
+
+            def placed(t):
+                return np.column_stack([rotation, [lateral[0], lateral[1], side * t]])
+
+            def fcl_touch(t):
+                objs = [fcl.CollisionObject(fcl_geometry(cyl), fcl.Transform()),
+                        fcl.CollisionObject(fcl_geometry(other), fcl.Transform(rotation, placed(t)[:, 3]))]
+                return fcl.collide(objs[0], objs[1], fcl.CollisionRequest(), fcl.CollisionResult()) > 0
+
+            inside, outside = 0.0, 2.0  # touching at the centre, apart 2 m away
+            for _ in range(40):
+                mid = 0.5 * (inside + outside)
+                inside, outside = (mid, outside) if fcl_touch(mid) else (inside, mid)
+            for t, expected in ((inside - 1e-4, True), (outside + 1e-4, False)):
+                pose = np.ascontiguousarray(placed(t))[None]
+                verdict = K.shapes_touch(kc, K.pose_of(identity[None], 0), tuple(dc), ko, K.pose_of(pose, 0), tuple(do))
+                assert verdict == expected, (cylinder, name, t, expected)
+
 def test_boxes_and_spheres_are_exact():
     # paper_2dof and no_path have only boxes: the backends agree on every configuration
     for name in ("paper_2dof", "no_path"):
