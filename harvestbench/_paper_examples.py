@@ -141,7 +141,28 @@ def _snapshots(s: Scenario, result: PlanResult, path: Path, count: int = 6) -> P
 
 def example2(time_limit_s: float = 10.0, resolution_deg: float = 5.0, direction: str = "forward") -> PlanResult:
     """Grid A* on the paper's 6-DOF example (`paper_6dof.yaml`) within a time budget."""
+    return example2_variants(time_limit_s, resolution_deg, direction)[0][1]
+
+
+#: The A* runs of `example2_variants`: label, planner, options (those beyond the paper marked so).
+EXAMPLE2_VARIANTS = (
+    ("paper's A* (Python reference)", "astar", {}),
+    ("paper's A* (compiled)", "astar_native", {}),
+    ("beyond the paper: Manhattan heuristic", "astar_native", {"heuristic": "manhattan"}),
+    ("beyond the paper: weighted A*, w = 2", "astar_native", {"weight": 2.0}),
+    ("beyond the paper: bidirectional, Manhattan", "astar_native", {"bidirectional": True, "heuristic": "manhattan"}),
+)
+
+
+def example2_variants(time_limit_s: float = 10.0, resolution_deg: float = 5.0, direction: str = "forward",
+                      variants=EXAMPLE2_VARIANTS) -> list[tuple[str, PlanResult]]:
+    """The paper's 6-DOF example with the paper's A* (Python and compiled) and with the options beyond
+    it, each within `time_limit_s`: [(label, result)]."""
     s = load_scenario("paper_6dof")
-    planner = make_planner("astar", s.context(), resolution_deg=resolution_deg, direction=direction,
-                           record_nodes=False)
-    return planner.plan(s.start, s.goal, time_limit_s=time_limit_s)
+    context = s.context()
+    out = []
+    for label, name, options in variants:
+        planner = make_planner(name, context, resolution_deg=resolution_deg, direction=direction, record_nodes=False,
+                               **options)
+        out.append((label, planner.plan(s.start, s.goal, time_limit_s=time_limit_s)))
+    return out

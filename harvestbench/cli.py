@@ -204,8 +204,16 @@ def cmd_paper(args: argparse.Namespace) -> int:
             print(f"wrote {f}")
     else:
         print(f"grid A* on paper_6dof, {args.resolution_deg:g} deg grid, {args.direction} search, "
-              f"time limit {args.time_limit} s")
-        _print_result(paper_examples.example2(args.time_limit, args.resolution_deg, args.direction))
+              f"time limit {args.time_limit:g} s each")
+        rows = paper_examples.example2_variants(args.time_limit, args.resolution_deg, args.direction)
+        print(f"| {'A*':44s} | status   | iterations | nodes/s   | states checked | time [s] | path cost [rad] |")
+        print(f"|{'-' * 46}|----------|------------|-----------|----------------|----------|-----------------|")
+        for label, r in rows:
+            cost = r.details.get("cost")
+            print(f"| {label:44s} | {r.status.value:8s} | {r.iterations:10,d} | {r.iterations / r.planning_time_s:9,.0f} | "
+                  f"{r.states_checked:14,d} | {r.planning_time_s:8.3f} | {'-' if cost is None else f'{cost:.3f}':>15s} |")
+        print("(path cost in the scaled grid space, one step = one grid step; Manhattan A* is optimal on the grid, "
+              "weighted A* within w times the optimum)")
     return 0
 
 

@@ -264,3 +264,38 @@ def test_the_broadphase_grid_lists_every_static_a_moving_box_can_overlap(rng):
             continue
         flat = (cell[0] * dims[1] + cell[1]) * dims[2] + cell[2]
         assert overlapping <= set(items[start[flat]:start[flat + 1]].tolist())
+
+
+def _capsule_between(p0, p1) -> np.ndarray:
+    """The pose of a capsule whose core runs from p0 to p1."""
+    z = (p1 - p0) / np.linalg.norm(p1 - p0)
+    x = np.cross(z, [0.0, 0.0, 1.0])
+    x /= np.linalg.norm(x)
+    T = np.eye(4)
+    T[:3, :3], T[:3, 3] = np.column_stack([x, np.cross(z, x), z]), 0.5 * (p0 + p1)
+    return T
+
+
+@pytest.mark.parametrize("length, angle", [(1e-3, 0.03), (2e-3, 0.007), (1e-2, 3e-4), (0.3, 1e-7), (1e-4, 1.0)])
+def test_nearly_parallel_capsules_that_overlap_are_in_contact(length, angle):
+    """Short, nearly parallel cores (where the closed form of the segment distance loses precision):
+    radii set so that the capsules overlap by half the gap between their closest and farthest ends."""
+    gap = 0.01
+    p0, p1 = np.zeros(3), np.array([length, 0.0, 0.0])
+    q0, q1 = np.array([0.0, gap, 0.0]), np.array([length * np.cos(angle), gap - length * np.sin(angle), 0.0])
+    radius = 0.25 * (2 * gap - length * np.sin(angle))  # the sum: midway between the least and largest distance
+    poses = np.ascontiguousarray(np.array([_capsule_between(p0, p1), _capsule_between(q0, q1)])[:, :3, :])
+    ka, da = K.CAPSULE, (radius, length / 2, 0.0)
+    assert K.shapes_touch(ka, K.pose_of(poses, 0), da, ka, K.pose_of(poses, 1), da)
+    far = poses.copy()
+    far[1, 1, 3] += gap  # and apart once moved away by the gap
+    assert not K.shapes_touch(ka, K.pose_of(far, 0), da, ka, K.pose_of(far, 1), da)
+
+
+def test_nan_and_strided_configurations_on_the_trusted_and_public_paths(planar):
+    box = hb.Scene([hb.Obstacle("room", "other", hb.Box((10.0, 10.0, 0.1)), hb.pose([0, 0, -1.0]))])
+    fast = hb.CollisionChecker(planar, box, backend="fast")
+    assert not fast.is_valid_trusted(np.array([np.nan, 0.0]))
+    assert not fast.is_motion_valid_trusted(np.zeros(2), np.array([np.nan, 0.0]))
+    Q = np.asfortranarray(np.zeros((3, 2)))
+    assert fast.is_valid(Q[0]) and fast.is_valid_trusted(Q[1])

@@ -131,6 +131,24 @@ class CollisionChecker:
         self.motions_checked = 0
         self.check_time_s = 0.0
 
+    # ----------------------------------------------------------------- for compiled planners
+    @property
+    def compiled_world(self) -> tuple[np.ndarray, np.ndarray] | None:
+        """The fast backend's packed world (F, I) that compiled code passes to the kernels
+        (`collision._kernels`), or None on the python-fcl backend."""
+        return None if self._fast is None else self._fast.world
+
+    @property
+    def joint_steps(self) -> np.ndarray:
+        """The largest step (dof,) of each joint between checked states of a motion (rad / m)."""
+        return self._steps.copy()
+
+    def count_checks(self, states: int, motions: int, seconds: float) -> None:
+        """Add the work that compiled code did with this checker's world to its counters."""
+        self.states_checked += int(states)
+        self.motions_checked += int(motions)
+        self.check_time_s += float(seconds)
+
     # ----------------------------------------------------------------- counters
     def reset_counters(self) -> None:
         """Zero `states_checked`, `motions_checked` and `check_time_s`."""

@@ -72,7 +72,8 @@ def static_grid(lo: np.ndarray, hi: np.ndarray, reach: float) -> tuple[np.ndarra
         return np.array([0.0, 0.0, 0.0, 1.0]), np.zeros(3, dtype=np.int64), np.zeros(1, dtype=np.int64), \
             np.zeros(0, dtype=np.int64)
     origin, top = lo.min(axis=0) - reach - 1e-6, hi.max(axis=0) + reach + 1e-6
-    grown = reach + 1e-9 * (1.0 + reach)  # a centre on a cell boundary may round into either cell
+    # a centre on a cell boundary may round into either cell, and poses are orthonormal to about 1e-6
+    grown = reach * (1.0 + 1e-5) + 1e-9
     cell = max(reach / 2, MIN_CELL_M)
     while True:
         dims = np.maximum(np.ceil((top - origin) / cell).astype(np.int64), 1)
@@ -211,7 +212,7 @@ class FastWorld:
 
     def state(self, q: np.ndarray) -> bool:
         """Whether the configuration q (dof,) float array is valid (one state evaluated)."""
-        return bool(K.check_state(q, *self.world))
+        return bool(K.check_state(np.ascontiguousarray(q, dtype=float), *self.world))
 
     def motion_at(self, q1: np.ndarray, q2: np.ndarray, step: np.ndarray, max_steps: int,
                   skip_end: bool) -> tuple[bool, int, int]:

@@ -140,16 +140,29 @@ def aabb_into(kinds, dims, T, m, lo, hi):
 
 
 @njit(cache=True)
+def _point_segment_d2(px, py, pz, ax, ay, az, bx, by, bz):
+    """Squared distance from point p to segment a-b."""
+    dx, dy, dz = bx - ax, by - ay, bz - az
+    wx, wy, wz = px - ax, py - ay, pz - az
+    dd = dx * dx + dy * dy + dz * dz
+    t = 0.0 if dd <= 0.0 else min(max((wx * dx + wy * dy + wz * dz) / dd, 0.0), 1.0)
+    wx, wy, wz = wx - t * dx, wy - t * dy, wz - t * dz
+    return wx * wx + wy * wy + wz * wz
+
+
+@njit(cache=True)
 def _segment_segment_d2(p1x, p1y, p1z, q1x, q1y, q1z, p2x, p2y, p2z, q2x, q2y, q2z):
     """Squared closest distance between segments p1-q1 and p2-q2 (Ericson, Real-Time Collision
-    Detection 5.1.9)."""
+    Detection 5.1.9). Nearly parallel segments (sin^2 of their angle below 1e-10), where the closed
+    form loses its precision, take the least endpoint-to-segment distance less the most that the
+    distance can vary along the shorter segment at that angle: never more than the true distance."""
     d1x, d1y, d1z = q1x - p1x, q1y - p1y, q1z - p1z
     d2x, d2y, d2z = q2x - p2x, q2y - p2y, q2z - p2z
     rx, ry, rz = p1x - p2x, p1y - p2y, p1z - p2z
     a = d1x * d1x + d1y * d1y + d1z * d1z
     e = d2x * d2x + d2y * d2y + d2z * d2z
     f = d2x * rx + d2y * ry + d2z * rz
-    eps = 1e-15
+    eps = 1e-30
     if a <= eps and e <= eps:
         s, t = 0.0, 0.0
     elif a <= eps:
@@ -161,7 +174,15 @@ def _segment_segment_d2(p1x, p1y, p1z, q1x, q1y, q1z, p2x, p2y, p2z, q2x, q2y, q
         else:
             b = d1x * d2x + d1y * d2y + d1z * d2z
             denom = a * e - b * b
-            s = min(max((b * f - c * e) / denom, 0.0), 1.0) if denom > eps else 0.0
+            if denom <= 1e-10 * a * e:  # (nearly) parallel
+                d2 = min(_point_segment_d2(p1x, p1y, p1z, p2x, p2y, p2z, q2x, q2y, q2z),
+                         _point_segment_d2(q1x, q1y, q1z, p2x, p2y, p2z, q2x, q2y, q2z),
+                         _point_segment_d2(p2x, p2y, p2z, p1x, p1y, p1z, q1x, q1y, q1z),
+                         _point_segment_d2(q2x, q2y, q2z, p1x, p1y, p1z, q1x, q1y, q1z))
+                sine = np.sqrt(max(denom, 0.0) / (a * e)) + 1e-15
+                d = np.sqrt(d2) - np.sqrt(min(a, e)) * sine * 2.0
+                return d * d if d > 0.0 else 0.0
+            s = min(max((b * f - c * e) / denom, 0.0), 1.0)
             t = (b * s + f) / e
             if t < 0.0:
                 t, s = 0.0, min(max(-c / a, 0.0), 1.0)
@@ -623,19 +644,31 @@ def _validity(Q, stop_at_first, out, world):
     axis, each cell's statics as cell_start (C + 1,) into cell_items (E,)) and the checked
     self-collision pairs (P, 2).
     """
+    return validity_into(Q, stop_at_first, out, world, work_arrays(world))
+
+
+@njit(cache=True)
+def work_arrays(world):
+    """The work arrays of `validity_into` for `world`: joint frames (J, 3, 4), shape poses (M, 3, 4),
+    shape boxes lo and hi (M, 3)."""
+    joints, shapes = world[2].shape[0], world[9].shape[0]
+    return np.empty((joints, 3, 4)), np.empty((shapes, 3, 4)), np.empty((shapes, 3)), np.empty((shapes, 3))
+
+
+@njit(cache=True)
+def validity_into(Q, stop_at_first, out, world, work):
+    """`_validity` with its work arrays (`work_arrays`) given: compiled planners that check many
+    small batches allocate them once."""
     (lower, upper, parents, placements, placement_pure, kinds, axes, qidx, base, m_kind, m_dims, m_joint, m_local,
      m_pure, s_kind, s_dims, s_pose, s_lo, s_hi, grid, grid_dims, cell_start, cell_items, pairs) = world
-    joints = np.empty((parents.shape[0], 3, 4))
-    poses = np.empty((m_kind.shape[0], 3, 4))
-    m_lo = np.empty((m_kind.shape[0], 3))
-    m_hi = np.empty((m_kind.shape[0], 3))
+    joints, poses, m_lo, m_hi = work
     n_static, dof = s_kind.shape[0], Q.shape[1]
     gx, gy, gz, per_cell = grid[0], grid[1], grid[2], 1.0 / grid[3]
     nx, ny, nz = grid_dims[0], grid_dims[1], grid_dims[2]
     for n in range(Q.shape[0]):
         valid = True
         for i in range(dof):
-            if Q[n, i] < lower[i] or Q[n, i] > upper[i]:
+            if not (lower[i] <= Q[n, i] <= upper[i]):  # NaN is outside too
                 valid = False
                 break
         if valid:
@@ -711,11 +744,16 @@ def joint_frames(Q, F, I):
 def bisection_order(n, skip_end, out):
     """The step indices 1..n of a motion in the order end, middle, quarters, ... into out; returns
     how many (n, or n - 1 without the end). A breadth-first split of [0, n], as the python-fcl path."""
+    return bisection_order_into(n, skip_end, out, np.empty((2 * n + 2, 2), dtype=np.int64))
+
+
+@njit(cache=True)
+def bisection_order_into(n, skip_end, out, queue):
+    """`bisection_order` with its work array `queue` (at least (2n + 2, 2) int64) given."""
     count = 0
     if not skip_end:
         out[count] = n
         count += 1
-    queue = np.empty((2 * n + 2, 2), dtype=np.int64)
     head, tail = 0, 0
     queue[tail, 0], queue[tail, 1] = 0, n
     tail += 1
@@ -767,7 +805,7 @@ def check_motion_at(q1, q2, step, max_steps, skip_end, F, I):
     lower, upper = F[0:q1.shape[0]], F[q1.shape[0]:2 * q1.shape[0]]
     ratio = 0.0
     for i in range(q1.shape[0]):
-        if q1[i] < lower[i] or q1[i] > upper[i] or q2[i] < lower[i] or q2[i] > upper[i]:
+        if not (lower[i] <= q1[i] <= upper[i] and lower[i] <= q2[i] <= upper[i]):  # NaN is outside too
             return False, 1, 0
         ratio = max(ratio, abs(q2[i] - q1[i]) / step[i])
     n = max(1, int(np.ceil(ratio - 1e-9)))

@@ -2,6 +2,8 @@
 
 from ._astar import AStarOptions, ConfigurationGrid, GridAStar
 from ._base import BasePlanner, Planner, SolveOutcome
+from ._native_astar import NativeAStarOptions, NativeGridAStar
+from ._native_rrt import NativeRRTConnect, NativeRRTConnectOptions
 from ._ompl import OMPL_PLANNERS, OmplPlanner, ompl_factory
 from ._options import PlannerOptionError
 from ._registry import (available_planners, make_planner, mark_builtin, planner_entry, register_planner,
@@ -10,12 +12,14 @@ from ._result import PlanResult, PlanStatus, path_length
 from ._simplify import SimplifiedPath, simplify_path
 
 register_planner("astar", GridAStar, AStarOptions)
+register_planner("astar_native", NativeGridAStar, NativeAStarOptions)
+register_planner("rrt_connect_native", NativeRRTConnect, NativeRRTConnectOptions)
 for _spec in OMPL_PLANNERS:
     register_planner(_spec.name, ompl_factory(_spec), _spec.options, f"{_spec.description} (OMPL {_spec.ompl_class})")
 mark_builtin()
 
 __all__ = [
-    "AStarOptions", "BasePlanner", "OMPL_PLANNERS", "OmplPlanner", "ConfigurationGrid", "GridAStar", "PlanResult", "PlanStatus", "Planner",
+    "AStarOptions", "BasePlanner", "NativeAStarOptions", "NativeGridAStar", "NativeRRTConnect", "NativeRRTConnectOptions", "OMPL_PLANNERS", "OmplPlanner", "ConfigurationGrid", "GridAStar", "PlanResult", "PlanStatus", "Planner",
     "PlannerOptionError", "SolveOutcome", "available_planners", "make_planner", "path_length", "planner_entry",
     "register_planner", "unregister_planner", "SimplifiedPath", "simplify_path",
 ]

@@ -46,11 +46,12 @@ def simplify_path(context: PlanningContext | CollisionChecker, path: np.ndarray,
     touching C-obstacle boundaries), and the result is re-validated with `context.validate_path`; a
     result that fails is discarded (the input path is returned with `revalidated=False`).
     method : 'shortcut' (OMPL's reduceVertices, ropeShortcutPath, reduceVertices: fast, and shorter
-    paths than the full pipeline on the harvest scenes) or 'full' (OMPL's `simplify` with its
-    B-spline smoothing, bounded by `time_limit_s`).
+    paths than the full pipeline on the harvest scenes), 'full' (OMPL's `simplify` with its
+    B-spline smoothing, bounded by `time_limit_s`) or 'native' (random vertex shortcuts in one
+    compiled call on the fast backend, `NATIVE_SHORTCUT_ATTEMPTS` per waypoint, seeded by `seed`).
     """
-    if method not in ("shortcut", "full"):
-        raise InputError(f"simplify_path: method must be 'shortcut' or 'full', got '{method}'")
+    if method not in ("shortcut", "full", "native"):
+        raise InputError(f"simplify_path: method must be 'shortcut', 'full' or 'native', got '{method}'")
     ctx = as_context(context, what="simplify_path")
     path = ctx.planning.configurations(path, "simplify_path: path")
     require("simplify_path: time_limit_s", time_limit_s, high=MAX_TIME_LIMIT_S, positive=True, unit="s")
@@ -59,11 +60,13 @@ def simplify_path(context: PlanningContext | CollisionChecker, path: np.ndarray,
     if len(path) < 3:  # nothing to shortcut; still only a valid path is called re-validated
         return SimplifiedPath(path.copy(), raw, raw, time.perf_counter() - t0, 0, bool(len(path)) and
                               ctx.validate_path(path).valid)
+    shortcut = ctx.shortcut
+    states_before = shortcut.states_checked
+    if method == "native":
+        return _native_shortcuts(ctx, path, raw, seed, t0)
     _, og, _ = ompl_modules()
     seed_process(seed)
     note_random_use()
-    shortcut = ctx.shortcut
-    states_before = shortcut.states_checked
     problem = OmplProblem(shortcut)
     ompl_path = problem.to_ompl_path(path)
     simplifier = og.PathSimplifier(problem.si)
@@ -82,3 +85,28 @@ def simplify_path(context: PlanningContext | CollisionChecker, path: np.ndarray,
     if not ok:
         return SimplifiedPath(path.copy(), raw, raw, elapsed, states, False)
     return SimplifiedPath(simplified, raw, path_length(simplified), elapsed, states, True)
+
+
+#: random shortcut attempts per waypoint of `simplify_path(method="native")`
+NATIVE_SHORTCUT_ATTEMPTS = 20
+
+
+def _native_shortcuts(ctx: PlanningContext, path: np.ndarray, raw: float, seed: int, t0: float) -> SimplifiedPath:
+    """`simplify_path` with compiled random vertex shortcuts checked by `ctx.shortcut`."""
+    from ._native_rrt import shortcut_vertices
+
+    shortcut = ctx.shortcut
+    if shortcut.compiled_world is None:
+        raise InputError("simplify_path: method 'native' runs on the fast backend's kernels; this context uses "
+                         f"backend '{shortcut.backend}'")
+    counts = np.zeros(3, dtype=np.int64)
+    rng = np.array([seed], dtype=np.uint64)
+    t_kernel = time.perf_counter()
+    simplified = shortcut_vertices(np.ascontiguousarray(path, dtype=float), np.ascontiguousarray(shortcut.joint_steps),
+                                   NATIVE_SHORTCUT_ATTEMPTS * len(path), rng, counts, *shortcut.compiled_world)
+    shortcut.count_checks(counts[0], counts[1], time.perf_counter() - t_kernel)
+    elapsed = time.perf_counter() - t0
+    ok = ctx.validate_path(simplified).valid and path_length(simplified) <= raw + 1e-9
+    if not ok:
+        return SimplifiedPath(path.copy(), raw, raw, elapsed, int(counts[0]), False)
+    return SimplifiedPath(simplified, raw, path_length(simplified), elapsed, int(counts[0]), True)

@@ -1,0 +1,315 @@
+"""`rrt_connect_native`: RRT-Connect compiled end to end on the fast backend's kernel.
+
+The loop (sampling, nearest neighbour, extend, connect, motion checks) runs in one numba call per
+batch of iterations; Python only starts batches until the time limit and extracts the path. The
+algorithm is OMPL's RRT-Connect (Kuffner and LaValle 2000) as the `rrt_connect` planner runs it:
+two trees, from the start and from the goal, take turns; the active tree extends by at most `range`
+toward a uniform sample, the other tree then connects toward the new node in steps of `range` until
+it reaches it (solved) or is blocked; Euclidean joint-space distance, nearest neighbour by a linear
+scan (the harvest problems' trees hold tens to hundreds of nodes). Motions are checked as the shared
+checker checks them (end first, then by bisection, at the checker's joint steps) and counted on it.
+
+Random numbers come from the planner's own splitmix64 generator seeded by `seed`: no process-global
+state, so a seed gives the same path in any process.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+
+import numpy as np
+from numba import njit
+
+from ..collision import _kernels as K
+from .._errors import InputError
+from ._base import BasePlanner, SolveOutcome
+from ._result import PlanStatus
+
+#: tree capacity of a first batch (doubled whenever a tree fills)
+INITIAL_NODES = 1024
+#: iterations of a first batch (later batches are sized from the measured time per iteration)
+FIRST_BATCH = 256
+#: the share of the remaining time a batch may take
+BATCH_SHARE = 0.5
+#: the longest a batch may take [s] (the time limit is checked between batches)
+MAX_BATCH_S = 0.05
+
+SOLVED, RAN_OUT, TREE_FULL = 1, 0, 2
+
+
+@dataclass(frozen=True)
+class NativeRRTConnectOptions:
+    """Compiled RRT-Connect. range : longest motion added to a tree, joint-space units (None: 20 % of
+    the joint space's extent, as OMPL); max_iterations : stop with timeout after this many samples
+    (None: the time limit only)."""
+
+    range: float | None = None
+    max_iterations: int | None = None
+
+    def __post_init__(self) -> None:
+        if self.range is not None and not (isinstance(self.range, (int, float)) and not isinstance(self.range, bool)
+                                           and math.isfinite(self.range) and self.range > 0):
+            raise ValueError(f"range must be a positive number, got {self.range!r}")
+        if self.max_iterations is not None and not (isinstance(self.max_iterations, int)
+                                                    and not isinstance(self.max_iterations, bool)
+                                                    and 0 < self.max_iterations <= 10**9):
+            raise ValueError(f"max_iterations must be a positive integer of at most 1e9 or None, got "
+                             f"{self.max_iterations!r}")
+
+
+# --------------------------------------------------------------------------- compiled parts
+@njit(cache=True)
+def _next_u64(rng):
+    """splitmix64: the next 64 random bits from the state rng (1,) uint64."""
+    z = rng[0] + np.uint64(0x9E3779B97F4A7C15)
+    rng[0] = z
+    z = (z ^ (z >> np.uint64(30))) * np.uint64(0xBF58476D1CE4E5B9)
+    z = (z ^ (z >> np.uint64(27))) * np.uint64(0x94D049BB133111EB)
+    return z ^ (z >> np.uint64(31))
+
+
+@njit(cache=True)
+def uniform01(rng):
+    """A double uniform in [0, 1) from the generator state rng (1,) uint64 (53 random bits)."""
+    return float(_next_u64(rng) >> np.uint64(11)) * (1.0 / 9007199254740992.0)
+
+
+@njit(cache=True)
+def _nearest(nodes, size, q):
+    """Index of the node among nodes[:size] (size, dof) closest to q (dof,) (the first of equals)."""
+    best, best_d = 0, np.inf
+    for k in range(size):
+        d = 0.0
+        for i in range(q.shape[0]):
+            e = nodes[k, i] - q[i]
+            d += e * e
+        if d < best_d:
+            best, best_d = k, d
+    return best
+
+
+@njit(cache=True)
+def _steer(a, b, range_, out):
+    """out = b if |b - a| <= range_ (returns True: reached), else the point range_ from a toward b."""
+    d = 0.0
+    for i in range(a.shape[0]):
+        d += (b[i] - a[i]) ** 2
+    d = math.sqrt(d)
+    if d <= range_:
+        out[:] = b
+        return True
+    t = range_ / d
+    for i in range(a.shape[0]):
+        out[i] = a[i] + t * (b[i] - a[i])
+    return False
+
+
+@njit(cache=True)
+def motion_valid(a, b, step, world, work, Q, out, order, queue, counts):
+    """Whether the straight motion a -> b is valid, checked as the shared checker checks it (n =
+    ceil(max_i |b_i - a_i| / step_i) steps, end first, then by bisection, to the first invalid
+    state); work (`_kernels.work_arrays`), Q (n, dof), out (n,), order (n,), queue (2n + 2, 2) are
+    work arrays; counts[0] += states
+    evaluated, counts[1] += 1."""
+    ratio = 0.0
+    for i in range(a.shape[0]):
+        ratio = max(ratio, abs(b[i] - a[i]) / step[i])
+    n = max(1, int(math.ceil(ratio - 1e-9)))
+    count = K.bisection_order_into(n, False, order, queue)
+    for c in range(count):
+        t = order[c] / n
+        for i in range(a.shape[0]):
+            Q[c, i] = a[i] + t * (b[i] - a[i])
+    evaluated = K.validity_into(Q[:count], True, out[:count], world, work)
+    counts[0] += evaluated
+    counts[1] += 1
+    return out[evaluated - 1]
+
+
+@njit(cache=True)
+def rrt_connect_grow(nodes, parents, sizes, turn, rng, lower, upper, range_, step, iterations, counts, link, F, I):
+    """Run up to `iterations` RRT-Connect iterations on the trees held in the arrays.
+
+    nodes (2, cap, dof), parents (2, cap), sizes (2,): tree 0 from the start, tree 1 from the goal;
+    turn (1,): the tree that extends next; rng (1,) uint64: the generator state; lower, upper,
+    step (dof,): sampling box and the checker's joint steps; counts (3,): states evaluated, motions
+    checked, iterations (added to); link (2,): the joined nodes of trees 0 and 1 when solved.
+    Returns SOLVED, RAN_OUT (iterations used up) or TREE_FULL (grow the arrays and call again).
+    """
+    world = K.unpack_world(F, I)
+    work = K.work_arrays(world)
+    dof, cap = lower.shape[0], nodes.shape[1]
+    longest = 0.0
+    for i in range(dof):
+        longest = max(longest, range_ / step[i])
+    n_max = int(math.ceil(longest)) + 2
+    Q = np.empty((n_max, dof))
+    valid = np.empty(n_max, dtype=np.bool_)
+    order = np.empty(n_max, dtype=np.int64)
+    queue = np.empty((2 * n_max + 2, 2), dtype=np.int64)
+    sample = np.empty(dof)
+    new = np.empty(dof)
+    towards = np.empty(dof)
+    for _ in range(iterations):
+        if sizes[0] >= cap or sizes[1] >= cap:
+            return TREE_FULL
+        a = turn[0]
+        b = 1 - a
+        turn[0] = b
+        counts[2] += 1
+        for i in range(dof):
+            sample[i] = lower[i] + uniform01(rng) * (upper[i] - lower[i])
+        near = _nearest(nodes[a], sizes[a], sample)
+        _steer(nodes[a, near], sample, range_, new)
+        if not motion_valid(nodes[a, near], new, step, world, work, Q, valid, order, queue, counts):
+            continue
+        added = sizes[a]
+        nodes[a, added] = new
+        parents[a, added] = near
+        sizes[a] += 1
+        # connect tree b toward the new node, a step of range_ at a time
+        while sizes[b] < cap:
+            near_b = _nearest(nodes[b], sizes[b], new)
+            reached = _steer(nodes[b, near_b], new, range_, towards)
+            if not motion_valid(nodes[b, near_b], towards, step, world, work, Q, valid, order, queue, counts):
+                break
+            nodes[b, sizes[b]] = towards
+            parents[b, sizes[b]] = near_b
+            sizes[b] += 1
+            if reached:
+                link[a], link[b] = added, sizes[b] - 1
+                return SOLVED
+    return RAN_OUT
+
+
+@njit(cache=True)
+def shortcut_vertices(path, step, attempts, rng, counts, F, I):
+    """Random vertex shortcuts of path (N, dof): `attempts` times, two random waypoints i < j - 1 are
+    joined by a straight motion when it is valid (checked as `motion_valid`), dropping those between.
+    Returns (the shortened path as an (M, dof) copy); counts (3,) gets the states and motions."""
+    world = K.unpack_world(F, I)
+    work = K.work_arrays(world)
+    dof = path.shape[1]
+    longest = 0.0
+    for i in range(dof):
+        longest = max(longest, (np.max(path[:, i]) - np.min(path[:, i])) / step[i])
+    n_max = int(math.ceil(longest)) + 2
+    Q = np.empty((n_max, dof))
+    valid = np.empty(n_max, dtype=np.bool_)
+    order = np.empty(n_max, dtype=np.int64)
+    queue = np.empty((2 * n_max + 2, 2), dtype=np.int64)
+    out = path.copy()
+    m = out.shape[0]
+    for _ in range(attempts):
+        if m < 3:
+            break
+        i, j = int(uniform01(rng) * m), int(uniform01(rng) * m)
+        if i > j:
+            i, j = j, i
+        if j - i < 2:
+            continue
+        if motion_valid(out[i], out[j], step, world, work, Q, valid, order, queue, counts):
+            gone = j - i - 1
+            for k in range(j, m):
+                out[k - gone] = out[k]
+            m -= gone
+    return out[:m].copy()
+
+
+class _Trees:
+    """The two trees' arrays (tree 0 from the start, tree 1 from the goal) and the generator state."""
+
+    def __init__(self, start: np.ndarray, goal: np.ndarray, seed: int, capacity: int):
+        self.nodes = np.zeros((2, capacity, len(start)))
+        self.parents = np.full((2, capacity), -1, dtype=np.int64)
+        self.nodes[0, 0], self.nodes[1, 0] = start, goal
+        self.sizes = np.ones(2, dtype=np.int64)
+        self.turn = np.zeros(1, dtype=np.int64)
+        self.rng = np.array([seed], dtype=np.uint64)
+        self.link = np.full(2, -1, dtype=np.int64)
+
+    def double(self) -> None:
+        """Twice the capacity, the trees kept."""
+        cap = self.nodes.shape[1]
+        nodes = np.zeros((2, 2 * cap, self.nodes.shape[2]))
+        parents = np.full((2, 2 * cap), -1, dtype=np.int64)
+        nodes[:, :cap], parents[:, :cap] = self.nodes, self.parents
+        self.nodes, self.parents = nodes, parents
+
+    def branch(self, tree: int, node: int) -> list[np.ndarray]:
+        """The states from the root of `tree` to `node`."""
+        out = []
+        while node >= 0:
+            out.append(self.nodes[tree, node].copy())
+            node = self.parents[tree, node]
+        return out[::-1]
+
+    def path(self) -> np.ndarray:
+        """Start -> joined node -> goal (the joined node once: both trees hold it)."""
+        to_start = self.branch(0, int(self.link[0]))
+        to_goal = self.branch(1, int(self.link[1]))[::-1]
+        return np.array(to_start + to_goal[1:])
+
+
+# --------------------------------------------------------------------------- the planner
+class NativeRRTConnect(BasePlanner):
+    """RRT-Connect compiled end to end (numba) on the fast backend: no Python per iteration."""
+
+    name = "rrt_connect_native"
+    Options = NativeRRTConnectOptions
+
+    def __init__(self, context, options=None):
+        super().__init__(context, options)
+        if self.checker.compiled_world is None:
+            raise InputError(f"planner '{self.name}' runs on the fast backend's kernels; this context uses "
+                             f"backend '{self.checker.backend}' (use backend='fast')")
+        self._lower = np.ascontiguousarray(self.robot.lower, dtype=float)
+        self._upper = np.ascontiguousarray(self.robot.upper, dtype=float)
+        extent = float(np.linalg.norm(self._upper - self._lower))
+        self.range = float(self.options.range) if self.options.range is not None else 0.2 * extent
+        self._step = np.ascontiguousarray(self.checker.joint_steps, dtype=float)
+        home = np.asarray(self.robot.home, dtype=float)  # compile or load the kernel now, not in a plan
+        self._run(_Trees(home, home, 0, 2), 1, np.zeros(3, dtype=np.int64))
+
+    def _run(self, trees: _Trees, iterations: int, counts: np.ndarray) -> int:
+        F, I = self.checker.compiled_world
+        return int(rrt_connect_grow(trees.nodes, trees.parents, trees.sizes, trees.turn, trees.rng, self._lower,
+                                    self._upper, self.range, self._step, iterations, counts, trees.link, F, I))
+
+    def _solve(self, start: np.ndarray, goal: np.ndarray, deadline: float, seed: int) -> SolveOutcome:
+        trees = _Trees(start, goal, seed, INITIAL_NODES)
+        counts = np.zeros(3, dtype=np.int64)  # states evaluated, motions checked, iterations
+        limit = self.options.max_iterations
+        batch, batches, kernel_s, code = FIRST_BATCH, 0, 0.0, RAN_OUT
+        while True:
+            if limit is not None:
+                batch = min(batch, limit - int(counts[2]))
+                if batch <= 0:
+                    break
+            done_before = int(counts[2])
+            t0 = time.perf_counter()
+            code = self._run(trees, batch, counts)
+            now = time.perf_counter()
+            kernel_s += now - t0
+            batches += 1
+            if code == SOLVED or now >= deadline:
+                break
+            if code == TREE_FULL:
+                trees.double()
+                continue
+            per_iteration = (now - t0) / max(1, int(counts[2]) - done_before)
+            seconds = min(MAX_BATCH_S, BATCH_SHARE * (deadline - now))  # the most a batch overruns the limit
+            batch = int(min(10**6, max(16, seconds / max(per_iteration, 1e-9))))
+        self.checker.count_checks(counts[0], counts[1], kernel_s)
+        iterations = int(counts[2])
+        details = {"range": self.range, "tree_sizes": [int(v) for v in trees.sizes], "batches": batches,
+                   "kernel_time_s": kernel_s}
+        if code == SOLVED:
+            return SolveOutcome(PlanStatus.SOLVED, path=trees.path(), iterations=iterations, details=details,
+                                message=f"solved in {iterations} iterations (trees of {trees.sizes[0]} and "
+                                        f"{trees.sizes[1]} nodes)")
+        why = "iteration limit" if limit is not None and iterations >= limit else "time limit"
+        return SolveOutcome(PlanStatus.TIMEOUT, iterations=iterations, details=details,
+                            message=f"{why} reached after {iterations} iterations without a path")
