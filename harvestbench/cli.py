@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import logging
 import os
 import platform
@@ -13,8 +14,8 @@ import numpy as np
 
 from ._errors import HarvestBenchError
 from ._paths import FIGURE_SUFFIXES, writable_file, writable_folder
-from ._limits import (DEFAULT_MEMORY_MB, MAX_MEMORY_MB, MAX_ROW_LENGTH_M, MAX_RUNS, MAX_SEED, MAX_TIME_LIMIT_S,
-                      MAX_WORKERS, MIN_MEMORY_MB, MIN_SPEED_SCALE)
+from ._limits import (DEFAULT_MEMORY_MB, MAX_MEMORY_MB, MAX_PADDING_M, MAX_ROW_LENGTH_M, MAX_RUNS, MAX_SEED,
+                      MAX_TIME_LIMIT_S, MAX_WORKERS, MIN_MEMORY_MB, MIN_SPEED_SCALE)
 from ._resources import scenarios_dir
 from .collision import BACKENDS, DEFAULT_BACKEND
 
@@ -328,6 +329,34 @@ def cmd_cycle(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_import_moveit(args: argparse.Namespace) -> int:
+    from ._moveit import describe_problems, import_moveit, save_scenario
+    from ._robot import load_robot
+
+    out = writable_file(args.out, "-o/--out", (".yaml", ".yml"))
+    problem = import_moveit(args.scene, args.request, load_robot(args.robot), name=out.stem, padding_m=args.padding)
+    print(describe_problems([problem]))
+    if problem.scenario is None:
+        print(f"harvestbench: error: {problem.refused}", file=sys.stderr)
+        return 2
+    save_scenario(problem.scenario, out, args.robot)
+    print(f"wrote {out}")
+    return 0
+
+
+def cmd_export_moveit(args: argparse.Namespace) -> int:
+    from ._moveit import write_moveit
+    from ._scenario import load_scenario
+
+    scenario = load_scenario(args.scenario)
+    if args.no_attached and scenario.attached is not None:
+        print(f"not exported: the carried object '{scenario.attached.name}'")
+        scenario = dataclasses.replace(scenario, attached=None)
+    for path in write_moveit(scenario, writable_folder(args.out, "-o/--out"), args.number):
+        print(f"wrote {path}")
+    return 0
+
+
 def cmd_harvest_row(args: argparse.Namespace) -> int:
     from .harvest import (CYCLE_BUDGET_S, PAPER_FIELD_CYCLE_S, PAPER_FIELD_SUCCESS, ROW_ROBOT, CycleSettings,
                           generate_row, simulate_row)
@@ -504,6 +533,24 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--smooth", action="store_true", help="shortcut planned paths before parametrisation")
     p.add_argument("--out", type=Path, help="folder for fruits.csv, row.png and pick_cycle.png")
     p.set_defaults(func=cmd_harvest_row)
+
+    p = sub.add_parser("import-moveit", help="a MoveIt planning scene and motion plan request -> a scenario file")
+    p.add_argument("scene", type=Path, help="moveit_msgs/PlanningScene YAML (e.g. MotionBenchMaker's sceneNNNN.yaml)")
+    p.add_argument("request", type=Path, help="moveit_msgs/MotionPlanRequest YAML with a joint goal")
+    p.add_argument("-o", "--out", type=Path, required=True, help="scenario file to write (.yaml)")
+    p.add_argument("--robot", default="panda", help="robot the joints are matched to by name (default: panda)")
+    p.add_argument("--padding", type=_number(float, 0.0, MAX_PADDING_M, what="a padding in metres in [0, 0.5]"),
+                   default=0.0, help="the scenario's padding_m [m] (default: 0, MoveIt's)")
+    p.set_defaults(func=cmd_import_moveit)
+
+    p = sub.add_parser("export-moveit", help="a scenario -> a MoveIt planning scene and motion plan request")
+    p.add_argument("scenario", help="scenario file or shipped scenario name")
+    p.add_argument("-o", "--out", type=Path, default=Path("moveit"), help="folder for sceneNNNN.yaml and "
+                   "requestNNNN.yaml (default: ./moveit)")
+    p.add_argument("--number", type=COUNT, default=1, help="the NNNN of the file names (default: 1)")
+    p.add_argument("--no-attached", action="store_true", help="leave out the carried object (MoveIt would need "
+                   "the link it is attached to)")
+    p.set_defaults(func=cmd_export_moveit)
 
     p = sub.add_parser("planners", help="list the registered planners and their options")
     p.set_defaults(func=cmd_planners)

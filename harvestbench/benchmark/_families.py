@@ -1,4 +1,5 @@
-"""Generated scenario families: planning problems built in code from a seeded greenhouse row.
+"""Scenario families: planning problems built in code from a seeded greenhouse row, or read from a
+folder of MoveIt scenes and requests (MotionBenchMaker's layout).
 
 A family member is named by a reference string, so that a trial can be matched and rebuilt:
 ``row:SEED:LENGTH_M:FRUIT:LEG`` with LEG one of the planned legs of the pick cycle: 'approach'
@@ -8,6 +9,10 @@ harvest task's own (`harvestbench.harvest.prepare_pick` with the cycle's default
 row's seed as the cycle's seed), so a family benchmarks exactly what `harvestbench harvest-row
 --seed SEED` moves through with its default settings. Fruits that cannot be picked (out of reach,
 every posture colliding) give no problem; `family_report` says why (the spec records it).
+
+A MoveIt family member is ``moveit:ROBOT:PROBLEM:FOLDER``: the sceneNNNN.yaml / requestNNNN.yaml pair
+of PROBLEM (FOLDER-NNNN) in FOLDER, imported for ROBOT (`harvestbench._moveit`); problems that do not
+import are skipped with their reason.
 """
 
 from __future__ import annotations
@@ -23,20 +28,54 @@ from .._scenario import Scenario, load_scenario
 log = logging.getLogger(__name__)
 
 ROW_PREFIX = "row:"
+MOVEIT_PREFIX = "moveit:"
 DEFAULT_LEGS = ("approach", "retreat")
 
 #: family references resolved in this process (a trial process receives its scenario from the parent)
 _RESOLVED: dict[str, Scenario | None] = {}
 #: why a fruit of a generated row gives no problem, by (seed, length, fruit)
 _SKIPPED: dict[tuple[int, float, str], str] = {}
+#: why a MoveIt problem does not import, by reference
+_REFUSED: dict[str, str] = {}
 
 
 def row_reference(seed: int, length_m: float, fruit: str, leg: str) -> str:
     return f"{ROW_PREFIX}{seed}:{length_m:g}:{fruit}:{leg}"
 
 
+def is_family_reference(ref: str) -> bool:
+    """Whether `ref` names a generated or imported family member rather than a scenario file."""
+    return ref.startswith((ROW_PREFIX, MOVEIT_PREFIX))
+
+
+def moveit_reference(robot: str, problem: str, folder: Path) -> str:
+    return f"{MOVEIT_PREFIX}{robot}:{problem}:{folder}"
+
+
+def moveit_family(folder: Path, robot: str, padding_m: float = 0.0) -> tuple[list[str], dict[str, str], dict[str, list[str]]]:
+    """(references of the problems of a MoveIt folder that import, {problem: why refused},
+    {problem: notes}) for `robot` (a shipped name or a path)."""
+    from .._moveit import moveit_folder
+    from .._robot import load_robot
+
+    refs, skipped, notes = [], {}, {}
+    for problem in moveit_folder(folder, load_robot(robot), padding_m):
+        if problem.scenario is None:
+            skipped[problem.name] = problem.refused
+            continue
+        ref = moveit_reference(robot, problem.name, folder)
+        remember(ref, problem.scenario)
+        refs.append(ref)
+        if problem.notes:
+            notes[problem.name] = problem.notes
+    return refs, skipped, notes
+
+
 def reference_name(ref: str) -> str:
-    """The table name of a scenario reference (a file's stem, or row<seed>-<fruit>-<leg>)."""
+    """The table name of a scenario reference (a file's stem, row<seed>-<fruit>-<leg>, or a MoveIt
+    problem's FOLDER-NNNN)."""
+    if ref.startswith(MOVEIT_PREFIX):
+        return ref[len(MOVEIT_PREFIX):].split(":", 2)[1]
     if ref.startswith(ROW_PREFIX):
         seed, _, fruit, leg = ref[len(ROW_PREFIX):].split(":")
         return f"row{seed}-{fruit}-{leg}"
@@ -65,10 +104,12 @@ def family_report(seed: int, length_m: float) -> dict[str, str]:
 
 
 def resolve_scenario(ref: str) -> Scenario:
-    """A scenario from a file path / shipped name, or a generated family reference."""
-    if not ref.startswith(ROW_PREFIX):
+    """A scenario from a file path / shipped name, or a family reference."""
+    if not is_family_reference(ref):
         return load_scenario(ref)
     scenario = resolved(ref)
+    if scenario is None and ref.startswith(MOVEIT_PREFIX):
+        raise HarvestBenchError(f"{ref}: this MoveIt problem does not import: {_REFUSED.get(ref, '')}")
     if scenario is None:
         seed, length, fruit, _ = _parse(ref)
         raise HarvestBenchError(f"{ref}: this fruit cannot be picked: {_SKIPPED.get((seed, length, fruit), '')}")
@@ -81,10 +122,27 @@ def remember(ref: str, scenario: Scenario) -> None:
 
 
 def resolved(ref: str) -> Scenario | None:
-    """The scenario of a family reference (built once per process), or None if its fruit cannot be picked."""
+    """The scenario of a family reference (built once per process), or None if its fruit cannot be picked
+    or its MoveIt problem does not import."""
     if ref not in _RESOLVED:
-        _RESOLVED[ref] = _row_problem(ref)
+        _RESOLVED[ref] = _moveit_problem(ref) if ref.startswith(MOVEIT_PREFIX) else _row_problem(ref)
     return _RESOLVED[ref]
+
+
+def _moveit_problem(ref: str) -> Scenario | None:
+    from .._moveit import import_moveit
+    from .._robot import load_robot
+
+    try:
+        robot, problem, folder = ref[len(MOVEIT_PREFIX):].split(":", 2)
+        number = problem.rsplit("-", 1)[1]
+    except (ValueError, IndexError):
+        raise HarvestBenchError(f"{ref}: expected moveit:ROBOT:FOLDER-NNNN:FOLDER") from None
+    found = import_moveit(Path(folder) / f"scene{number}.yaml", Path(folder) / f"request{number}.yaml",
+                          load_robot(robot), problem)
+    if found.scenario is None:
+        _REFUSED[ref] = found.refused
+    return found.scenario
 
 
 def _parse(ref: str) -> tuple[int, float, str, str]:

@@ -35,7 +35,7 @@ import cloudpickle
 from .._errors import HarvestBenchError
 from ..planners import PlanStatus
 from ..planners._registry import planner_entry, restore_entry
-from ._families import ROW_PREFIX, remember, resolved
+from ._families import is_family_reference, remember, resolved
 from ._trial import TrialSpec, base_row, run_trial
 
 log = logging.getLogger(__name__)
@@ -169,7 +169,7 @@ def trial_jobs(specs: Sequence[TrialSpec], trial_fn: TrialFunction = run_trial,
     """The jobs of `specs`: each trial with the planners, plugins and generated scenario it needs."""
     planners = user_planners(s.planner for s in specs)
     return [TrialJob(spec, trial_fn, tuple(imports), planners,
-                     resolved(spec.scenario) if spec.scenario.startswith(ROW_PREFIX) else None)
+                     resolved(spec.scenario) if is_family_reference(spec.scenario) else None)
             for spec in specs]
 
 

@@ -1,7 +1,8 @@
 """Benchmark specifications: YAML files or flags -> a validated list of trials.
 
 A spec (YAML) has: name, scenarios (files or shipped names, relative to the spec file), families
-(generated scenarios, e.g. `{type: greenhouse_row, seed: 0, length_m: 1.6, legs: [approach, retreat]}`),
+(generated scenarios, e.g. `{type: greenhouse_row, seed: 0, length_m: 1.6, legs: [approach, retreat]}`, or
+a folder of MoveIt scenes and requests, `{type: moveit, dir: FOLDER, robot: panda, padding_m: 0}`),
 planners (names, or `{planner, label, options, smooth}` so one planner can appear twice), runs (seeds per
 scenario x planner), seed (the first), time_limit_s, simplify_s, trajectory, smooth, workers,
 backend ('fcl' or 'fast': the checker every trial uses), imports (modules or .py files that register
@@ -13,6 +14,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import logging
 import re
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -20,14 +22,17 @@ from typing import Any
 
 from .._fields import Fields, describe, is_regular_file, load_yaml_mapping, short
 from .._errors import HarvestBenchError
-from .._limits import (DEFAULT_MEMORY_MB, MAX_MEMORY_MB, MAX_NAME_CHARS, MAX_ROW_LENGTH_M, MAX_RUNS, MAX_SEED,
-                       MAX_TIME_LIMIT_S, MAX_TRIALS, MAX_WORKERS, MIN_MEMORY_MB)
+from .._limits import (DEFAULT_MEMORY_MB, MAX_MEMORY_MB, MAX_NAME_CHARS, MAX_PADDING_M, MAX_ROW_LENGTH_M, MAX_RUNS,
+                       MAX_SEED, MAX_TIME_LIMIT_S, MAX_TRIALS, MAX_WORKERS, MIN_MEMORY_MB)
 from ..collision import BACKENDS, DEFAULT_BACKEND
 from ..planners._options import build_options
 from ..planners._registry import planner_entry
 from .._scenario import load_scenario, resolve_scenario_path
-from ._families import DEFAULT_LEGS, family_report, greenhouse_row_family
+from ._families import DEFAULT_LEGS, family_report, greenhouse_row_family, moveit_family
 from ._trial import TrialSpec
+
+
+log = logging.getLogger(__name__)
 
 
 class BenchSpecError(HarvestBenchError):
@@ -81,7 +86,7 @@ class BenchSpec:
         return {
             "name": self.name, "imports": list(self.imports),
             "scenarios": [s for s in self.scenarios if not any(s in f["members"] for f in self.families)],
-            "families": [{k: v for k, v in f.items() if k not in ("members", "skipped")} for f in self.families],
+            "families": [{k: v for k, v in f.items() if k not in ("members", "skipped", "notes")} for f in self.families],
             "planners": [{"planner": p.planner, "label": p.label, "options": dict(p.options),
                           **({"smooth": p.smooth} if p.smooth is not None else {})} for p in self.planners],
             "runs": self.runs, "seed": self.seed, "time_limit_s": self.time_limit_s, "simplify_s": self.simplify_s,
@@ -203,7 +208,12 @@ def _families(items: list[Any], where: Fields) -> tuple[list[str], tuple[dict, .
     refs, described, total_length = [], [], 0.0
     for i, item in enumerate(items):
         ff = Fields(item, where.source, where.path(f"families[{i}]"), BenchSpecError)
-        kind = ff.string("type", choices=("greenhouse_row",))
+        kind = ff.string("type", choices=("greenhouse_row", "moveit"))
+        if kind == "moveit":
+            members, entry = _moveit_family(ff, where)
+            refs += members
+            described.append(entry)
+            continue
         seed = ff.integer("seed", default=0, low=0, high=MAX_SEED)
         length = ff.number("length_m", default=1.6, positive=True, high=MAX_ROW_LENGTH_M, unit="m")
         legs = tuple(ff.items("legs", default=list(DEFAULT_LEGS), max_items=10))
@@ -224,6 +234,27 @@ def _families(items: list[Any], where: Fields) -> tuple[list[str], tuple[dict, .
         described.append({"type": kind, "seed": seed, "length_m": length, "legs": list(legs), "members": members,
                           "skipped": family_report(seed, length)})
     return refs, tuple(described)
+
+
+def _moveit_family(ff: Fields, where: Fields) -> tuple[list[str], dict[str, Any]]:
+    """`{type: moveit, dir: FOLDER, robot: panda, padding_m: 0}`: the problems of a MoveIt folder
+    (relative to the spec file), those that do not import listed with their reasons."""
+    folder_text = ff.string("dir", max_chars=4096)
+    robot = ff.string("robot", default="panda", max_chars=4096)
+    padding = ff.number("padding_m", default=0.0, low=0.0, high=MAX_PADDING_M, unit="m")
+    ff.finish()
+    folder = Path(folder_text)
+    if not folder.is_absolute() and Path(where.source).is_file():
+        folder = Path(where.source).parent / folder
+    try:
+        members, skipped, notes = moveit_family(folder.resolve(), robot, padding)
+    except HarvestBenchError as exc:
+        raise BenchSpecError(f"{where.source}: field '{ff.where}': {exc}") from None
+    if skipped:
+        log.warning("MoveIt folder %s: %d of %d problems do not import (see the spec's families)", folder,
+                    len(skipped), len(skipped) + len(members))
+    return members, {"type": "moveit", "dir": folder_text, "robot": robot, "padding_m": padding, "members": members,
+                     "skipped": skipped, "notes": notes}
 
 
 #: plugin files already run in this process, by resolved path (a file registers its planners once)

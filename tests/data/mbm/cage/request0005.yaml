@@ -1,0 +1,62 @@
+group_name: panda_arm
+num_planning_attempts: 1
+allowed_planning_time: 1.0
+start_state:
+  joint_state:
+    name:
+    - panda_joint1
+    - panda_joint2
+    - panda_joint3
+    - panda_joint4
+    - panda_joint5
+    - panda_joint6
+    - panda_joint7
+    - panda_finger_joint1
+    - panda_finger_joint2
+    position:
+    - -1.9105315239382228
+    - -0.8787115578690969
+    - 2.870467230022283
+    - -1.8201318559703803
+    - 0.8271554635747314
+    - 2.0362337855919446
+    - -0.18142830695124879
+    - 0.035
+    - 0.035
+goal_constraints:
+- joint_constraints:
+  - joint_name: panda_joint1
+    position: 2.3027907074312215
+    tolerance_above: 0.001
+    tolerance_below: 0.001
+    weight: 1.0
+  - joint_name: panda_joint2
+    position: -1.634165192154021
+    tolerance_above: 0.001
+    tolerance_below: 0.001
+    weight: 1.0
+  - joint_name: panda_joint3
+    position: -0.6900671587249572
+    tolerance_above: 0.001
+    tolerance_below: 0.001
+    weight: 1.0
+  - joint_name: panda_joint4
+    position: -1.7169135654165748
+    tolerance_above: 0.001
+    tolerance_below: 0.001
+    weight: 1.0
+  - joint_name: panda_joint5
+    position: 1.0705940383541055
+    tolerance_above: 0.001
+    tolerance_below: 0.001
+    weight: 1.0
+  - joint_name: panda_joint6
+    position: 2.7286701520194643
+    tolerance_above: 0.001
+    tolerance_below: 0.001
+    weight: 1.0
+  - joint_name: panda_joint7
+    position: -2.8784062048723484
+    tolerance_above: 0.001
+    tolerance_below: 0.001
+    weight: 1.0

@@ -1,0 +1,185 @@
+name: cage6
+robot_model_name: panda
+world:
+  collision_objects:
+  - id: cage
+    header:
+      frame_id: panda_link0
+    pose:
+      position:
+        x: 0.4678296203528898
+        y: -0.04180105728888257
+        z: 0.0
+      orientation:
+        x: 0.0
+        y: 0.0
+        z: -0.033195539063412154
+        w: 0.9994488762244368
+    primitives:
+    - type: cylinder
+      dimensions:
+      - 0.7
+      - 0.012
+    - type: cylinder
+      dimensions:
+      - 0.7
+      - 0.012
+    - type: cylinder
+      dimensions:
+      - 0.7
+      - 0.012
+    - type: cylinder
+      dimensions:
+      - 0.7
+      - 0.012
+    - type: 1
+      dimensions:
+      - 0.4
+      - 0.024
+      - 0.024
+    - type: 1
+      dimensions:
+      - 0.4
+      - 0.024
+      - 0.024
+    - type: 1
+      dimensions:
+      - 0.024
+      - 0.5
+      - 0.024
+    - type: 1
+      dimensions:
+      - 0.024
+      - 0.5
+      - 0.024
+    - type: 1
+      dimensions:
+      - 0.4
+      - 0.024
+      - 0.024
+    - type: 1
+      dimensions:
+      - 0.4
+      - 0.024
+      - 0.024
+    - type: 1
+      dimensions:
+      - 0.024
+      - 0.5
+      - 0.024
+    - type: 1
+      dimensions:
+      - 0.024
+      - 0.5
+      - 0.024
+    primitive_poses:
+    - position:
+        x: -0.2
+        y: -0.25
+        z: 0.35
+      orientation:
+        x: 0.0
+        y: 0.0
+        z: 0.0
+        w: 1.0
+    - position:
+        x: -0.2
+        y: 0.25
+        z: 0.35
+      orientation:
+        x: 0.0
+        y: 0.0
+        z: 0.0
+        w: 1.0
+    - position:
+        x: 0.2
+        y: -0.25
+        z: 0.35
+      orientation:
+        x: 0.0
+        y: 0.0
+        z: 0.0
+        w: 1.0
+    - position:
+        x: 0.2
+        y: 0.25
+        z: 0.35
+      orientation:
+        x: 0.0
+        y: 0.0
+        z: 0.0
+        w: 1.0
+    - position:
+        x: 0.0
+        y: -0.25
+        z: 0.1
+      orientation:
+        x: 0.0
+        y: 0.0
+        z: 0.0
+        w: 1.0
+    - position:
+        x: 0.0
+        y: 0.25
+        z: 0.1
+      orientation:
+        x: 0.0
+        y: 0.0
+        z: 0.0
+        w: 1.0
+    - position:
+        x: -0.2
+        y: 0.0
+        z: 0.1
+      orientation:
+        x: 0.0
+        y: 0.0
+        z: 0.0
+        w: 1.0
+    - position:
+        x: 0.2
+        y: 0.0
+        z: 0.1
+      orientation:
+        x: 0.0
+        y: 0.0
+        z: 0.0
+        w: 1.0
+    - position:
+        x: 0.0
+        y: -0.25
+        z: 0.7
+      orientation:
+        x: 0.0
+        y: 0.0
+        z: 0.0
+        w: 1.0
+    - position:
+        x: 0.0
+        y: 0.25
+        z: 0.7
+      orientation:
+        x: 0.0
+        y: 0.0
+        z: 0.0
+        w: 1.0
+    - position:
+        x: -0.2
+        y: 0.0
+        z: 0.7
+      orientation:
+        x: 0.0
+        y: 0.0
+        z: 0.0
+        w: 1.0
+    - position:
+        x: 0.2
+        y: 0.0
+        z: 0.7
+      orientation:
+        x: 0.0
+        y: 0.0
+        z: 0.0
+        w: 1.0
+    operation: 0
+is_diff: false

@@ -1,0 +1,185 @@
+name: cage12
+robot_model_name: panda
+world:
+  collision_objects:
+  - id: cage
+    header:
+      frame_id: panda_link0
+    pose:
+      position:
+        x: 0.5365178016792641
+        y: -0.022572442846825677
+        z: 0.0
+      orientation:
+        x: 0.0
+        y: 0.0
+        z: 0.060023691252529876
+        w: 0.9981969527545258
+    primitives:
+    - type: cylinder
+      dimensions:
+      - 0.7
+      - 0.012
+    - type: cylinder
+      dimensions:
+      - 0.7
+      - 0.012
+    - type: cylinder
+      dimensions:
+      - 0.7
+      - 0.012
+    - type: cylinder
+      dimensions:
+      - 0.7
+      - 0.012
+    - type: 1
+      dimensions:
+      - 0.4
+      - 0.024
+      - 0.024
+    - type: 1
+      dimensions:
+      - 0.4
+      - 0.024
+      - 0.024
+    - type: 1
+      dimensions:
+      - 0.024
+      - 0.5
+      - 0.024
+    - type: 1
+      dimensions:
+      - 0.024
+      - 0.5
+      - 0.024
+    - type: 1
+      dimensions:
+      - 0.4
+      - 0.024
+      - 0.024
+    - type: 1
+      dimensions:
+      - 0.4
+      - 0.024
+      - 0.024
+    - type: 1
+      dimensions:
+      - 0.024
+      - 0.5
+      - 0.024
+    - type: 1
+      dimensions:
+      - 0.024
+      - 0.5
+      - 0.024
+    primitive_poses:
+    - position:
+        x: -0.2
+        y: -0.25
+        z: 0.35
+      orientation:
+        x: 0.0
+        y: 0.0
+        z: 0.0
+        w: 1.0
+    - position:
+        x: -0.2
+        y: 0.25
+        z: 0.35
+      orientation:
+        x: 0.0
+        y: 0.0
+        z: 0.0
+        w: 1.0
+    - position:
+        x: 0.2
+        y: -0.25
+        z: 0.35
+      orientation:
+        x: 0.0
+        y: 0.0
+        z: 0.0
+        w: 1.0
+    - position:
+        x: 0.2
+        y: 0.25
+        z: 0.35
+      orientation:
+        x: 0.0
+        y: 0.0
+        z: 0.0
+        w: 1.0
+    - position:
+        x: 0.0
+        y: -0.25
+        z: 0.1
+      orientation:
+        x: 0.0
+        y: 0.0
+        z: 0.0
+        w: 1.0
+    - position:
+        x: 0.0
+        y: 0.25
+        z: 0.1
+      orientation:
+        x: 0.0
+        y: 0.0
+        z: 0.0
+        w: 1.0
+    - position:
+        x: -0.2
+        y: 0.0
+        z: 0.1
+      orientation:
+        x: 0.0
+        y: 0.0
+        z: 0.0
+        w: 1.0
+    - position:
+        x: 0.2
+        y: 0.0
+        z: 0.1
+      orientation:
+        x: 0.0
+        y: 0.0
+        z: 0.0
+        w: 1.0
+    - position:
+        x: 0.0
+        y: -0.25
+        z: 0.7
+      orientation:
+        x: 0.0
+        y: 0.0
+        z: 0.0
+        w: 1.0
+    - position:
+        x: 0.0
+        y: 0.25
+        z: 0.7
+      orientation:
+        x: 0.0
+        y: 0.0
+        z: 0.0
+        w: 1.0
+    - position:
+        x: -0.2
+        y: 0.0
+        z: 0.7
+      orientation:
+        x: 0.0
+        y: 0.0
+        z: 0.0
+        w: 1.0
+    - position:
+        x: 0.2
+        y: 0.0
+        z: 0.7
+      orientation:
+        x: 0.0
+        y: 0.0
+        z: 0.0
+        w: 1.0
+    operation: 0
+is_diff: false

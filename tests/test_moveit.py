@@ -1,0 +1,160 @@
+"""MoveIt planning scenes and motion plan requests (MotionBenchMaker's files) in and out."""
+
+import dataclasses
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+import harvestbench as hb
+from harvestbench._moveit import (export_moveit, import_moveit, matrix_quaternion, matrix_rpy, moveit_folder,
+                                  quaternion_matrix, save_scenario, write_moveit)
+from harvestbench.benchmark import load_spec, run_benchmark
+from harvestbench.cli import main
+
+MBM = Path(__file__).parent / "data" / "mbm"
+FOLDERS = ("table", "shelf_cans", "cage")
+
+
+def _same_obstacles(a: hb.Scene, b: hb.Scene) -> None:
+    assert [o.name for o in a] == [o.name for o in b]
+    for x, y in zip(a, b):
+        assert x.kind == y.kind and type(x.shape) is type(y.shape), x.name
+        assert np.allclose(np.asarray(dataclasses.astuple(x.shape), dtype=float),
+                           np.asarray(dataclasses.astuple(y.shape), dtype=float), atol=1e-12, rtol=0), x.name
+        assert np.abs(x.pose - y.pose).max() < 1e-9, x.name
+
+
+@pytest.mark.parametrize("name", ["paper_2dof", "paper_6dof", "harvest_approach", "harvest_retreat", "panda_shelf",
+                                  "cans_top_grasp", "no_path"])
+def test_a_scenario_exported_to_moveit_and_imported_again_is_the_same_problem(name, tmp_path):
+    s = hb.load_scenario(name)
+    s = dataclasses.replace(s, attached=None)
+    scene_file, request_file = write_moveit(s, tmp_path)
+    back = import_moveit(scene_file, request_file, hb.load_robot(s.robot.source))
+    assert back.scenario is not None, back.refused
+    _same_obstacles(s.scene, back.scenario.scene)
+    assert np.array_equal(back.scenario.start, s.start) and np.array_equal(back.scenario.goal, s.goal)
+    # and the scenario file written from the import reads back to the same problem
+    path = save_scenario(back.scenario, tmp_path / "again.yaml", str(s.robot.source))
+    again = hb.load_scenario(path)
+    _same_obstacles(s.scene, again.scene)
+    assert np.allclose(again.start, s.start, atol=1e-12) and np.allclose(again.goal, s.goal, atol=1e-12)
+
+
+def test_the_robot_base_pose_travels_as_moveit_s_virtual_joint(tmp_path):
+    robot = hb.load_robot("panda", base_pose=hb.pose([0.3, -0.2, 0.5], [0.1, -0.2, 1.2]))
+    s = hb.Scenario("moved", None, robot, hb.Scene([hb.Obstacle("ball", "fruit", hb.Sphere(0.05), hb.pose([0.6, 0, 0.5]))]),
+                    robot.home, robot.home)
+    back = import_moveit(*write_moveit(s, tmp_path), hb.load_robot("panda")).scenario
+    assert np.abs(back.robot.base_pose - robot.base_pose).max() < 1e-12
+    _same_obstacles(s.scene, back.scene)
+
+
+def test_rotations_convert_both_ways_near_every_pitch():
+    rng = np.random.default_rng(3)
+    for rpy in list(rng.uniform(-np.pi, np.pi, (200, 3))) + [(0.3, np.pi / 2, 0.2), (0.1, -np.pi / 2, -1.0)]:
+        R = hb.pose(rpy=rpy)[:3, :3]
+        assert np.abs(quaternion_matrix(*matrix_quaternion(R)) - R).max() < 1e-12
+        assert np.abs(hb.pose(rpy=matrix_rpy(R))[:3, :3] - R).max() < 1e-9
+
+
+@pytest.mark.parametrize("folder", FOLDERS)
+def test_the_motionbenchmaker_folders_import_with_valid_starts_and_goals(folder):
+    """Our own MBM-format problems (tests/data/mbm/make_mbm_folders.py): every problem imports, the
+    finger joints of the start state are reported, and start and goal are valid on both backends."""
+    robot = hb.load_robot("panda")
+    problems = moveit_folder(MBM / folder, robot)
+    assert len(problems) == 20 and all(p.scenario is not None for p in problems), [p.refused for p in problems]
+    for p in problems:
+        assert any("panda_finger_joint1" in n for n in p.notes)
+        for backend in ("fcl", "fast"):
+            checker = p.scenario.checker(backend=backend)
+            assert checker.is_valid(p.scenario.start) and checker.is_valid(p.scenario.goal), (p.name, backend)
+    assert {type(o.shape).__name__ for p in problems for o in p.scenario.scene} >= (
+        {"Box"} if folder == "table" else {"Box", "Cylinder"})
+
+
+def _problem(tmp_path: Path, scene_edit=None, request_edit=None) -> tuple[Path, Path]:
+    scene = yaml.safe_load((MBM / "shelf_cans" / "scene0001.yaml").read_text())
+    request = yaml.safe_load((MBM / "shelf_cans" / "request0001.yaml").read_text())
+    if scene_edit:
+        scene_edit(scene)
+    if request_edit:
+        request_edit(request)
+    paths = tmp_path / "scene0001.yaml", tmp_path / "request0001.yaml"
+    for p, data in zip(paths, (scene, request)):
+        p.write_text(yaml.safe_dump(data))
+    return paths
+
+
+def _drop_joint(r):
+    i = r["start_state"]["joint_state"]["name"].index("panda_joint3")
+    del r["start_state"]["joint_state"]["name"][i], r["start_state"]["joint_state"]["position"][i]
+
+
+REFUSALS = {
+    "missing joint": (None, _drop_joint, "no value for joint 'panda_joint3'"),
+    "outside the limits": (None, lambda r: r["goal_constraints"][0]["joint_constraints"][0].update(position=9.0),
+                           "panda_joint1' = 9.0000 is outside its limits"),
+    "pose goal": (None, lambda r: r["goal_constraints"][0].update(position_constraints=[{"link_name": "panda_hand"}]),
+                  "only joint-space goals"),
+    "mesh": (lambda s: s["world"]["collision_objects"][0].update(meshes=[{"vertices": []}]), None, "meshes are not imported"),
+    "unknown frame": (lambda s: s["world"]["collision_objects"][0]["header"].update(frame_id="camera"), None,
+                      "header.frame_id"),
+    "bad primitive": (lambda s: s["world"]["collision_objects"][0]["primitives"][0].update(type=7), None,
+                      "primitive type 1-4"),
+    "attached object": (lambda s: s.update(robot_state={"attached_collision_objects": [{"link_name": "panda_hand"}]}),
+                        None, "attached collision objects"),
+    "no goal": (None, lambda r: r.update(goal_constraints=[]), "expected a goal constraint"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(REFUSALS))
+def test_a_problem_that_does_not_import_is_refused_with_its_reason(case, tmp_path):
+    scene_edit, request_edit, reason = REFUSALS[case]
+    problem = import_moveit(*_problem(tmp_path, scene_edit, request_edit), hb.load_robot("panda"))
+    assert problem.scenario is None and reason in problem.refused, problem.refused
+    assert "scene0001.yaml" in problem.refused or "request0001.yaml" in problem.refused
+
+
+def test_a_cone_becomes_its_cylinder_and_is_noted(tmp_path):
+    def cone(scene):
+        scene["world"]["collision_objects"][1]["primitives"][0] = {"type": 4, "dimensions": [0.12, 0.03]}
+
+    problem = import_moveit(*_problem(tmp_path, cone), hb.load_robot("panda"))
+    assert problem.scenario is not None and any("cone" in n for n in problem.notes)
+    can = next(o for o in problem.scenario.scene if o.name == "can0")
+    assert isinstance(can.shape, hb.Cylinder) and can.shape.length == 0.12 and can.shape.radius == 0.03
+
+
+def test_a_moveit_family_in_a_spec_runs_and_lists_the_problems_it_skipped(tmp_path):
+    folder = tmp_path / "mini"
+    folder.mkdir()
+    for n in (1, 2):
+        for kind in ("scene", "request"):
+            shutil.copy(MBM / "table" / f"{kind}{n:04d}.yaml", folder / f"{kind}{n:04d}.yaml")
+    shutil.copy(MBM / "table" / "scene0003.yaml", folder / "scene0003.yaml")  # without its request
+    spec_file = tmp_path / "spec.yaml"
+    spec_file.write_text(yaml.safe_dump({"name": "mbm", "families": [{"type": "moveit", "dir": "mini"}],
+                                         "planners": ["rrt_connect_native"], "runs": 2, "time_limit_s": 5.0,
+                                         "trajectory": False}))
+    spec = load_spec(spec_file)
+    family = spec.families[0]
+    assert family["members"] and len(family["members"]) == 2 and list(family["skipped"]) == ["mini-0003"]
+    trials = run_benchmark(spec, tmp_path / "run", workers=1)
+    assert len(trials) == 4 and trials["success"].all() and set(trials["scenario"]) == {"mini-0001", "mini-0002"}
+
+
+def test_the_import_and_export_commands(tmp_path, capsys):
+    out = tmp_path / "cage.yaml"
+    assert main(["import-moveit", str(MBM / "cage" / "scene0002.yaml"), str(MBM / "cage" / "request0002.yaml"),
+                 "-o", str(out)]) == 0
+    cage = hb.load_scenario(out)
+    assert cage.robot.name == "panda" and len(cage.scene) == 12
+    assert main(["export-moveit", "harvest_retreat", "-o", str(tmp_path / "mv")]) == 2
+    assert "carried object" in capsys.readouterr().err
+    assert main(["export-moveit", "harvest_retreat", "--no-attached", "-o", str(tmp_path / "mv")]) == 0
+    assert (tmp_path / "mv" / "scene0001.yaml").is_file() and (tmp_path / "mv" / "request0001.yaml").is_file()
