@@ -13,7 +13,7 @@ import logging
 from .collision import CollisionChecker, Contact, MotionResolution
 from ._context import ContextError, PathCheck, PlanningContext
 from ._errors import HarvestBenchError, InputError, RobotModelError, ScenarioError
-from ._geometry import Box, Capsule, Cylinder, Sphere, pose
+from ._geometry import Box, Capsule, Cylinder, Mesh, Sphere, pose
 from .planners import (BasePlanner, Planner, PlannerOptionError, PlanResult, PlanStatus, SimplifiedPath,
                        SolveOutcome, available_planners, make_planner, register_planner, simplify_path,
                        unregister_planner)
@@ -27,7 +27,7 @@ logging.getLogger(__name__).addHandler(logging.NullHandler())
 __version__ = "0.1.0"
 
 __all__ = [
-    "AttachedObject", "BasePlanner", "Box", "Capsule", "CollisionChecker", "Contact", "ContextError", "Cylinder",
+    "AttachedObject", "BasePlanner", "Box", "Capsule", "Mesh", "CollisionChecker", "Contact", "ContextError", "Cylinder",
     "HarvestBenchError", "InputError", "LinkGeometry", "MotionResolution", "OBSTACLE_KINDS", "Obstacle", "PathCheck", "PlanResult",
     "PlanStatus", "PlanningContext", "Planner", "PlannerOptionError", "Robot", "RobotModelError", "Scenario", "ScenarioError", "Scene",
     "SimplifiedPath", "SolveOutcome", "Sphere", "Trajectory", "TrajectoryError", "TrajectoryStatus",

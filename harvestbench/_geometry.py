@@ -59,8 +59,37 @@ class Sphere:
         _check_size("Sphere.radius", self.radius)
 
 
-Shape = Union[Box, Cylinder, Capsule, Sphere]
-SHAPE_TYPES = (Box, Cylinder, Capsule, Sphere)
+@dataclass(frozen=True, eq=False)
+class Mesh:
+    """Triangle mesh (a robot link's collision mesh): `vertices` (V, 3) in metres in the shape's
+    frame, `triangles` (T, 3) vertex indices, `source` the file it came from. python-fcl tests its
+    triangles; the fast backend a conservative set of spheres fitted to it (`collision._spheres`)."""
+
+    vertices: np.ndarray
+    triangles: np.ndarray
+    source: str = ""
+
+    def __post_init__(self) -> None:
+        try:
+            v = np.array(self.vertices, dtype=float).reshape(-1, 3)
+            t = np.array(self.triangles, dtype=np.int64).reshape(-1, 3)
+        except (TypeError, ValueError, OverflowError):
+            raise InputError(f"Mesh {self.source!r}: expected (V, 3) vertices and (T, 3) triangles") from None
+        if not len(v) or not len(t) or not np.all(np.isfinite(v)) or t.min() < 0 or t.max() >= len(v):
+            raise InputError(f"Mesh {self.source!r}: expected finite vertices and triangles that index them")
+        if np.max(np.abs(v)) > MAX_SHAPE_M:
+            raise InputError(f"Mesh {self.source!r}: a vertex lies more than {MAX_SHAPE_M:g} m from the shape's origin")
+        v.setflags(write=False)
+        t.setflags(write=False)
+        object.__setattr__(self, "vertices", v)
+        object.__setattr__(self, "triangles", t)
+
+    def __repr__(self) -> str:
+        return f"Mesh({len(self.vertices)} vertices, {len(self.triangles)} triangles, {self.source!r})"
+
+
+Shape = Union[Box, Cylinder, Capsule, Sphere, Mesh]
+SHAPE_TYPES = (Box, Cylinder, Capsule, Sphere, Mesh)
 SHAPE_NAMES = ("box", "cylinder", "capsule", "sphere")
 
 
@@ -101,6 +130,8 @@ def shape_extent(shape: Shape) -> np.ndarray:
         return np.full(3, shape.radius)
     if isinstance(shape, Cylinder):
         return np.array([shape.radius, shape.radius, shape.length / 2.0])
+    if isinstance(shape, Mesh):
+        return np.max(np.abs(shape.vertices), axis=0)
     return np.array([shape.radius, shape.radius, shape.length / 2.0 + shape.radius])
 
 
@@ -116,6 +147,8 @@ def inflate(shape: Shape, margin: float) -> Shape:
         return Sphere(shape.radius + margin)
     if isinstance(shape, Cylinder):
         return Cylinder(shape.radius + margin, shape.length + 2 * margin)
+    if isinstance(shape, Mesh):
+        raise InputError(f"inflate: a mesh cannot be padded ({shape.source!r}); pad primitive obstacles only")
     return Capsule(shape.radius + margin, shape.length)
 
 

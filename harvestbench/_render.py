@@ -12,7 +12,7 @@ from typing import Sequence
 
 import numpy as np
 
-from ._geometry import Box, Capsule, Cylinder, Shape, Sphere
+from ._geometry import Box, Capsule, Cylinder, Mesh, Shape, Sphere
 from ._robot import Robot
 from ._scene import AttachedObject, Scene
 
@@ -65,6 +65,9 @@ def shape_mesh(shape: Shape, pose: np.ndarray, segments: int = 16) -> tuple[np.n
         n = segments
         faces = [[i * n + j, i * n + (j + 1) % n, (i + 1) * n + (j + 1) % n, (i + 1) * n + j]
                  for i in range(len(lat) - 1) for j in range(n)]
+    elif isinstance(shape, Mesh):
+        v = shape.vertices
+        faces = shape.triangles.tolist()
     else:
         raise TypeError(f"cannot draw {shape!r}")
     world = v @ pose[:3, :3].T + pose[:3, 3]

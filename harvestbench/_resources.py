@@ -28,6 +28,17 @@ def scenarios_dir() -> Path:
     return _data_dir("scenarios", "HARVESTBENCH_SCENARIOS")
 
 
+def cmeel_share_dirs() -> list[Path]:
+    """The `share` folders of the installed cmeel packages (example-robot-data's robots live there)."""
+    roots = [Path(p) for p in sys.path if p] + [Path(p) for p in site.getsitepackages()]
+    found = []
+    for root in roots:
+        share = root / "cmeel.prefix" / "share"
+        if share.is_dir() and share not in found:
+            found.append(share)
+    return found
+
+
 def resolve_package_url(url: str) -> Path | None:
     """Resolve `package://PKG/rest` to a file of an installed cmeel package (`share/PKG/rest`).
 

@@ -17,10 +17,10 @@ import pinocchio as pin
 
 from ._fields import Fields, load_yaml_mapping, read_text, short
 from ._errors import InputError, RobotModelError
-from ._geometry import Box, Capsule, Cylinder, Shape, Sphere, checked_pose
+from ._geometry import Box, Capsule, Cylinder, Mesh, Shape, Sphere, checked_pose
 from ._limits import (MAX_ACCELERATION, MAX_DOF, MAX_GEOMETRIES, MAX_NAME_CHARS, MAX_PRISMATIC_LIMIT_M,
                       MAX_REVOLUTE_LIMIT_RAD, MAX_SIZE_M, MAX_VELOCITY, MIN_ACCELERATION, MIN_SIZE_M, MIN_VELOCITY)
-from ._resources import resolve_package_url, robots_dir
+from ._resources import cmeel_share_dirs, resolve_package_url, robots_dir
 
 log = logging.getLogger(__name__)
 
@@ -256,10 +256,13 @@ def _shape_of(geometry_object: Any, link: str, source: str) -> Shape:
             return Cylinder(float(g.radius), float(2 * g.halfLength))
         if kind == "Capsule":
             return Capsule(float(g.radius), float(2 * g.halfLength))
+        if kind.startswith("BVHModel"):  # a mesh, loaded (and scaled) by pinocchio's mesh loader
+            triangles = [[int(t[k]) for k in range(3)] for t in (g.tri_indices(i) for i in range(g.num_tris))]
+            return Mesh(np.array(g.vertices()), np.array(triangles), str(geometry_object.meshPath))
     except InputError as exc:
         raise RobotModelError(f"{source}: collision geometry '{geometry_object.name}' of link '{link}': {exc}") from None
     raise RobotModelError(f"{source}: collision geometry '{geometry_object.name}' is a {kind}; only box, "
-                          "cylinder, capsule and sphere primitives are supported")
+                          "cylinder, capsule and sphere primitives and triangle meshes are supported")
 
 
 #: URDF geometry attributes that hold lengths [m] and how many numbers each holds
@@ -329,6 +332,8 @@ def check_urdf(urdf: Path, locked: set[str] = frozenset()) -> int:
             shape = None if geometry is None or len(geometry) != 1 else geometry[0]
             if shape is None:
                 raise RobotModelError(f"{where}: expected one shape in <geometry>")
+            if shape.tag == "mesh":
+                _check_mesh_element(shape, urdf, where)
             for attribute, count in _URDF_LENGTHS.get(shape.tag, ()):
                 values = _urdf_numbers(f"{where}: <{shape.tag} {attribute}>", shape.get(attribute, ""), count)
                 for v in values:
@@ -339,6 +344,36 @@ def check_urdf(urdf: Path, locked: set[str] = frozenset()) -> int:
     if shapes > MAX_GEOMETRIES:
         raise RobotModelError(f"{urdf}: {shapes} collision shapes; at most {MAX_GEOMETRIES} are supported")
     return shapes
+
+
+def mesh_file(filename: str, urdf: Path) -> Path | None:
+    """The file of a URDF `<mesh filename>`: a `package://` URL of an installed cmeel package, a
+    `file://` URL, an absolute path or one relative to the URDF's folder; None when none exists."""
+    if filename.startswith("package://"):
+        return resolve_package_url(filename)
+    path = Path(filename[len("file://"):] if filename.startswith("file://") else filename)
+    path = path if path.is_absolute() else urdf.parent / path
+    return path if path.is_file() else None
+
+
+def _check_mesh_element(shape: Any, urdf: Path, where: str) -> None:
+    """A `<mesh>` needs a file that exists and a positive `scale` (three numbers) if it has one."""
+    filename = shape.get("filename", "")
+    if not filename or mesh_file(filename, urdf) is None:
+        raise RobotModelError(f"{where}: <mesh filename> {short(filename, 200)!r} is not a file (package:// URLs "
+                              "resolve inside installed packages, other paths relative to the URDF)")
+    if shape.get("scale") is not None:
+        scale = _urdf_numbers(f"{where}: <mesh scale>", shape.get("scale"), 3)
+        if np.any(scale <= 0) or np.any(scale > 1e3):
+            raise RobotModelError(f"{where}: <mesh scale> must be three positive numbers of at most 1000, got "
+                                  f"{scale.tolist()}")
+
+
+def package_dirs(urdf: Path) -> list[str]:
+    """Folders in which pinocchio looks up a URDF's `package://` mesh URLs: the `share` folders of
+    the installed cmeel packages, and the URDF's own folder and its parents."""
+    roots = [str(p) for p in cmeel_share_dirs()]
+    return roots + [str(p) for p in [urdf.parent, *urdf.parent.parents][:4]]
 
 
 def _urdf_numbers(where: str, text: str, count: int) -> np.ndarray:
@@ -472,7 +507,8 @@ def _build(urdf: Path, config: Fields | None, locked: dict[str, float], allowed:
     declared = check_urdf(urdf, set(locked))
     try:
         model = pin.buildModelFromUrdf(str(urdf))
-        geom_model = pin.buildGeomFromUrdf(model, str(urdf), pin.GeometryType.COLLISION)
+        geom_model = pin.buildGeomFromUrdf(model, str(urdf), pin.GeometryType.COLLISION,
+                                          package_dirs=package_dirs(urdf))
     except Exception as exc:  # pinocchio raises plain RuntimeError/ValueError with its own text
         raise RobotModelError(f"{urdf}: cannot build the model ({exc})") from None
     if geom_model.ngeoms != declared:  # the builder skips what it cannot parse, with only a print

@@ -299,3 +299,29 @@ def test_nan_and_strided_configurations_on_the_trusted_and_public_paths(planar):
     assert not fast.is_motion_valid_trusted(np.zeros(2), np.array([np.nan, 0.0]))
     Q = np.asfortranarray(np.zeros((3, 2)))
     assert fast.is_valid(Q[0]) and fast.is_valid_trusted(Q[1])
+
+
+def test_fitted_spheres_cover_every_vertex_and_surface_point_of_the_panda_meshes():
+    from harvestbench.collision._spheres import coverage_margin, fit_spheres
+
+    robot = hb.load_robot("panda_mesh")
+    meshes = [g.shape for g in robot.geometries if isinstance(g.shape, hb.Mesh)]
+    assert len(meshes) >= 9
+    for mesh in meshes:
+        centres, radii = fit_spheres(mesh)
+        assert coverage_margin(mesh, centres, radii) >= 0.0
+        d = np.linalg.norm(mesh.vertices[:, None, :] - centres[None], axis=2)
+        assert np.all((d <= radii[None]).any(axis=1))  # every vertex inside a sphere
+
+
+def test_the_sphere_model_never_misses_a_contact_of_the_mesh_panda():
+    """Seeded samples around a shelf of cans, against python-fcl's triangle meshes."""
+    robot = hb.load_robot("panda_mesh")
+    shelf = hb.load_scenario("panda_shelf").scene
+    fast = hb.CollisionChecker(robot, shelf, backend="fast")
+    fcl = hb.CollisionChecker(robot, shelf, backend="fcl")
+    Q = robot.random_configurations(600, np.random.default_rng(5))
+    fast_valid = fast.is_valid_batch(Q)
+    fcl_valid = np.array([fcl.is_valid(q) for q in Q])
+    assert not np.any(fast_valid & ~fcl_valid)  # no miss
+    assert fcl_valid.sum() > 100 and 0 < (fcl_valid & ~fast_valid).sum()  # the sample has both outcomes

@@ -122,14 +122,23 @@ endsolid t
 """
 
 
-def test_a_mesh_collision_shape_is_refused_as_a_mesh(tmp_path):
-    (tmp_path / "b.stl").write_text(TETRAHEDRON_STL)  # a real mesh file: the error is about meshes, not the file
+def test_a_mesh_collision_shape_loads_as_a_mesh_on_both_backends(tmp_path):
+    (tmp_path / "b.stl").write_text(TETRAHEDRON_STL)
     (tmp_path / "mesh.urdf").write_text(textwrap.dedent(f"""\
         <robot name="m"><link name="a"/><link name="b"><collision><geometry><mesh filename="{tmp_path / 'b.stl'}"/></geometry>
         </collision></link><joint name="j" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
         <limit lower="-1" upper="1" velocity="1" effort="1"/></joint></robot>"""))
-    with pytest.raises(hb.RobotModelError, match="collision geometry 'b_0' is a .*only box, cylinder, capsule and sphere"):
-        hb.load_robot(tmp_path / "mesh.urdf")
+    robot = hb.load_robot(tmp_path / "mesh.urdf")
+    mesh = robot.geometries[0].shape
+    assert isinstance(mesh, hb.Mesh) and mesh.vertices.shape == (4, 3) and mesh.triangles.shape == (4, 3)
+    inside = hb.Scene([hb.Obstacle("touch", "other", hb.Sphere(0.02), hb.pose([0.03, 0.03, 0.03]))])
+    apart = hb.Scene([hb.Obstacle("far", "other", hb.Sphere(0.02), hb.pose([0.3, 0.3, 0.3]))])
+    for backend in ("fcl", "fast"):
+        assert not hb.CollisionChecker(robot, inside, backend=backend).is_valid(np.zeros(1))
+        assert hb.CollisionChecker(robot, apart, backend=backend).is_valid(np.zeros(1))
+    (tmp_path / "missing.urdf").write_text((tmp_path / "mesh.urdf").read_text().replace("b.stl", "nothing.stl"))
+    with pytest.raises(hb.RobotModelError, match="mesh filename.*is not a file"):
+        hb.load_robot(tmp_path / "missing.urdf")
 
 
 def test_the_public_api_is_typed_and_explicit():

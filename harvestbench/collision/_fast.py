@@ -11,11 +11,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._geometry import Box, Capsule, Cylinder, Shape, Sphere
+from .._geometry import Box, Capsule, Cylinder, Mesh, Shape, Sphere
 from .._robot import JOINT_LIMIT_TOLERANCE, Robot
 from .._scene import AttachedObject, Scene
 from . import _kernels as K
 from ._fcl import moving_shapes
+from ._spheres import fit_spheres
 
 
 def kernel_shape(shape: Shape, padding: float = 0.0) -> tuple[int, np.ndarray]:
@@ -97,7 +98,7 @@ def static_grid(lo: np.ndarray, hi: np.ndarray, reach: float) -> tuple[np.ndarra
 
 
 _INT_FIELDS = ("parents", "kinds", "qidx", "placement_pure", "m_kind", "m_joint", "m_pure", "s_kind", "grid_dims",
-               "cell_start", "cell_items", "pairs")
+               "cell_start", "cell_items", "pairs", "group_start")
 _FLOAT_FIELDS = ("lower", "upper", "placements", "axes", "base", "m_dims", "m_local", "s_dims", "s_pose", "s_lo", "s_hi",
                  "grid")
 
@@ -105,9 +106,10 @@ _FLOAT_FIELDS = ("lower", "upper", "placements", "axes", "base", "m_dims", "m_lo
 def pack_world(arrays: dict) -> tuple[np.ndarray, np.ndarray]:
     """(F, I): the world's arrays flattened into one float64 and one int64 array, in the order that
     `_kernels.unpack_world` reads them; I begins with (dof, joints, moving shapes, statics, pairs,
-    grid cells, grid entries)."""
+    grid cells, grid entries, groups)."""
     sizes = [len(arrays["lower"]), len(arrays["parents"]), len(arrays["m_kind"]), len(arrays["s_kind"]),
-             len(arrays["pairs"]), len(arrays["cell_start"]) - 1, len(arrays["cell_items"])]
+             len(arrays["pairs"]), len(arrays["cell_start"]) - 1, len(arrays["cell_items"]),
+             len(arrays["group_start"]) - 1]
     I = np.concatenate([np.array(sizes, dtype=np.int64)]
                        + [np.asarray(arrays[k], dtype=np.int64).ravel() for k in _INT_FIELDS])
     F = np.concatenate([np.asarray(arrays[k], dtype=float).ravel() for k in _FLOAT_FIELDS])
@@ -154,6 +156,38 @@ def merge_capsules(kinds: np.ndarray, dims: np.ndarray, joint: np.ndarray, local
     return kinds, dims, joint[keep].copy(), np.ascontiguousarray(local[keep]), new_pairs, np.array([index[int(g)] for g in group])
 
 
+def _primitive_parts(shapes: list[Shape], joints: list[int], placements: list[np.ndarray],
+                     pairs: list[tuple[int, int]]):
+    """The moving shapes as kernel primitives (kinds (M,), dims (M, 3), joints (M,), placements
+    (M, 3, 4)), the checked pairs of shapes (P, 2) and where each shape's parts begin (M + 1,): a mesh
+    becomes its fitted spheres (`_spheres.fit_spheres`) on its joint, a primitive one part."""
+    kinds, dims, joint, local, parts = [], [], [], [], []
+    for shape, j, T in zip(shapes, joints, placements):
+        if isinstance(shape, Mesh):
+            centres, radii = fit_spheres(shape)
+            members = []
+            for c, r in zip(centres, radii):
+                P = np.array(T, dtype=float).copy()
+                P[:3, 3] = T[:3, :3] @ c + T[:3, 3]
+                members.append(len(kinds))
+                kinds.append(K.SPHERE)
+                dims.append([r, 0.0, 0.0])
+                joint.append(j)
+                local.append(P)
+            parts.append(members)
+            continue
+        kind, d = kernel_shape(shape)
+        parts.append([len(kinds)])
+        kinds.append(kind)
+        dims.append(d)
+        joint.append(j)
+        local.append(np.asarray(T, dtype=float))
+    group_start = np.array([0] + [p[-1] + 1 for p in parts], dtype=np.int64)
+    return (np.array(kinds, dtype=np.int64), np.array(dims, dtype=float).reshape(-1, 3),
+            np.array(joint, dtype=np.int64), _rigid(np.array(local, dtype=float).reshape(-1, 4, 4)),
+            np.array(pairs, dtype=np.int64).reshape(-1, 2), group_start)
+
+
 class FastWorld:
     """The arrays the kernels read, for one robot, scene, carried object and padding.
 
@@ -165,15 +199,14 @@ class FastWorld:
     def __init__(self, robot: Robot, scene: Scene, attached: AttachedObject | None, padding_m: float = 0.0):
         tree = robot.kinematic_tree()
         _, shapes, pairs = moving_shapes(robot, attached)
-        m = [kernel_shape(s) for s in shapes]
-        m_kind = np.array([k for k, _ in m], dtype=np.int64)
-        m_dims = np.array([d for _, d in m], dtype=float).reshape(-1, 3)
         # a carried object rides on the TCP: its joint is the TCP's, its placement the TCP's times its pose
         carried = [tree["tcp_placement"] @ attached.pose] if attached is not None else []
-        m_joint = np.array(list(tree["geom_joint"]) + [tree["tcp_joint"]] * len(carried), dtype=np.int64)
-        m_local = _rigid(np.array(list(tree["geom_placement"]) + carried, dtype=float).reshape(-1, 4, 4))
-        m_kind, m_dims, m_joint, m_local, pairs, _ = merge_capsules(
-            m_kind, m_dims, m_joint, m_local, np.array(pairs, dtype=np.int64).reshape(-1, 2))
+        joints = list(tree["geom_joint"]) + [tree["tcp_joint"]] * len(carried)
+        locals_ = list(tree["geom_placement"]) + carried
+        m_kind, m_dims, m_joint, m_local, pairs, group_start = _primitive_parts(shapes, joints, locals_, pairs)
+        if len(m_kind) == len(shapes):  # primitives only: capped cylinders become capsules, each its own group
+            m_kind, m_dims, m_joint, m_local, pairs, _ = merge_capsules(m_kind, m_dims, m_joint, m_local, pairs)
+            group_start = np.arange(len(m_kind) + 1, dtype=np.int64)
         st = [kernel_shape(o.shape, padding_m) for o in scene]
         s_kind = np.array([k for k, _ in st], dtype=np.int64)
         s_dims = np.array([d for _, d in st], dtype=float).reshape(-1, 3)
@@ -190,7 +223,7 @@ class FastWorld:
             kinds=tree["kinds"], axes=tree["axes"], qidx=tree["qidx"], base=_rigid(robot.base_pose[None]),
             m_kind=m_kind, m_dims=m_dims, m_joint=m_joint, m_local=m_local, m_pure=_translates_only(m_local),
             s_kind=s_kind, s_dims=s_dims, s_pose=s_pose, s_lo=s_lo, s_hi=s_hi, grid=grid, grid_dims=grid_dims,
-            cell_start=cell_start, cell_items=cell_items, pairs=pairs)
+            cell_start=cell_start, cell_items=cell_items, pairs=pairs, group_start=group_start)
         self.world = pack_world(self.arrays)
         self.dof = robot.dof
         self._warm_up(robot.home)

@@ -9,7 +9,7 @@ from __future__ import annotations
 import fcl
 import numpy as np
 
-from .._geometry import Box, Capsule, Cylinder, Shape, Sphere, inflate, shape_extent
+from .._geometry import Box, Capsule, Cylinder, Mesh, Shape, Sphere, inflate, shape_extent
 from .._robot import Robot
 from .._scene import AttachedObject, Scene
 from ._contact import Contact
@@ -25,6 +25,12 @@ def fcl_geometry(shape: Shape) -> "fcl.CollisionGeometry":
         return fcl.Cylinder(shape.radius, shape.length)
     if isinstance(shape, Capsule):
         return fcl.Capsule(shape.radius, shape.length)
+    if isinstance(shape, Mesh):  # its triangles in a bounding-volume hierarchy
+        model = fcl.BVHModel()
+        model.beginModel(len(shape.vertices), len(shape.triangles))
+        model.addSubModel(np.ascontiguousarray(shape.vertices), np.ascontiguousarray(shape.triangles, dtype=np.int32))
+        model.endModel()
+        return model
     raise TypeError(f"unsupported shape {shape!r}")
 
 

@@ -593,9 +593,10 @@ def unpack_world(F, I):
     """The world's arrays as views into F (float64) and I (int64), laid out by `_fast.pack_world`:
     (lower, upper, parents, placements, placement_pure, kinds, axes, qidx, base, m_kind, m_dims,
     m_joint, m_local, m_pure, s_kind, s_dims, s_pose, s_lo, s_hi, grid, grid_dims, cell_start, cell_items,
-    pairs)."""
-    dof, J, M, S, P, C, E = I[0], I[1], I[2], I[3], I[4], I[5], I[6]
-    i = 7
+    pairs, group_start): the moving shapes form groups (group g: shapes group_start[g] to
+    group_start[g + 1] - 1, one robot geometry or the carried object), and `pairs` are pairs of groups."""
+    dof, J, M, S, P, C, E, G = I[0], I[1], I[2], I[3], I[4], I[5], I[6], I[7]
+    i = 8
     parents = I[i:i + J]
     kinds = I[i + J:i + 2 * J]
     qidx = I[i + 2 * J:i + 3 * J]
@@ -612,6 +613,7 @@ def unpack_world(F, I):
     cell_items = I[i + C + 1:i + C + 1 + E]
     i += C + 1 + E
     pairs = I[i:i + 2 * P].reshape((P, 2))
+    group_start = I[i + 2 * P:i + 2 * P + G + 1]
     lower = F[0:dof]
     upper = F[dof:2 * dof]
     f = 2 * dof
@@ -628,7 +630,8 @@ def unpack_world(F, I):
     s_hi = F[f + 18 * S:f + 21 * S].reshape((S, 3))
     grid = F[f + 21 * S:f + 21 * S + 4]
     return (lower, upper, parents, placements, placement_pure, kinds, axes, qidx, base, m_kind, m_dims, m_joint,
-            m_local, m_pure, s_kind, s_dims, s_pose, s_lo, s_hi, grid, grid_dims, cell_start, cell_items, pairs)
+            m_local, m_pure, s_kind, s_dims, s_pose, s_lo, s_hi, grid, grid_dims, cell_start, cell_items, pairs,
+            group_start)
 
 
 @njit(cache=True)
@@ -650,9 +653,10 @@ def _validity(Q, stop_at_first, out, world):
 @njit(cache=True)
 def work_arrays(world):
     """The work arrays of `validity_into` for `world`: joint frames (J, 3, 4), shape poses (M, 3, 4),
-    shape boxes lo and hi (M, 3)."""
-    joints, shapes = world[2].shape[0], world[9].shape[0]
-    return np.empty((joints, 3, 4)), np.empty((shapes, 3, 4)), np.empty((shapes, 3)), np.empty((shapes, 3))
+    shape boxes lo and hi (M, 3), group boxes lo and hi (G, 3)."""
+    joints, shapes, groups = world[2].shape[0], world[9].shape[0], world[24].shape[0] - 1
+    return (np.empty((joints, 3, 4)), np.empty((shapes, 3, 4)), np.empty((shapes, 3)), np.empty((shapes, 3)),
+            np.empty((groups, 3)), np.empty((groups, 3)))
 
 
 @njit(cache=True)
@@ -660,8 +664,8 @@ def validity_into(Q, stop_at_first, out, world, work):
     """`_validity` with its work arrays (`work_arrays`) given: compiled planners that check many
     small batches allocate them once."""
     (lower, upper, parents, placements, placement_pure, kinds, axes, qidx, base, m_kind, m_dims, m_joint, m_local,
-     m_pure, s_kind, s_dims, s_pose, s_lo, s_hi, grid, grid_dims, cell_start, cell_items, pairs) = world
-    joints, poses, m_lo, m_hi = work
+     m_pure, s_kind, s_dims, s_pose, s_lo, s_hi, grid, grid_dims, cell_start, cell_items, pairs, group_start) = world
+    joints, poses, m_lo, m_hi, g_lo, g_hi = work
     n_static, dof = s_kind.shape[0], Q.shape[1]
     gx, gy, gz, per_cell = grid[0], grid[1], grid[2], 1.0 / grid[3]
     nx, ny, nz = grid_dims[0], grid_dims[1], grid_dims[2]
@@ -697,17 +701,33 @@ def validity_into(Q, stop_at_first, out, world, work):
                                     dims_of(s_dims, s)):
                         valid = False
                         break
-            # the self-collision pairs
+            # the self-collision pairs of groups: their boxes first, then their members' boxes and shapes
             if valid:
+                for g in range(group_start.shape[0] - 1):
+                    for i in range(3):
+                        g_lo[g, i], g_hi[g, i] = m_lo[group_start[g], i], m_hi[group_start[g], i]
+                    for m in range(group_start[g] + 1, group_start[g + 1]):
+                        for i in range(3):
+                            g_lo[g, i] = min(g_lo[g, i], m_lo[m, i])
+                            g_hi[g, i] = max(g_hi[g, i], m_hi[m, i])
                 for k in range(pairs.shape[0]):
-                    a, b = pairs[k, 0], pairs[k, 1]
-                    if (m_lo[a, 0] > m_hi[b, 0] or m_hi[a, 0] < m_lo[b, 0] or m_lo[a, 1] > m_hi[b, 1]
-                            or m_hi[a, 1] < m_lo[b, 1] or m_lo[a, 2] > m_hi[b, 2] or m_hi[a, 2] < m_lo[b, 2]):
-                        continue
-                    if shapes_touch(m_kind[a], pose_of(poses, a), dims_of(m_dims, a), m_kind[b], pose_of(poses, b),
-                                    dims_of(m_dims, b)):
-                        valid = False
+                    if not valid:
                         break
+                    ga, gb = pairs[k, 0], pairs[k, 1]
+                    if (g_lo[ga, 0] > g_hi[gb, 0] or g_hi[ga, 0] < g_lo[gb, 0] or g_lo[ga, 1] > g_hi[gb, 1]
+                            or g_hi[ga, 1] < g_lo[gb, 1] or g_lo[ga, 2] > g_hi[gb, 2] or g_hi[ga, 2] < g_lo[gb, 2]):
+                        continue
+                    for a in range(group_start[ga], group_start[ga + 1]):
+                        if not valid:
+                            break
+                        for b in range(group_start[gb], group_start[gb + 1]):
+                            if (m_lo[a, 0] > m_hi[b, 0] or m_hi[a, 0] < m_lo[b, 0] or m_lo[a, 1] > m_hi[b, 1]
+                                    or m_hi[a, 1] < m_lo[b, 1] or m_lo[a, 2] > m_hi[b, 2] or m_hi[a, 2] < m_lo[b, 2]):
+                                continue
+                            if shapes_touch(m_kind[a], pose_of(poses, a), dims_of(m_dims, a), m_kind[b],
+                                            pose_of(poses, b), dims_of(m_dims, b)):
+                                valid = False
+                                break
         out[n] = valid
         if stop_at_first and not valid:
             return n + 1

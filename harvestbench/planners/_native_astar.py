@@ -27,11 +27,14 @@ import numpy as np
 from numba import njit
 
 from ..collision import _kernels as K
+from .._numba_cache import drop_stale_cache
 from .._errors import InputError
 from ._astar import AStarOptions, GridAStar
 from ._base import SolveOutcome
 from ._options import PlannerOptionError
 from ._result import PlanStatus
+
+drop_stale_cache(__file__, K.__file__)  # this module's kernels are compiled with _kernels' code
 
 RAN_OUT, SOLVED, NO_SOLUTION, GROW_TABLE, GROW_HEAP, GROW_LOG = 0, 1, 2, 3, 4, 5
 UNKNOWN, VALID, INVALID = 0, 1, 2

@@ -23,9 +23,12 @@ import numpy as np
 from numba import njit
 
 from ..collision import _kernels as K
+from .._numba_cache import drop_stale_cache
 from .._errors import InputError
 from ._base import BasePlanner, SolveOutcome
 from ._result import PlanStatus
+
+drop_stale_cache(__file__, K.__file__)  # this module's kernels are compiled with _kernels' code
 
 #: tree capacity of a first batch (doubled whenever a tree fills)
 INITIAL_NODES = 1024
