@@ -1,7 +1,21 @@
-"""Shared fixtures: the shipped robots are loaded once per test session."""
+"""Shared fixtures: the shipped robots are loaded once per test session. Fitted sphere models are
+cached in a folder of the test session, not in the user's cache."""
+
+import os
+import shutil
+import tempfile
 
 import numpy as np
 import pytest
+
+_CACHE = None if "HARVESTBENCH_CACHE" in os.environ else tempfile.mkdtemp(prefix="harvestbench-test-cache-")
+if _CACHE:
+    os.environ["HARVESTBENCH_CACHE"] = _CACHE
+
+
+def pytest_sessionfinish(session, exitstatus):
+    if _CACHE:
+        shutil.rmtree(_CACHE, ignore_errors=True)
 
 import harvestbench as hb
 

@@ -98,9 +98,9 @@ def static_grid(lo: np.ndarray, hi: np.ndarray, reach: float) -> tuple[np.ndarra
 
 
 _INT_FIELDS = ("parents", "kinds", "qidx", "placement_pure", "m_kind", "m_joint", "m_pure", "s_kind", "grid_dims",
-               "cell_start", "cell_items", "pairs", "group_start")
+               "cell_start", "cell_items", "pairs", "group_start", "g_joint")
 _FLOAT_FIELDS = ("lower", "upper", "placements", "axes", "base", "m_dims", "m_local", "s_dims", "s_pose", "s_lo", "s_hi",
-                 "grid")
+                 "grid", "g_center", "g_radius")
 
 
 def pack_world(arrays: dict) -> tuple[np.ndarray, np.ndarray]:
@@ -154,6 +154,27 @@ def merge_capsules(kinds: np.ndarray, dims: np.ndarray, joint: np.ndarray, local
             kinds[k] = K.CAPSULE  # (radius, half length) as the cylinder's
     new_pairs = np.array(sorted((index[a], index[b]) for a, b in merged_pairs), dtype=np.int64).reshape(-1, 2)
     return kinds, dims, joint[keep].copy(), np.ascontiguousarray(local[keep]), new_pairs, np.array([index[int(g)] for g in group])
+
+
+def group_spheres(kinds: np.ndarray, dims: np.ndarray, joint: np.ndarray, local: np.ndarray,
+                  group_start: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A bounding sphere per group of moving shapes: (joint (G,), centre (G, 3) in that joint's frame,
+    radius (G,) [m]) holding every shape of the group (each shape lies within `reach_of` of its
+    centre; the shapes of a group ride on one joint)."""
+    G = len(group_start) - 1
+    g_joint = np.empty(G, dtype=np.int64)
+    g_center, g_radius = np.empty((G, 3)), np.empty(G)
+    for g in range(G):
+        members = range(group_start[g], group_start[g + 1])
+        g_joint[g] = joint[group_start[g]]
+        if any(joint[m] != g_joint[g] for m in members):
+            raise ValueError("the shapes of a group must ride on one joint")
+        centres = np.array([local[m, :, 3] for m in members])
+        reaches = np.array([reach_of(kinds[m], dims[m]) for m in members])
+        centre = 0.5 * (np.min(centres - reaches[:, None], axis=0) + np.max(centres + reaches[:, None], axis=0))
+        g_center[g] = centre
+        g_radius[g] = float(np.max(np.linalg.norm(centres - centre, axis=1) + reaches)) * (1.0 + 1e-9) + 1e-12
+    return g_joint, g_center, g_radius
 
 
 def _primitive_parts(shapes: list[Shape], joints: list[int], placements: list[np.ndarray],
@@ -214,7 +235,8 @@ class FastWorld:
         s_lo, s_hi = np.empty((len(st), 3)), np.empty((len(st), 3))
         for i in range(len(st)):
             K.aabb_into(s_kind, s_dims, s_pose, i, s_lo, s_hi)
-        reach = max((reach_of(k, d) for k, d in zip(m_kind, m_dims)), default=0.0)
+        g_joint, g_center, g_radius = group_spheres(m_kind, m_dims, m_joint, m_local, group_start)
+        reach = float(g_radius.max()) if len(g_radius) else 0.0
         grid, grid_dims, cell_start, cell_items = static_grid(s_lo, s_hi, reach)
         placements = _rigid(tree["placements"])
         self.arrays = dict(
@@ -223,7 +245,8 @@ class FastWorld:
             kinds=tree["kinds"], axes=tree["axes"], qidx=tree["qidx"], base=_rigid(robot.base_pose[None]),
             m_kind=m_kind, m_dims=m_dims, m_joint=m_joint, m_local=m_local, m_pure=_translates_only(m_local),
             s_kind=s_kind, s_dims=s_dims, s_pose=s_pose, s_lo=s_lo, s_hi=s_hi, grid=grid, grid_dims=grid_dims,
-            cell_start=cell_start, cell_items=cell_items, pairs=pairs, group_start=group_start)
+            cell_start=cell_start, cell_items=cell_items, pairs=pairs, group_start=group_start, g_joint=g_joint,
+            g_center=g_center, g_radius=g_radius)
         self.world = pack_world(self.arrays)
         self.dof = robot.dof
         self._warm_up(robot.home)

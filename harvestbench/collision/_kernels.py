@@ -21,9 +21,12 @@ What measured as fast in numba (`harvestbench speed`; see the README): stacks of
 cost of the pose loop), plain values rather than arrays into the pair tests (an array argument costs
 reference counting on every call), small pose helpers inlined.
 
-Broadphase: a uniform grid built once per scene lists in each cell the statics whose box, grown by
-the largest moving shape's reach, overlaps the cell; each moving shape's world AABB is tested against
-the boxes listed in the cell of its centre (one lookup), then the exact test.
+Broadphase, two levels: the moving shapes form groups (a robot link's shapes, e.g. the spheres
+fitted to its mesh; the carried object), each with a bounding sphere. A uniform grid built once per
+scene lists in each cell the statics whose box, grown by the largest group radius, overlaps the
+cell; each group's box is tested against the boxes listed in the cell of its centre (one lookup)
+and against the groups it is paired with; only a group whose box meets something has its shapes
+placed, and their boxes that meet go to the exact test.
 """
 
 from __future__ import annotations
@@ -593,8 +596,10 @@ def unpack_world(F, I):
     """The world's arrays as views into F (float64) and I (int64), laid out by `_fast.pack_world`:
     (lower, upper, parents, placements, placement_pure, kinds, axes, qidx, base, m_kind, m_dims,
     m_joint, m_local, m_pure, s_kind, s_dims, s_pose, s_lo, s_hi, grid, grid_dims, cell_start, cell_items,
-    pairs, group_start): the moving shapes form groups (group g: shapes group_start[g] to
-    group_start[g + 1] - 1, one robot geometry or the carried object), and `pairs` are pairs of groups."""
+    pairs, group_start, g_joint, g_center, g_radius): the moving shapes form groups (group g: shapes
+    group_start[g] to group_start[g + 1] - 1, one robot geometry or the carried object) with a
+    bounding sphere each (centre g_center in the frame of joint g_joint, radius g_radius), and
+    `pairs` are pairs of groups."""
     dof, J, M, S, P, C, E, G = I[0], I[1], I[2], I[3], I[4], I[5], I[6], I[7]
     i = 8
     parents = I[i:i + J]
@@ -614,6 +619,7 @@ def unpack_world(F, I):
     i += C + 1 + E
     pairs = I[i:i + 2 * P].reshape((P, 2))
     group_start = I[i + 2 * P:i + 2 * P + G + 1]
+    g_joint = I[i + 2 * P + G + 1:i + 2 * P + 2 * G + 1]
     lower = F[0:dof]
     upper = F[dof:2 * dof]
     f = 2 * dof
@@ -629,9 +635,12 @@ def unpack_world(F, I):
     s_lo = F[f + 15 * S:f + 18 * S].reshape((S, 3))
     s_hi = F[f + 18 * S:f + 21 * S].reshape((S, 3))
     grid = F[f + 21 * S:f + 21 * S + 4]
+    f += 21 * S + 4
+    g_center = F[f:f + 3 * G].reshape((G, 3))
+    g_radius = F[f + 3 * G:f + 4 * G]
     return (lower, upper, parents, placements, placement_pure, kinds, axes, qidx, base, m_kind, m_dims, m_joint,
             m_local, m_pure, s_kind, s_dims, s_pose, s_lo, s_hi, grid, grid_dims, cell_start, cell_items, pairs,
-            group_start)
+            group_start, g_joint, g_center, g_radius)
 
 
 @njit(cache=True)
@@ -653,20 +662,53 @@ def _validity(Q, stop_at_first, out, world):
 @njit(cache=True)
 def work_arrays(world):
     """The work arrays of `validity_into` for `world`: joint frames (J, 3, 4), shape poses (M, 3, 4),
-    shape boxes lo and hi (M, 3), group boxes lo and hi (G, 3)."""
-    joints, shapes, groups = world[2].shape[0], world[9].shape[0], world[24].shape[0] - 1
+    shape boxes lo and hi (M, 3), group boxes lo and hi (G, 3), whether each group is placed (G,),
+    two lists of shape indices (as long as the largest group)."""
+    joints, shapes, group_start = world[2].shape[0], world[9].shape[0], world[24]
+    groups = group_start.shape[0] - 1
+    largest = 1
+    for g in range(groups):
+        largest = max(largest, group_start[g + 1] - group_start[g])
     return (np.empty((joints, 3, 4)), np.empty((shapes, 3, 4)), np.empty((shapes, 3)), np.empty((shapes, 3)),
-            np.empty((groups, 3)), np.empty((groups, 3)))
+            np.empty((groups, 3)), np.empty((groups, 3)), np.zeros(groups, dtype=np.bool_),
+            np.empty(largest, dtype=np.int64), np.empty(largest, dtype=np.int64))
+
+
+@njit(cache=True, inline="always")
+def _members_meeting(group_start, g, other, m_lo, m_hi, g_lo, g_hi, out):
+    """The shapes of group g whose boxes meet group `other`'s box, into out; returns how many."""
+    count = 0
+    for m in range(group_start[g], group_start[g + 1]):
+        if (m_lo[m, 0] > g_hi[other, 0] or m_hi[m, 0] < g_lo[other, 0] or m_lo[m, 1] > g_hi[other, 1]
+                or m_hi[m, 1] < g_lo[other, 1] or m_lo[m, 2] > g_hi[other, 2] or m_hi[m, 2] < g_lo[other, 2]):
+            continue
+        out[count] = m
+        count += 1
+    return count
+
+
+@njit(cache=True, inline="always")
+def _place_group(g, group_start, joints, m_joint, m_local, m_pure, m_kind, m_dims, poses, m_lo, m_hi):
+    """The world poses and boxes of group g's shapes."""
+    for m in range(group_start[g], group_start[g + 1]):
+        _place(joints, m_joint[m], m_local, m, m_pure[m], poses, m)
+        aabb_into(m_kind, m_dims, poses, m, m_lo, m_hi)
 
 
 @njit(cache=True)
 def validity_into(Q, stop_at_first, out, world, work):
     """`_validity` with its work arrays (`work_arrays`) given: compiled planners that check many
-    small batches allocate them once."""
+    small batches allocate them once.
+
+    Each state: forward kinematics; each group's bounding sphere (one link's shapes, or the carried
+    object) as a box; the statics listed in the grid cell of its centre and the checked pairs of
+    groups are tested box against box first; only a group whose box meets something gets its shapes
+    placed, and only their boxes that meet go to the exact test."""
     (lower, upper, parents, placements, placement_pure, kinds, axes, qidx, base, m_kind, m_dims, m_joint, m_local,
-     m_pure, s_kind, s_dims, s_pose, s_lo, s_hi, grid, grid_dims, cell_start, cell_items, pairs, group_start) = world
-    joints, poses, m_lo, m_hi, g_lo, g_hi = work
-    n_static, dof = s_kind.shape[0], Q.shape[1]
+     m_pure, s_kind, s_dims, s_pose, s_lo, s_hi, grid, grid_dims, cell_start, cell_items, pairs, group_start,
+     g_joint, g_center, g_radius) = world
+    joints, poses, m_lo, m_hi, g_lo, g_hi, placed, near_a, near_b = work
+    dof, n_groups = Q.shape[1], group_start.shape[0] - 1
     gx, gy, gz, per_cell = grid[0], grid[1], grid[2], 1.0 / grid[3]
     nx, ny, nz = grid_dims[0], grid_dims[1], grid_dims[2]
     for n in range(Q.shape[0]):
@@ -676,58 +718,71 @@ def validity_into(Q, stop_at_first, out, world, work):
                 valid = False
                 break
         if valid:
-            # forward kinematics of the joint frames, then the shapes' poses and boxes
             forward_kinematics(Q, n, parents, placements, placement_pure, kinds, axes, qidx, base, joints)
-            for m in range(m_kind.shape[0]):
-                _place(joints, m_joint[m], m_local, m, m_pure[m], poses, m)
-                aabb_into(m_kind, m_dims, poses, m, m_lo, m_hi)
-            # each shape against the statics listed in the grid cell of its box's centre (every static
-            # whose box a moving shape's box there can overlap is listed in that cell)
-            for m in range(m_kind.shape[0]):
+            for g in range(n_groups):
+                j, r = g_joint[g], g_radius[g]
+                for i in range(3):
+                    c = (joints[j, i, 0] * g_center[g, 0] + joints[j, i, 1] * g_center[g, 1]
+                         + joints[j, i, 2] * g_center[g, 2] + joints[j, i, 3])
+                    g_lo[g, i], g_hi[g, i] = c - r, c + r
+                placed[g] = False
+            # each group against the statics listed in the grid cell of its centre (every static whose
+            # box a box of the group's size there can overlap is listed in that cell)
+            for g in range(n_groups):
                 if not valid:
                     break
-                fx = (0.5 * (m_lo[m, 0] + m_hi[m, 0]) - gx) * per_cell
-                fy = (0.5 * (m_lo[m, 1] + m_hi[m, 1]) - gy) * per_cell
-                fz = (0.5 * (m_lo[m, 2] + m_hi[m, 2]) - gz) * per_cell
+                fx = (0.5 * (g_lo[g, 0] + g_hi[g, 0]) - gx) * per_cell
+                fy = (0.5 * (g_lo[g, 1] + g_hi[g, 1]) - gy) * per_cell
+                fz = (0.5 * (g_lo[g, 2] + g_hi[g, 2]) - gz) * per_cell
                 if not (0.0 <= fx < nx and 0.0 <= fy < ny and 0.0 <= fz < nz):
                     continue  # out of every static's reach
                 cell = (int(fx) * ny + int(fy)) * nz + int(fz)
                 for e in range(cell_start[cell], cell_start[cell + 1]):
                     s = cell_items[e]
-                    if (m_lo[m, 0] > s_hi[s, 0] or m_hi[m, 0] < s_lo[s, 0] or m_lo[m, 1] > s_hi[s, 1]
-                            or m_hi[m, 1] < s_lo[s, 1] or m_lo[m, 2] > s_hi[s, 2] or m_hi[m, 2] < s_lo[s, 2]):
+                    if (g_lo[g, 0] > s_hi[s, 0] or g_hi[g, 0] < s_lo[s, 0] or g_lo[g, 1] > s_hi[s, 1]
+                            or g_hi[g, 1] < s_lo[s, 1] or g_lo[g, 2] > s_hi[s, 2] or g_hi[g, 2] < s_lo[s, 2]):
                         continue
-                    if shapes_touch(m_kind[m], pose_of(poses, m), dims_of(m_dims, m), s_kind[s], pose_of(s_pose, s),
-                                    dims_of(s_dims, s)):
-                        valid = False
-                        break
-            # the self-collision pairs of groups: their boxes first, then their members' boxes and shapes
-            if valid:
-                for g in range(group_start.shape[0] - 1):
-                    for i in range(3):
-                        g_lo[g, i], g_hi[g, i] = m_lo[group_start[g], i], m_hi[group_start[g], i]
-                    for m in range(group_start[g] + 1, group_start[g + 1]):
-                        for i in range(3):
-                            g_lo[g, i] = min(g_lo[g, i], m_lo[m, i])
-                            g_hi[g, i] = max(g_hi[g, i], m_hi[m, i])
-                for k in range(pairs.shape[0]):
+                    if not placed[g]:
+                        _place_group(g, group_start, joints, m_joint, m_local, m_pure, m_kind, m_dims, poses, m_lo, m_hi)
+                        placed[g] = True
+                    for m in range(group_start[g], group_start[g + 1]):
+                        if (m_lo[m, 0] > s_hi[s, 0] or m_hi[m, 0] < s_lo[s, 0] or m_lo[m, 1] > s_hi[s, 1]
+                                or m_hi[m, 1] < s_lo[s, 1] or m_lo[m, 2] > s_hi[s, 2] or m_hi[m, 2] < s_lo[s, 2]):
+                            continue
+                        if shapes_touch(m_kind[m], pose_of(poses, m), dims_of(m_dims, m), s_kind[s],
+                                        pose_of(s_pose, s), dims_of(s_dims, s)):
+                            valid = False
+                            break
                     if not valid:
                         break
-                    ga, gb = pairs[k, 0], pairs[k, 1]
-                    if (g_lo[ga, 0] > g_hi[gb, 0] or g_hi[ga, 0] < g_lo[gb, 0] or g_lo[ga, 1] > g_hi[gb, 1]
-                            or g_hi[ga, 1] < g_lo[gb, 1] or g_lo[ga, 2] > g_hi[gb, 2] or g_hi[ga, 2] < g_lo[gb, 2]):
-                        continue
-                    for a in range(group_start[ga], group_start[ga + 1]):
-                        if not valid:
+            # the checked pairs of groups: their boxes, then their shapes' boxes, then the shapes
+            for k in range(pairs.shape[0]):
+                if not valid:
+                    break
+                ga, gb = pairs[k, 0], pairs[k, 1]
+                if (g_lo[ga, 0] > g_hi[gb, 0] or g_hi[ga, 0] < g_lo[gb, 0] or g_lo[ga, 1] > g_hi[gb, 1]
+                        or g_hi[ga, 1] < g_lo[gb, 1] or g_lo[ga, 2] > g_hi[gb, 2] or g_hi[ga, 2] < g_lo[gb, 2]):
+                    continue
+                for g in (ga, gb):
+                    if not placed[g]:
+                        _place_group(g, group_start, joints, m_joint, m_local, m_pure, m_kind, m_dims, poses, m_lo, m_hi)
+                        placed[g] = True
+                # only the shapes of each group whose boxes meet the other group's box
+                na = _members_meeting(group_start, ga, gb, m_lo, m_hi, g_lo, g_hi, near_a)
+                nb = _members_meeting(group_start, gb, ga, m_lo, m_hi, g_lo, g_hi, near_b)
+                for ka in range(na):
+                    a = near_a[ka]
+                    if not valid:
+                        break
+                    for kb in range(nb):
+                        b = near_b[kb]
+                        if (m_lo[a, 0] > m_hi[b, 0] or m_hi[a, 0] < m_lo[b, 0] or m_lo[a, 1] > m_hi[b, 1]
+                                or m_hi[a, 1] < m_lo[b, 1] or m_lo[a, 2] > m_hi[b, 2] or m_hi[a, 2] < m_lo[b, 2]):
+                            continue
+                        if shapes_touch(m_kind[a], pose_of(poses, a), dims_of(m_dims, a), m_kind[b],
+                                        pose_of(poses, b), dims_of(m_dims, b)):
+                            valid = False
                             break
-                        for b in range(group_start[gb], group_start[gb + 1]):
-                            if (m_lo[a, 0] > m_hi[b, 0] or m_hi[a, 0] < m_lo[b, 0] or m_lo[a, 1] > m_hi[b, 1]
-                                    or m_hi[a, 1] < m_lo[b, 1] or m_lo[a, 2] > m_hi[b, 2] or m_hi[a, 2] < m_lo[b, 2]):
-                                continue
-                            if shapes_touch(m_kind[a], pose_of(poses, a), dims_of(m_dims, a), m_kind[b],
-                                            pose_of(poses, b), dims_of(m_dims, b)):
-                                valid = False
-                                break
         out[n] = valid
         if stop_at_first and not valid:
             return n + 1

@@ -5,7 +5,8 @@ splits the small triangles into groups and puts one sphere around each group's v
 small triangle lies inside the sphere of its group (a sphere is convex), so the spheres cover every
 point of the mesh's surface, the part python-fcl tests. `max_radius_m` trades sphere count against
 excess volume: the largest sphere is split first, until every sphere is at most that large or
-`max_spheres` are used. Fits are cached per mesh in the process.
+`max_spheres` are used. Fits are cached per mesh in the process and on disk
+(`$XDG_CACHE_HOME/harvestbench/spheres`, default `~/.cache`; `HARVESTBENCH_CACHE` overrides it).
 """
 
 from __future__ import annotations
@@ -13,16 +14,22 @@ from __future__ import annotations
 import hashlib
 import heapq
 import math
+import os
+from pathlib import Path
 
 import numpy as np
 
 from .._geometry import Mesh
 
-#: default largest sphere [m] and most spheres per mesh
-SPHERE_RADIUS_M = 0.04
-MAX_SPHERES = 32
+#: default largest sphere [m] and most spheres per mesh (measured on the MotionBenchMaker-format test
+#: problems: 2 cm / 160 keeps 97.5 % of the mesh-valid starts and goals valid; 4 cm / 32: 87.5 %)
+SPHERE_RADIUS_M = 0.02
+MAX_SPHERES = 160
 #: triangles are cut to edges of at most this [m] before grouping (small pieces give tight spheres)
 SUBDIVISION_EDGE_M = 0.01
+
+#: bump when the fitting changes (cached fits of older versions are not read)
+FIT_VERSION = 1
 
 _CACHE: dict[tuple[str, float, int], tuple[np.ndarray, np.ndarray]] = {}
 
@@ -61,6 +68,14 @@ def fit_spheres(mesh: Mesh, max_radius_m: float = SPHERE_RADIUS_M,
            int(max_spheres))
     if key in _CACHE:
         return _CACHE[key]
+    stored = _disk_path(key)
+    if stored is not None and stored.is_file():
+        try:
+            with np.load(stored) as data:
+                _CACHE[key] = (data["centres"], data["radii"])
+            return _CACHE[key]
+        except (OSError, ValueError, KeyError):
+            pass  # a torn or foreign file: fit again
     pieces = subdivide(mesh.vertices[mesh.triangles], SUBDIVISION_EDGE_M)
     centroids = pieces.mean(axis=1)
 
@@ -80,7 +95,21 @@ def fit_spheres(mesh: Mesh, max_radius_m: float = SPHERE_RADIUS_M,
     centres = np.array([g[3] for g in heap])
     radii = np.array([g[4] for g in heap])
     _CACHE[key] = (centres, radii)
+    if stored is not None:
+        try:
+            stored.parent.mkdir(parents=True, exist_ok=True)
+            temporary = stored.with_suffix(f".{os.getpid()}.tmp.npz")
+            np.savez(temporary, centres=centres, radii=radii)
+            temporary.replace(stored)
+        except OSError:
+            pass  # no writable cache: fit again next time
     return centres, radii
+
+
+def _disk_path(key: tuple[str, float, int]) -> Path | None:
+    root = os.environ.get("HARVESTBENCH_CACHE") or os.path.join(
+        os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache"), "harvestbench")
+    return Path(root) / "spheres" / f"{key[0]}-{key[1]:g}-{key[2]}-v{FIT_VERSION}.npz" if root else None
 
 
 def coverage_margin(mesh: Mesh, centres: np.ndarray, radii: np.ndarray) -> float:
