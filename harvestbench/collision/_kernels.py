@@ -700,10 +700,12 @@ def validity_into(Q, stop_at_first, out, world, work):
     """`_validity` with its work arrays (`work_arrays`) given: compiled planners that check many
     small batches allocate them once.
 
-    Each state: forward kinematics; each group's bounding sphere (one link's shapes, or the carried
-    object) as a box; the statics listed in the grid cell of its centre and the checked pairs of
-    groups are tested box against box first; only a group whose box meets something gets its shapes
-    placed, and only their boxes that meet go to the exact test."""
+    Each state: forward kinematics; where every group is one shape, each shape's box against the
+    statics listed in the grid cell of its centre and the checked pairs, then the exact tests (the
+    flat loop: fastest for primitive robots). Otherwise each group's bounding sphere (one link's
+    shapes, or the carried object) as a box first: against the statics of its grid cell and the
+    paired groups; only a group whose box meets something gets its shapes placed, and only their
+    boxes that meet go to the exact test."""
     (lower, upper, parents, placements, placement_pure, kinds, axes, qidx, base, m_kind, m_dims, m_joint, m_local,
      m_pure, s_kind, s_dims, s_pose, s_lo, s_hi, grid, grid_dims, cell_start, cell_items, pairs, group_start,
      g_joint, g_center, g_radius) = world
@@ -717,7 +719,40 @@ def validity_into(Q, stop_at_first, out, world, work):
             if not (lower[i] <= Q[n, i] <= upper[i]):  # NaN is outside too
                 valid = False
                 break
-        if valid:
+        if valid and n_groups == m_kind.shape[0]:  # one shape a group (primitive robots): the flat loop
+            forward_kinematics(Q, n, parents, placements, placement_pure, kinds, axes, qidx, base, joints)
+            for m in range(m_kind.shape[0]):
+                _place(joints, m_joint[m], m_local, m, m_pure[m], poses, m)
+                aabb_into(m_kind, m_dims, poses, m, m_lo, m_hi)
+            for m in range(m_kind.shape[0]):
+                if not valid:
+                    break
+                fx = (0.5 * (m_lo[m, 0] + m_hi[m, 0]) - gx) * per_cell
+                fy = (0.5 * (m_lo[m, 1] + m_hi[m, 1]) - gy) * per_cell
+                fz = (0.5 * (m_lo[m, 2] + m_hi[m, 2]) - gz) * per_cell
+                if not (0.0 <= fx < nx and 0.0 <= fy < ny and 0.0 <= fz < nz):
+                    continue  # out of every static's reach
+                cell = (int(fx) * ny + int(fy)) * nz + int(fz)
+                for e in range(cell_start[cell], cell_start[cell + 1]):
+                    s = cell_items[e]
+                    if (m_lo[m, 0] > s_hi[s, 0] or m_hi[m, 0] < s_lo[s, 0] or m_lo[m, 1] > s_hi[s, 1]
+                            or m_hi[m, 1] < s_lo[s, 1] or m_lo[m, 2] > s_hi[s, 2] or m_hi[m, 2] < s_lo[s, 2]):
+                        continue
+                    if shapes_touch(m_kind[m], pose_of(poses, m), dims_of(m_dims, m), s_kind[s], pose_of(s_pose, s),
+                                    dims_of(s_dims, s)):
+                        valid = False
+                        break
+            for k in range(pairs.shape[0]):
+                if not valid:
+                    break
+                a, b = pairs[k, 0], pairs[k, 1]
+                if (m_lo[a, 0] > m_hi[b, 0] or m_hi[a, 0] < m_lo[b, 0] or m_lo[a, 1] > m_hi[b, 1]
+                        or m_hi[a, 1] < m_lo[b, 1] or m_lo[a, 2] > m_hi[b, 2] or m_hi[a, 2] < m_lo[b, 2]):
+                    continue
+                if shapes_touch(m_kind[a], pose_of(poses, a), dims_of(m_dims, a), m_kind[b], pose_of(poses, b),
+                                dims_of(m_dims, b)):
+                    valid = False
+        elif valid:  # groups of shapes (mesh links as spheres): the two-level loop
             forward_kinematics(Q, n, parents, placements, placement_pure, kinds, axes, qidx, base, joints)
             for g in range(n_groups):
                 j, r = g_joint[g], g_radius[g]
