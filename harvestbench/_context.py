@@ -26,7 +26,7 @@ from typing import Any
 
 import numpy as np
 
-from ._errors import HarvestBenchError, InputError
+from ._errors import InputError
 from ._limits import MAX_PADDING_M, MAX_REFINEMENT, MAX_SEED, MIN_SPEED_SCALE
 from ._robot import Robot
 from ._scene import AttachedObject, Scene

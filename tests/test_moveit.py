@@ -9,7 +9,7 @@ import pytest
 import yaml
 
 import harvestbench as hb
-from harvestbench._moveit import (export_moveit, import_moveit, matrix_quaternion, matrix_rpy, moveit_folder,
+from harvestbench._moveit import (import_moveit, matrix_quaternion, matrix_rpy, moveit_folder,
                                   quaternion_matrix, save_scenario, write_moveit)
 from harvestbench.benchmark import load_spec, run_benchmark
 from harvestbench.cli import main

@@ -1,7 +1,6 @@
 """The compiled planners: RRT-Connect end to end, and grid A* against the Python reference and Dijkstra."""
 
 import heapq
-import itertools
 import subprocess
 import sys
 

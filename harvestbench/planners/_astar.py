@@ -163,6 +163,28 @@ class GridAStar(BasePlanner):
                 return node, ""
         return None, "no valid grid node of its cell can be joined to it by a collision-free segment"
 
+    def _grid_ends(self, start: np.ndarray, goal: np.ndarray, validity: dict[Node, bool],
+                   rejected: list[Node]) -> tuple[Node, Node] | SolveOutcome:
+        """The grid nodes that start and goal snap to (`_snap`), or the `no_solution` outcome when one
+        cannot be joined to the grid; the nodes checked on the way go into `validity` (and the invalid
+        ones into `rejected` when nodes are recorded)."""
+        grid, checker = self.grid, self.checker
+
+        def valid_node(node: Node) -> bool:
+            if node not in validity:
+                validity[node] = checker.is_valid(grid.configuration(node))
+                if not validity[node] and self.options.record_nodes:
+                    rejected.append(node)
+            return validity[node]
+
+        start_node, why = self._snap(start, valid_node, toward_grid=True)
+        if start_node is None:
+            return SolveOutcome(PlanStatus.NO_SOLUTION, message=f"the start cannot be joined to the grid: {why}")
+        goal_node, why = self._snap(goal, valid_node, toward_grid=False)
+        if goal_node is None:
+            return SolveOutcome(PlanStatus.NO_SOLUTION, message=f"the goal cannot be joined to the grid: {why}")
+        return start_node, goal_node
+
     def _free_successors(self, q_n: np.ndarray, candidates: list[Node], validity: dict[Node, bool],
                          rejected: list[Node]) -> dict[Node, bool]:
         """Whether each candidate successor and the edge to it are collision-free.
@@ -194,20 +216,10 @@ class GridAStar(BasePlanner):
         grid, checker, o = self.grid, self.checker, self.options
         validity: dict[Node, bool] = {}
         rejected: list[Node] = []
-
-        def valid_node(node: Node) -> bool:
-            if node not in validity:
-                validity[node] = checker.is_valid(grid.configuration(node))
-                if not validity[node] and o.record_nodes:
-                    rejected.append(node)
-            return validity[node]
-
-        start_node, why = self._snap(start, valid_node, toward_grid=True)
-        if start_node is None:
-            return SolveOutcome(PlanStatus.NO_SOLUTION, message=f"the start cannot be joined to the grid: {why}")
-        goal_node, why = self._snap(goal, valid_node, toward_grid=False)
-        if goal_node is None:
-            return SolveOutcome(PlanStatus.NO_SOLUTION, message=f"the goal cannot be joined to the grid: {why}")
+        ends = self._grid_ends(start, goal, validity, rejected)
+        if isinstance(ends, SolveOutcome):
+            return ends
+        start_node, goal_node = ends
         source, target = (start_node, goal_node) if o.direction == "forward" else (goal_node, start_node)
 
         g: dict[Node, float] = {source: 0.0}

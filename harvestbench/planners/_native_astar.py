@@ -28,8 +28,8 @@ from numba import njit
 
 from ..collision import _kernels as K
 from .._numba_cache import drop_stale_cache
-from .._errors import InputError
 from ._astar import AStarOptions, GridAStar
+from ._native_rrt import require_compiled_world
 from ._base import SolveOutcome
 from ._options import PlannerOptionError
 from ._result import PlanStatus
@@ -392,9 +392,7 @@ class NativeGridAStar(GridAStar):
 
     def __init__(self, context, options=None):
         super().__init__(context, options)
-        if self.checker.compiled_world is None:
-            raise InputError(f"planner '{self.name}' runs on the fast backend's kernels; this context uses "
-                             f"backend '{self.checker.backend}' (use backend='fast')")
+        require_compiled_world(self)
         if self.grid.size >= MAX_GRID_NODES:
             raise PlannerOptionError(f"planner '{self.name}': a grid of {self.grid.size:.3g} nodes is more than "
                                      f"node ids can address ({MAX_GRID_NODES:.3g}); coarsen resolution_deg")
@@ -439,20 +437,10 @@ class NativeGridAStar(GridAStar):
         grid, checker, o = self.grid, self.checker, self.options
         validity: dict = {}
         rejected: list = []
-
-        def valid_node(node) -> bool:
-            if node not in validity:
-                validity[node] = checker.is_valid(grid.configuration(node))
-                if not validity[node]:
-                    rejected.append(node)
-            return validity[node]
-
-        start_node, why = self._snap(start, valid_node, toward_grid=True)
-        if start_node is None:
-            return SolveOutcome(PlanStatus.NO_SOLUTION, message=f"the start cannot be joined to the grid: {why}")
-        goal_node, why = self._snap(goal, valid_node, toward_grid=False)
-        if goal_node is None:
-            return SolveOutcome(PlanStatus.NO_SOLUTION, message=f"the goal cannot be joined to the grid: {why}")
+        ends = self._grid_ends(start, goal, validity, rejected)
+        if isinstance(ends, SolveOutcome):
+            return ends
+        start_node, goal_node = ends
         source, target = (start_node, goal_node) if o.direction == "forward" or o.bidirectional else (goal_node, start_node)
         search = _Search()
         known = list(validity)

@@ -257,6 +257,14 @@ class _Trees:
 
 
 # --------------------------------------------------------------------------- the planner
+def require_compiled_world(planner: BasePlanner) -> None:
+    """An `InputError` unless the planner's checker is on the fast backend (compiled planners call
+    its kernels directly)."""
+    if planner.checker.compiled_world is None:
+        raise InputError(f"planner '{planner.name}' runs on the fast backend's kernels; this context uses "
+                         f"backend '{planner.checker.backend}' (use backend='fast')")
+
+
 class NativeRRTConnect(BasePlanner):
     """RRT-Connect compiled end to end (numba) on the fast backend: no Python per iteration."""
 
@@ -265,9 +273,7 @@ class NativeRRTConnect(BasePlanner):
 
     def __init__(self, context, options=None):
         super().__init__(context, options)
-        if self.checker.compiled_world is None:
-            raise InputError(f"planner '{self.name}' runs on the fast backend's kernels; this context uses "
-                             f"backend '{self.checker.backend}' (use backend='fast')")
+        require_compiled_world(self)
         self._lower = np.ascontiguousarray(self.robot.lower, dtype=float)
         self._upper = np.ascontiguousarray(self.robot.upper, dtype=float)
         extent = float(np.linalg.norm(self._upper - self._lower))
