@@ -90,6 +90,8 @@ class Mesh:
 
 Shape = Union[Box, Cylinder, Capsule, Sphere, Mesh]
 SHAPE_TYPES = (Box, Cylinder, Capsule, Sphere, Mesh)
+#: the shapes an obstacle may have (meshes only as robot links and carried objects)
+PRIMITIVE_TYPES = (Box, Cylinder, Capsule, Sphere)
 SHAPE_NAMES = ("box", "cylinder", "capsule", "sphere")
 
 

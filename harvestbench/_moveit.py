@@ -7,8 +7,10 @@ cone `[height, radius]`) and a `moveit_msgs/MotionPlanRequest` YAML (`start_stat
 and positions, `goal_constraints[0].joint_constraints`, `group_name`). Joints are matched by name.
 Every departure from the files is said, per problem: a joint of the request the robot does not
 have is ignored and noted; a robot joint the request does not give, a value outside the limits, a
-pose goal, mesh or plane geometry, an attached object or an unknown frame refuse the problem with
-the reason; a cone becomes the cylinder around it (conservative) and is noted.
+pose goal, mesh or plane geometry, an octomap with data, an attached object or an unknown frame
+refuse the problem with the reason; a cone becomes the cylinder around it (conservative) and is
+noted. Vectors may be mappings ({x, y, z}) or lists ([x, y, z], as robowflex writes them for
+MotionBenchMaker); an all-zero quaternion is the identity, as in MoveIt.
 
 Message fields that harvestbench does not use are ignored (MoveIt's messages carry many).
 
@@ -95,6 +97,27 @@ def matrix_rpy(R: np.ndarray) -> tuple[float, float, float]:
 
 
 # --------------------------------------------------------------------------- reading
+def _numbers(f: Fields, key: str, names: str, defaults: tuple[float, ...], low: float, high: float) -> list[float]:
+    """A message's vector field as numbers: a mapping {x, y, z(, w)} (MoveIt's own YAML) or a list of
+    them (as robowflex, which MotionBenchMaker uses, writes it)."""
+    raw = f.raw(key)
+    if isinstance(raw, (list, tuple)):
+        if len(raw) != len(names):
+            f.fail(f.path(key), f"expected {len(names)} numbers ({', '.join(names)}), got {len(raw)}")
+        return [f.check_number(v, f.path(f"{key}[{i}]"), low=low, high=high) for i, v in enumerate(raw)]
+    mf = Fields(raw, f.source, f.path(key), f.error)
+    values = [mf.number(a, default=d, low=low, high=high) for a, d in zip(names, defaults)]
+    mf.finish()
+    return values
+
+
+def _rotation(q: list[float]) -> np.ndarray:
+    """The rotation of a quaternion (x, y, z, w); all zeros (an unset message) is the identity, as MoveIt has it."""
+    if not any(q):
+        return np.eye(3)
+    return quaternion_matrix(*q)
+
+
 def _pose(f: Fields, key: str) -> np.ndarray:
     """A geometry_msgs/Pose field (position, orientation) as (4, 4); missing: identity."""
     if not f.has(key):
@@ -102,15 +125,11 @@ def _pose(f: Fields, key: str) -> np.ndarray:
     pf = f.mapping(key)
     T = np.eye(4)
     if pf.has("position"):
-        pos = pf.mapping("position")
-        T[:3, 3] = [pos.number(a, default=0.0, low=-MAX_COORDINATE_M, high=MAX_COORDINATE_M, unit="m") for a in "xyz"]
-        pos.finish()
+        T[:3, 3] = _numbers(pf, "position", "xyz", (0.0, 0.0, 0.0), -MAX_COORDINATE_M, MAX_COORDINATE_M)
     if pf.has("orientation"):
-        of = pf.mapping("orientation")
-        q = [of.number(a, default=0.0 if a != "w" else 1.0, low=-1e3, high=1e3) for a in "xyzw"]
-        of.finish()
+        q = _numbers(pf, "orientation", "xyzw", (0.0, 0.0, 0.0, 1.0), -1e3, 1e3)
         try:
-            T[:3, :3] = quaternion_matrix(*q)
+            T[:3, :3] = _rotation(q)
         except ValueError as exc:
             pf.fail(pf.path("orientation"), str(exc))
     pf.finish()
@@ -172,6 +191,12 @@ def read_planning_scene(path: str | Path, robot: Robot) -> tuple[list[Obstacle],
     root_frames = WORLD_FRAMES + (robot.link_names[0],)
     obstacles: list[Obstacle] = []
     world = f.mapping("world") if f.has("world") else None
+    if world is not None and world.has("octomap"):
+        octomap = world.raw("octomap")
+        inner = octomap.get("octomap", {}) if isinstance(octomap, dict) else {}
+        if isinstance(inner, dict) and inner.get("data"):
+            world.fail(world.path("octomap"), "an octomap (sensed occupancy) is not imported: its obstacles would be "
+                                              "missing")
     for i, item in enumerate(world.items("collision_objects", default=[], max_items=MAX_OBSTACLES) if world else []):
         of = Fields(item, path, f"world.collision_objects[{i}]", MoveItImportError)
         name = of.string("id")
@@ -221,11 +246,12 @@ def _transform(tf: Fields) -> np.ndarray:
     """A geometry_msgs/Transform (translation, rotation) as (4, 4)."""
     T = np.eye(4)
     if tf.has("translation"):
-        t = tf.mapping("translation")
-        T[:3, 3] = [t.number(a, default=0.0, low=-MAX_COORDINATE_M, high=MAX_COORDINATE_M, unit="m") for a in "xyz"]
+        T[:3, 3] = _numbers(tf, "translation", "xyz", (0.0, 0.0, 0.0), -MAX_COORDINATE_M, MAX_COORDINATE_M)
     if tf.has("rotation"):
-        r = tf.mapping("rotation")
-        T[:3, :3] = quaternion_matrix(*[r.number(a, default=0.0 if a != "w" else 1.0, low=-1e3, high=1e3) for a in "xyzw"])
+        try:
+            T[:3, :3] = _rotation(_numbers(tf, "rotation", "xyzw", (0.0, 0.0, 0.0, 1.0), -1e3, 1e3))
+        except ValueError as exc:
+            tf.fail(tf.path("rotation"), str(exc))
     return T
 
 

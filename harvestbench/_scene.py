@@ -12,7 +12,7 @@ from typing import Iterable, Iterator
 import numpy as np
 
 from ._errors import InputError
-from ._geometry import SHAPE_TYPES, Shape, checked_pose
+from ._geometry import PRIMITIVE_TYPES, SHAPE_TYPES, Shape, checked_pose
 from ._limits import MAX_OBSTACLES
 
 OBSTACLE_KINDS = ("stem", "leaf", "fruit", "pipe", "vehicle", "camera", "crate", "construction",
@@ -29,9 +29,9 @@ class Obstacle:
     pose: np.ndarray = field(default_factory=lambda: np.eye(4))
 
     def __post_init__(self) -> None:
-        if not isinstance(self.shape, SHAPE_TYPES):
-            raise InputError(f"obstacle '{self.name}': shape must be a Box, Cylinder, Capsule or Sphere, got "
-                             f"{type(self.shape).__name__}")
+        if not isinstance(self.shape, PRIMITIVE_TYPES):
+            raise InputError(f"obstacle '{self.name}': shape must be a Box, Cylinder, Capsule or Sphere (meshes only "
+                             f"as robot links or carried objects), got {type(self.shape).__name__}")
         if self.kind not in OBSTACLE_KINDS:
             raise InputError(f"obstacle '{self.name}': kind '{self.kind}' is not one of {', '.join(OBSTACLE_KINDS)}")
         object.__setattr__(self, "pose", checked_pose(self.pose, self.name))
@@ -53,8 +53,8 @@ class AttachedObject:
 
     def __post_init__(self) -> None:
         if not isinstance(self.shape, SHAPE_TYPES):
-            raise InputError(f"attached object '{self.name}': shape must be a Box, Cylinder, Capsule or Sphere, got "
-                             f"{type(self.shape).__name__}")
+            raise InputError(f"attached object '{self.name}': shape must be a Box, Cylinder, Capsule, Sphere or Mesh, "
+                             f"got {type(self.shape).__name__}")
         object.__setattr__(self, "pose", checked_pose(self.pose, self.name))
         object.__setattr__(self, "touch_links", tuple(self.touch_links))
 

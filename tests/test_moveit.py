@@ -158,3 +158,36 @@ def test_the_import_and_export_commands(tmp_path, capsys):
     assert "carried object" in capsys.readouterr().err
     assert main(["export-moveit", "harvest_retreat", "--no-attached", "-o", str(tmp_path / "mv")]) == 0
     assert (tmp_path / "mv" / "scene0001.yaml").is_file() and (tmp_path / "mv" / "request0001.yaml").is_file()
+
+
+def test_motionbenchmaker_s_list_vectors_zero_quaternions_and_octomaps(tmp_path):
+    """robowflex (MotionBenchMaker's writer) stores positions and orientations as lists; an unset
+    quaternion (all zeros) is the identity in MoveIt; an octomap with data would lose obstacles."""
+    def as_lists(scene):
+        for obj in scene["world"]["collision_objects"]:
+            for key in ("pose",):
+                p = obj[key]
+                obj[key] = {"position": [p["position"][a] for a in "xyz"], "orientation": [0.0, 0.0, 0.0, 0.0]}
+            for k, p in enumerate(obj["primitive_poses"]):
+                obj["primitive_poses"][k] = {"position": [p["position"][a] for a in "xyz"],
+                                             "orientation": [p["orientation"][a] for a in "xyzw"]}
+
+    robot = hb.load_robot("panda")
+    (tmp_path / "plain").mkdir()
+    plain = import_moveit(*_problem(tmp_path / "plain"), robot).scenario
+    listed = import_moveit(*_problem(tmp_path, as_lists), robot)
+    assert listed.scenario is not None, listed.refused
+    # the shelf's object pose has no rotation, so the zero quaternion changes nothing
+    for x, y in zip(plain.scene, listed.scenario.scene):
+        assert np.abs(x.pose - y.pose).max() < 1e-12
+    octo = import_moveit(*_problem(tmp_path, lambda s: s["world"].update(octomap={"octomap": {"data": [1, 2]}})), robot)
+    assert octo.scenario is None and "octomap" in octo.refused
+
+
+def test_family_members_keep_their_padding(tmp_path):
+    from harvestbench.benchmark._families import moveit_family, resolve_scenario
+
+    refs0, _, _ = moveit_family(MBM / "table", "panda", 0.0)
+    refs5, _, _ = moveit_family(MBM / "table", "panda", 0.05)
+    assert set(refs0).isdisjoint(refs5)
+    assert resolve_scenario(refs0[0]).padding_m == 0.0 and resolve_scenario(refs5[0]).padding_m == 0.05

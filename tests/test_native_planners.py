@@ -233,3 +233,26 @@ def test_native_shortcuts_shorten_paths_that_stay_valid_and_repeat_from_the_seed
     assert ctx.validate_path(first.path, s.start, s.goal).valid and first.states_checked > 0
     with pytest.raises(InputError, match="fast backend"):
         hb.simplify_path(s.context(backend="fcl"), r.path, method="native")
+
+
+def test_native_planner_edge_cases():
+    """Trees that must grow (a tiny range on the Panda shelf) give the path of big trees; bidirectional
+    A* from a node to itself costs nothing; an obstacle cannot be a mesh."""
+    s = hb.load_scenario("panda_shelf")
+    from harvestbench.planners import _native_rrt
+
+    planner = hb.make_planner("rrt_connect_native", s.context(), range=0.3)
+    small = planner.plan(s.start, s.goal, time_limit_s=30, seed=1)
+    default = _native_rrt.INITIAL_NODES
+    try:
+        _native_rrt.INITIAL_NODES = 8
+        grown = planner.plan(s.start, s.goal, time_limit_s=30, seed=1)
+    finally:
+        _native_rrt.INITIAL_NODES = default
+    assert small.success and np.array_equal(small.path, grown.path) and small.iterations == grown.iterations
+    p2 = hb.load_scenario("paper_2dof")
+    r = hb.make_planner("astar_native", p2.context(), bidirectional=True).plan(p2.start, p2.start)
+    assert r.success and r.details["cost"] == 0.0
+    mesh = hb.Mesh([[0, 0, 0], [0.1, 0, 0], [0, 0.1, 0]], [[0, 1, 2]])
+    with pytest.raises(InputError, match="meshes only as robot links"):
+        hb.Obstacle("m", "other", mesh)

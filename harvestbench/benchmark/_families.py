@@ -10,9 +10,9 @@ row's seed as the cycle's seed), so a family benchmarks exactly what `harvestben
 --seed SEED` moves through with its default settings. Fruits that cannot be picked (out of reach,
 every posture colliding) give no problem; `family_report` says why (the spec records it).
 
-A MoveIt family member is ``moveit:ROBOT:PROBLEM:FOLDER``: the sceneNNNN.yaml / requestNNNN.yaml pair
-of PROBLEM (FOLDER-NNNN) in FOLDER, imported for ROBOT (`harvestbench._moveit`); problems that do not
-import are skipped with their reason.
+A MoveIt family member is ``moveit:ROBOT:PADDING_M:PROBLEM:FOLDER``: the sceneNNNN.yaml /
+requestNNNN.yaml pair of PROBLEM (FOLDER-NNNN) in FOLDER, imported for ROBOT with that padding
+(`harvestbench._moveit`); problems that do not import are skipped with their reason.
 """
 
 from __future__ import annotations
@@ -48,8 +48,8 @@ def is_family_reference(ref: str) -> bool:
     return ref.startswith((ROW_PREFIX, MOVEIT_PREFIX))
 
 
-def moveit_reference(robot: str, problem: str, folder: Path) -> str:
-    return f"{MOVEIT_PREFIX}{robot}:{problem}:{folder}"
+def moveit_reference(robot: str, padding_m: float, problem: str, folder: Path) -> str:
+    return f"{MOVEIT_PREFIX}{robot}:{padding_m!r}:{problem}:{folder}"
 
 
 def moveit_family(folder: Path, robot: str, padding_m: float = 0.0) -> tuple[list[str], dict[str, str], dict[str, list[str]]]:
@@ -63,7 +63,7 @@ def moveit_family(folder: Path, robot: str, padding_m: float = 0.0) -> tuple[lis
         if problem.scenario is None:
             skipped[problem.name] = problem.refused
             continue
-        ref = moveit_reference(robot, problem.name, folder)
+        ref = moveit_reference(robot, padding_m, problem.name, folder)
         remember(ref, problem.scenario)
         refs.append(ref)
         if problem.notes:
@@ -75,7 +75,7 @@ def reference_name(ref: str) -> str:
     """The table name of a scenario reference (a file's stem, row<seed>-<fruit>-<leg>, or a MoveIt
     problem's FOLDER-NNNN)."""
     if ref.startswith(MOVEIT_PREFIX):
-        return ref[len(MOVEIT_PREFIX):].split(":", 2)[1]
+        return ref[len(MOVEIT_PREFIX):].split(":", 3)[2]
     if ref.startswith(ROW_PREFIX):
         seed, _, fruit, leg = ref[len(ROW_PREFIX):].split(":")
         return f"row{seed}-{fruit}-{leg}"
@@ -134,12 +134,12 @@ def _moveit_problem(ref: str) -> Scenario | None:
     from .._robot import load_robot
 
     try:
-        robot, problem, folder = ref[len(MOVEIT_PREFIX):].split(":", 2)
-        number = problem.rsplit("-", 1)[1]
+        robot, padding, problem, folder = ref[len(MOVEIT_PREFIX):].split(":", 3)
+        number, padding_m = problem.rsplit("-", 1)[1], float(padding)
     except (ValueError, IndexError):
-        raise HarvestBenchError(f"{ref}: expected moveit:ROBOT:FOLDER-NNNN:FOLDER") from None
+        raise HarvestBenchError(f"{ref}: expected moveit:ROBOT:PADDING_M:FOLDER-NNNN:FOLDER") from None
     found = import_moveit(Path(folder) / f"scene{number}.yaml", Path(folder) / f"request{number}.yaml",
-                          load_robot(robot), problem)
+                          load_robot(robot), problem, padding_m)
     if found.scenario is None:
         _REFUSED[ref] = found.refused
     return found.scenario

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .._errors import InputError
 from .._geometry import Box, Capsule, Cylinder, Mesh, Shape, Sphere
 from .._robot import JOINT_LIMIT_TOLERANCE, Robot
 from .._scene import AttachedObject, Scene
@@ -228,6 +229,9 @@ class FastWorld:
         if len(m_kind) == len(shapes):  # primitives only: capped cylinders become capsules, each its own group
             m_kind, m_dims, m_joint, m_local, pairs, _ = merge_capsules(m_kind, m_dims, m_joint, m_local, pairs)
             group_start = np.arange(len(m_kind) + 1, dtype=np.int64)
+        if any(isinstance(o.shape, Mesh) for o in scene):
+            raise InputError("the fast backend takes primitive obstacles only (boxes, spheres, capsules, cylinders); "
+                             "use backend='fcl' for mesh obstacles")
         st = [kernel_shape(o.shape, padding_m) for o in scene]
         s_kind = np.array([k for k, _ in st], dtype=np.int64)
         s_dims = np.array([d for _, d in st], dtype=float).reshape(-1, 3)

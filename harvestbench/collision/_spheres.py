@@ -15,6 +15,7 @@ import hashlib
 import heapq
 import math
 import os
+import threading
 from pathlib import Path
 
 import numpy as np
@@ -74,8 +75,8 @@ def fit_spheres(mesh: Mesh, max_radius_m: float = SPHERE_RADIUS_M,
             with np.load(stored) as data:
                 _CACHE[key] = (data["centres"], data["radii"])
             return _CACHE[key]
-        except (OSError, ValueError, KeyError):
-            pass  # a torn or foreign file: fit again
+        except Exception:  # a torn or foreign file (zipfile.BadZipFile, EOFError, ...): fit again
+            pass
     pieces = subdivide(mesh.vertices[mesh.triangles], SUBDIVISION_EDGE_M)
     centroids = pieces.mean(axis=1)
 
@@ -98,7 +99,7 @@ def fit_spheres(mesh: Mesh, max_radius_m: float = SPHERE_RADIUS_M,
     if stored is not None:
         try:
             stored.parent.mkdir(parents=True, exist_ok=True)
-            temporary = stored.with_suffix(f".{os.getpid()}.tmp.npz")
+            temporary = stored.with_suffix(f".{os.getpid()}.{threading.get_ident()}.tmp.npz")
             np.savez(temporary, centres=centres, radii=radii)
             temporary.replace(stored)
         except OSError:

@@ -448,6 +448,8 @@ class NativeGridAStar(GridAStar):
                              np.array([self._id(n) for n in known] + [self._id(source), self._id(target)], dtype=np.int64),
                              np.array([VALID if validity[n] else INVALID for n in known] + [UNKNOWN, UNKNOWN], dtype=np.int8))
         search.ends[:] = slots[-2:]
+        if o.bidirectional and search.ends[0] == search.ends[1]:  # start and goal on one node: met already
+            search.best[:] = (0.0, search.ends[0])
         if o.record_nodes:
             where = dict(zip(known, slots[:len(known)]))
             for k, node in enumerate(rejected):

@@ -33,7 +33,7 @@ drop_stale_cache(__file__, K.__file__)  # this module's kernels are compiled wit
 #: tree capacity of a first batch (doubled whenever a tree fills)
 INITIAL_NODES = 1024
 #: iterations of a first batch (later batches are sized from the measured time per iteration)
-FIRST_BATCH = 256
+FIRST_BATCH = 32
 #: the share of the remaining time a batch may take
 BATCH_SHARE = 0.5
 #: the longest a batch may take [s] (the time limit is checked between batches)
@@ -155,9 +155,14 @@ def rrt_connect_grow(nodes, parents, sizes, turn, rng, lower, upper, range_, ste
     sample = np.empty(dof)
     new = np.empty(dof)
     towards = np.empty(dof)
+    # an iteration adds at most one node to the extending tree and one per range step of the connect
+    extent = 0.0
+    for i in range(dof):
+        extent += (upper[i] - lower[i]) ** 2
+    room = int(math.ceil(math.sqrt(extent) / range_)) + 3
     for _ in range(iterations):
-        if sizes[0] >= cap or sizes[1] >= cap:
-            return TREE_FULL
+        if sizes[0] + room > cap or sizes[1] + room > cap:
+            return TREE_FULL  # before the iteration starts, so the trees never depend on the capacity
         a = turn[0]
         b = 1 - a
         turn[0] = b
