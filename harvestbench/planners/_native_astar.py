@@ -384,8 +384,9 @@ class _Search:
 
 
 class NativeGridAStar(GridAStar):
-    """Grid A* compiled (numba) on the fast backend: the paper's A* step for step with the faithful
-    options, and heuristic / weight / bidirectional beyond it (see the module docstring)."""
+    """Grid A* compiled (numba) on the fast backend, with Manhattan, weighted and bidirectional options.
+
+    With the faithful options it is the paper's A* (`astar`) step for step (see the module docstring)."""
 
     name = "astar_native"
     Options = NativeAStarOptions
