@@ -23,14 +23,17 @@ import numpy as np
 from .._geometry import Mesh
 
 #: default largest sphere [m] and most spheres per mesh (measured on the MotionBenchMaker-format test
-#: problems: 2 cm / 160 keeps 97.5 % of the mesh-valid starts and goals valid; 4 cm / 32: 87.5 %)
-SPHERE_RADIUS_M = 0.02
+#: problems: 3 cm / 160 keeps 97.5 % of the mesh-valid starts and goals valid at ~10 us a state;
+#: 4 cm / 32: 92.5 % at ~3 us; 2.5 cm / 128: 96.7 %)
+SPHERE_RADIUS_M = 0.03
 MAX_SPHERES = 160
 #: triangles are cut to edges of at most this [m] before grouping (small pieces give tight spheres)
 SUBDIVISION_EDGE_M = 0.01
+#: centring steps of each sphere toward its points' smallest enclosing ball
+BALL_STEPS = 40
 
 #: bump when the fitting changes (cached fits of older versions are not read)
-FIT_VERSION = 1
+FIT_VERSION = 2
 
 _CACHE: dict[tuple[str, float, int], tuple[np.ndarray, np.ndarray]] = {}
 
@@ -54,11 +57,21 @@ def subdivide(corners: np.ndarray, edge_m: float) -> np.ndarray:
     return np.concatenate(pieces)
 
 
-def _bounding(points: np.ndarray) -> tuple[np.ndarray, float]:
-    """Centre (3,) of the box around `points` (N, 3) and the radius [m] that holds them all."""
+def _bounding(points: np.ndarray, steps: int = BALL_STEPS) -> tuple[np.ndarray, float]:
+    """A ball (centre (3,), radius [m]) that holds every point of `points` (N, 3): from the centre of
+    their box, `steps` Badoiu-Clarkson steps toward the farthest point (the centre approaches that of
+    the smallest enclosing ball); the radius is then the farthest distance, so the ball holds them all
+    whatever the centre."""
     centre = 0.5 * (points.min(axis=0) + points.max(axis=0))
-    radius = math.sqrt(float(np.max(np.sum((points - centre) ** 2, axis=1))))
-    return centre, radius * (1.0 + 1e-9) + 1e-12
+    best, best_radius = centre, math.inf
+    for k in range(steps + 1):
+        d2 = np.sum((points - centre) ** 2, axis=1)
+        far = int(np.argmax(d2))
+        radius = math.sqrt(float(d2[far]))
+        if radius < best_radius:
+            best, best_radius = centre, radius
+        centre = centre + (points[far] - centre) / (k + 2)
+    return best, best_radius * (1.0 + 1e-9) + 1e-12
 
 
 def fit_spheres(mesh: Mesh, max_radius_m: float = SPHERE_RADIUS_M,
