@@ -17,7 +17,9 @@ Message fields that harvestbench does not use are ignored (MoveIt's messages car
 Write (`export_moveit`): a scenario's obstacles as collision objects in the `world` frame
 (capsules as a cylinder with a sphere on each end, the exact union, which the reader merges back),
 its kind as the object `type` (`db: harvestbench`), the robot's base pose as the virtual joint of
-`robot_state.multi_dof_joint_state`, and start and goal as a joint state and joint constraints.
+`robot_state.multi_dof_joint_state`, and start and goal as a joint state (with the locked joints'
+values, e.g. the finger opening) and joint constraints. On reading, the start state's values of
+joints the robot locks set them for the problem (noted).
 """
 
 from __future__ import annotations
@@ -255,8 +257,10 @@ def _transform(tf: Fields) -> np.ndarray:
     return T
 
 
-def read_request(path: str | Path, robot: Robot) -> tuple[np.ndarray, np.ndarray, str, list[str]]:
-    """(start, goal, group name, notes) of a MoveIt MotionPlanRequest YAML with a joint goal."""
+def read_request(path: str | Path, robot: Robot) -> tuple[np.ndarray, np.ndarray, str, list[str], dict[str, float]]:
+    """(start, goal, group name, notes, values of the joints the robot locks) of a MoveIt
+    MotionPlanRequest YAML with a joint goal (locked joints, such as the Panda's fingers, keep the
+    start state's value for the whole problem)."""
     path = Path(path)
     f = Fields(load_yaml_mapping(path, MoveItImportError), path, "", MoveItImportError)
     notes: list[str] = []
@@ -281,9 +285,12 @@ def read_request(path: str | Path, robot: Robot) -> tuple[np.ndarray, np.ndarray
     for k, item in enumerate(gf.items("joint_constraints")):
         jf = Fields(item, path, gf.path(f"joint_constraints[{k}]"), MoveItImportError)
         goal_values[jf.string("joint_name")] = jf.check_number(jf.raw("position"), jf.path("position"))
-    start = _joint_vector(start_values, robot, path, "start_state.joint_state", notes)
-    goal = _joint_vector(goal_values, robot, path, "goal_constraints[0].joint_constraints", notes)
-    return start, goal, group, notes
+    locked = {n: v for n, v in start_values.items() if n in robot.locked_joints}
+    start = _joint_vector({n: v for n, v in start_values.items() if n not in locked}, robot, path,
+                          "start_state.joint_state", notes)
+    goal = _joint_vector({n: v for n, v in goal_values.items() if n not in robot.locked_joints}, robot, path,
+                         "goal_constraints[0].joint_constraints", notes)
+    return start, goal, group, notes, locked
 
 
 def _joint_vector(values: dict[str, float], robot: Robot, path: Path, where: str, notes: list[str]) -> np.ndarray:
@@ -310,7 +317,13 @@ def import_moveit(scene_path: str | Path, request_path: str | Path, robot: Robot
         if base is not None and not np.allclose(base, robot.base_pose, atol=1e-12):
             robot = robot.with_base_pose(base)
             obstacles, _, notes = read_planning_scene(scene_path, robot)
-        start, goal, group, request_notes = read_request(request_path, robot)
+        start, goal, group, request_notes, locked = read_request(request_path, robot)
+        changed = {n: v for n, v in locked.items() if abs(v - robot.locked_joints[n]) > 1e-12}
+        if changed:
+            robot = robot.with_locked_joints(changed)
+            obstacles, _, notes = read_planning_scene(scene_path, robot)
+            request_notes.append("locked joints set from the start state: "
+                                 + ", ".join(f"{n} = {v:g}" for n, v in sorted(changed.items())))
     except HarvestBenchError as exc:
         return MoveItProblem(name, None, refused=str(exc))
     scenario = Scenario(name=name, path=None, robot=robot, scene=Scene(obstacles), start=start, goal=goal,
@@ -383,8 +396,9 @@ def export_moveit(scenario: Scenario) -> tuple[dict[str, Any], dict[str, Any]]:
                                  "rotation": {"x": float(x), "y": float(y), "z": float(z), "w": float(w)}}]}},
              "world": {"collision_objects": objects}}
     request = {"group_name": robot.name, "num_planning_attempts": 1, "allowed_planning_time": 10.0,
-               "start_state": {"joint_state": {"name": list(robot.joint_names),
-                                               "position": [float(v) for v in scenario.start]}},
+               "start_state": {"joint_state": {"name": list(robot.joint_names) + sorted(robot.locked_joints),
+                                               "position": [float(v) for v in scenario.start]
+                                               + [float(robot.locked_joints[n]) for n in sorted(robot.locked_joints)]}},
                "goal_constraints": [{"joint_constraints": [
                    {"joint_name": n, "position": float(v), "tolerance_above": GOAL_TOLERANCE,
                     "tolerance_below": GOAL_TOLERANCE, "weight": 1.0}
@@ -419,6 +433,8 @@ def scenario_mapping(scenario: Scenario, robot_ref: str) -> dict[str, Any]:
     data: dict[str, Any] = {"name": scenario.name, "description": scenario.description, "robot": robot_ref}
     if not np.allclose(scenario.robot.base_pose, np.eye(4), atol=0):
         data["base_pose"] = placed(scenario.robot.base_pose)
+    if scenario.robot.locked_overrides:
+        data["locked_joints"] = {n: float(v) for n, v in sorted(scenario.robot.locked_overrides.items())}
     data["start"] = [float(v) for v in scenario.start]
     data["goal"] = [float(v) for v in scenario.goal]
     data["padding_m"] = float(scenario.padding_m)

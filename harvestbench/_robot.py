@@ -7,6 +7,7 @@ for prismatic ones; velocity limits are rad/s or m/s, acceleration limits rad/s^
 from __future__ import annotations
 
 import logging
+import math
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
@@ -63,6 +64,9 @@ class Robot:
         self.name = name
         self.description = description
         self.source = source
+        #: values of the joints the config locks (fixed, not planned) and the caller's replacements
+        self.locked_joints: dict[str, float] = {}
+        self.locked_overrides: dict[str, float] = {}
         self.assumptions = dict(assumptions or {})
         self._model = model
         self._data = model.createData()
@@ -221,10 +225,14 @@ class Robot:
 
     def with_base_pose(self, base_pose: np.ndarray) -> "Robot":
         """The same robot with its URDF root placed at `base_pose` (4, 4) in the world."""
-        return load_robot(self.source, base_pose=base_pose)
+        return load_robot(self.source, base_pose=base_pose, locked_joints=self.locked_overrides)
+
+    def with_locked_joints(self, values: dict[str, float]) -> "Robot":
+        """The same robot with other values for joints its config locks (e.g. the finger opening)."""
+        return load_robot(self.source, base_pose=self.base_pose, locked_joints={**self.locked_overrides, **values})
 
     def __reduce__(self):  # worker processes rebuild the model from its files
-        return (load_robot, (self.source, self.base_pose))
+        return (load_robot, (self.source, self.base_pose, self.locked_overrides))
 
     def __repr__(self) -> str:
         return f"Robot('{self.name}', dof={self.dof}, geometries={len(self.geometries)})"
@@ -464,7 +472,8 @@ def _locate_config(name_or_path: str | Path) -> tuple[Path | None, Path | None]:
     return None, urdfs[0]
 
 
-def load_robot(name_or_path: str | Path, base_pose: np.ndarray | None = None) -> Robot:
+def load_robot(name_or_path: str | Path, base_pose: np.ndarray | None = None,
+               locked_joints: dict[str, float] | None = None) -> Robot:
     """Load a robot by shipped name ('rv_e2_slide', 'rv_e2', 'planar_2r', 'panda'), folder, config or URDF.
 
     A folder holds a URDF and an optional `config.yaml` (fields: name, description, urdf, srdf,
@@ -477,9 +486,20 @@ def load_robot(name_or_path: str | Path, base_pose: np.ndarray | None = None) ->
     ----------
     name_or_path : shipped robot name or a path.
     base_pose : (4, 4) placement of the URDF root in the world; identity when None.
+    locked_joints : values [rad / m] for joints the config locks (e.g. the Panda's finger opening),
+        replacing the config's; a joint the config does not lock is an error.
     """
+    robot = _load_robot(name_or_path, base_pose, dict(locked_joints or {}))
+    robot.locked_overrides = dict(locked_joints or {})
+    return robot
+
+
+def _load_robot(name_or_path: str | Path, base_pose: np.ndarray | None, overrides: dict[str, float]) -> Robot:
     config_path, urdf_path = _locate_config(name_or_path)
     if config_path is None:
+        if overrides:
+            raise RobotModelError(f"{urdf_path}: locked_joints {sorted(overrides)}: a URDF without a config locks "
+                                  "no joint")
         return _build(urdf_path, None, {}, set(), name=urdf_path.stem, base_pose=base_pose, source=str(urdf_path))
     f = Fields(load_yaml_mapping(config_path, RobotModelError), config_path, "", RobotModelError)
     folder = config_path.parent
@@ -498,7 +518,16 @@ def load_robot(name_or_path: str | Path, base_pose: np.ndarray | None = None) ->
         for key in lf.keys():
             locked[key] = lf.number(key, low=-MAX_PRISMATIC_LIMIT_M, high=MAX_PRISMATIC_LIMIT_M)
         lf.finish()
-    return _build(urdf, f, locked, allowed, name=name, base_pose=base_pose, source=str(config_path))
+    for joint, value in overrides.items():
+        if joint not in locked:
+            raise RobotModelError(f"{config_path}: locked_joints: '{short(joint, 80)}' is not a joint this robot locks "
+                                  f"(it locks {', '.join(sorted(locked)) or 'none'})")
+        if not (isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)):
+            raise RobotModelError(f"{config_path}: locked_joints.{joint}: expected a number, got {short(value)!r}")
+        locked[joint] = float(value)
+    robot = _build(urdf, f, locked, allowed, name=name, base_pose=base_pose, source=str(config_path))
+    robot.locked_joints = dict(locked)
+    return robot
 
 
 def _build(urdf: Path, config: Fields | None, locked: dict[str, float], allowed: set[frozenset[str]], *,

@@ -100,6 +100,14 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
     robot_ref = f.string("robot", max_chars=MAX_TEXT_CHARS)
     base = _base_pose(f)
     robot = _load_robot_for(robot_ref, path, base)
+    if f.has("locked_joints"):
+        lf = f.mapping("locked_joints")
+        values = {key: lf.number(key, low=-MAX_COORDINATE_M, high=MAX_COORDINATE_M) for key in lf.keys()}
+        lf.finish()
+        try:
+            robot = robot.with_locked_joints(values)
+        except RobotModelError as exc:
+            f.fail("locked_joints", str(exc))
     units = f.string("joint_units", default="rad", choices=("rad", "deg"))
 
     configurations: dict[str, np.ndarray] = {}

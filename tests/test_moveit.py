@@ -191,3 +191,30 @@ def test_family_members_keep_their_padding(tmp_path):
     refs5, _, _ = moveit_family(MBM / "table", "panda", 0.05)
     assert set(refs0).isdisjoint(refs5)
     assert resolve_scenario(refs0[0]).padding_m == 0.0 and resolve_scenario(refs5[0]).padding_m == 0.05
+
+
+def test_the_finger_opening_travels_with_the_start_state(tmp_path):
+    """Joints the robot locks (the Panda's fingers) take the start state's values on import, keep
+    them through a scenario file, and are written on export."""
+    robot = hb.load_robot("panda_mesh").with_locked_joints({"panda_finger_joint1": 0.01, "panda_finger_joint2": 0.01})
+    s = hb.Scenario("fingers", None, robot, hb.Scene(), robot.home, robot.home)
+    back = import_moveit(*write_moveit(s, tmp_path), hb.load_robot("panda_mesh"))
+    assert back.scenario.robot.locked_joints == robot.locked_joints
+    assert any("panda_finger_joint1 = 0.01" in n for n in back.notes)
+    again = hb.load_scenario(save_scenario(back.scenario, tmp_path / "f.yaml", "panda_mesh"))
+    assert again.robot.locked_joints == robot.locked_joints
+
+
+def test_locked_joints_are_a_setting_of_robots_and_scenarios(tmp_path):
+    import pickle
+
+    with pytest.raises(hb.RobotModelError, match="not a joint this robot locks"):
+        hb.load_robot("panda", locked_joints={"panda_joint1": 0.2})
+    opened = hb.load_robot("panda", locked_joints={"panda_finger_joint1": 0.04})
+    assert pickle.loads(pickle.dumps(opened)).locked_joints["panda_finger_joint1"] == 0.04
+    path = tmp_path / "s.yaml"
+    path.write_text("robot: panda\nstart: home\ngoal: home\nlocked_joints: {panda_finger_joint2: 0.03}\n")
+    assert hb.load_scenario(path).robot.locked_joints == {"panda_finger_joint1": 0.02, "panda_finger_joint2": 0.03}
+    path.write_text("robot: panda\nstart: home\ngoal: home\nlocked_joints: {panda_joint3: 0.03}\n")
+    with pytest.raises(hb.ScenarioError, match="locked_joints"):
+        hb.load_scenario(path)

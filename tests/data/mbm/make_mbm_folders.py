@@ -6,7 +6,7 @@ harvestbench's exporter: obstacles in the robot's root frame `panda_link0`, an o
 primitive poses relative to it, numeric and named primitive types, cylinders as [height, radius],
 quaternions, and the finger joints in the start state. Each problem moves the furniture a little
 (seeded) and draws a start and a goal that are collision-free with 1-100 mm of clearance on the
-shipped Panda model (python-fcl) and joined by a path that RRT-Connect finds within 10 s (so every
+shipped Panda model with its fingers at the requests' opening (python-fcl) and joined by a path that RRT-Connect finds within 10 s (so every
 problem is known to be solvable). Run from the repository root: python tests/data/mbm/make_mbm_folders.py
 """
 
@@ -101,7 +101,7 @@ def request_message(robot, start, goal):
 def main() -> None:
     from harvestbench._moveit import read_planning_scene
 
-    robot = hb.load_robot("panda")
+    robot = hb.load_robot("panda").with_locked_joints(FINGERS)  # the fingers as the requests give them
     for folder, build in (("table", table), ("shelf_cans", shelf_cans), ("cage", cage)):
         out = HERE / folder
         out.mkdir(exist_ok=True)

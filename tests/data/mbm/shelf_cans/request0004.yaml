@@ -26,37 +26,37 @@ start_state:
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: -1.3487942460370301
+    position: 1.7793472432270536
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: 0.06736955438199055
+    position: 1.7026243103522116
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: 1.961418132152048
+    position: -1.1503095847483273
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -2.7541996096785057
+    position: -1.9431072351674983
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: 0.3941416030458402
+    position: 1.8950063255661953
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 3.2639580452401296
+    position: 0.4767537693811995
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: 2.3545303631991223
+    position: -1.7586006783704429
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

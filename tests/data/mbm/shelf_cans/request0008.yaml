@@ -14,49 +14,49 @@ start_state:
     - panda_finger_joint1
     - panda_finger_joint2
     position:
-    - 2.138263759978121
-    - -1.1414442311589816
-    - -0.5913352374447856
-    - -2.843385321860864
-    - -1.525627585943731
-    - 1.9785786792088285
-    - -1.4260625881471685
+    - -0.39380774726220924
+    - 1.444751597908601
+    - 2.289006511069666
+    - -2.380887134232673
+    - -1.3116746983497762
+    - 2.7308184539518185
+    - -1.4225608931550484
     - 0.035
     - 0.035
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: -0.27571922005734084
+    position: -0.2826375966257646
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: 1.5203739031770005
+    position: 0.39408480748913055
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: 2.8825879248947976
+    position: 1.6695726541042508
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -2.269317621012282
+    position: -0.25169514509278157
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: 1.6156765815162744
+    position: -1.6401738646393031
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 0.6867628009128786
+    position: 1.2909206610323074
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: -1.6796226868540969
+    position: 2.5792610337655604
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

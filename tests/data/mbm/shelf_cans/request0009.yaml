@@ -14,49 +14,49 @@ start_state:
     - panda_finger_joint1
     - panda_finger_joint2
     position:
-    - 2.602001094402677
-    - -0.8783403794570378
-    - 2.475607023333614
-    - -2.218751187735163
-    - 1.603907890163757
-    - 3.4149405700322317
-    - 0.8400621186234316
+    - -0.39001323172576274
+    - 1.29109641220197
+    - 2.5507537460586938
+    - -2.4382144108405903
+    - 2.7195767904239765
+    - 2.8619125688939633
+    - -0.951748605662992
     - 0.035
     - 0.035
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: 0.4837583967521595
+    position: -2.8108919157041012
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: -0.710549964298892
+    position: -1.2378267654627082
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: -0.6932630750004192
+    position: -1.7545547941147521
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -2.179838867174465
+    position: -1.8151378785974341
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: -1.1546662824015792
+    position: 2.2678533734520827
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 1.724928130640144
+    position: 2.8040921012411824
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: -2.4006099465918833
+    position: -2.8136796270147326
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

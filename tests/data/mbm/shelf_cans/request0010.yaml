@@ -14,49 +14,49 @@ start_state:
     - panda_finger_joint1
     - panda_finger_joint2
     position:
-    - -0.39380774726220924
-    - 1.444751597908601
-    - 2.289006511069666
-    - -2.380887134232673
-    - -1.3116746983497762
-    - 2.7308184539518185
-    - -1.4225608931550484
+    - 1.2262340193534755
+    - 0.6611315180965498
+    - -2.0986664831016726
+    - -0.925525930952626
+    - -2.3709367323362778
+    - 1.7636666136683299
+    - 0.5658924265848038
     - 0.035
     - 0.035
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: -0.2826375966257646
+    position: -1.8016582164667196
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: 0.39408480748913055
+    position: 0.9222921354106406
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: 1.6695726541042508
+    position: 0.9227920017944071
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -0.25169514509278157
+    position: -1.8137793246583864
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: -1.6401738646393031
+    position: 2.0826728669680743
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 1.2909206610323074
+    position: 3.09672721173384
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: 2.5792610337655604
+    position: 2.571530623222834
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

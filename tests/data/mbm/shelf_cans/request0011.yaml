@@ -14,49 +14,49 @@ start_state:
     - panda_finger_joint1
     - panda_finger_joint2
     position:
-    - -0.39001323172576274
-    - 1.29109641220197
-    - 2.5507537460586938
-    - -2.4382144108405903
-    - 2.7195767904239765
-    - 2.8619125688939633
-    - -0.951748605662992
+    - 0.8050982158868178
+    - 1.383832047981874
+    - 1.4578340640895644
+    - -0.30271734017832364
+    - -2.0796912553721087
+    - 2.3904971616792987
+    - 2.6592891846496873
     - 0.035
     - 0.035
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: -2.8108919157041012
+    position: -0.8280867622061701
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: -1.2378267654627082
+    position: -0.933662386341145
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: -1.7545547941147521
+    position: 1.5993441270345117
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -1.8151378785974341
+    position: -2.317464053233735
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: 2.2678533734520827
+    position: -2.09247480886683
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 2.8040921012411824
+    position: 1.1141396480343218
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: -2.8136796270147326
+    position: -0.32694811786259725
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

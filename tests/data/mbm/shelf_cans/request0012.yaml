@@ -14,49 +14,49 @@ start_state:
     - panda_finger_joint1
     - panda_finger_joint2
     position:
-    - 1.2262340193534755
-    - 0.6611315180965498
-    - -2.0986664831016726
-    - -0.925525930952626
-    - -2.3709367323362778
-    - 1.7636666136683299
-    - 0.5658924265848038
+    - -1.3063907921463525
+    - 0.9177687634924387
+    - 1.6859939067972065
+    - -2.578873793359076
+    - 1.5743660769903722
+    - 1.6246051420201169
+    - -0.3931489491288156
     - 0.035
     - 0.035
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: -1.8016582164667196
+    position: 2.442664246057516
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: 0.9222921354106406
+    position: -1.5439214002480792
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: 0.9227920017944071
+    position: 0.21402926211468598
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -1.8137793246583864
+    position: -0.9354821377426958
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: 2.0826728669680743
+    position: 1.1645829177548817
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 3.09672721173384
+    position: 1.3563200414006116
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: 2.571530623222834
+    position: 1.3393468986988695
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

@@ -14,49 +14,49 @@ start_state:
     - panda_finger_joint1
     - panda_finger_joint2
     position:
-    - 0.8050982158868178
-    - 1.383832047981874
-    - 1.4578340640895644
-    - -0.30271734017832364
-    - -2.0796912553721087
-    - 2.3904971616792987
-    - 2.6592891846496873
+    - -1.7401891515588128
+    - 0.9182185115683441
+    - 0.9253903211529289
+    - -2.4366615697524594
+    - -0.4154350080984206
+    - 0.5231460626299136
+    - -1.8252468199951515
     - 0.035
     - 0.035
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: -0.8280867622061701
+    position: 2.7525160947128957
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: -0.933662386341145
+    position: 1.6710959278674689
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: 1.5993441270345117
+    position: -1.1419619484627732
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -2.317464053233735
+    position: -2.640797047481815
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: -2.09247480886683
+    position: -2.7705219478301877
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 1.1141396480343218
+    position: 2.4362703451405565
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: -0.32694811786259725
+    position: 1.7233231494809584
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

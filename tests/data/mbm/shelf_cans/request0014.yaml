@@ -14,49 +14,49 @@ start_state:
     - panda_finger_joint1
     - panda_finger_joint2
     position:
-    - -1.3063907921463525
-    - 0.9177687634924387
-    - 1.6859939067972065
-    - -2.578873793359076
-    - 1.5743660769903722
-    - 1.6246051420201169
-    - -0.3931489491288156
+    - 1.435968593066471
+    - 1.2808743376437737
+    - -2.175010796720681
+    - -0.9009657326225509
+    - -0.573675141501194
+    - 3.604076644879596
+    - -1.4663849539561842
     - 0.035
     - 0.035
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: 2.442664246057516
+    position: -2.593084171013032
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: -1.5439214002480792
+    position: -1.4479407842227738
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: 0.21402926211468598
+    position: 0.5322833700659966
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -0.9354821377426958
+    position: -2.2235180018569283
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: 1.1645829177548817
+    position: 1.2777083293765874
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 1.3563200414006116
+    position: 3.523507948766706
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: 1.3393468986988695
+    position: -2.050968261139638
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

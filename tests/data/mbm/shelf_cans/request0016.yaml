@@ -14,49 +14,49 @@ start_state:
     - panda_finger_joint1
     - panda_finger_joint2
     position:
-    - 2.7525160947128957
-    - 1.6710959278674689
-    - -1.1419619484627732
-    - -2.640797047481815
-    - -2.7705219478301877
-    - 2.4362703451405565
-    - 1.7233231494809584
+    - -0.2132249586487478
+    - 0.892061401222453
+    - -0.5231281667845611
+    - -2.385069809779347
+    - 2.1288737252467755
+    - 3.599279271240016
+    - -2.824187793853644
     - 0.035
     - 0.035
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: -2.593084171013032
+    position: 0.9421855048371506
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: -1.4479407842227738
+    position: 1.6983843331615933
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: 0.5322833700659966
+    position: -0.6356637048963649
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -2.2235180018569283
+    position: -1.820072533796678
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: 1.2777083293765874
+    position: -2.198959671689385
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 3.523507948766706
+    position: 1.8999376552912117
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: -2.050968261139638
+    position: 1.371065421133904
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

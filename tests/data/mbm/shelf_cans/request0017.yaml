@@ -14,49 +14,49 @@ start_state:
     - panda_finger_joint1
     - panda_finger_joint2
     position:
-    - 2.3600829568607833
-    - -1.25213203757388
-    - 2.1815481111056454
-    - -0.48625724162344586
-    - -1.46465249706338
-    - 2.4140832911520484
-    - -0.5023949447315434
+    - -0.11249484150808131
+    - 1.5585118699828389
+    - 1.0923411421123346
+    - -2.6295636430491474
+    - -0.7954698469923747
+    - 1.2350436233129618
+    - 1.8429180229933766
     - 0.035
     - 0.035
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: -0.03120601880770435
+    position: -1.1856391269873903
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: 1.6021118618543313
+    position: 0.05854886942838111
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: 1.8333667249937604
+    position: 1.8696066140239496
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -2.462222956275039
+    position: -1.022016239451625
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: 2.4964167057072966
+    position: -1.1377323132610178
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 1.7763022557686827
+    position: 0.7023923885223138
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: 1.8690253696391381
+    position: 0.17161316607396504
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

@@ -14,49 +14,49 @@ start_state:
     - panda_finger_joint1
     - panda_finger_joint2
     position:
-    - -0.2132249586487478
-    - 0.892061401222453
-    - -0.5231281667845611
-    - -2.385069809779347
-    - 2.1288737252467755
-    - 3.599279271240016
-    - -2.824187793853644
+    - 2.1174064160656667
+    - -1.5892970668459054
+    - -2.4960848683883405
+    - -0.6461383831880458
+    - -2.6062842472180128
+    - 0.6810671209139253
+    - -2.04987608104375
     - 0.035
     - 0.035
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: 0.9421855048371506
+    position: 1.8721227253824941
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: 1.6983843331615933
+    position: -0.9678537078889381
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: -0.6356637048963649
+    position: -1.8257778653057404
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -1.820072533796678
+    position: -0.2765744109690007
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: -2.198959671689385
+    position: -0.42194092101002045
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 1.8999376552912117
+    position: 0.4041082720595447
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: 1.371065421133904
+    position: -0.8513428253869484
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

@@ -14,49 +14,49 @@ start_state:
     - panda_finger_joint1
     - panda_finger_joint2
     position:
-    - -0.11249484150808131
-    - 1.5585118699828389
-    - 1.0923411421123346
-    - -2.6295636430491474
-    - -0.7954698469923747
-    - 1.2350436233129618
-    - 1.8429180229933766
+    - -0.41849383530979223
+    - 0.32621963054671443
+    - -1.0015302728779634
+    - -0.7030585766920581
+    - -1.7926545265272968
+    - 3.3517480260500805
+    - 1.3186058312180955
     - 0.035
     - 0.035
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: -1.1856391269873903
+    position: -0.5704332230202622
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: 0.05854886942838111
+    position: 0.26319602336540004
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: 1.8696066140239496
+    position: 1.064405988668522
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -1.022016239451625
+    position: -0.7182520315301639
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: -1.1377323132610178
+    position: 1.6945108118133718
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 0.7023923885223138
+    position: 2.1786697981566294
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: 0.17161316607396504
+    position: 2.144283865831477
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
