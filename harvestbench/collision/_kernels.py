@@ -858,6 +858,14 @@ def bisection_order(n, skip_end, out):
 
 
 @njit(cache=True)
+def motion_buffers(n, dof):
+    """Work arrays for checking motions of up to n states of dof joints one at a time: states (n, dof),
+    verdicts (n,), bisection order (n,) and its queue (2n + 2, 2)."""
+    return (np.empty((n, dof)), np.empty(n, dtype=np.bool_), np.empty(n, dtype=np.int64),
+            np.empty((2 * n + 2, 2), dtype=np.int64))
+
+
+@njit(cache=True)
 def bisection_order_into(n, skip_end, out, queue):
     """`bisection_order` with its work array `queue` (at least (2n + 2, 2) int64) given."""
     count = 0

@@ -222,10 +222,7 @@ def astar_grow(tables, heaps, ends, setup, counters, best, iterations, F, I):
     n_max = 1
     for j in range(dof):
         n_max = max(n_max, int(math.ceil(step[j] / joint_step[j] - 1e-9)) + 1)
-    Q = np.empty((n_max, dof))
-    out = np.empty(n_max, dtype=np.bool_)
-    order = np.empty(n_max, dtype=np.int64)
-    queue = np.empty((2 * n_max + 2, 2), dtype=np.int64)
+    Q, out, order, queue = K.motion_buffers(n_max, dof)
     q_n = np.empty(dof)
     q_m = np.empty(dof)
     directions = 2 if bidirectional else 1

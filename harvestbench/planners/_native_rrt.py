@@ -148,10 +148,7 @@ def rrt_connect_grow(nodes, parents, sizes, turn, rng, lower, upper, range_, ste
     for i in range(dof):
         longest = max(longest, range_ / step[i])
     n_max = int(math.ceil(longest)) + 2
-    Q = np.empty((n_max, dof))
-    valid = np.empty(n_max, dtype=np.bool_)
-    order = np.empty(n_max, dtype=np.int64)
-    queue = np.empty((2 * n_max + 2, 2), dtype=np.int64)
+    Q, valid, order, queue = K.motion_buffers(n_max, dof)
     sample = np.empty(dof)
     new = np.empty(dof)
     towards = np.empty(dof)
@@ -204,10 +201,7 @@ def shortcut_vertices(path, step, attempts, rng, counts, F, I):
     for i in range(dof):
         longest = max(longest, (np.max(path[:, i]) - np.min(path[:, i])) / step[i])
     n_max = int(math.ceil(longest)) + 2
-    Q = np.empty((n_max, dof))
-    valid = np.empty(n_max, dtype=np.bool_)
-    order = np.empty(n_max, dtype=np.int64)
-    queue = np.empty((2 * n_max + 2, 2), dtype=np.int64)
+    Q, valid, order, queue = K.motion_buffers(n_max, dof)
     out = path.copy()
     m = out.shape[0]
     for _ in range(attempts):
