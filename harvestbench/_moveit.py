@@ -173,7 +173,8 @@ def _merge_capsule(shapes: list[Shape], poses: list[np.ndarray]) -> tuple[list[S
 
 def read_planning_scene(path: str | Path, robot: Robot) -> tuple[list[Obstacle], np.ndarray | None, list[str]]:
     """(obstacles in the world frame, the robot's base pose from the virtual joint or None, notes) of
-    a MoveIt PlanningScene YAML. Refusals raise `MoveItImportError` naming the file and field."""
+    a MoveIt PlanningScene YAML; objects in the robot's root frame stand at that base pose (the
+    robot's own where the scene gives none). Refusals raise `MoveItImportError` naming the file and field."""
     path = Path(path)
     f = Fields(load_yaml_mapping(path, MoveItImportError), path, "", MoveItImportError)
     notes: list[str] = []
@@ -221,8 +222,8 @@ def read_planning_scene(path: str | Path, robot: Robot) -> tuple[list[Obstacle],
         if operation not in (0, b"\x00", "\x00", "ADD", "add"):
             of.fail(of.path("operation"), f"only ADD (0) objects are imported, got {short(operation)!r}")
         origin = _pose(of, "pose")
-        if frame == robot.link_names[0] and frame not in WORLD_FRAMES:
-            origin = robot.base_pose @ origin
+        if frame == robot.link_names[0] and frame not in WORLD_FRAMES:  # the root stands at the scene's base
+            origin = (robot.base_pose if base is None else base) @ origin
         prims = of.items("primitives", default=[])
         prim_poses = of.items("primitive_poses", default=[])
         if len(prims) != len(prim_poses):
@@ -316,12 +317,10 @@ def import_moveit(scene_path: str | Path, request_path: str | Path, robot: Robot
         obstacles, base, notes = read_planning_scene(scene_path, robot)
         if base is not None and not np.allclose(base, robot.base_pose, atol=1e-12):
             robot = robot.with_base_pose(base)
-            obstacles, _, notes = read_planning_scene(scene_path, robot)
         start, goal, group, request_notes, locked = read_request(request_path, robot)
         changed = {n: v for n, v in locked.items() if abs(v - robot.locked_joints[n]) > 1e-12}
-        if changed:
+        if changed:  # the obstacles do not depend on the locked joints
             robot = robot.with_locked_joints(changed)
-            obstacles, _, notes = read_planning_scene(scene_path, robot)
             request_notes.append("locked joints set from the start state: "
                                  + ", ".join(f"{n} = {v:g}" for n, v in sorted(changed.items())))
     except HarvestBenchError as exc:

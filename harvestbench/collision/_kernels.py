@@ -866,6 +866,28 @@ def motion_buffers(n, dof):
 
 
 @njit(cache=True)
+def motion_valid_into(a, b, step, skip_end, world, work, buffers, counts):
+    """Whether the straight motion a -> b is valid, checked as the shared checker checks it (n =
+    ceil(max_i |b_i - a_i| / step_i) steps, end first unless `skip_end`, then by bisection, to the
+    first invalid state), for compiled planners: work (`work_arrays`) and buffers (`motion_buffers`,
+    at least n states) are reused; counts[0] += states evaluated, counts[1] += 1."""
+    Q, out, order, queue = buffers
+    ratio = 0.0
+    for i in range(a.shape[0]):
+        ratio = max(ratio, abs(b[i] - a[i]) / step[i])
+    n = max(1, int(np.ceil(ratio - 1e-9)))
+    count = bisection_order_into(n, skip_end, order, queue)
+    for c in range(count):
+        t = order[c] / n
+        for i in range(a.shape[0]):
+            Q[c, i] = a[i] + t * (b[i] - a[i])
+    evaluated = validity_into(Q[:count], True, out[:count], world, work) if count > 0 else 0
+    counts[0] += evaluated
+    counts[1] += 1
+    return evaluated == 0 or out[evaluated - 1]
+
+
+@njit(cache=True)
 def bisection_order_into(n, skip_end, out, queue):
     """`bisection_order` with its work array `queue` (at least (2n + 2, 2) int64) given."""
     count = 0

@@ -222,7 +222,8 @@ def astar_grow(tables, heaps, ends, setup, counters, best, iterations, F, I):
     n_max = 1
     for j in range(dof):
         n_max = max(n_max, int(math.ceil(step[j] / joint_step[j] - 1e-9)) + 1)
-    Q, out, order, queue = K.motion_buffers(n_max, dof)
+    buffers = K.motion_buffers(n_max, dof)
+    Q, out = buffers[0], buffers[1]
     q_n = np.empty(dof)
     q_m = np.empty(dof)
     directions = 2 if bidirectional else 1
@@ -289,16 +290,7 @@ def astar_grow(tables, heaps, ends, setup, counters, best, iterations, F, I):
                 if valid[m] == INVALID:
                     continue
                 # the edge, end excluded (the node is valid), to its first invalid state
-                n = max(1, int(math.ceil(abs(q_m[j] - q_n[j]) / joint_step[j] - 1e-9)))
-                c = K.bisection_order_into(n, True, order, queue)
-                for r in range(c):
-                    t = order[r] / n
-                    for i in range(dof):
-                        Q[r, i] = q_n[i] + t * (q_m[i] - q_n[i])
-                e = K.validity_into(Q[:c], True, out[:c], world, work) if c > 0 else 0
-                counters[3] += e
-                counters[4] += 1
-                if e > 0 and not out[e - 1]:
+                if not K.motion_valid_into(q_n, q_m, joint_step, True, world, work, buffers, counters[3:5]):
                     continue
                 if g[d, m] == np.inf:
                     counters[1] += 1
@@ -425,12 +417,6 @@ class NativeGridAStar(GridAStar):
         search.grow(GROW_TABLE)
         search.grow(GROW_HEAP)
 
-    def _heuristic(self, a, b) -> float:
-        diff = np.asarray(a) - np.asarray(b)
-        if self.options.heuristic == "manhattan":
-            return self.grid.unit * float(np.abs(diff).sum())
-        return self.grid.distance(a, b)
-
     def _solve(self, start: np.ndarray, goal: np.ndarray, deadline: float, seed: int) -> SolveOutcome:
         grid, checker, o = self.grid, self.checker, self.options
         validity: dict = {}
@@ -454,7 +440,8 @@ class NativeGridAStar(GridAStar):
                 search.log[k] = (where[node], 1)
             search.log_count[0] = len(rejected)
         for d, (a, b) in enumerate([(source, target), (target, source)][:2 if o.bidirectional else 1]):
-            h0 = self._heuristic(a, b)
+            h0 = _heuristic(self._id(a), self._id(b), self._strides, self._shape, self.grid.unit,
+                            HEURISTICS[o.heuristic])
             search.g[d, search.ends[d]] = 0.0
             search.hf[d, 0], search.hh[d, 0], search.hs[d, 0], search.hn[d, 0] = o.weight * h0, h0, 0, search.ends[d]
             search.size[d], search.next_seq[d] = 1, 1

@@ -110,28 +110,6 @@ def _steer(a, b, range_, out):
 
 
 @njit(cache=True)
-def motion_valid(a, b, step, world, work, Q, out, order, queue, counts):
-    """Whether the straight motion a -> b is valid, checked as the shared checker checks it (n =
-    ceil(max_i |b_i - a_i| / step_i) steps, end first, then by bisection, to the first invalid
-    state); work (`_kernels.work_arrays`), Q (n, dof), out (n,), order (n,), queue (2n + 2, 2) are
-    work arrays; counts[0] += states
-    evaluated, counts[1] += 1."""
-    ratio = 0.0
-    for i in range(a.shape[0]):
-        ratio = max(ratio, abs(b[i] - a[i]) / step[i])
-    n = max(1, int(math.ceil(ratio - 1e-9)))
-    count = K.bisection_order_into(n, False, order, queue)
-    for c in range(count):
-        t = order[c] / n
-        for i in range(a.shape[0]):
-            Q[c, i] = a[i] + t * (b[i] - a[i])
-    evaluated = K.validity_into(Q[:count], True, out[:count], world, work)
-    counts[0] += evaluated
-    counts[1] += 1
-    return out[evaluated - 1]
-
-
-@njit(cache=True)
 def rrt_connect_grow(nodes, parents, sizes, turn, rng, lower, upper, range_, step, iterations, counts, link, F, I):
     """Run up to `iterations` RRT-Connect iterations on the trees held in the arrays.
 
@@ -148,7 +126,7 @@ def rrt_connect_grow(nodes, parents, sizes, turn, rng, lower, upper, range_, ste
     for i in range(dof):
         longest = max(longest, range_ / step[i])
     n_max = int(math.ceil(longest)) + 2
-    Q, valid, order, queue = K.motion_buffers(n_max, dof)
+    buffers = K.motion_buffers(n_max, dof)
     sample = np.empty(dof)
     new = np.empty(dof)
     towards = np.empty(dof)
@@ -168,7 +146,7 @@ def rrt_connect_grow(nodes, parents, sizes, turn, rng, lower, upper, range_, ste
             sample[i] = lower[i] + uniform01(rng) * (upper[i] - lower[i])
         near = _nearest(nodes[a], sizes[a], sample)
         _steer(nodes[a, near], sample, range_, new)
-        if not motion_valid(nodes[a, near], new, step, world, work, Q, valid, order, queue, counts):
+        if not K.motion_valid_into(nodes[a, near], new, step, False, world, work, buffers, counts):
             continue
         added = sizes[a]
         nodes[a, added] = new
@@ -178,7 +156,7 @@ def rrt_connect_grow(nodes, parents, sizes, turn, rng, lower, upper, range_, ste
         while sizes[b] < cap:
             near_b = _nearest(nodes[b], sizes[b], new)
             reached = _steer(nodes[b, near_b], new, range_, towards)
-            if not motion_valid(nodes[b, near_b], towards, step, world, work, Q, valid, order, queue, counts):
+            if not K.motion_valid_into(nodes[b, near_b], towards, step, False, world, work, buffers, counts):
                 break
             nodes[b, sizes[b]] = towards
             parents[b, sizes[b]] = near_b
@@ -192,7 +170,7 @@ def rrt_connect_grow(nodes, parents, sizes, turn, rng, lower, upper, range_, ste
 @njit(cache=True)
 def shortcut_vertices(path, step, attempts, rng, counts, F, I):
     """Random vertex shortcuts of path (N, dof): `attempts` times, two random waypoints i < j - 1 are
-    joined by a straight motion when it is valid (checked as `motion_valid`), dropping those between.
+    joined by a straight motion when it is valid (`_kernels.motion_valid_into`), dropping those between.
     Returns (the shortened path as an (M, dof) copy); counts (3,) gets the states and motions."""
     world = K.unpack_world(F, I)
     work = K.work_arrays(world)
@@ -201,7 +179,7 @@ def shortcut_vertices(path, step, attempts, rng, counts, F, I):
     for i in range(dof):
         longest = max(longest, (np.max(path[:, i]) - np.min(path[:, i])) / step[i])
     n_max = int(math.ceil(longest)) + 2
-    Q, valid, order, queue = K.motion_buffers(n_max, dof)
+    buffers = K.motion_buffers(n_max, dof)
     out = path.copy()
     m = out.shape[0]
     for _ in range(attempts):
@@ -212,7 +190,7 @@ def shortcut_vertices(path, step, attempts, rng, counts, F, I):
             i, j = j, i
         if j - i < 2:
             continue
-        if motion_valid(out[i], out[j], step, world, work, Q, valid, order, queue, counts):
+        if K.motion_valid_into(out[i], out[j], step, False, world, work, buffers, counts):
             gone = j - i - 1
             for k in range(j, m):
                 out[k - gone] = out[k]

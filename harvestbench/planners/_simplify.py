@@ -60,10 +60,10 @@ def simplify_path(context: PlanningContext | CollisionChecker, path: np.ndarray,
     if len(path) < 3:  # nothing to shortcut; still only a valid path is called re-validated
         return SimplifiedPath(path.copy(), raw, raw, time.perf_counter() - t0, 0, bool(len(path)) and
                               ctx.validate_path(path).valid)
-    shortcut = ctx.shortcut
-    states_before = shortcut.states_checked
     if method == "native":
         return _native_shortcuts(ctx, path, raw, seed, t0)
+    shortcut = ctx.shortcut
+    states_before = shortcut.states_checked
     _, og, _ = ompl_modules()
     seed_process(seed)
     note_random_use()
