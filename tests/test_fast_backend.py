@@ -325,3 +325,17 @@ def test_the_sphere_model_never_misses_a_contact_of_the_mesh_panda():
     fcl_valid = np.array([fcl.is_valid(q) for q in Q])
     assert not np.any(fast_valid & ~fcl_valid)  # no miss
     assert fcl_valid.sum() > 100 and 0 < (fcl_valid & ~fast_valid).sum()  # the sample has both outcomes
+
+
+def test_fitted_spheres_cover_a_test_mesh_of_long_thin_and_small_triangles():
+    """A 40 cm sliver, a tetrahedron and a tiny triangle in one mesh: every vertex and surface point covered."""
+    from harvestbench.collision._spheres import coverage_margin, fit_spheres
+
+    v = [[0, 0, 0], [0.4, 0.001, 0], [0.2, 0.003, 0.002], [0.1, 0.1, 0.1], [0.2, 0.1, 0.1], [0.1, 0.2, 0.1],
+         [0.1, 0.1, 0.2], [0.5, 0.5, 0.5], [0.5001, 0.5, 0.5], [0.5, 0.5001, 0.5]]
+    t = [[0, 1, 2], [3, 4, 5], [3, 4, 6], [3, 5, 6], [4, 5, 6], [7, 8, 9]]
+    mesh = hb.Mesh(v, t, "test")
+    for radius, count in ((0.03, 160), (0.1, 4), (0.01, 8)):
+        centres, radii = fit_spheres(mesh, radius, count)
+        assert len(radii) <= count and coverage_margin(mesh, centres, radii) >= 0.0
+        assert np.all((np.linalg.norm(mesh.vertices[:, None] - centres[None], axis=2) <= radii[None]).any(axis=1))
