@@ -60,7 +60,8 @@ class Robot:
     def __init__(self, *, name: str, model: "pin.Model", geom_model: "pin.GeometryModel",
                  tcp_frame: str, home: np.ndarray, acceleration: np.ndarray,
                  allowed_links: set[frozenset[str]], base_pose: np.ndarray | None,
-                 source: str, description: str = "", assumptions: dict[str, str] | None = None):
+                 source: str, description: str = "", assumptions: dict[str, str] | None = None,
+                 sphere_fit: tuple[float, int] | None = None):
         self.name = name
         self.description = description
         self.source = source
@@ -68,6 +69,9 @@ class Robot:
         self.locked_joints: dict[str, float] = {}
         self.locked_overrides: dict[str, float] = {}
         self.assumptions = dict(assumptions or {})
+        #: the fast backend's spheres for mesh links: (bulge out of the mesh [m], most spheres per mesh);
+        #: None: the defaults of `collision._spheres.fit_spheres`
+        self.sphere_fit: tuple[float, int] | None = sphere_fit
         self._model = model
         self._data = model.createData()
         self._geom_model = geom_model
@@ -576,7 +580,12 @@ def _build(urdf: Path, config: Fields | None, locked: dict[str, float], allowed:
         home_q = f.vector("home", length=model.nq)
     else:
         home_q = (np.array(model.lowerPositionLimit) + np.array(model.upperPositionLimit)) / 2.0
+    sphere_fit = None
+    if f.has("sphere_fit"):  # the fast backend's spheres for mesh links (collision/_spheres.py)
+        sf = f.mapping("sphere_fit")
+        sphere_fit = (sf.number("excess_m", low=1e-4, high=0.1, unit="m"), sf.integer("max_per_mesh", low=1, high=10_000))
+        sf.finish()
     f.finish()
     return Robot(name=name, model=model, geom_model=geom_model, tcp_frame=tcp_frame, home=home_q,
                  acceleration=acceleration, allowed_links=allowed, base_pose=base_pose,
-                 source=source, description=description, assumptions=assumptions)
+                 source=source, description=description, assumptions=assumptions, sphere_fit=sphere_fit)

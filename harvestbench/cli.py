@@ -357,6 +357,18 @@ def cmd_export_moveit(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_check_moveit(args: argparse.Namespace) -> int:
+    from .benchmark._moveit_check import check_moveit_folder, format_moveit_checks
+    from ._robot import load_robot
+
+    robot = load_robot(args.robot)
+    print(f"robot {robot.name}: starts and goals on python-fcl (the reference) and the fast backend; "
+          f"{args.samples} seeded samples (seed {args.seed}) normal around each goal")
+    rows = [check_moveit_folder(folder, robot, args.samples, args.seed, args.padding) for folder in args.folders]
+    print(format_moveit_checks(rows))
+    return 1 if any(r["misses"] or r["valid_reference"] < r["postures"] for r in rows) else 0
+
+
 def cmd_harvest_row(args: argparse.Namespace) -> int:
     from .harvest import (CYCLE_BUDGET_S, PAPER_FIELD_CYCLE_S, PAPER_FIELD_SUCCESS, ROW_ROBOT, CycleSettings,
                           generate_row, simulate_row)
@@ -542,6 +554,16 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--padding", type=_number(float, 0.0, MAX_PADDING_M, what="a padding in metres in [0, 0.5]"),
                    default=0.0, help="the scenario's padding_m [m] (default: 0, MoveIt's)")
     p.set_defaults(func=cmd_import_moveit)
+
+    p = sub.add_parser("check-moveit", help="folders of MoveIt problems: imports, start and goal validity per backend, "
+                                             "agreement near the goals")
+    p.add_argument("folders", nargs="+", type=Path, help="folders of sceneNNNN.yaml / requestNNNN.yaml")
+    p.add_argument("--robot", default="panda", help="robot the joints are matched to by name (default: panda)")
+    p.add_argument("--padding", type=_number(float, 0.0, MAX_PADDING_M, what="a padding in metres in [0, 0.5]"),
+                   default=0.0, help="obstacle padding [m] (default: 0, as MoveIt)")
+    p.add_argument("--samples", type=COUNT, default=100, help="samples around each goal (default: 100)")
+    p.add_argument("--seed", type=SEED, default=0, help="random seed (default: 0)")
+    p.set_defaults(func=cmd_check_moveit)
 
     p = sub.add_parser("export-moveit", help="a scenario -> a MoveIt planning scene and motion plan request")
     p.add_argument("scenario", help="scenario file or shipped scenario name")

@@ -1,11 +1,13 @@
 # A Panda reaching into a shelf of cans: four boards, two sides and a back (boxes) and 36 standing
 # cans (cylinders) on the lower three boards, 43 obstacles. The goal puts the hand between the cans
-# of the middle shelf, 6 cm inside its front edge (found with harvestbench.harvest.solve_ik, 78 mm of
+# of the middle shelf, 6 cm inside its front edge (found with harvestbench.harvest.solve_ik; 71 mm of
 # clearance). The scene for the fast backend's throughput target (at least 40 boxes and cylinders)
-# and for planners on a standard manipulation problem. Units: metres, radians.
+# and for planners on a standard manipulation problem, with example-robot-data's sphere-and-cylinder
+# Panda (the primitive kernels' benchmark since issue 14; `robot: panda` gives the mesh model, whose
+# fitted spheres cost about 10 us a state). Units: metres, radians.
 name: panda_shelf
 description: "Panda: from home into a shelf of 36 cans (43 boxes and cylinders)"
-robot: panda
+robot: panda_spheres
 start: home
 goal: [1.523, 1.4166, -2.0311, -2.2675, 2.5042, 2.2829, 2.6767]
 expected: {start_valid: true, goal_valid: true, solvable: true}

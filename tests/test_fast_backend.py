@@ -12,7 +12,7 @@ from harvestbench._resources import scenarios_dir
 SCENARIOS = sorted(p.stem for p in scenarios_dir().glob("*.yaml"))
 
 
-@pytest.mark.parametrize("name", ["rv_e2_slide", "rv_e2", "planar_2r", "panda"])
+@pytest.mark.parametrize("name", ["rv_e2_slide", "rv_e2", "planar_2r", "panda_spheres", "panda"])
 def test_compiled_kinematics_match_pinocchio(name, rng):
     robot = hb.load_robot(name, base_pose=hb.pose([0.3, -0.2, 0.1], [0.1, 0.0, 0.7]))
     world = FastWorld(robot, hb.Scene(), None).world
@@ -25,12 +25,14 @@ def test_compiled_kinematics_match_pinocchio(name, rng):
 @pytest.mark.parametrize("name", SCENARIOS)
 def test_the_backends_agree_on_every_shipped_scenario(name):
     """Uniform samples, and samples around the goal (where the gripper is near the obstacles: the
-    can tops of cans_top_grasp, the stems of the harvest scenes)."""
+    can tops of cans_top_grasp, the stems of the harvest scenes). Primitive robots are tested exactly;
+    a mesh robot's spheres bulge out of the meshes (panda_shelf: 1.4 % false positives, uniform)."""
     s = hb.load_scenario(name)
+    meshes = any(isinstance(g.shape, hb.Mesh) for g in s.robot.geometries)
     for around in (None, s.goal):
         result = compare_backends(s.checker(backend="fast"), samples=1500, seed=7, around=around)
         assert result["misses"] == 0, result
-        assert result["false_positive_rate"] <= 0.0005, result
+        assert result["false_positive_rate"] <= (0.03 if meshes else 0.0005), result
 
 
 def test_a_gripper_above_a_can_is_free_on_both_backends_and_was_not_on_the_first_kernels():
@@ -232,8 +234,8 @@ def test_a_cylinder_capped_by_two_spheres_becomes_one_capsule_and_nothing_else_m
 
 
 def test_the_panda_s_capped_cylinders_are_capsules_with_the_same_verdicts(rng):
-    """The shipped Panda's collision model, merged (fewer shapes and pairs), against python-fcl."""
-    robot = hb.load_robot("panda")
+    """example-robot-data's sphere-and-cylinder Panda, merged (fewer shapes and pairs), against python-fcl."""
+    robot = hb.load_robot("panda_spheres")
     fast = FastWorld(robot, hb.Scene(), None)
     from harvestbench.collision._fcl import moving_shapes
     _, shapes, pairs = moving_shapes(robot, None)
@@ -304,7 +306,7 @@ def test_nan_and_strided_configurations_on_the_trusted_and_public_paths(planar):
 def test_fitted_spheres_cover_every_vertex_and_surface_point_of_the_panda_meshes():
     from harvestbench.collision._spheres import coverage_margin, fit_spheres
 
-    robot = hb.load_robot("panda_mesh")
+    robot = hb.load_robot("panda")
     meshes = [g.shape for g in robot.geometries if isinstance(g.shape, hb.Mesh)]
     assert len(meshes) >= 9
     for mesh in meshes:
@@ -316,7 +318,7 @@ def test_fitted_spheres_cover_every_vertex_and_surface_point_of_the_panda_meshes
 
 def test_the_sphere_model_never_misses_a_contact_of_the_mesh_panda():
     """Seeded samples around a shelf of cans, against python-fcl's triangle meshes."""
-    robot = hb.load_robot("panda_mesh")
+    robot = hb.load_robot("panda")
     shelf = hb.load_scenario("panda_shelf").scene
     fast = hb.CollisionChecker(robot, shelf, backend="fast")
     fcl = hb.CollisionChecker(robot, shelf, backend="fcl")
@@ -335,7 +337,7 @@ def test_fitted_spheres_cover_a_test_mesh_of_long_thin_and_small_triangles():
          [0.1, 0.1, 0.2], [0.5, 0.5, 0.5], [0.5001, 0.5, 0.5], [0.5, 0.5001, 0.5]]
     t = [[0, 1, 2], [3, 4, 5], [3, 4, 6], [3, 5, 6], [4, 5, 6], [7, 8, 9]]
     mesh = hb.Mesh(v, t, "test")
-    for radius, count in ((0.03, 160), (0.1, 4), (0.01, 8)):
-        centres, radii = fit_spheres(mesh, radius, count)
+    for excess, count in ((0.004, 160), (0.05, 4), (0.002, 8)):
+        centres, radii = fit_spheres(mesh, excess, count)
         assert len(radii) <= count and coverage_margin(mesh, centres, radii) >= 0.0
         assert np.all((np.linalg.norm(mesh.vertices[:, None] - centres[None], axis=2) <= radii[None]).any(axis=1))

@@ -63,16 +63,20 @@ def test_rotations_convert_both_ways_near_every_pitch():
 
 @pytest.mark.parametrize("folder", FOLDERS)
 def test_the_motionbenchmaker_folders_import_with_valid_starts_and_goals(folder):
-    """Our own MBM-format problems (tests/data/mbm/make_mbm_folders.py): every problem imports, the
-    finger joints of the start state are reported, and start and goal are valid on both backends."""
+    """Our own MBM-format problems (tests/data/mbm/make_mbm_folders.py, postures with 1-100 mm of mesh
+    clearance): every problem imports, the finger joints of the start state are reported, every start
+    and goal is valid on the meshes (python-fcl) and at least 95 % on the fast backend's spheres."""
     robot = hb.load_robot("panda")
     problems = moveit_folder(MBM / folder, robot)
     assert len(problems) == 20 and all(p.scenario is not None for p in problems), [p.refused for p in problems]
+    valid_fast = 0
     for p in problems:
         assert any("panda_finger_joint1" in n for n in p.notes)
-        for backend in ("fcl", "fast"):
-            checker = p.scenario.checker(backend=backend)
-            assert checker.is_valid(p.scenario.start) and checker.is_valid(p.scenario.goal), (p.name, backend)
+        fast = p.scenario.checker(backend="fast")
+        reference = fast.with_backend("fcl")
+        assert reference.is_valid(p.scenario.start) and reference.is_valid(p.scenario.goal), p.name
+        valid_fast += fast.is_valid(p.scenario.start) + fast.is_valid(p.scenario.goal)
+    assert valid_fast >= 0.95 * 2 * len(problems)
     assert {type(o.shape).__name__ for p in problems for o in p.scenario.scene} >= (
         {"Box"} if folder == "table" else {"Box", "Cylinder"})
 
@@ -148,6 +152,17 @@ def test_a_moveit_family_in_a_spec_runs_and_lists_the_problems_it_skipped(tmp_pa
     assert len(trials) == 4 and trials["success"].all() and set(trials["scenario"]) == {"mini-0001", "mini-0002"}
 
 
+def test_the_check_moveit_command_tables_imports_validity_and_agreement(capsys):
+    from harvestbench.benchmark._moveit_check import check_moveit_folder
+
+    row = check_moveit_folder(MBM / "table", hb.load_robot("panda"), samples=20, seed=1)
+    assert (row["problems"], row["imported"], row["postures"], row["valid_reference"]) == (20, 20, 40, 40)
+    assert row["misses"] == 0 and row["samples"] == 400 and 0 < row["reference_valid_samples"] <= 400
+    assert main(["check-moveit", str(MBM / "table"), "--samples", "5"]) == 0
+    out = capsys.readouterr().out
+    assert "| table | 20 | 20 | 0 | 40/40 |" in out
+
+
 def test_the_import_and_export_commands(tmp_path, capsys):
     out = tmp_path / "cage.yaml"
     assert main(["import-moveit", str(MBM / "cage" / "scene0002.yaml"), str(MBM / "cage" / "request0002.yaml"),
@@ -196,12 +211,12 @@ def test_family_members_keep_their_padding(tmp_path):
 def test_the_finger_opening_travels_with_the_start_state(tmp_path):
     """Joints the robot locks (the Panda's fingers) take the start state's values on import, keep
     them through a scenario file, and are written on export."""
-    robot = hb.load_robot("panda_mesh").with_locked_joints({"panda_finger_joint1": 0.01, "panda_finger_joint2": 0.01})
+    robot = hb.load_robot("panda").with_locked_joints({"panda_finger_joint1": 0.01, "panda_finger_joint2": 0.01})
     s = hb.Scenario("fingers", None, robot, hb.Scene(), robot.home, robot.home)
-    back = import_moveit(*write_moveit(s, tmp_path), hb.load_robot("panda_mesh"))
+    back = import_moveit(*write_moveit(s, tmp_path), hb.load_robot("panda"))
     assert back.scenario.robot.locked_joints == robot.locked_joints
     assert any("panda_finger_joint1 = 0.01" in n for n in back.notes)
-    again = hb.load_scenario(save_scenario(back.scenario, tmp_path / "f.yaml", "panda_mesh"))
+    again = hb.load_scenario(save_scenario(back.scenario, tmp_path / "f.yaml", "panda"))
     assert again.robot.locked_joints == robot.locked_joints
 
 
@@ -214,7 +229,7 @@ def test_locked_joints_are_a_setting_of_robots_and_scenarios(tmp_path):
     assert pickle.loads(pickle.dumps(opened)).locked_joints["panda_finger_joint1"] == 0.04
     path = tmp_path / "s.yaml"
     path.write_text("robot: panda\nstart: home\ngoal: home\nlocked_joints: {panda_finger_joint2: 0.03}\n")
-    assert hb.load_scenario(path).robot.locked_joints == {"panda_finger_joint1": 0.02, "panda_finger_joint2": 0.03}
+    assert hb.load_scenario(path).robot.locked_joints == {"panda_finger_joint1": 0.04, "panda_finger_joint2": 0.03}
     path.write_text("robot: panda\nstart: home\ngoal: home\nlocked_joints: {panda_joint3: 0.03}\n")
     with pytest.raises(hb.ScenarioError, match="locked_joints"):
         hb.load_scenario(path)

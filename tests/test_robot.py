@@ -51,14 +51,39 @@ def test_rv_e2_slide_carries_the_arm_along_the_rail(rv_e2_slide):
     assert all(isinstance(g.shape, hb.Box) for g in rv_e2_slide.geometries)
 
 
-def test_panda_from_example_robot_data():
-    panda = hb.load_robot("panda")
+@pytest.mark.parametrize("name, shapes", [("panda", {hb.Mesh, hb.Box}), ("panda_spheres", {hb.Sphere, hb.Cylinder})])
+def test_panda_from_example_robot_data(name, shapes):
+    panda = hb.load_robot(name)
     assert panda.dof == 7
-    assert "panda_finger_joint1" not in panda.joint_names  # locked
+    assert "panda_finger_joint1" not in panda.joint_names  # locked, open as in MotionBenchMaker
+    assert panda.locked_joints == {"panda_finger_joint1": 0.04, "panda_finger_joint2": 0.04}
     # Franka DH at q = 0: x = a4 + a5 + a7 = 0.088; flange at 0.333 + 0.316 + 0.384 - 0.107 = 0.926
     assert panda.frame_pose(np.zeros(7), "panda_link8")[:3, 3] == pytest.approx([0.088, 0, 0.926], abs=1e-9)
-    assert {type(g.shape) for g in panda.geometries} <= {hb.Sphere, hb.Cylinder}
-    assert panda.acceleration[0] == pytest.approx(15.0)
+    assert {type(g.shape) for g in panda.geometries} == shapes  # panda.urdf: meshes, boxes for the finger pads
+    # Franka's published limits (position [rad], velocity [rad/s], acceleration [rad/s^2])
+    assert panda.lower == pytest.approx([-2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973])
+    assert panda.upper == pytest.approx([2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973])
+    assert panda.velocity == pytest.approx([2.175] * 4 + [2.61] * 3)
+    assert panda.acceleration == pytest.approx([15, 7.5, 10, 12.5, 15, 20, 20])
+
+
+def test_the_sphere_fit_of_mesh_links_is_a_robot_setting(tmp_path):
+    from harvestbench.collision._fast import FastWorld
+
+    from harvestbench._resources import robots_dir
+
+    config = (robots_dir() / "panda" / "config.yaml").read_text()
+    coarse = tmp_path / "coarse" / "config.yaml"
+    coarse.parent.mkdir()
+    coarse.write_text(config.replace("sphere_fit: {excess_m: 0.004, max_per_mesh: 160}",
+                                     "sphere_fit: {excess_m: 0.02, max_per_mesh: 12}"))
+    robot = hb.load_robot(coarse)
+    assert robot.sphere_fit == (0.02, 12) and hb.load_robot("panda").sphere_fit == (0.004, 160)
+    coarse_world, fine_world = FastWorld(robot, hb.Scene(), None), FastWorld(hb.load_robot("panda"), hb.Scene(), None)
+    assert len(coarse_world.arrays["m_kind"]) < len(fine_world.arrays["m_kind"])
+    coarse.write_text(config.replace("max_per_mesh: 160", "max_per_mesh: 0"))
+    with pytest.raises(hb.RobotModelError, match="sphere_fit.max_per_mesh"):
+        hb.load_robot(coarse)
 
 
 def test_link_poses_and_random_configurations(rv_e2_slide, rng):

@@ -17,7 +17,7 @@ from .._robot import JOINT_LIMIT_TOLERANCE, Robot
 from .._scene import AttachedObject, Scene
 from . import _kernels as K
 from ._fcl import moving_shapes
-from ._spheres import fit_spheres
+from ._spheres import MAX_SPHERES, SPHERE_EXCESS_M, fit_spheres
 
 
 def kernel_shape(shape: Shape, padding: float = 0.0) -> tuple[int, np.ndarray]:
@@ -179,14 +179,16 @@ def group_spheres(kinds: np.ndarray, dims: np.ndarray, joint: np.ndarray, local:
 
 
 def _primitive_parts(shapes: list[Shape], joints: list[int], placements: list[np.ndarray],
-                     pairs: list[tuple[int, int]]):
+                     pairs: list[tuple[int, int]], sphere_fit: tuple[float, int] | None = None):
     """The moving shapes as kernel primitives (kinds (M,), dims (M, 3), joints (M,), placements
     (M, 3, 4)), the checked pairs of shapes (P, 2) and where each shape's parts begin (M + 1,): a mesh
-    becomes its fitted spheres (`_spheres.fit_spheres`) on its joint, a primitive one part."""
+    becomes its fitted spheres (`_spheres.fit_spheres` with `sphere_fit` = (excess [m], most spheres),
+    its defaults if None)
+    on its joint, a primitive one part."""
     kinds, dims, joint, local, parts = [], [], [], [], []
     for shape, j, T in zip(shapes, joints, placements):
         if isinstance(shape, Mesh):
-            centres, radii = fit_spheres(shape)
+            centres, radii = fit_spheres(shape, *(sphere_fit or (SPHERE_EXCESS_M, MAX_SPHERES)))
             members = []
             for c, r in zip(centres, radii):
                 P = np.array(T, dtype=float).copy()
@@ -225,7 +227,8 @@ class FastWorld:
         carried = [tree["tcp_placement"] @ attached.pose] if attached is not None else []
         joints = list(tree["geom_joint"]) + [tree["tcp_joint"]] * len(carried)
         locals_ = list(tree["geom_placement"]) + carried
-        m_kind, m_dims, m_joint, m_local, pairs, group_start = _primitive_parts(shapes, joints, locals_, pairs)
+        m_kind, m_dims, m_joint, m_local, pairs, group_start = _primitive_parts(shapes, joints, locals_, pairs,
+                                                                                    robot.sphere_fit)
         if len(m_kind) == len(shapes):  # primitives only: capped cylinders become capsules, each its own group
             m_kind, m_dims, m_joint, m_local, pairs, _ = merge_capsules(m_kind, m_dims, m_joint, m_local, pairs)
             group_start = np.arange(len(m_kind) + 1, dtype=np.int64)

@@ -6,8 +6,10 @@ harvestbench's exporter: obstacles in the robot's root frame `panda_link0`, an o
 primitive poses relative to it, numeric and named primitive types, cylinders as [height, radius],
 quaternions, and the finger joints in the start state. Each problem moves the furniture a little
 (seeded) and draws a start and a goal that are collision-free with 1-100 mm of clearance on the
-shipped Panda model with its fingers at the requests' opening (python-fcl) and joined by a path that RRT-Connect finds within 10 s (so every
-problem is known to be solvable). Run from the repository root: python tests/data/mbm/make_mbm_folders.py
+shipped Panda's collision meshes with its fingers at the requests' opening (python-fcl, as MoveIt
+tests the meshes) and joined by a path that RRT-Connect finds within 10 s on the meshes (so every
+problem is known to be solvable; neither draw looks at the fast backend's spheres, whose verdicts
+the tests then measure). Run from the repository root: python tests/data/mbm/make_mbm_folders.py
 """
 
 from pathlib import Path
@@ -111,7 +113,7 @@ def main() -> None:
             scene_path.write_text(yaml.safe_dump(scene_message(f"{folder}{n}", build(rng)), sort_keys=False))
             obstacles, _, _ = read_planning_scene(scene_path, robot)
             checker = hb.CollisionChecker(robot, hb.Scene(obstacles), backend="fcl")
-            planner = hb.make_planner("rrt_connect_native", hb.PlanningContext(robot, hb.Scene(obstacles)))
+            planner = hb.make_planner("rrt_connect", hb.PlanningContext(robot, hb.Scene(obstacles), backend="fcl"))
             while True:
                 start, goal = postures(checker, robot, rng)
                 if planner.plan(start, goal, time_limit_s=10.0, seed=n).success:

@@ -14,49 +14,49 @@ start_state:
     - panda_finger_joint1
     - panda_finger_joint2
     position:
-    - 2.3363571562571868
-    - -0.3701509450268683
-    - -1.1162837983381304
-    - -0.6490420957226153
-    - -2.274545125343461
-    - 1.4610522046362573
-    - 2.1812833970502052
+    - 2.548605233364635
+    - -0.911503382231959
+    - 2.683723339535996
+    - -2.3751120232027647
+    - 0.20504113778252053
+    - 3.117153839571547
+    - 2.825111624325149
     - 0.035
     - 0.035
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: 1.479287356892995
+    position: 1.1919324422146542
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: 0.03750817129703421
+    position: 1.1801081511335099
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: -0.6971567312430169
+    position: -0.6270560878984144
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -0.8519750253306047
+    position: -0.8181481716602415
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: -1.8369994212824736
+    position: -0.6684376286371223
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 1.0562435110836927
+    position: 3.4880212825929773
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: -1.20561971084442
+    position: 1.584840674003257
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

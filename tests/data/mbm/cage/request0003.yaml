@@ -14,49 +14,49 @@ start_state:
     - panda_finger_joint1
     - panda_finger_joint2
     position:
-    - 0.2929718674076467
-    - 1.2288296813040271
-    - -0.9189859410873598
-    - -0.8260793419201016
-    - 0.5506446961259082
-    - 1.963001235640813
-    - 0.7520864392977908
+    - 0.7692402062876718
+    - 1.0074537708938411
+    - 2.7238736496690206
+    - -1.091360533037368
+    - -2.4068877834466726
+    - 2.340980332125374
+    - -2.782435708283267
     - 0.035
     - 0.035
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: 1.967398807566998
+    position: 1.0295115707404574
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: -0.7111460935994494
+    position: 1.7572050429601136
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: -0.6185663265832839
+    position: -0.06610711022552085
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -2.6738350036156504
+    position: -0.27087852191704265
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: -2.680394134784704
+    position: -2.78382739075458
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 2.8182694549155842
+    position: 3.6210808577964073
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: 1.4260954598964202
+    position: -1.9215982744936562
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

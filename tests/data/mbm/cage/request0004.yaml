@@ -14,49 +14,49 @@ start_state:
     - panda_finger_joint1
     - panda_finger_joint2
     position:
-    - 1.1992370392997702
-    - 1.1455005203659785
-    - -1.6001966797923437
-    - -0.33928406610527784
-    - 0.02177047500960283
-    - 3.4341406550930063
-    - 1.1511197330179583
+    - -2.12912945767863
+    - -1.630828281779062
+    - 1.4613603934890835
+    - -0.8319847978101933
+    - -2.1816373607992547
+    - 2.3295874758303547
+    - -1.4048163494005554
     - 0.035
     - 0.035
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: 1.3563969358657944
+    position: 2.2987212338723633
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: 1.5899599692076043
+    position: -1.2897072270966297
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: -2.284393204592762
+    position: 0.5082902706081911
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -0.4586925577376002
+    position: -0.4006494008783279
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: -1.2031723677575417
+    position: 0.22259662653468348
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 3.078724086102631
+    position: 2.51163668914105
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: -1.5996399179136136
+    position: 1.7985088560295384
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

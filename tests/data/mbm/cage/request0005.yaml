@@ -26,37 +26,37 @@ start_state:
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: 2.3027907074312215
+    position: -0.34970695233993254
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: -1.634165192154021
+    position: 0.7087575486506212
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: -0.6900671587249572
+    position: 2.6246959359984356
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -1.7169135654165748
+    position: -2.3471912845302487
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: 1.0705940383541055
+    position: -2.4797398049246913
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 2.7286701520194643
+    position: 1.7949547655577287
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: -2.8784062048723484
+    position: 2.26246673450698
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

@@ -26,37 +26,37 @@ start_state:
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: 1.0163767042725098
+    position: -1.7494710139258434
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: -1.0574425757234764
+    position: 0.5360645142394742
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: -1.8382037377106717
+    position: 2.746985971221862
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -1.980134421883701
+    position: -2.6413945162382753
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: 2.308657017166189
+    position: -0.6597454096102893
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 2.2427815233213964
+    position: 1.2701088669981901
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: 1.1498504273587886
+    position: 1.2147491935093648
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

@@ -14,49 +14,49 @@ start_state:
     - panda_finger_joint1
     - panda_finger_joint2
     position:
-    - -1.0587752998892508
-    - 1.6116007313312712
-    - -2.0076555248677135
-    - -0.38499195948260434
-    - 0.34677737116788165
-    - 0.730105536166032
-    - 1.7959265605660133
+    - 0.1724894392261196
+    - 0.17995662791766232
+    - -0.9109110940429215
+    - -2.8374678924248027
+    - 0.7474908388070278
+    - 2.2998478927591015
+    - -0.9805376285531147
     - 0.035
     - 0.035
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: 0.4948082088745398
+    position: -1.0587752998892508
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: 0.58056227262326
+    position: 1.6116007313312712
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: -0.1831579409631825
+    position: -2.0076555248677135
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -2.179582974207658
+    position: -0.38499195948260434
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: -1.4602099704794307
+    position: 0.34677737116788165
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 0.6057705145002666
+    position: 0.730105536166032
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: -2.812684659333768
+    position: 1.7959265605660133
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

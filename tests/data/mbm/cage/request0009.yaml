@@ -14,49 +14,49 @@ start_state:
     - panda_finger_joint1
     - panda_finger_joint2
     position:
-    - -2.2706679813742756
-    - -0.3662503810556952
-    - 2.21937279731667
-    - -0.08346788898358115
-    - -1.6174714062956206
-    - 2.9248415874164575
-    - -2.2906102679206954
+    - -0.08684651335924887
+    - 1.129534314358192
+    - -2.448520303464125
+    - -2.085398972500177
+    - -1.6571985204331994
+    - 2.8301152267818677
+    - -0.5524421266397321
     - 0.035
     - 0.035
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: -1.9567314675787641
+    position: 2.4286926330068677
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: -1.2802520633307606
+    position: -0.4676912828309965
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: -2.3723814185049465
+    position: -2.049407226391259
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -1.2591173401580407
+    position: -0.41479599905897935
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: 1.074903935916049
+    position: 2.6827993146047464
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 1.340131633577362
+    position: 2.1143372340006685
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: 1.1910706389407903
+    position: -2.409095479205567
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

@@ -14,49 +14,49 @@ start_state:
     - panda_finger_joint1
     - panda_finger_joint2
     position:
-    - -2.0666543145505942
-    - -0.698854920051619
-    - 0.8021702918611928
-    - -1.0108082119336612
-    - 1.1832786221329834
-    - 0.3622013425474363
-    - -2.174479248803378
+    - 1.8953666138854843
+    - -1.6321832169867092
+    - -0.17978949739469252
+    - -2.4533530507349774
+    - 0.8624766936056809
+    - 2.9666420963300864
+    - 0.3824951964493182
     - 0.035
     - 0.035
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: -0.9582405896948509
+    position: -1.9348796334774927
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: 0.6367001069260234
+    position: 0.9195886380818163
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: -1.9536023007592478
+    position: 0.5779232826357745
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -1.2116852056648406
+    position: -2.6381589402932515
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: 1.453420283053878
+    position: 0.3563205281018389
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 2.5913977475914605
+    position: 2.66617184331143
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: 1.5547764582674666
+    position: -2.025493948561198
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

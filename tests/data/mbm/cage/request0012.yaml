@@ -14,49 +14,49 @@ start_state:
     - panda_finger_joint1
     - panda_finger_joint2
     position:
-    - -0.5341279373729035
-    - 1.0279487947574535
-    - -1.441076668894559
-    - -1.4768609638056924
-    - 0.11724803684454788
-    - 0.6261674350897416
-    - -1.7657687946581986
+    - -2.2060420025253573
+    - -0.8071800941563467
+    - 2.6945232754505226
+    - -0.07256596619831468
+    - -0.2987377726555742
+    - 0.5068924177465498
+    - 1.674472274902103
     - 0.035
     - 0.035
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: 2.148304050837163
+    position: 0.3323363757216309
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: -1.32392934212548
+    position: 0.656352195105244
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: 2.8092333041074276
+    position: 0.3085674854393319
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -2.0193251431098185
+    position: -1.1600995001046535
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: 2.7725875942724527
+    position: -1.1281866174423145
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 2.740279687675916
+    position: 3.17902004062907
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: 0.036967329361722534
+    position: 2.612896282978437
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

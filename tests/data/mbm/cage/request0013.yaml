@@ -14,49 +14,49 @@ start_state:
     - panda_finger_joint1
     - panda_finger_joint2
     position:
-    - 2.024399449378708
-    - -1.1927217582183554
-    - -1.1835000803267683
-    - -0.10107975327802698
-    - -2.187752688504541
-    - 2.2597608333752857
-    - 1.4395084773708295
+    - 1.4449140150736803
+    - 1.3342242279535768
+    - -2.6584800150586374
+    - -1.7851060275944353
+    - -1.5092175495197524
+    - 1.6473488898288664
+    - -1.6214697716052862
     - 0.035
     - 0.035
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: 2.0456939377610213
+    position: 1.7423328434949563
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: -1.4800161217732013
+    position: -0.9151459316836086
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: 2.70577833068609
+    position: -2.1480820828994855
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -1.131169952062155
+    position: -0.34369701234702354
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: -0.841067936147005
+    position: -0.40568474890087014
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 3.029112551195072
+    position: 3.1895436470643954
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: 1.4981482213736474
+    position: -0.7415676501045994
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

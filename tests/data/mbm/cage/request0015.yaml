@@ -14,49 +14,49 @@ start_state:
     - panda_finger_joint1
     - panda_finger_joint2
     position:
-    - -1.4347708865950257
-    - 0.7355948903029605
-    - 0.5536441923373152
-    - -1.9304490922627318
-    - 1.1913380679445074
-    - 3.74555905832028
-    - 0.3481733433422818
+    - -0.013889635761631602
+    - 1.4573973886871374
+    - -0.7719489204237857
+    - -3.0162759885068504
+    - 1.7525596857811432
+    - 3.10245248780351
+    - -2.73491853367302
     - 0.035
     - 0.035
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: -1.7516670507816416
+    position: -0.9221865582916007
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: 0.6201631041739448
+    position: -0.36720078174591864
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: 2.066438390736313
+    position: -0.22633537252723146
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -2.5144608929667442
+    position: -2.1991870377651894
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: -0.10894608961375507
+    position: 0.8178947022569871
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 1.814874694706289
+    position: 0.5051037089315835
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: 0.6646430799887786
+    position: 1.339407697224011
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

@@ -14,49 +14,49 @@ start_state:
     - panda_finger_joint1
     - panda_finger_joint2
     position:
-    - 2.0570349990109933
-    - -0.8003606586642874
-    - -0.06329794736557037
-    - -2.473832671784339
-    - -1.176948920897409
-    - 3.634307006575514
-    - -0.21726694206462316
+    - 1.7137659837689774
+    - -0.2991686086379155
+    - -2.2900546745050394
+    - -1.1062476250975097
+    - -2.7315839609415162
+    - 0.3861208375493509
+    - 0.014941150746182963
     - 0.035
     - 0.035
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: 0.3190091361711893
+    position: -0.4697015519063994
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: 1.5660118512865826
+    position: 0.9439944348630207
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: -0.564406604045645
+    position: -1.3853290254282258
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -1.6524619058983
+    position: -2.5409499419793806
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: -2.69283940224134
+    position: -1.7469329978255552
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 1.8523260772314294
+    position: 1.8527202275832593
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: -0.673573795849467
+    position: 1.4966071788239224
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

@@ -14,49 +14,49 @@ start_state:
     - panda_finger_joint1
     - panda_finger_joint2
     position:
-    - 1.8135568358124172
-    - 1.1638130388407193
-    - -2.2664530340335713
-    - -2.6944331101226933
-    - -1.0366264928360704
-    - 0.7574947710544054
-    - -0.27080831366094893
+    - 2.1467947461474535
+    - -0.09198988342511716
+    - -2.4758638302816616
+    - -0.8948880105081711
+    - -0.537792291115645
+    - 1.5962210549304088
+    - -1.8282346252782817
     - 0.035
     - 0.035
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: 2.664979759134003
+    position: 2.8671541176304376
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: -0.763123361395098
+    position: -0.13923084637581895
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: -2.776081985311248
+    position: -1.7559359912090566
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -2.1916184046603053
+    position: -1.5303662682939683
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: 1.4005098756140133
+    position: 2.1309559765953696
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 2.169557683023545
+    position: 2.5452543652468553
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: -2.779658405026348
+    position: 2.174835209103185
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

@@ -14,49 +14,49 @@ start_state:
     - panda_finger_joint1
     - panda_finger_joint2
     position:
-    - -2.12170542965673
-    - -1.3597096864558778
-    - -1.3453740655922135
-    - -2.106903122601576
-    - -0.0943014872018253
-    - 2.025039622325085
-    - -1.0252716715218213
+    - -1.4834113432471436
+    - 1.3719959396864572
+    - 2.659035114827702
+    - -2.2836411133870578
+    - 1.6719309103143822
+    - 1.1705999037494585
+    - -1.1540280203070739
     - 0.035
     - 0.035
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: 1.8981580068504562
+    position: -2.8363855707142442
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: -1.6640024820207777
+    position: -0.5634296739425713
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: -0.6601383724615588
+    position: -0.7413311767873307
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -1.2980416713935072
+    position: -2.941091507602543
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: -1.6465916357425423
+    position: 1.6935146988372272
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 3.072197308783141
+    position: 3.4785364465396675
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: -2.049206149554114
+    position: 0.2608326896548574
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

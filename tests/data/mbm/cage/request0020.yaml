@@ -14,49 +14,49 @@ start_state:
     - panda_finger_joint1
     - panda_finger_joint2
     position:
-    - -2.7764789719436367
-    - -0.38645301385442266
-    - 1.4854154930131789
-    - -2.2488140425103924
-    - -2.7344497430602854
-    - 1.5658939348960705
-    - 2.44509533810545
+    - 1.4724536142379772
+    - 1.3237812824231598
+    - -2.5521914225165863
+    - -2.6408110361862662
+    - 1.7279917197891979
+    - 0.4972165861110948
+    - -1.3044087725649498
     - 0.035
     - 0.035
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: 1.8642358140584112
+    position: 0.3325028628946707
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: 1.6112689814375276
+    position: 0.47779360872301346
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: -2.5221892915777873
+    position: -0.8853711641659316
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -2.368027971753439
+    position: -1.7943982353620538
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: 2.4980868460240093
+    position: -0.1605350528746734
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 3.6001150558001664
+    position: 2.1045995180466828
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: -0.20459677905628793
+    position: 1.1870656858551976
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

@@ -7,14 +7,14 @@ world:
       frame_id: panda_link0
     pose:
       position:
-        x: 0.5090453334749844
-        y: 0.002710794390956381
+        x: 0.5314439053302861
+        y: 0.07221019418491513
         z: 0.0
       orientation:
         x: 0.0
         y: 0.0
-        z: 0.034064809222678
-        w: 0.9994196259693036
+        z: 0.09917015163084163
+        w: 0.9950704904807076
     primitives:
     - type: cylinder
       dimensions:

@@ -26,37 +26,37 @@ start_state:
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: 1.7945061530691215
+    position: -2.254950519258266
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: -0.4154500899818825
+    position: 1.1640011484181385
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: -0.8290590750558313
+    position: 2.25095571371809
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -2.300724894859495
+    position: -1.9443036775610867
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: 1.946254759086227
+    position: 1.3054499423920416
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 1.6282898710571068
+    position: 2.778632260043702
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: -2.609047146382208
+    position: -0.34826649840589496
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

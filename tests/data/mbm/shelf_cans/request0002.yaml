@@ -14,49 +14,49 @@ start_state:
     - panda_finger_joint1
     - panda_finger_joint2
     position:
-    - -2.254950519258266
-    - 1.1640011484181385
-    - 2.25095571371809
-    - -1.9443036775610867
-    - 1.3054499423920416
-    - 2.778632260043702
-    - -0.34826649840589496
+    - -0.29584653251647675
+    - -0.23652349321143928
+    - 0.8378837157212735
+    - -2.8760361427019796
+    - -1.987476967348103
+    - 2.29685912110569
+    - 0.18061504770048442
     - 0.035
     - 0.035
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: -2.745472046742403
+    position: -1.3487942460370301
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: -1.4308878355067556
+    position: 0.06736955438199055
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: -0.15209100661952313
+    position: 1.961418132152048
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -2.2536032394219583
+    position: -2.7541996096785057
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: -2.812996680234924
+    position: 0.3941416030458402
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 0.7146196124149657
+    position: 3.2639580452401296
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: 1.61473550280347
+    position: 2.3545303631991223
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

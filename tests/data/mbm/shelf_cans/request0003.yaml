@@ -14,49 +14,49 @@ start_state:
     - panda_finger_joint1
     - panda_finger_joint2
     position:
-    - -1.1780211114215828
-    - 0.9990163864778552
-    - -0.40399147146657155
-    - -0.12748000230165557
-    - 1.642217596394826
-    - 1.4032569323140283
-    - -0.08358491591944528
+    - 1.1241697572234242
+    - 0.6629856241139049
+    - -2.2917850619308524
+    - -2.6413835717955694
+    - 1.6325559350272774
+    - 1.5539856878519986
+    - -0.4710221121834781
     - 0.035
     - 0.035
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: 0.6321813975044805
+    position: -2.6713739237853646
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: 1.611237086927514
+    position: -0.8466550177738049
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: -0.898808483830446
+    position: 2.865799356857899
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -2.6512418380497147
+    position: -2.613850158330284
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: 2.223052514532758
+    position: -1.1284212523561368
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 1.820784307121355
+    position: 3.534076419439314
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: 0.5239386254664677
+    position: 0.059689574471188944
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

@@ -14,49 +14,49 @@ start_state:
     - panda_finger_joint1
     - panda_finger_joint2
     position:
-    - -2.6713739237853646
-    - -0.8466550177738049
-    - 2.865799356857899
-    - -2.613850158330284
-    - -1.1284212523561368
-    - 3.534076419439314
-    - 0.059689574471188944
+    - 1.021587006432814
+    - 0.5916080459995787
+    - -0.7433286181948375
+    - -2.716916369359494
+    - 0.45081395787443856
+    - 2.498170853205134
+    - 1.1722244524540266
     - 0.035
     - 0.035
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: 0.9503750802322948
+    position: 0.29109616896500157
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: -0.7642312749643521
+    position: 1.6964309796235377
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: -0.7744860341204127
+    position: 0.4082424998592131
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -1.5885939090644414
+    position: -1.0561005429065964
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: -0.6591496098212106
+    position: -1.9076462341338418
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 1.4541021707938644
+    position: 3.4908247777196166
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: 0.6617391815033047
+    position: -0.7900025508846635
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

@@ -14,49 +14,49 @@ start_state:
     - panda_finger_joint1
     - panda_finger_joint2
     position:
-    - 0.8536481341483535
-    - 0.3200303261292623
-    - -1.1299147030356502
-    - -2.9663909654173435
-    - 0.16047694439403015
-    - 3.4388117958796234
-    - 0.9276925032735845
+    - -0.27571922005734084
+    - 1.5203739031770005
+    - 2.8825879248947976
+    - -2.269317621012282
+    - 1.6156765815162744
+    - 0.6867628009128786
+    - -1.6796226868540969
     - 0.035
     - 0.035
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: -0.27571922005734084
+    position: 1.7943474541426645
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: 1.5203739031770005
+    position: -0.3569820625418705
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: 2.8825879248947976
+    position: -2.445630084643505
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -2.269317621012282
+    position: -2.2301810333399996
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: 1.6156765815162744
+    position: -1.823346752964365
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 0.6867628009128786
+    position: 0.04777602355267828
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: -1.6796226868540969
+    position: 1.6988193922928807
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

@@ -26,37 +26,37 @@ start_state:
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: -1.8016582164667196
+    position: 2.305281941510428
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: 0.9222921354106406
+    position: 0.5431374120399948
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: 0.9227920017944071
+    position: -1.693102434394744
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -1.8137793246583864
+    position: -2.9782444540594715
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: 2.0826728669680743
+    position: -2.5202908575931198
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 3.09672721173384
+    position: 1.430491803778332
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: 2.571530623222834
+    position: 2.072718943184529
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

@@ -26,37 +26,37 @@ start_state:
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: -0.8280867622061701
+    position: -1.2077059129355763
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: -0.933662386341145
+    position: 0.4459994594378798
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: 1.5993441270345117
+    position: 2.1625091122417337
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -2.317464053233735
+    position: -1.6300680953901345
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: -2.09247480886683
+    position: 2.312314609288386
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 1.1141396480343218
+    position: 2.1752650518611
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: -0.32694811786259725
+    position: 2.644046644380872
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

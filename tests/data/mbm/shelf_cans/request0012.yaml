@@ -14,49 +14,49 @@ start_state:
     - panda_finger_joint1
     - panda_finger_joint2
     position:
-    - -1.3063907921463525
-    - 0.9177687634924387
-    - 1.6859939067972065
-    - -2.578873793359076
-    - 1.5743660769903722
-    - 1.6246051420201169
-    - -0.3931489491288156
+    - 2.4614738115053822
+    - 0.3205614630656637
+    - -1.7417848976950105
+    - -2.944991872423321
+    - -2.464512668430922
+    - 1.2313453232191711
+    - 1.098427984971185
     - 0.035
     - 0.035
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: 2.442664246057516
+    position: -0.8280867622061701
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: -1.5439214002480792
+    position: -0.933662386341145
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: 0.21402926211468598
+    position: 1.5993441270345117
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -0.9354821377426958
+    position: -2.317464053233735
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: 1.1645829177548817
+    position: -2.09247480886683
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 1.3563200414006116
+    position: 1.1141396480343218
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: 1.3393468986988695
+    position: -0.32694811786259725
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

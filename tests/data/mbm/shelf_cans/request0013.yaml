@@ -14,49 +14,49 @@ start_state:
     - panda_finger_joint1
     - panda_finger_joint2
     position:
-    - -1.7401891515588128
-    - 0.9182185115683441
-    - 0.9253903211529289
-    - -2.4366615697524594
-    - -0.4154350080984206
-    - 0.5231460626299136
-    - -1.8252468199951515
+    - -1.3063907921463525
+    - 0.9177687634924387
+    - 1.6859939067972065
+    - -2.578873793359076
+    - 1.5743660769903722
+    - 1.6246051420201169
+    - -0.3931489491288156
     - 0.035
     - 0.035
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: 2.7525160947128957
+    position: 2.442664246057516
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: 1.6710959278674689
+    position: -1.5439214002480792
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: -1.1419619484627732
+    position: 0.21402926211468598
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -2.640797047481815
+    position: -0.9354821377426958
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: -2.7705219478301877
+    position: 1.1645829177548817
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 2.4362703451405565
+    position: 1.3563200414006116
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: 1.7233231494809584
+    position: 1.3393468986988695
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

@@ -14,49 +14,49 @@ start_state:
     - panda_finger_joint1
     - panda_finger_joint2
     position:
-    - -0.2132249586487478
-    - 0.892061401222453
-    - -0.5231281667845611
-    - -2.385069809779347
-    - 2.1288737252467755
-    - 3.599279271240016
-    - -2.824187793853644
+    - 2.3600829568607833
+    - -1.25213203757388
+    - 2.1815481111056454
+    - -0.48625724162344586
+    - -1.46465249706338
+    - 2.4140832911520484
+    - -0.5023949447315434
     - 0.035
     - 0.035
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: 0.9421855048371506
+    position: -0.03120601880770435
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: 1.6983843331615933
+    position: 1.6021118618543313
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: -0.6356637048963649
+    position: 1.8333667249937604
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -1.820072533796678
+    position: -2.462222956275039
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: -2.198959671689385
+    position: 2.4964167057072966
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 1.8999376552912117
+    position: 1.7763022557686827
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: 1.371065421133904
+    position: 1.8690253696391381
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

@@ -26,37 +26,37 @@ start_state:
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: 0.7616196605941679
+    position: -1.401473281968771
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: 1.5334988336644542
+    position: -0.028995592013591143
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: 2.455036338037169
+    position: 0.3083075220735174
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -2.0890958604010583
+    position: -2.752801322301331
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: 2.8327540990519684
+    position: 2.111410637945822
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 0.690034524684136
+    position: 1.0331851227593563
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: 1.8731161437115884
+    position: -0.3063992008051364
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

@@ -26,37 +26,37 @@ start_state:
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: -1.5437631822504736
+    position: -1.486757735590555
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: 0.11125919027984321
+    position: 0.7451204323145686
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: 2.8706999460943305
+    position: 1.2100799442017247
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -2.564242194651993
+    position: -1.805485899957456
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: 1.990741147868809
+    position: -0.2351422133409602
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 2.903716457721091
+    position: 0.6353486119343807
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: 0.5853258577967275
+    position: 1.9395183449319293
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

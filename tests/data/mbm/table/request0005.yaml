@@ -14,49 +14,49 @@ start_state:
     - panda_finger_joint1
     - panda_finger_joint2
     position:
-    - -0.8404212519324856
-    - 1.0485711965681213
-    - -0.2643824252996736
-    - -0.24007400839272242
-    - -0.576203866373227
-    - 3.0840606847503023
-    - -2.4589585870447173
+    - -1.9580857013193933
+    - -0.49306750706972036
+    - 1.995353143176716
+    - -1.6193231703906086
+    - 0.22680451412742686
+    - 1.0800360146943822
+    - 0.28919392157417834
     - 0.035
     - 0.035
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: -1.9580857013193933
+    position: -2.8386643609457476
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: -0.49306750706972036
+    position: -1.6651847993660476
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: 1.995353143176716
+    position: -0.9084068852372233
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -1.6193231703906086
+    position: -1.3134069877609162
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: 0.22680451412742686
+    position: 2.4898486675527782
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 1.0800360146943822
+    position: 1.688674772699393
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: 0.28919392157417834
+    position: -1.1257132043979805
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

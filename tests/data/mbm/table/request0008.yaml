@@ -14,49 +14,49 @@ start_state:
     - panda_finger_joint1
     - panda_finger_joint2
     position:
-    - 0.1433274325439573
-    - 1.218969192191118
-    - 1.8583445565917853
-    - -0.2683696926430308
-    - -2.253124423701995
-    - 0.19489681941348053
-    - 1.4574930855398347
+    - 0.44896112968347524
+    - 1.4542361712792529
+    - -2.4891889049006575
+    - -0.11798464515534457
+    - -0.03735342453521229
+    - 1.0978019539548702
+    - -2.316793658745219
     - 0.035
     - 0.035
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: -0.20601211405490227
+    position: 2.4380900919409245
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: -0.7861359504658528
+    position: -1.018269784019576
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: 1.6446157125094047
+    position: -1.387330608611137
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -2.665694469290238
+    position: -1.9012499048901443
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: 0.19606556515948492
+    position: -1.7515642742049304
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 1.506675464415958
+    position: 1.4932400522846263
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: 2.3914558698124178
+    position: 1.3451378598302823
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

@@ -14,49 +14,49 @@ start_state:
     - panda_finger_joint1
     - panda_finger_joint2
     position:
-    - 2.7510867219288504
-    - 0.8231644856963944
-    - -1.134498797325804
-    - -2.5569680333278697
-    - -1.5364122551198667
-    - 1.0676661514703893
-    - -2.847486002860314
+    - 2.4155765567515783
+    - -1.462294222489784
+    - -1.2386535035895239
+    - -0.7192010069426624
+    - 2.2145063049552767
+    - 3.043662507210867
+    - -0.9679739360892006
     - 0.035
     - 0.035
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: 1.5626358269811873
+    position: 1.2328422441891953
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: 1.3007514905407027
+    position: -1.3267842578461289
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: 2.8670764817848036
+    position: -2.5079077471195426
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -1.0789534652178827
+    position: -2.0192017898538372
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: 2.200466591739095
+    position: -2.37021542892673
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 2.467238256845103
+    position: 2.2825334375877655
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: 2.4725679561961322
+    position: -2.6612258934642194
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

@@ -14,49 +14,49 @@ start_state:
     - panda_finger_joint1
     - panda_finger_joint2
     position:
-    - 2.7100247845575267
-    - 1.2520465132688803
-    - -2.1673620015015933
-    - -2.6792964310602874
-    - 1.3628007955803079
-    - 1.0940948981480034
-    - -0.7903270669625098
+    - 1.4705256867462624
+    - -1.3139821329010604
+    - -2.4288071429609617
+    - -0.7766373202141525
+    - 2.665966740606972
+    - 3.6993511003323185
+    - 1.029796479278263
     - 0.035
     - 0.035
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: -0.49780527707067623
+    position: 1.971101890009081
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: 1.4697057102273434
+    position: -1.5884377824658362
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: -2.4033951956090602
+    position: 0.4430190788551944
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -2.2125074203181843
+    position: -0.5130723422653172
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: 1.6437959777381903
+    position: 2.879323700638825
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 3.3082705052430526
+    position: 0.6817817649270551
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: 1.8077960913220399
+    position: -2.8532240265264983
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

@@ -14,49 +14,49 @@ start_state:
     - panda_finger_joint1
     - panda_finger_joint2
     position:
-    - 0.9358630834290067
-    - 0.12919389902171474
-    - 0.4019915470167579
-    - -2.412256746966237
-    - 1.1300178351996286
-    - 1.6650782887114097
-    - -2.3512688886034026
+    - -0.8476301041745091
+    - 1.007249696657131
+    - 1.326543265685736
+    - -0.7308294593831564
+    - -0.33461377140425874
+    - 0.8232549243470226
+    - -0.23236590217871056
     - 0.035
     - 0.035
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: -0.6734706135567059
+    position: -1.9672692323641643
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: -1.0125261672385235
+    position: 0.5336105593152625
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: 1.2328422441891953
+    position: 0.4783828930422005
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -2.700538581249739
+    position: -2.570556856596777
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: -2.5079077471195426
+    position: 0.9829507167312794
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 1.3043838281982123
+    position: 1.1231031690468758
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: -2.37021542892673
+    position: 1.5208182929946301
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0

@@ -14,49 +14,49 @@ start_state:
     - panda_finger_joint1
     - panda_finger_joint2
     position:
-    - 2.0436067714378594
-    - -1.5335739843313458
-    - -1.0473562902692921
-    - -1.3639977451005492
-    - 2.375297424690951
-    - 0.27532075414096796
-    - 0.8396898184432167
+    - 2.511848204304252
+    - -1.2300274601285275
+    - 1.287285725899166
+    - -1.1723659702432299
+    - 0.7551535337720972
+    - 0.8905985476518287
+    - 1.781007493272448
     - 0.035
     - 0.035
 goal_constraints:
 - joint_constraints:
   - joint_name: panda_joint1
-    position: 1.8105881695283332
+    position: 2.056489153148371
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint2
-    position: -0.6216339305013241
+    position: 0.061771402767047956
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint3
-    position: -2.2827099822062342
+    position: -2.2056932881298406
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint4
-    position: -1.8169025284996698
+    position: -2.57672717445096
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint5
-    position: 2.826767930217463
+    position: 2.8121474979220795
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint6
-    position: 1.323241566380281
+    position: 1.333784334663273
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
   - joint_name: panda_joint7
-    position: 2.4541363657612743
+    position: -2.105919746456609
     tolerance_above: 0.001
     tolerance_below: 0.001
     weight: 1.0
