@@ -63,7 +63,8 @@ class Sphere:
 class Mesh:
     """Triangle mesh (a robot link's collision mesh): `vertices` (V, 3) in metres in the shape's
     frame, `triangles` (T, 3) vertex indices, `source` the file it came from. python-fcl tests its
-    triangles; the fast backend a conservative set of spheres fitted to it (`collision._spheres`)."""
+    triangles; the fast backend a conservative set of spheres fitted to it (`collision._spheres`),
+    then its convex hull where a sphere touches."""
 
     vertices: np.ndarray
     triangles: np.ndarray

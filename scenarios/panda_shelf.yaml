@@ -4,7 +4,7 @@
 # clearance). The scene for the fast backend's throughput target (at least 40 boxes and cylinders)
 # and for planners on a standard manipulation problem, with example-robot-data's sphere-and-cylinder
 # Panda (the primitive kernels' benchmark since issue 14; `robot: panda` gives the mesh model, whose
-# fitted spheres cost about 10 us a state). Units: metres, radians.
+# fitted spheres and hulls cost about 11 us a state). Units: metres, radians.
 name: panda_shelf
 description: "Panda: from home into a shelf of 36 cans (43 boxes and cylinders)"
 robot: panda_spheres

@@ -326,7 +326,18 @@ def test_the_sphere_model_never_misses_a_contact_of_the_mesh_panda():
     fast_valid = fast.is_valid_batch(Q)
     fcl_valid = np.array([fcl.is_valid(q) for q in Q])
     assert not np.any(fast_valid & ~fcl_valid)  # no miss
-    assert fcl_valid.sum() > 100 and 0 < (fcl_valid & ~fast_valid).sum()  # the sample has both outcomes
+    assert fcl_valid.sum() > 100 and (~fcl_valid).sum() > 50  # the sample has both outcomes
+    # the spheres alone call contacts that the meshes do not have; the convex hulls decide those
+    import harvestbench.collision._fast as fast_module
+
+    hull = fast_module.mesh_hull
+    try:
+        fast_module.mesh_hull = lambda mesh: np.empty((0, 3))
+        spheres_valid = hb.CollisionChecker(robot, shelf, backend="fast").is_valid_batch(Q)
+    finally:
+        fast_module.mesh_hull = hull
+    assert not np.any(spheres_valid & ~fcl_valid) and (fcl_valid & ~spheres_valid).sum() > 0
+    assert (fcl_valid & ~fast_valid).sum() <= 0.01 * fcl_valid.sum() < (fcl_valid & ~spheres_valid).sum()
 
 
 def test_fitted_spheres_cover_a_test_mesh_of_long_thin_and_small_triangles():

@@ -65,7 +65,8 @@ def test_rotations_convert_both_ways_near_every_pitch():
 def test_the_motionbenchmaker_folders_import_with_valid_starts_and_goals(folder):
     """Our own MBM-format problems (tests/data/mbm/make_mbm_folders.py, postures with 1-100 mm of mesh
     clearance): every problem imports, the finger joints of the start state are reported, every start
-    and goal is valid on the meshes (python-fcl) and at least 95 % on the fast backend's spheres."""
+    and goal is valid on the meshes (python-fcl) and on the fast backend (spheres, then the convex
+    hulls of the meshes)."""
     robot = hb.load_robot("panda")
     problems = moveit_folder(MBM / folder, robot)
     assert len(problems) == 20 and all(p.scenario is not None for p in problems), [p.refused for p in problems]
@@ -76,7 +77,7 @@ def test_the_motionbenchmaker_folders_import_with_valid_starts_and_goals(folder)
         reference = fast.with_backend("fcl")
         assert reference.is_valid(p.scenario.start) and reference.is_valid(p.scenario.goal), p.name
         valid_fast += fast.is_valid(p.scenario.start) + fast.is_valid(p.scenario.goal)
-    assert valid_fast >= 0.95 * 2 * len(problems)
+    assert valid_fast == 2 * len(problems)
     assert {type(o.shape).__name__ for p in problems for o in p.scenario.scene} >= (
         {"Box"} if folder == "table" else {"Box", "Cylinder"})
 
@@ -143,7 +144,7 @@ def test_a_moveit_family_in_a_spec_runs_and_lists_the_problems_it_skipped(tmp_pa
     shutil.copy(MBM / "table" / "scene0003.yaml", folder / "scene0003.yaml")  # without its request
     spec_file = tmp_path / "spec.yaml"
     spec_file.write_text(yaml.safe_dump({"name": "mbm", "families": [{"type": "moveit", "dir": "mini"}],
-                                         "planners": ["rrt_connect_native"], "runs": 2, "time_limit_s": 5.0,
+                                         "planners": ["rrt_connect"], "runs": 2, "time_limit_s": 5.0,
                                          "trajectory": False}))
     spec = load_spec(spec_file)
     family = spec.families[0]

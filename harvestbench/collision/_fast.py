@@ -99,18 +99,18 @@ def static_grid(lo: np.ndarray, hi: np.ndarray, reach: float) -> tuple[np.ndarra
 
 
 _INT_FIELDS = ("parents", "kinds", "qidx", "placement_pure", "m_kind", "m_joint", "m_pure", "s_kind", "grid_dims",
-               "cell_start", "cell_items", "pairs", "group_start", "g_joint")
+               "cell_start", "cell_items", "pairs", "group_start", "g_joint", "g_hull")
 _FLOAT_FIELDS = ("lower", "upper", "placements", "axes", "base", "m_dims", "m_local", "s_dims", "s_pose", "s_lo", "s_hi",
-                 "grid", "g_center", "g_radius")
+                 "grid", "g_center", "g_radius", "h_vertices")
 
 
 def pack_world(arrays: dict) -> tuple[np.ndarray, np.ndarray]:
     """(F, I): the world's arrays flattened into one float64 and one int64 array, in the order that
     `_kernels.unpack_world` reads them; I begins with (dof, joints, moving shapes, statics, pairs,
-    grid cells, grid entries, groups)."""
+    grid cells, grid entries, groups, hull vertices)."""
     sizes = [len(arrays["lower"]), len(arrays["parents"]), len(arrays["m_kind"]), len(arrays["s_kind"]),
              len(arrays["pairs"]), len(arrays["cell_start"]) - 1, len(arrays["cell_items"]),
-             len(arrays["group_start"]) - 1]
+             len(arrays["group_start"]) - 1, len(arrays["h_vertices"])]
     I = np.concatenate([np.array(sizes, dtype=np.int64)]
                        + [np.asarray(arrays[k], dtype=np.int64).ravel() for k in _INT_FIELDS])
     F = np.concatenate([np.asarray(arrays[k], dtype=float).ravel() for k in _FLOAT_FIELDS])
@@ -183,11 +183,13 @@ def _primitive_parts(shapes: list[Shape], joints: list[int], placements: list[np
     """The moving shapes as kernel primitives (kinds (M,), dims (M, 3), joints (M,), placements
     (M, 3, 4)), the checked pairs of shapes (P, 2) and where each shape's parts begin (M + 1,): a mesh
     becomes its fitted spheres (`_spheres.fit_spheres` with `sphere_fit` = (excess [m], most spheres),
-    its defaults if None)
-    on its joint, a primitive one part."""
-    kinds, dims, joint, local, parts = [], [], [], [], []
+    its defaults if None) on its joint, a primitive one part; and the groups' convex hulls, where
+    group g's vertices (in its joint's frame) are h_vertices[g_hull[g]:g_hull[g + 1]] (none for a
+    primitive)."""
+    kinds, dims, joint, local, parts, hulls = [], [], [], [], [], []
     for shape, j, T in zip(shapes, joints, placements):
         if isinstance(shape, Mesh):
+            hulls.append(mesh_hull(shape) @ np.asarray(T, dtype=float)[:3, :3].T + np.asarray(T, dtype=float)[:3, 3])
             centres, radii = fit_spheres(shape, *(sphere_fit or (SPHERE_EXCESS_M, MAX_SPHERES)))
             members = []
             for c, r in zip(centres, radii):
@@ -206,10 +208,24 @@ def _primitive_parts(shapes: list[Shape], joints: list[int], placements: list[np
         dims.append(d)
         joint.append(j)
         local.append(np.asarray(T, dtype=float))
+        hulls.append(np.empty((0, 3)))
     group_start = np.array([0] + [p[-1] + 1 for p in parts], dtype=np.int64)
+    g_hull = np.concatenate([[0], np.cumsum([len(h) for h in hulls])]).astype(np.int64)
     return (np.array(kinds, dtype=np.int64), np.array(dims, dtype=float).reshape(-1, 3),
             np.array(joint, dtype=np.int64), _rigid(np.array(local, dtype=float).reshape(-1, 4, 4)),
-            np.array(pairs, dtype=np.int64).reshape(-1, 2), group_start)
+            np.array(pairs, dtype=np.int64).reshape(-1, 2), group_start, g_hull,
+            np.concatenate(hulls).reshape(-1, 3) if hulls else np.empty((0, 3)))
+
+
+def mesh_hull(mesh: Mesh) -> np.ndarray:
+    """The vertices (H, 3) [m, mesh frame] of the convex hull of `mesh` (all its vertices where qhull
+    finds no hull, e.g. a flat mesh: GJK's support over them is the same)."""
+    from scipy.spatial import ConvexHull, QhullError
+
+    try:
+        return np.ascontiguousarray(mesh.vertices[ConvexHull(mesh.vertices).vertices])
+    except (QhullError, ValueError):
+        return np.ascontiguousarray(np.unique(mesh.vertices, axis=0))
 
 
 class FastWorld:
@@ -227,11 +243,13 @@ class FastWorld:
         carried = [tree["tcp_placement"] @ attached.pose] if attached is not None else []
         joints = list(tree["geom_joint"]) + [tree["tcp_joint"]] * len(carried)
         locals_ = list(tree["geom_placement"]) + carried
-        m_kind, m_dims, m_joint, m_local, pairs, group_start = _primitive_parts(shapes, joints, locals_, pairs,
-                                                                                    robot.sphere_fit)
-        if len(m_kind) == len(shapes):  # primitives only: capped cylinders become capsules, each its own group
+        m_kind, m_dims, m_joint, m_local, pairs, group_start, g_hull, h_vertices = _primitive_parts(
+            shapes, joints, locals_, pairs, robot.sphere_fit)
+        if not any(isinstance(shape, Mesh) for shape in shapes):
+            # primitives only: capped cylinders become capsules, each its own group
             m_kind, m_dims, m_joint, m_local, pairs, _ = merge_capsules(m_kind, m_dims, m_joint, m_local, pairs)
             group_start = np.arange(len(m_kind) + 1, dtype=np.int64)
+            g_hull = np.zeros(len(m_kind) + 1, dtype=np.int64)
         if any(isinstance(o.shape, Mesh) for o in scene):
             raise InputError("the fast backend takes primitive obstacles only (boxes, spheres, capsules, cylinders); "
                              "use backend='fcl' for mesh obstacles")
@@ -253,7 +271,7 @@ class FastWorld:
             m_kind=m_kind, m_dims=m_dims, m_joint=m_joint, m_local=m_local, m_pure=_translates_only(m_local),
             s_kind=s_kind, s_dims=s_dims, s_pose=s_pose, s_lo=s_lo, s_hi=s_hi, grid=grid, grid_dims=grid_dims,
             cell_start=cell_start, cell_items=cell_items, pairs=pairs, group_start=group_start, g_joint=g_joint,
-            g_center=g_center, g_radius=g_radius)
+            g_center=g_center, g_radius=g_radius, g_hull=g_hull, h_vertices=h_vertices)
         self.world = pack_world(self.arrays)
         self.dof = robot.dof
         self._warm_up(robot.home)

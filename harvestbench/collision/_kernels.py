@@ -10,7 +10,9 @@ a contact where a test cannot decide):
   the segment crosses a face plane bracket its minimum to one piece, solved there);
 - anything with a cylinder: GJK on the cores (cylinder, box, segment, point) with a certificate:
   a pair is called separate only when a support plane proves a gap larger than the summed radii;
-  when GJK cannot decide within its iterations the pair counts as touching (never a miss).
+  when GJK cannot decide within its iterations the pair counts as touching (never a miss);
+- a mesh link: its fitted spheres (they hold the mesh's surface) first; where one touches, the
+  convex hull of the mesh (its vertices as GJK's support, the same certificate) decides.
 
 Poses are (3, 4) arrays [R | t] in metres, handed to the pair tests as 12-tuples. Shapes are centred
 on their frame's origin; cylinders and capsules run along their local z axis. The hot loops allocate
@@ -22,7 +24,7 @@ cost of the pose loop), plain values rather than arrays into the pair tests (an 
 reference counting on every call), small pose helpers inlined.
 
 Broadphase, two levels: the moving shapes form groups (a robot link's shapes, e.g. the spheres
-fitted to its mesh; the carried object), each with a bounding sphere. A uniform grid built once per
+fitted to its mesh, with the mesh's convex hull; the carried object), each with a bounding sphere. A uniform grid built once per
 scene lists in each cell the statics whose box, grown by the largest group radius, overlaps the
 cell; each group's box is tested against the boxes listed in the cell of its centre (one lookup)
 and against the groups it is paired with; only a group whose box meets something has its shapes
@@ -35,6 +37,10 @@ import numpy as np
 from numba import njit
 
 BOX, SPHERE, CAPSULE, CYLINDER = 0, 1, 2, 3
+#: a convex polytope given by its vertices (the hull of a mesh link): GJK's support only
+HULL = 4
+#: the vertices of no hull
+_NO_VERTICES = np.empty((0, 3))
 REVOLUTE, PRISMATIC = 1, 2
 #: length of GJK's work array
 WORK_SIZE = 28
@@ -461,8 +467,27 @@ def _closest_on_triangle(W, v):
 
 
 @njit(cache=True)
-def _gjk_touch(kind_a, Pa, Da, kind_b, Pb, Db, reach):
-    """Whether the cores of two shapes are within `reach` (their summed radii) of each other.
+def _support(kind, P, D, V, v0, v1, dx, dy, dz):
+    """`_core_support`, and for a HULL the vertex V[v0:v1] (in the frame of pose P) farthest along d."""
+    if kind != HULL:
+        return _core_support(kind, P, D, dx, dy, dz)
+    l0 = dx * P[0] + dy * P[4] + dz * P[8]
+    l1 = dx * P[1] + dy * P[5] + dz * P[9]
+    l2 = dx * P[2] + dy * P[6] + dz * P[10]
+    best, k = -np.inf, v0
+    for i in range(v0, v1):
+        h = l0 * V[i, 0] + l1 * V[i, 1] + l2 * V[i, 2]
+        if h > best:
+            best, k = h, i
+    s0, s1, s2 = V[k, 0], V[k, 1], V[k, 2]
+    return (P[3] + P[0] * s0 + P[1] * s1 + P[2] * s2, P[7] + P[4] * s0 + P[5] * s1 + P[6] * s2,
+            P[11] + P[8] * s0 + P[9] * s1 + P[10] * s2)
+
+
+@njit(cache=True)
+def _gjk_touch(kind_a, Pa, Da, Va, a0, a1, kind_b, Pb, Db, Vb, b0, b1, reach):
+    """Whether the cores of two shapes are within `reach` (their summed radii) of each other; a HULL
+    is the polytope of the vertices Va[a0:a1] (Vb[b0:b1]) in the frame of its pose.
 
     GJK on the Minkowski difference A - B: a support plane whose offset exceeds `reach` proves a gap
     (separate); a simplex point within `reach` of the origin proves a contact. Undecided after
@@ -479,8 +504,8 @@ def _gjk_touch(kind_a, Pa, Da, kind_b, Pb, Db, reach):
     k = 0
     reach2 = reach * reach
     for _ in range(GJK_ITERATIONS):
-        ax, ay, az = _core_support(kind_a, Pa, Da, -vx, -vy, -vz)
-        bx, by, bz = _core_support(kind_b, Pb, Db, vx, vy, vz)
+        ax, ay, az = _support(kind_a, Pa, Da, Va, a0, a1, -vx, -vy, -vz)
+        bx, by, bz = _support(kind_b, Pb, Db, Vb, b0, b1, vx, vy, vz)
         wx, wy, wz = ax - bx, ay - by, az - bz
         vw = vx * wx + vy * wy + vz * wz
         vv = vx * vx + vy * vy + vz * vz
@@ -584,7 +609,7 @@ def shapes_touch(kind_a, Pa, Da, kind_b, Pb, Db):
     if _round_touch(core_a, Pa, Da, ra, ha, core_b, Pb, Db, rb, hb):
         return True
     reach = (0.0 if kind_a == BOX or kind_a == CYLINDER else Da[0]) + (0.0 if kind_b == BOX or kind_b == CYLINDER else Db[0])
-    return _gjk_touch(kind_a, Pa, Da, kind_b, Pb, Db, reach)
+    return _gjk_touch(kind_a, Pa, Da, _NO_VERTICES, 0, 0, kind_b, Pb, Db, _NO_VERTICES, 0, 0, reach)
 
 
 # --------------------------------------------------------------------------- configurations
@@ -596,12 +621,13 @@ def unpack_world(F, I):
     """The world's arrays as views into F (float64) and I (int64), laid out by `_fast.pack_world`:
     (lower, upper, parents, placements, placement_pure, kinds, axes, qidx, base, m_kind, m_dims,
     m_joint, m_local, m_pure, s_kind, s_dims, s_pose, s_lo, s_hi, grid, grid_dims, cell_start, cell_items,
-    pairs, group_start, g_joint, g_center, g_radius): the moving shapes form groups (group g: shapes
-    group_start[g] to group_start[g + 1] - 1, one robot geometry or the carried object) with a
-    bounding sphere each (centre g_center in the frame of joint g_joint, radius g_radius), and
-    `pairs` are pairs of groups."""
-    dof, J, M, S, P, C, E, G = I[0], I[1], I[2], I[3], I[4], I[5], I[6], I[7]
-    i = 8
+    pairs, group_start, g_joint, g_center, g_radius, g_hull, h_vertices): the moving shapes form groups
+    (group g: shapes group_start[g] to group_start[g + 1] - 1, one robot geometry or the carried object)
+    with a bounding sphere each (centre g_center in the frame of joint g_joint, radius g_radius), and
+    `pairs` are pairs of groups. A mesh link's group also has the convex hull of its mesh, vertices
+    h_vertices[g_hull[g]:g_hull[g + 1]] in the joint's frame (none for primitive groups)."""
+    dof, J, M, S, P, C, E, G, H = I[0], I[1], I[2], I[3], I[4], I[5], I[6], I[7], I[8]
+    i = 9
     parents = I[i:i + J]
     kinds = I[i + J:i + 2 * J]
     qidx = I[i + 2 * J:i + 3 * J]
@@ -620,6 +646,7 @@ def unpack_world(F, I):
     pairs = I[i:i + 2 * P].reshape((P, 2))
     group_start = I[i + 2 * P:i + 2 * P + G + 1]
     g_joint = I[i + 2 * P + G + 1:i + 2 * P + 2 * G + 1]
+    g_hull = I[i + 2 * P + 2 * G + 1:i + 2 * P + 3 * G + 2]
     lower = F[0:dof]
     upper = F[dof:2 * dof]
     f = 2 * dof
@@ -638,9 +665,10 @@ def unpack_world(F, I):
     f += 21 * S + 4
     g_center = F[f:f + 3 * G].reshape((G, 3))
     g_radius = F[f + 3 * G:f + 4 * G]
+    h_vertices = F[f + 4 * G:f + 4 * G + 3 * H].reshape((H, 3))
     return (lower, upper, parents, placements, placement_pure, kinds, axes, qidx, base, m_kind, m_dims, m_joint,
             m_local, m_pure, s_kind, s_dims, s_pose, s_lo, s_hi, grid, grid_dims, cell_start, cell_items, pairs,
-            group_start, g_joint, g_center, g_radius)
+            group_start, g_joint, g_center, g_radius, g_hull, h_vertices)
 
 
 @njit(cache=True)
@@ -696,6 +724,31 @@ def _place_group(g, group_start, joints, m_joint, m_local, m_pure, m_kind, m_dim
 
 
 @njit(cache=True)
+def _hull_touch(joints, j, V, v0, v1, kind, P, D):
+    """Whether the convex hull of V[v0:v1] (in the frame of joint j) touches the shape kind (pose P,
+    dims D): GJK against the shape's core within its radius."""
+    reach = 0.0 if kind == BOX or kind == CYLINDER else D[0]
+    return _gjk_touch(HULL, pose_of(joints, j), (0.0, 0.0, 0.0), V, v0, v1, kind, P, D, _NO_VERTICES, 0, 0, reach)
+
+
+@njit(cache=True)
+def _groups_touch(ga, a, gb, b, joints, g_joint, g_hull, V, m_kind, poses, m_dims):
+    """Whether groups ga and gb touch, given that their shapes a and b do: exact for primitives; a mesh
+    link's convex hull (vertices V[g_hull[g]:g_hull[g + 1]]) against the other group's hull or shape."""
+    hull_a, hull_b = g_hull[ga + 1] > g_hull[ga], g_hull[gb + 1] > g_hull[gb]
+    if hull_a and hull_b:
+        return _gjk_touch(HULL, pose_of(joints, g_joint[ga]), (0.0, 0.0, 0.0), V, g_hull[ga], g_hull[ga + 1],
+                          HULL, pose_of(joints, g_joint[gb]), (0.0, 0.0, 0.0), V, g_hull[gb], g_hull[gb + 1], 0.0)
+    if hull_a:
+        return _hull_touch(joints, g_joint[ga], V, g_hull[ga], g_hull[ga + 1], m_kind[b], pose_of(poses, b),
+                           dims_of(m_dims, b))
+    if hull_b:
+        return _hull_touch(joints, g_joint[gb], V, g_hull[gb], g_hull[gb + 1], m_kind[a], pose_of(poses, a),
+                           dims_of(m_dims, a))
+    return True
+
+
+@njit(cache=True)
 def validity_into(Q, stop_at_first, out, world, work):
     """`_validity` with its work arrays (`work_arrays`) given: compiled planners that check many
     small batches allocate them once.
@@ -708,7 +761,7 @@ def validity_into(Q, stop_at_first, out, world, work):
     boxes that meet go to the exact test."""
     (lower, upper, parents, placements, placement_pure, kinds, axes, qidx, base, m_kind, m_dims, m_joint, m_local,
      m_pure, s_kind, s_dims, s_pose, s_lo, s_hi, grid, grid_dims, cell_start, cell_items, pairs, group_start,
-     g_joint, g_center, g_radius) = world
+     g_joint, g_center, g_radius, g_hull, h_vertices) = world
     joints, poses, m_lo, m_hi, g_lo, g_hi, placed, near_a, near_b = work
     dof, n_groups = Q.shape[1], group_start.shape[0] - 1
     gx, gy, gz, per_cell = grid[0], grid[1], grid[2], 1.0 / grid[3]
@@ -786,7 +839,10 @@ def validity_into(Q, stop_at_first, out, world, work):
                             continue
                         if shapes_touch(m_kind[m], pose_of(poses, m), dims_of(m_dims, m), s_kind[s],
                                         pose_of(s_pose, s), dims_of(s_dims, s)):
-                            valid = False
+                            # a sphere of a mesh link touches: the link's convex hull decides
+                            valid = g_hull[g + 1] > g_hull[g] and not _hull_touch(
+                                joints, g_joint[g], h_vertices, g_hull[g], g_hull[g + 1], s_kind[s],
+                                pose_of(s_pose, s), dims_of(s_dims, s))
                             break
                     if not valid:
                         break
@@ -805,9 +861,10 @@ def validity_into(Q, stop_at_first, out, world, work):
                 # only the shapes of each group whose boxes meet the other group's box
                 na = _members_meeting(group_start, ga, gb, m_lo, m_hi, g_lo, g_hi, near_a)
                 nb = _members_meeting(group_start, gb, ga, m_lo, m_hi, g_lo, g_hi, near_b)
+                decided = False
                 for ka in range(na):
                     a = near_a[ka]
-                    if not valid:
+                    if decided:
                         break
                     for kb in range(nb):
                         b = near_b[kb]
@@ -816,7 +873,10 @@ def validity_into(Q, stop_at_first, out, world, work):
                             continue
                         if shapes_touch(m_kind[a], pose_of(poses, a), dims_of(m_dims, a), m_kind[b],
                                         pose_of(poses, b), dims_of(m_dims, b)):
-                            valid = False
+                            # two shapes touch; where a group is a mesh link, its convex hull decides
+                            valid = not _groups_touch(ga, a, gb, b, joints, g_joint, g_hull, h_vertices, m_kind,
+                                                      poses, m_dims)
+                            decided = True
                             break
         out[n] = valid
         if stop_at_first and not valid:

@@ -1,4 +1,5 @@
-"""Conservative sphere models of triangle meshes, for the fast backend (what VAMP and cuRobo fit by hand).
+"""Conservative sphere models of triangle meshes, for the fast backend (what VAMP and cuRobo fit by hand;
+the fast backend tests them first and lets the mesh's convex hull decide where one touches).
 
 `fit_spheres` cuts a mesh's triangles into small ones (no edge longer than `SUBDIVISION_EDGE_M`)
 and covers each small triangle by one sphere (a sphere is convex: it then holds the whole piece), so
@@ -28,8 +29,9 @@ from .._geometry import Mesh
 
 #: default bulge of a sphere out of its mesh [m] and most spheres per mesh (a robot's config can set
 #: them: `sphere_fit: {excess_m, max_per_mesh}`). On the MotionBenchMaker-format test problems
-#: (tests/data/mbm, postures with 1-100 mm of mesh clearance) 4 mm / 160 keeps 97.5 % of them valid
-#: at ~10 us a state; 2 mm / 320: 99.2 %, ~21 us; 4 mm / 96: 96.7 %, ~6 us; 8 mm / 64: 93.3 %, ~4 us
+#: (tests/data/mbm, postures with 1-100 mm of mesh clearance) the spheres alone keep 97.5 % of them
+#: valid at 4 mm / 160 (~10 us a state), 99.2 % at 2 mm / 320 (~21 us), 93.3 % at 8 mm / 64 (~4 us);
+#: with the convex hulls deciding all 100 %, at ~11 us whichever of these fits
 SPHERE_EXCESS_M = 0.004
 MAX_SPHERES = 160
 #: triangles are cut to edges of at most this [m] before covering (small pieces give tight spheres)

@@ -1,9 +1,9 @@
 # Franka Emika Panda from example-robot-data with its collision meshes (panda.urdf, an STL per link):
 # python-fcl tests the meshes' triangles, the fast backend spheres fitted to them
-# (harvestbench/collision/_spheres.py). Fingers locked open, as in MotionBenchMaker's problems.
+# (harvestbench/collision/_spheres.py) and, where one touches, the mesh's convex hull. Fingers locked open, as in MotionBenchMaker's problems.
 # Units: metres, radians, seconds.
 name: panda
-description: Franka Emika Panda, 7 revolute joints, collision meshes (fitted spheres on the fast backend), fingers locked open (0.04 m each).
+description: Franka Emika Panda, 7 revolute joints, collision meshes (fitted spheres and convex hulls on the fast backend), fingers locked open (0.04 m each).
 # Resolved inside the installed example-robot-data package (share/example-robot-data/robots/).
 urdf: package://example-robot-data/robots/panda_description/urdf/panda.urdf
 srdf: package://example-robot-data/robots/panda_description/srdf/panda.srdf
@@ -27,4 +27,4 @@ allowed_collisions: []
 sphere_fit: {excess_m: 0.004, max_per_mesh: 160}
 assumptions:
   fingers: "fingers locked open at 0.04 m each (not planned), as MotionBenchMaker's problems have them; a scenario's locked_joints changes it"
-  spheres: "fast backend: spheres fitted to each collision mesh, bulging at most about 4 mm out of it, at most 160 per mesh (conservative: every surface point inside a sphere)"
+  spheres: "fast backend: spheres fitted to each collision mesh, bulging at most about 4 mm out of it, at most 160 per mesh (conservative: every surface point inside a sphere); the convex hull of the mesh decides where a sphere touches"
