@@ -352,3 +352,46 @@ def test_fitted_spheres_cover_a_test_mesh_of_long_thin_and_small_triangles():
         centres, radii = fit_spheres(mesh, excess, count)
         assert len(radii) <= count and coverage_margin(mesh, centres, radii) >= 0.0
         assert np.all((np.linalg.norm(mesh.vertices[:, None] - centres[None], axis=2) <= radii[None]).any(axis=1))
+
+
+def _cube_mesh_files(folder, half=(0.1, 0.05, 0.03)):
+    """A box of half extents `half` [m] as an OBJ and an ASCII STL file, triangles wound outward."""
+    V = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], float) * half
+    faces = [[0, 1, 3], [0, 3, 2], [4, 6, 7], [4, 7, 5], [0, 4, 5], [0, 5, 1], [2, 3, 7], [2, 7, 6], [0, 2, 6],
+             [0, 6, 4], [1, 5, 7], [1, 7, 3]]
+    faces = [f if np.cross(V[f[1]] - V[f[0]], V[f[2]] - V[f[0]]) @ V[f].mean(axis=0) > 0 else [f[0], f[2], f[1]]
+             for f in faces]
+    (folder / "cube.obj").write_text("".join(f"v {x} {y} {z}\n" for x, y, z in V)
+                                     + "".join(f"f {a + 1} {b + 1} {c + 1}\n" for a, b, c in faces))
+    facets = []
+    for f in faces:
+        n = np.cross(V[f[1]] - V[f[0]], V[f[2]] - V[f[0]])
+        n = n / np.linalg.norm(n)
+        facets.append(f" facet normal {n[0]} {n[1]} {n[2]}\n  outer loop\n"
+                      + "".join(f"   vertex {x} {y} {z}\n" for x, y, z in V[f]) + "  endloop\n endfacet\n")
+    (folder / "cube.stl").write_text("solid cube\n" + "".join(facets) + "endsolid cube\n")
+
+
+@pytest.mark.parametrize("ext", ["stl", "obj"])
+def test_a_convex_mesh_link_from_stl_or_obj_gets_python_fcl_s_verdicts_on_the_fast_backend(tmp_path, ext):
+    """A box-shaped mesh link swept through boxes, spheres and cylinders: the fitted spheres, then the
+    mesh's convex hull, give exactly python-fcl's verdicts on the triangles (the mesh is convex)."""
+    _cube_mesh_files(tmp_path)
+    (tmp_path / "arm.urdf").write_text(f"""<robot name="cube_arm"><link name="base"/>
+      <link name="arm"><collision><origin xyz="0.3 0 0" rpy="0.2 0.1 0"/>
+        <geometry><mesh filename="cube.{ext}"/></geometry></collision></link>
+      <joint name="j1" type="revolute"><parent link="base"/><child link="arm"/><axis xyz="0 0 1"/>
+        <limit lower="-3" upper="3" velocity="1" effort="1"/></joint></robot>""")
+    robot = hb.load_robot(tmp_path / "arm.urdf")
+    assert [type(g.shape) for g in robot.geometries] == [hb.Mesh] and len(robot.geometries[0].shape.triangles) == 12
+    rng = np.random.default_rng(0)
+    place = lambda: hb.pose(rng.uniform(-0.4, 0.4, 3) * [1, 1, 0.2], rng.uniform(-1, 1, 3))
+    scene = hb.Scene([hb.Obstacle(f"s{i}", "other", hb.Sphere(0.03), place()) for i in range(6)]
+                     + [hb.Obstacle(f"b{i}", "other", hb.Box([0.05, 0.08, 0.04]), place()) for i in range(3)]
+                     + [hb.Obstacle(f"c{i}", "other", hb.Cylinder(0.02, 0.3), place()) for i in range(3)])
+    Q = np.linspace(-3, 3, 2000)[:, None]
+    fast = hb.CollisionChecker(robot, scene, backend="fast").is_valid_batch(Q)
+    fcl = hb.CollisionChecker(robot, scene, backend="fcl")
+    reference = np.array([fcl.is_valid(q) for q in Q])
+    assert 200 < reference.sum() < 1800  # both outcomes, with many transitions in between
+    assert np.array_equal(fast, reference)
