@@ -45,7 +45,7 @@ def cmd_show(args: argparse.Namespace) -> int:
     checker = scenario.checker()
     for q, label in zip(configs, labels):
         print(f"{label}: {np.round(q, 4).tolist()}  -> {checker.explain(q)}")
-    out = writable_file(args.out or Path("reports") / f"{scenario.name}.png", "--out", FIGURE_SUFFIXES)
+    out = writable_file(args.out or OUTPUT_DIR / "show" / f"{scenario.name}.png", "--out", FIGURE_SUFFIXES)
     attached = scenario.attached if not args.no_attached else None
     draw_scene(scenario.robot, scenario.scene, configs, out, attached=attached,
                title=f"{scenario.name}: {scenario.description}", labels=labels)
@@ -296,6 +296,9 @@ def cmd_cycle(args: argparse.Namespace) -> int:
     if args.plot_dir:
         writable_folder(args.plot_dir, "--plot-dir")
     planners = _names(args.planner, "--planner") or ["rrt_connect"]
+    from .planners._base import expect_shared_seed
+
+    expect_shared_seed()  # the legs share one process: the first uses the seed, later ones continue its stream
     retreat_scale = args.retreat_scale if args.retreat_scale is not None else retreat.speed_scale
     from .harvest import CYCLE_BUDGET_S as budget
 
@@ -374,6 +377,7 @@ def cmd_harvest_row(args: argparse.Namespace) -> int:
                           generate_row, simulate_row)
     from .harvest._figures import draw_pick_cycle, draw_row
     from .planners import planner_entry
+    from .planners._base import expect_shared_seed
     from .planners._options import build_options
     from ._robot import load_robot
 
@@ -387,10 +391,13 @@ def cmd_harvest_row(args: argparse.Namespace) -> int:
     print(f"row seed {args.seed}: {args.length} m, {len(row.fruits)} fruits, {len(row.stops)} vehicle stops; "
           f"planner {args.planner}, {args.time_limit} s per leg")
 
-    def progress(i, n, pick):
-        print(f"  [{i}/{n}] {pick.fruit:9s} {pick.category:12s} {pick.outcome:17s} {pick.cycle_time_s:6.1f} s "
-              f"{pick.reason[:70]}", file=sys.stderr)
+    def progress(i, n, pick):  # one line, rewritten in place on a terminal (the table below has the details)
+        if sys.stderr.isatty():
+            end = "\n" if i == n else ""
+            print(f"\r\033[K  fruit {i}/{n}: {pick.fruit} {pick.outcome} ({pick.cycle_time_s:.1f} s)", end=end,
+                  file=sys.stderr, flush=True)
 
+    expect_shared_seed()
     result = simulate_row(load_robot(ROW_ROBOT), row, settings, progress)
     table = result.table()
     cols = [c for c in ("fruit", "category", "outcome", "ik_time_s", "planning_time_s", "trajectory_duration_s",
@@ -406,6 +413,8 @@ def cmd_harvest_row(args: argparse.Namespace) -> int:
           f"{s['cycle_time_median_s']:.1f} s | {PAPER_FIELD_CYCLE_S:.0f} s | {CYCLE_BUDGET_S:.0f} s |")
     print(f"| fruits per hour (all attempts counted) | {s['fruits_per_hour']:.0f} | "
           f"{3600 * PAPER_FIELD_SUCCESS / PAPER_FIELD_CYCLE_S:.0f} | |")
+    print("(OMPL's seed takes effect once per process: the first planned leg uses it, later legs continue its "
+          "random stream)")
     if args.out:
         out = Path(args.out)
         out.mkdir(parents=True, exist_ok=True)
@@ -443,22 +452,46 @@ SEED = _number(int, 0, MAX_SEED, what="an integer seed of at least 0")
 COUNT = _number(int, 1, 1_000_000, what="a positive integer")
 
 
+class _Help(argparse.HelpFormatter):
+    """Help that shows every option's default (unless its text already says it)."""
+
+    def _get_help_string(self, action: argparse.Action) -> str:
+        text = action.help or ""
+        unset = action.default is None or action.default is False or action.default == [] \
+            or action.default is argparse.SUPPRESS
+        if "default" not in text and not unset and action.option_strings:
+            text += " (default: %(default)s)"
+        return text
+
+
+#: where commands write when not told otherwise (ignored by git: never over the repository's files)
+OUTPUT_DIR = Path("reports") / "runs"
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="harvestbench", description=__doc__)
-    parser.add_argument("-v", "--verbose", action="store_true", help="log debug messages")
-    sub = parser.add_subparsers(dest="command", required=True)
+    parser = argparse.ArgumentParser(prog="harvestbench", description=__doc__, formatter_class=_Help)
+    parser.add_argument("-v", "--verbose", action="count", default=0,
+                        help="log progress (-v: what the library does, -vv: debug messages)")
+    subparsers = parser.add_subparsers(dest="command", required=True)
+
+    class _Sub:  # every command's parser shows its defaults
+        @staticmethod
+        def add_parser(name: str, **kwargs) -> argparse.ArgumentParser:
+            return subparsers.add_parser(name, formatter_class=_Help, **kwargs)
+
+    sub = _Sub()
 
     p = sub.add_parser("show", help="draw a scenario's scene and robot postures to a PNG")
     p.add_argument("scenario", help="scenario file or shipped scenario name")
     p.add_argument("--config", default="start,goal",
                    help="comma-separated configuration names: start, goal, home or the scenario's own")
-    p.add_argument("--out", type=Path, help="PNG file (default reports/SCENARIO.png)")
+    p.add_argument("--out", type=Path, help="PNG (or .pdf / .svg) file (default: reports/runs/show/SCENARIO.png)")
     p.add_argument("--no-attached", action="store_true", help="do not draw the carried object")
     p.set_defaults(func=cmd_show)
 
     p = sub.add_parser("check-speed", help="print the collision checker's throughput on a scenario")
     p.add_argument("scenario", help="scenario file or shipped scenario name")
-    p.add_argument("--samples", type=COUNT, default=5000, help="random configurations to check")
+    p.add_argument("--samples", type=COUNT, default=5000, help="seeded random configurations to check")
     p.add_argument("--seed", type=SEED, default=0, help="random seed")
     p.add_argument("--backend", default="fcl,fast", help="backends to measure, comma-separated")
     p.add_argument("--repeats", type=_number(int, 1, 1000, what="a positive integer"), default=3,
@@ -486,8 +519,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--time-limit", type=SECONDS, default=10.0, help="planning time budget [s]")
     p.add_argument("--seed", type=SEED, default=0, help="random seed")
     p.add_argument("--simplify", type=SECONDS_OR_ZERO, default=0.0, metavar="SECONDS",
-                   help="then simplify the path with OMPL's simplifier for up to SECONDS (reported separately)")
-    p.add_argument("--out", type=Path, help="draw postures along the path into this PNG")
+                   help="then simplify the path for up to SECONDS [s] (reported separately; 0: no simplification)")
+    p.add_argument("--out", type=Path, help="draw postures along the path into this PNG (default: no figure)")
     p.set_defaults(func=cmd_plan)
 
     p = sub.add_parser("bench", help="run scenarios x planners x seeds (no arguments: the default suite)")
@@ -498,22 +531,27 @@ def build_parser() -> argparse.ArgumentParser:
                    help="import a module or .py file that registers your own planners (repeatable)")
     p.add_argument("--option", action="append", default=[], metavar="KEY=VALUE",
                    help="planner option, applied to the planners that have it")
-    p.add_argument("--runs", type=_number(int, 1, MAX_RUNS, what="a positive integer"), help="seeds per scenario x planner")
-    p.add_argument("--seed", type=SEED, help="first seed")
-    p.add_argument("--time-limit", type=SECONDS, help="planning time budget per trial [s]")
-    p.add_argument("--simplify", type=SECONDS_OR_ZERO, metavar="SECONDS", help="simplify solved paths")
+    p.add_argument("--runs", type=_number(int, 1, MAX_RUNS, what="a positive integer"),
+                   help="seeds per scenario x planner (default: the spec's; 3 without a spec)")
+    p.add_argument("--seed", type=SEED, help="first seed (default: the spec's; 0 without a spec)")
+    p.add_argument("--time-limit", type=SECONDS, help="planning time budget per trial [s] (default: the spec's; "
+                   "5 without a spec)")
+    p.add_argument("--simplify", type=SECONDS_OR_ZERO, metavar="SECONDS",
+                   help="simplify solved paths for up to SECONDS [s] (default: the spec's; 0, none, without a spec)")
     p.add_argument("--smooth", choices=("yes", "both"), help="shortcut paths in the trajectory stage "
-                   "(both: each planner with and without, under two labels)")
+                   "(both: each planner with and without, under two labels; default: the spec's, no without one)")
     p.add_argument("--no-trajectory", action="store_true", help="skip time parametrisation")
-    p.add_argument("--backend", choices=BACKENDS, help=f"collision checker backend (default {DEFAULT_BACKEND})")
+    p.add_argument("--backend", choices=BACKENDS, help=f"collision checker backend (default: the spec's; "
+                   f"{DEFAULT_BACKEND} without one)")
     p.add_argument("--workers", type=_number(int, 1, MAX_WORKERS, what="a positive integer"),
-                   help="trials run in parallel, each in its own process")
+                   help="trials run in parallel, each in its own process (default: the spec's; 1 without one)")
     p.add_argument("--memory-limit", type=_number(int, MIN_MEMORY_MB, MAX_MEMORY_MB, what=f"megabytes, at least {MIN_MEMORY_MB}"),
-                   metavar="MB", help=f"address-space limit of each trial process (default {DEFAULT_MEMORY_MB} MB)")
+                   metavar="MB", help=f"address-space limit of each trial process [MB] (default: the spec's; "
+                   f"{DEFAULT_MEMORY_MB} without one)")
     p.add_argument("--executor", choices=("local", "dask"), default="local",
-                   help="local child processes (default) or Dask (a LocalCluster of --workers processes)")
+                   help="local child processes or Dask (a LocalCluster of --workers processes)")
     p.add_argument("--scheduler", metavar="ADDRESS", help="run the trials on the Dask cluster at this address")
-    p.add_argument("--out", type=Path, help="run folder (default reports/runs/NAME-DATE-TIME)")
+    p.add_argument("--out", type=Path, help="run folder (default: reports/runs/NAME-DATE-TIME)")
     p.add_argument("--resume", action="store_true", help="continue the run in --out, skipping finished trials")
     p.add_argument("--no-report", action="store_true", help="do not build the report at the end")
     p.set_defaults(func=cmd_bench)
@@ -525,14 +563,14 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_report)
 
     p = sub.add_parser("cycle", help="approach + retreat as executable trajectories, against the 10 s cycle")
-    p.add_argument("--planner", action="append", default=[], help="planner(s), comma-separated")
+    p.add_argument("--planner", action="append", default=[], help="planner(s), comma-separated (default: rrt_connect)")
     p.add_argument("--approach", default="harvest_approach", help="approach scenario")
     p.add_argument("--retreat", default="harvest_retreat", help="retreat scenario (carrying the fruit)")
     p.add_argument("--time-limit", type=SECONDS, default=10.0, help="planning budget per leg [s]")
     p.add_argument("--seed", type=SEED, default=0, help="random seed")
     p.add_argument("--retreat-scale", type=_number(float, MIN_SPEED_SCALE, 1.0, what=f"a fraction in [{MIN_SPEED_SCALE:g}, 1]"),
                    help="velocity/acceleration scale with the fruit (default: the retreat scenario's speed_scale)")
-    p.add_argument("--plot-dir", type=Path, help="write joint position/velocity figures here")
+    p.add_argument("--plot-dir", type=Path, help="write joint position/velocity figures here (default: none)")
     p.set_defaults(func=cmd_cycle)
 
     p = sub.add_parser("harvest-row", help="harvest a seeded greenhouse row, fruit by fruit")
@@ -540,10 +578,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--length", type=_number(float, 0.0, MAX_ROW_LENGTH_M, low_open=True,
                                             what="a positive length in metres"), default=3.2, help="row length [m]")
     p.add_argument("--planner", default="rrt_connect", help="planner of every planned leg")
-    p.add_argument("--option", action="append", default=[], metavar="KEY=VALUE", help="planner option")
+    p.add_argument("--option", action="append", default=[], metavar="KEY=VALUE", help="planner option (repeatable)")
     p.add_argument("--time-limit", type=SECONDS, default=5.0, help="planning budget per leg [s]")
     p.add_argument("--smooth", action="store_true", help="shortcut planned paths before parametrisation")
-    p.add_argument("--out", type=Path, help="folder for fruits.csv, row.png and pick_cycle.png")
+    p.add_argument("--out", type=Path, help="folder for fruits.csv, row.png and pick_cycle.png (default: no files)")
     p.set_defaults(func=cmd_harvest_row)
 
     p = sub.add_parser("import-moveit", help="a MoveIt planning scene and motion plan request -> a scenario file")
@@ -578,22 +616,38 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_planners)
 
     p = sub.add_parser("paper", help="reproduce the paper's examples")
-    p.add_argument("example", choices=("fig7", "example2"), help="fig7: the 2-DOF Fig. 7; example2: 6-DOF A*")
-    p.add_argument("--out", type=Path, default=Path("reports/paper_fig7"), help="folder for the Fig. 7 PNGs")
-    p.add_argument("--resolution-deg", type=_number(float, 0.0, 90.0, low_open=True, what="a positive angle in degrees"),
-                   default=5.0, help="A* grid step [deg]")
-    p.add_argument("--time-limit", type=SECONDS, default=10.0, help="example2: time budget [s]")
-    p.add_argument("--direction", choices=("forward", "backward"), default="forward", help="example2: search direction")
-    p.set_defaults(func=cmd_paper)
+    examples = p.add_subparsers(dest="example", required=True, metavar="{fig7,example2}")
+    grid = _number(float, 0.0, 90.0, low_open=True, what="a positive angle in degrees")
+    e = examples.add_parser("fig7", help="the 2-DOF example (Fig. 7): A* forward and backward, its figures",
+                            formatter_class=_Help)
+    e.add_argument("--out", type=Path, default=OUTPUT_DIR / "paper_fig7", help="folder for the Fig. 7 figures")
+    e.add_argument("--resolution-deg", type=grid, default=5.0, help="A* grid step [deg]")
+    e.set_defaults(func=cmd_paper)
+    e = examples.add_parser("example2", help="the 6-DOF example: the paper's A* (Python and compiled) and "
+                            "three improved variants", formatter_class=_Help)
+    e.add_argument("--resolution-deg", type=grid, default=5.0, help="A* grid step [deg]")
+    e.add_argument("--time-limit", type=SECONDS, default=10.0, help="time budget of each A* [s]")
+    e.add_argument("--direction", choices=("forward", "backward"), default="forward", help="search direction")
+    e.set_defaults(func=cmd_paper)
     return parser
+
+
+def _public_logger_names(record: logging.LogRecord) -> bool:
+    """Log records under the public module name (harvestbench.benchmark, not harvestbench.benchmark._report)."""
+    if record.name.startswith("harvestbench."):
+        record.name = ".".join(part for part in record.name.split(".") if not part.startswith("_"))
+    return True
 
 
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
-    logging.basicConfig(level=logging.DEBUG if args.verbose else logging.INFO,
-                        format="%(levelname)s %(name)s: %(message)s")
-    if not args.verbose:
-        for chatty in ("toppra", "matplotlib"):
+    handler = logging.StreamHandler()
+    handler.setFormatter(logging.Formatter("%(levelname)s %(name)s: %(message)s"))
+    handler.addFilter(_public_logger_names)
+    level = {0: logging.WARNING, 1: logging.INFO}.get(args.verbose, logging.DEBUG)
+    logging.basicConfig(level=level, handlers=[handler], force=True)
+    if args.verbose < 2:
+        for chatty in ("toppra", "matplotlib", "numba", "distributed"):
             logging.getLogger(chatty).setLevel(logging.WARNING)
     try:
         return args.func(args)

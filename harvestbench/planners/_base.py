@@ -30,6 +30,14 @@ log = logging.getLogger(__name__)
 _seed_warned = False
 
 
+def expect_shared_seed() -> None:
+    """Say that this process plans many problems on purpose (a harvest row, a cycle): OMPL's seed
+    takes effect for the first plan and later plans continue its random stream, so the warning of
+    `_warn_seed_once` goes to DEBUG."""
+    global _seed_warned
+    _seed_warned = True
+
+
 def _warn_seed_once(planner: str, seed: int) -> None:
     """Say once per process (at WARNING; later at DEBUG) that a seed could not take effect."""
     global _seed_warned
