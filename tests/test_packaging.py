@@ -1,0 +1,23 @@
+"""The wheel's configuration ships every robot and scenario (a new robot folder needs its package entry)."""
+
+import tomllib
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_every_robot_folder_is_a_package_with_its_files():
+    config = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]
+    folders = sorted(p.name for p in (ROOT / "robots").iterdir() if (p / "config.yaml").is_file())
+    listed = sorted(p.rsplit(".", 1)[1] for p in config["packages"] if p.startswith("harvestbench.robots."))
+    assert folders == listed
+    for name in folders:
+        patterns = config["package-data"][f"harvestbench.robots.{name}"]
+        for f in (ROOT / "robots" / name).iterdir():
+            assert any(f.match(p) for p in patterns), f"{f} would not be in the wheel"
+
+
+def test_the_licence_is_an_spdx_expression_with_its_file():
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
+    assert project["license"] == "BSD-3-Clause" and project["license-files"] == ["LICENSE"]
+    assert "BSD 3-Clause License" in (ROOT / "LICENSE").read_text()
