@@ -51,7 +51,13 @@ def test_tiny_spec_end_to_end(tmp_path):
     assert {"time", "solved", "status", "solution_length", "states_checked"} <= columns
     meta = json.loads((tmp_path / "run" / "meta.json").read_text())
     assert {"spec", "versions", "git_commit", "host", "cpu", "started", "fingerprint"} <= set(meta)
-    assert meta["versions"]["ompl"] != "not installed"
+    assert meta["versions"]["ompl"] != "not installed" and meta["versions"]["numba"] != "not installed"
+    summary_md = (tmp_path / "run" / "summary.md").read_text()
+    head = summary_md.split("\n\n")[:2]
+    assert head[0] == f"# Benchmark {spec.name}" and meta["fingerprint"] in head[1] and "backend fast" in head[1]
+    assert f"commit {str(meta['git_commit'])[:10]}" in head[1] and meta["host"] in head[1]
+    pairs = (tmp_path / "run" / "pairwise.csv").read_text().splitlines()
+    assert len(pairs) == 1 + 2 and "not distinguishable at 2/2 seeds" in summary_md  # one pair per scenario
 
 
 @dataclass(frozen=True)

@@ -12,7 +12,9 @@ import pandas as pd
 from .._render import new_figure, save_figure
 from ._arena import build_database, write_logs
 from ._store import RunStore
-from ._summary import format_table, harvest_cycle_table, normalized, seed_warning, summarize
+from ._stats import ALPHA, pairwise_comparisons
+from ._summary import (CYCLE_NOTES, format_table, harvest_cycle_table, markdown_table, normalized, seed_warning, sig3,
+                       summarize, with_censored_times)
 
 log = logging.getLogger(__name__)
 
@@ -127,6 +129,39 @@ def _figures(trials: pd.DataFrame, folder: Path) -> list[Path]:
     return files
 
 
+def run_heading(meta: dict, folder: Path) -> str:
+    """The heading of summary.md: the run's name, date, machine, commit, backend and spec fingerprint."""
+    spec = meta.get("spec") if isinstance(meta.get("spec"), dict) else {}
+    commit = str(meta.get("git_commit") or "unknown")[:10]
+    machine = f"{meta.get('host', '?')} ({meta.get('cpu', '?')}, {meta.get('cpu_count', '?')} cores)"
+    return (f"# Benchmark {spec.get('name', folder.name)}\n\n{meta.get('started', 'date unknown')} · {machine} · "
+            f"commit {commit} · backend {spec.get('backend', '?')} · spec {meta.get('fingerprint', '?')} · "
+            f"folder {folder.name}")
+
+
+def pairwise_markdown(pairs: pd.DataFrame) -> str:
+    """The pairwise comparisons as a Markdown table."""
+    view = pd.DataFrame({
+        "scenario": pairs["scenario"], "A": pairs["planner_a"], "B": pairs["planner_b"],
+        "median A [ms]": pairs["median_a_s"].map(lambda v: sig3(v, 1e3)),
+        "median B [ms]": pairs["median_b_s"].map(lambda v: sig3(v, 1e3)),
+        "p": pairs["p_value"].map(lambda v: f"{v:.3g}"), "verdict": pairs["verdict"]})
+    return markdown_table(view)
+
+
+def _wrap(text: str, width: int = 120) -> str:
+    """Prose lines of `text` wrapped to `width` columns (table rows kept as they are)."""
+    import textwrap
+
+    out = []
+    for line in text.split("\n"):
+        if line.startswith("|") or len(line) <= width:
+            out.append(line)
+        else:
+            out.extend(textwrap.wrap(line, width, subsequent_indent="  " if line.startswith("- ") else ""))
+    return "\n".join(out)
+
+
 def build_report(run_dir: str | Path, figures: bool = True, arena: bool = True) -> Report:
     """Tables, figures and the Planner Arena export of a run folder (written into it)."""
     store = RunStore(run_dir)
@@ -137,20 +172,32 @@ def build_report(run_dir: str | Path, figures: bool = True, arena: bool = True) 
     summary = summarize(trials)
     warnings = [w for w in (unreadable_warning(store), seed_warning(trials)) if w]
     warning = " ".join(warnings)
+    folder = store.folder
     markdown = format_table(summary)
     if warning:
         markdown = f"**{warning}**\n\n{markdown}"
         log.warning("%s: %s", store.folder, warning)
     cycle = harvest_cycle_table(summary)
     if not cycle.empty:
-        markdown += "\n\nHarvest cycle (approach + retreat, medians; leg = planning + computation + motion):\n\n"
-        markdown += cycle.to_markdown(index=False)
-    folder = store.folder
+        markdown += ("\n\nHarvest cycle (approach + retreat, medians of the solved trials):\n\n"
+                     + markdown_table(cycle) + "\n\n" + CYCLE_NOTES)
+    pairs = pairwise_comparisons(with_censored_times(trials)) if not trials.empty else pd.DataFrame()
+    if not pairs.empty:
+        called = int((pairs["p_value"] < ALPHA).sum())
+        markdown += (f"\n\nPairwise (planning time, failures at the limit; two-sided Mann-Whitney, p < {ALPHA:g} "
+                     f"uncorrected): {called} of {len(pairs)} pairs differ")
+        markdown += "; every pair in pairwise.md."
+    markdown = _wrap(markdown)
     files = []
-    (folder / "summary.md").write_text(markdown + "\n")
+    pairs_section = f"\n\n{pairwise_markdown(pairs)}" if not pairs.empty and len(pairs) <= 60 else ""
+    (folder / "summary.md").write_text(_wrap(run_heading(meta, folder)) + "\n\n" + markdown + pairs_section + "\n")
     summary.to_csv(folder / "summary.csv", index=False)
     (folder / "summary.tex").write_text(_latex(summary) if not summary.empty else "")
     files += [folder / "summary.md", folder / "summary.csv", folder / "summary.tex"]
+    if not pairs.empty:
+        (folder / "pairwise.md").write_text(pairwise_markdown(pairs) + "\n")
+        pairs.to_csv(folder / "pairwise.csv", index=False)
+        files += [folder / "pairwise.md", folder / "pairwise.csv"]
     if not trials.empty and figures:
         files += _figures(trials, folder)
     if not trials.empty and arena:

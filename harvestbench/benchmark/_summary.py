@@ -6,6 +6,7 @@ import numpy as np
 import pandas as pd
 
 from ..harvest import CYCLE_BUDGET_S
+from ._stats import LEVEL, bootstrap_median_interval, wilson_interval
 
 
 def rows_frame(rows: list[dict]) -> pd.DataFrame:
@@ -44,14 +45,12 @@ def summarize(trials: pd.DataFrame) -> pd.DataFrame:
     """Per scenario x planner label: runs, successes, success rate and time statistics.
 
     Planning times of failed trials count at their time limit (so that medians and quartiles are
-    not flattered by dropping failures); `censored` says how many such times there are.
+    not flattered by dropping failures); `censored` says how many such times there are. Intervals
+    (`LEVEL`): Wilson for the success rate, a seeded bootstrap for the median planning time.
     """
     if trials.empty:
         return pd.DataFrame()
-    df = normalized(trials)
-    limit = df["time_limit_s"]
-    measured = df["planning_time_s"]
-    df["time_at_limit_s"] = np.where(df["success"], measured, np.maximum(limit, measured.fillna(limit)))
+    df = with_censored_times(normalized(trials))
     groups = df.groupby(["scenario", "planner_label"], sort=False)
     out = groups.agg(
         runs=("success", "size"),
@@ -70,6 +69,11 @@ def summarize(trials: pd.DataFrame) -> pd.DataFrame:
         cycle_time_median_s=("cycle_time_s", "median"),
     )
     out["success_rate"] = out["solved"] / out["runs"]
+    wilson = [wilson_interval(int(k), int(n)) for k, n in zip(out["solved"], out["runs"])]
+    out["success_ci_low"], out["success_ci_high"] = [w[0] for w in wilson], [w[1] for w in wilson]
+    boot = groups["time_at_limit_s"].agg(lambda s: bootstrap_median_interval(s))
+    out["planning_time_median_ci_low_s"] = [b[0] for b in boot]
+    out["planning_time_median_ci_high_s"] = [b[1] for b in boot]
     out["censored"] = out["runs"] - out["solved"]
     statuses = groups["status"].agg(lambda s: ", ".join(f"{k} {v}" for k, v in s.value_counts().items()))
     out["statuses"] = statuses
@@ -79,7 +83,8 @@ def summarize(trials: pd.DataFrame) -> pd.DataFrame:
         out["reproducible"] = groups["reproducible"].agg(lambda s: bool(s.dropna().astype(bool).all()))
     if "seed_took_effect" in df:
         out["seed_not_effective"] = groups["seed_took_effect"].agg(lambda s: int((s == False).sum()))  # noqa: E712
-    order = ["runs", "solved", "success_rate", "planning_time_median_s", "planning_time_q1_s", "planning_time_q3_s",
+    order = ["runs", "solved", "success_rate", "success_ci_low", "success_ci_high", "planning_time_median_s",
+             "planning_time_median_ci_low_s", "planning_time_median_ci_high_s", "planning_time_q1_s", "planning_time_q3_s",
              "planning_time_p95_s", "censored", "solve_time_median_s", "revalidation_time_median_s",
              "states_checked_median", "path_length_raw_median",
              "path_length_simplified_median", "trajectory_duration_median_s", "trajectory_compute_median_s",
@@ -87,28 +92,65 @@ def summarize(trials: pd.DataFrame) -> pd.DataFrame:
     return out[[c for c in order if c in out]].reset_index()
 
 
+def markdown_table(view: pd.DataFrame) -> str:
+    """A DataFrame of text cells as a tight Markdown table (each column as wide as its widest cell)."""
+    cells = [[str(c) for c in view.columns]] + [[str(v) for v in row] for row in view.itertuples(index=False)]
+    widths = [max(len(r[k]) for r in cells) for k in range(len(view.columns))]
+    line = lambda r: "| " + " | ".join(c.ljust(w) for c, w in zip(r, widths)) + " |"  # noqa: E731
+    return "\n".join([line(cells[0]), "|" + "|".join("-" * (w + 2) for w in widths) + "|"] + [line(r) for r in cells[1:]])
+
+
+def with_censored_times(df: pd.DataFrame) -> pd.DataFrame:
+    """The rows with `time_at_limit_s`: the planning time of a solved trial, the time limit of a failed one."""
+    limit, measured = df["time_limit_s"], df["planning_time_s"]
+    return df.assign(time_at_limit_s=np.where(df["success"], measured, np.maximum(limit, measured.fillna(limit))))
+
+
+def sig3(value: float, scale: float = 1.0) -> str:
+    """`value * scale` to 3 significant figures, without exponents ('-' for a missing value)."""
+    if value is None or pd.isna(value):
+        return "-"
+    v = float(value) * scale
+    if v == 0:
+        return "0"
+    if abs(v) >= 100:
+        return f"{v:,.0f}"
+    digits = max(0, 2 - int(np.floor(np.log10(abs(v)))))
+    return f"{v:.{digits}f}"
+
+
+#: what the default table's columns mean and how failures enter them (printed under the table)
+TABLE_NOTES = (
+    f"success: solved/runs [{LEVEL:.0%} Wilson interval]. planning [ms]: median over all runs, a failed run counted "
+    f"at its time limit [{LEVEL:.0%} bootstrap interval of the median]. states: median states "
+    "checked. path [rad, m]: median joint-space length of the solved paths (rad for revolute, m for prismatic joints). "
+    "motion [s]: median trajectory duration of the solved runs. -: no solved run. Details (statuses, quartiles, "
+    "solve, re-validation and leg times) are in summary.csv.")
+
+
 def format_table(summary: pd.DataFrame) -> str:
-    """A compact Markdown table of a summary for the terminal and notes."""
+    """The default Markdown table of a summary (at most 120 columns for short names), notes under it."""
     if summary.empty:
         return "(no trials)"
     view = pd.DataFrame({
         "scenario": summary["scenario"],
         "planner": summary["planner_label"],
-        "success": [f"{s}/{r}" for s, r in zip(summary["solved"], summary["runs"])],
-        "time median [s]": summary["planning_time_median_s"].map(lambda v: f"{v:.3f}"),
-        "time IQR [s]": [f"{a:.3f}-{b:.3f}" for a, b in zip(summary["planning_time_q1_s"], summary["planning_time_q3_s"])],
-        "time p95 [s]": summary["planning_time_p95_s"].map(lambda v: f"{v:.3f}"),
-        "solve median [s]": summary["solve_time_median_s"].map(lambda v: "-" if pd.isna(v) else f"{v:.4f}"),
-        "states median": summary["states_checked_median"].map(lambda v: "-" if pd.isna(v) else f"{v:.0f}"),
-        "length raw": summary["path_length_raw_median"].map(lambda v: "-" if pd.isna(v) else f"{v:.2f}"),
-        "length simpl.": summary["path_length_simplified_median"].map(lambda v: "-" if pd.isna(v) else f"{v:.2f}"),
-        "motion [s]": summary["trajectory_duration_median_s"].map(lambda v: "-" if pd.isna(v) else f"{v:.2f}"),
-        "leg time [s]": summary["cycle_time_median_s"].map(lambda v: "-" if pd.isna(v) else f"{v:.2f}"),
-        "reproducible": summary["reproducible"].map(lambda v: "yes" if v else "no")
-        if "reproducible" in summary else "-",
-        "statuses": summary["statuses"],
+        "success": [f"{s}/{r} [{100 * lo:.0f}-{100 * hi:.0f}%]" for s, r, lo, hi in
+                    zip(summary["solved"], summary["runs"], summary["success_ci_low"], summary["success_ci_high"])],
+        "planning [ms]": [f"{sig3(m, 1e3)} [{sig3(lo, 1e3)}-{sig3(hi, 1e3)}]" for m, lo, hi in
+                          zip(summary["planning_time_median_s"], summary["planning_time_median_ci_low_s"],
+                              summary["planning_time_median_ci_high_s"])],
+        "states": summary["states_checked_median"].map(sig3),
+        "path [rad, m]": summary["path_length_raw_median"].map(sig3),
+        "motion [s]": summary["trajectory_duration_median_s"].map(sig3),
     })
-    return view.to_markdown(index=False) if _has_tabulate() else view.to_string(index=False)
+    if view["motion [s]"].eq("-").all():
+        view = view.drop(columns=["motion [s]"])
+    table = markdown_table(view)
+    failures = [f"- {sc} / {pl}: {st}" for sc, pl, st, ok, n in zip(summary["scenario"], summary["planner_label"],
+                summary["statuses"], summary["solved"], summary["runs"]) if ok < n]
+    notes = TABLE_NOTES + ("\n\nFailures:\n" + "\n".join(failures) if failures else "")
+    return f"{table}\n\n{notes}"
 
 
 def seed_warning(trials: pd.DataFrame) -> str:
@@ -124,37 +166,45 @@ def seed_warning(trials: pd.DataFrame) -> str:
             "fresh process).")
 
 
-def _has_tabulate() -> bool:
-    try:
-        import tabulate  # noqa: F401
-    except ImportError:
-        return False
-    return True
-
-
 def harvest_cycle_table(summary: pd.DataFrame, approach: str = "harvest_approach",
                         retreat: str = "harvest_retreat") -> pd.DataFrame:
-    """Per planner label: median leg times of the approach and the retreat and their sum against the
-    paper's cycle budget (`CYCLE_BUDGET_S`).
+    """Per planner label: the approach + retreat against the paper's cycle budget (`CYCLE_BUDGET_S`),
+    split into what does not depend on the computer and what does.
 
-    A leg's time is planning + simplification + trajectory computation + motion (medians over the
-    solved trials). Empty when the summary lacks either scenario.
+    motion : the two trajectories' durations (deterministic for a reproducible planner);
+    cut + release : the fixed task times (`CycleSettings`, assumed);
+    computation : planning, simplification and trajectory computation as measured on this machine
+    (the robot waits for them); the cycle is their sum. Medians over the solved trials; empty when
+    the summary lacks either scenario or has no trajectories.
     """
+    from ..harvest import CycleSettings
+
     if summary.empty or not {approach, retreat} <= set(summary["scenario"]) \
             or summary["cycle_time_median_s"].isna().all():
         return pd.DataFrame()
+    fixed = CycleSettings().cut_time_s + CycleSettings().release_time_s
     rows = []
     for label, group in summary.groupby("planner_label", sort=False):
         legs = group.set_index("scenario")
         if approach not in legs.index or retreat not in legs.index:
             continue
         a, r = legs.loc[approach], legs.loc[retreat]
-        total = a["cycle_time_median_s"] + r["cycle_time_median_s"]
+        motion = a["trajectory_duration_median_s"] + r["trajectory_duration_median_s"]
+        computation = (a["cycle_time_median_s"] - a["trajectory_duration_median_s"]
+                       + r["cycle_time_median_s"] - r["trajectory_duration_median_s"])
+        total = motion + fixed + computation
         rows.append({
-            "planner": label, "approach success": f"{a['solved']}/{a['runs']}", "retreat success": f"{r['solved']}/{r['runs']}",
-            "approach motion [s]": a["trajectory_duration_median_s"], "retreat motion [s]": r["trajectory_duration_median_s"],
-            "approach leg [s]": a["cycle_time_median_s"], "retreat leg [s]": r["cycle_time_median_s"],
-            "approach + retreat [s]": total,
+            "planner": label, "solved (a, r)": f"{a['solved']}/{a['runs']}, {r['solved']}/{r['runs']}",
+            "motion [s]": sig3(motion), "cut+release [s]": sig3(fixed), "compute [s]": sig3(computation),
+            "cycle [s]": sig3(total),
             f"vs {CYCLE_BUDGET_S:g} s": "-" if pd.isna(total) else ("within" if total <= CYCLE_BUDGET_S else "over"),
+            "compute share": "-" if pd.isna(total) else f"{100 * computation / total:.0f} %",
         })
-    return pd.DataFrame(rows).round(3)
+    return pd.DataFrame(rows)
+
+
+#: how the cycle table counts (printed under it)
+CYCLE_NOTES = (f"cycle = motion + cut + release + compute (planning, simplification, trajectory computation as "
+               f"measured on this machine: the robot waits for them), judged against {CYCLE_BUDGET_S:g} s. Motion is "
+               "what the computer does not change; the compute share is what a faster computer would shrink. "
+               "-: no solved run.")

@@ -1,0 +1,65 @@
+"""Intervals and pairwise tests of the benchmark tables, and the tables' shape."""
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from harvestbench.benchmark._stats import (bootstrap_median_interval, pairwise_comparisons, smallest_p,
+                                           wilson_interval)
+from harvestbench.benchmark._summary import format_table, sig3, summarize
+
+
+def test_wilson_intervals_match_the_closed_form():
+    assert wilson_interval(3, 3) == pytest.approx((0.4385, 1.0), abs=1e-4)
+    assert wilson_interval(0, 3) == pytest.approx((0.0, 0.5615), abs=1e-4)
+    low, high = wilson_interval(50, 100)
+    assert low == pytest.approx(0.4038, abs=1e-4) and high == pytest.approx(0.5962, abs=1e-4)
+    assert wilson_interval(0, 0) == (0.0, 1.0)
+
+
+def test_the_bootstrap_interval_is_seeded_and_holds_the_median():
+    x = np.random.default_rng(1).lognormal(0, 1, 25)
+    a, b = bootstrap_median_interval(x), bootstrap_median_interval(x)
+    assert a == b and a[0] <= np.median(x) <= a[1] and a[0] < a[1]
+    assert bootstrap_median_interval([2.0]) == (2.0, 2.0)
+    assert all(np.isnan(bootstrap_median_interval([])))
+
+
+def _trials(times_a, times_b, scenario="s"):
+    rows = [{"scenario": scenario, "planner_label": "a", "time_at_limit_s": t} for t in times_a]
+    return pd.DataFrame(rows + [{"scenario": scenario, "planner_label": "b", "time_at_limit_s": t} for t in times_b])
+
+
+def test_pairwise_comparisons_call_a_difference_only_where_the_seeds_allow_it():
+    rng = np.random.default_rng(0)
+    big = pairwise_comparisons(_trials(rng.uniform(1, 2, 10), rng.uniform(5, 6, 10)))
+    assert big.loc[0, "p_value"] < 0.001 and big.loc[0, "verdict"] == "a faster"
+    small = pairwise_comparisons(_trials([1.0, 1.1, 1.2], [5.0, 5.1, 5.2]))
+    assert small.loc[0, "p_value"] == pytest.approx(0.1) and "not distinguishable at 3/3 seeds" in small.loc[0, "verdict"]
+    assert smallest_p(3, 3) == pytest.approx(0.1) and smallest_p(10, 10) < 1e-4
+    same = pairwise_comparisons(_trials([5.0] * 3, [5.0] * 3))
+    assert same.loc[0, "p_value"] == 1.0
+
+
+def test_three_significant_figures_without_exponents():
+    assert [sig3(v) for v in (0.000123456, 0.0123456, 1.23456, 12.3456, 123.456, 123456.0)] == \
+        ["0.000123", "0.0123", "1.23", "12.3", "123", "123,456"]
+    assert sig3(float("nan")) == "-" and sig3(0.00241, 1e3) == "2.41"
+
+
+def test_the_default_table_fits_120_columns_and_marks_unsolved_cells():
+    rows = []
+    for planner, ok in (("rrt_connect_native", True), ("astar", False)):
+        for seed in range(3):
+            rows.append({"scenario": "harvest_approach", "planner_label": planner, "seed": seed, "success": ok,
+                         "status": "solved" if ok else "timeout", "time_limit_s": 5.0,
+                         "planning_time_s": 0.002 + 0.001 * seed if ok else 5.01, "states_checked": 700 + seed,
+                         "path_length_raw": 8.9 if ok else None, "trajectory_duration_s": 2.3 if ok else None,
+                         "cycle_time_s": 2.4 if ok else None, "solve_time_s": 0.004, "revalidation_time_s": 0.002})
+    text = format_table(summarize(pd.DataFrame(rows)))
+    table = [line for line in text.splitlines() if line.startswith("|")]
+    assert len(table) == 4 and max(len(line) for line in table) <= 120
+    astar = next(line for line in table if "astar" in line)
+    assert "0/3 [0-56%]" in astar and "5,010 [" in astar and astar.rstrip(" |").endswith("-")
+    assert "3/3 [44-100%]" in table[2] and "3.00 [" in table[2]  # median of 2, 3, 4 ms
+    assert "counted at its time limit" in text and "harvest_approach / astar: timeout 3" in text
