@@ -59,17 +59,35 @@ def _latex(summary: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n"
 
 
+def seconds_label(value: float, _position=None) -> str:
+    """A tick label in plain seconds or milliseconds (0.002 -> '2 ms', 1.5 -> '1.5 s')."""
+    if value <= 0:
+        return "0"
+    if value < 1:
+        ms = value * 1e3
+        return f"{ms:.3g} ms"
+    return f"{value:.3g} s"
+
+
+def _plain_time_axis(axis) -> None:
+    from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
+
+    axis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
+    axis.set_major_formatter(FuncFormatter(seconds_label))
+    axis.set_minor_formatter(NullFormatter())
+
+
 def _figures(trials: pd.DataFrame, folder: Path) -> list[Path]:
+    from ._stats import wilson_interval
+
     files = []
     scenarios = list(dict.fromkeys(trials["scenario"]))
     labels = list(dict.fromkeys(trials["planner_label"]))
     n = len(scenarios)
-    times = pd.to_numeric(trials["planning_time_s"], errors="coerce")
-    limit = trials["time_limit_s"].astype(float)
-    shown = np.where(trials["success"].astype(bool), times, np.maximum(limit, times.fillna(limit)))
-    trials = trials.assign(shown_time_s=shown)
+    trials = with_censored_times(trials)
+    width = min(4.5 * n, 40.0)
 
-    fig = new_figure(figsize=(4.5 * n, 4.2))
+    fig = new_figure(figsize=(width, 4.4))
     axes = fig.subplots(1, n, squeeze=False)
     for ax, scenario in zip(axes[0], scenarios):
         data = trials[trials["scenario"] == scenario]
@@ -80,38 +98,62 @@ def _figures(trials: pd.DataFrame, folder: Path) -> list[Path]:
             ok = d[d["success"].astype(bool)]
             bad = d[~d["success"].astype(bool)]
             if len(ok):
-                ax.boxplot([ok["shown_time_s"]], positions=[k], widths=0.5, showfliers=False)
+                ax.boxplot([ok["time_at_limit_s"]], positions=[k], widths=0.5, showfliers=False)
             jitter = np.linspace(-0.15, 0.15, max(1, len(d)))[: len(ok)]
-            ax.plot(k + jitter, ok["shown_time_s"], ".", color="#1f77b4", alpha=0.7)
-            ax.plot(np.full(len(bad), k), bad["shown_time_s"], "x", color="#d62728", ms=8,
-                    label="failed (at the limit)" if k == 0 and len(bad) else None)
+            ax.plot(k + jitter, ok["time_at_limit_s"], ".", color="#1f77b4", alpha=0.7,
+                    label="solved" if len(ok) and "solved" not in ax.get_legend_handles_labels()[1] else None)
+            ax.plot(np.full(len(bad), k), bad["time_at_limit_s"], "x", color="#d62728", ms=9, mew=2,
+                    label="failed: censored at the limit" if len(bad)
+                    and "failed: censored at the limit" not in ax.get_legend_handles_labels()[1] else None)
+        limit = float(data["time_limit_s"].max())
+        ax.axhline(limit, color="#d62728", lw=0.8, ls="--")
+        ax.text(len(labels) - 0.5, limit, "time limit", color="#d62728", fontsize=7, ha="right", va="bottom")
         ax.set_yscale("log")
+        _plain_time_axis(ax.yaxis)
+        ax.set_xlim(-0.6, len(labels) - 0.4)
         ax.set_xticks(range(len(labels)), labels, rotation=30, fontsize=8)
         ax.set_title(scenario, fontsize=10)
-        ax.set_ylabel("planning time [s]")
-        ax.grid(alpha=0.3, which="both")
-    fig.suptitle("planning time per planner (log scale; red x: failures, counted at the time limit)")
+        ax.set_ylabel("planning time")
+        ax.grid(alpha=0.3, which="major")
+        if ax.get_legend_handles_labels()[1]:
+            ax.legend(fontsize=7, loc="center right")
+    fig.suptitle("planning time per planner and scenario (log scale; box: solved runs)")
     files.append(save_figure(fig, folder / "planning_time.png"))
 
-    fig = new_figure(figsize=(4.5 * n, 3.8))
+    fig = new_figure(figsize=(width, 4.0))
     axes = fig.subplots(1, n, squeeze=False)
     for ax, scenario in zip(axes[0], scenarios):
         data = trials[trials["scenario"] == scenario]
-        rates = [data[data["planner_label"] == l]["success"].astype(bool).mean() if (data["planner_label"] == l).any()
-                 else 0.0 for l in labels]
-        ax.bar(range(len(labels)), [100 * r for r in rates], color="#2ca02c")
+        for k, label in enumerate(labels):
+            d = data[data["planner_label"] == label]
+            if d.empty:
+                continue
+            solved, runs = int(d["success"].astype(bool).sum()), len(d)
+            low, high = wilson_interval(solved, runs)
+            rate = 100 * solved / runs
+            ax.bar(k, rate, color="#2ca02c", edgecolor="#1a6b1a", width=0.7)
+            ax.errorbar(k, rate, yerr=[[max(0.0, rate - 100 * low)], [max(0.0, 100 * high - rate)]], color="black",
+                        capsize=4, lw=1)
+            if solved == 0:  # a 0 % bar as a red floor, so it is seen
+                ax.bar(k, 1.5, color="#d62728", width=0.7)
+            ax.text(k, 100 * high + 2, f"{solved}/{runs}", ha="center", va="bottom", fontsize=9,
+                    color="#d62728" if solved == 0 else "black", fontweight="bold" if solved == 0 else "normal")
+        ax.set_xlim(-0.6, len(labels) - 0.4)
         ax.set_xticks(range(len(labels)), labels, rotation=30, fontsize=8)
-        ax.set_ylim(0, 105)
+        ax.set_ylim(0, 115)
+        ax.set_yticks(range(0, 101, 20))
         ax.set_ylabel("success [%]")
         ax.set_title(scenario, fontsize=10)
+        ax.grid(alpha=0.3, axis="y")
+    fig.suptitle("success rate per planner and scenario (solved/runs on each bar; whiskers: 95 % Wilson interval)")
     files.append(save_figure(fig, folder / "success_rate.png"))
 
-    fig = new_figure(figsize=(4.5 * n, 3.8))
+    fig = new_figure(figsize=(width, 4.0))
     axes = fig.subplots(1, n, squeeze=False)
     for ax, scenario in zip(axes[0], scenarios):
         data = trials[trials["scenario"] == scenario]
         tmax = float(data["time_limit_s"].max())
-        grid = np.logspace(-3, np.log10(tmax), 200)
+        grid = np.logspace(-4, np.log10(tmax), 300)
         for label in labels:
             d = data[data["planner_label"] == label]
             if d.empty:
@@ -119,12 +161,14 @@ def _figures(trials: pd.DataFrame, folder: Path) -> list[Path]:
             solved = np.sort(pd.to_numeric(d[d["success"].astype(bool)]["planning_time_s"], errors="coerce").dropna())
             ax.plot(grid, [np.searchsorted(solved, t, side="right") / len(d) for t in grid], label=label)
         ax.set_xscale("log")
+        _plain_time_axis(ax.xaxis)
         ax.set_ylim(0, 1.02)
-        ax.set_xlabel("time [s]")
-        ax.set_ylabel("fraction solved")
+        ax.set_xlabel("planning time")
+        ax.set_ylabel("fraction of runs solved")
         ax.set_title(scenario, fontsize=10)
         ax.grid(alpha=0.3)
     axes[0][0].legend(fontsize=8)
+    fig.suptitle("runs solved within a planning time")
     files.append(save_figure(fig, folder / "time_to_solution.png"))
     return files
 
