@@ -119,7 +119,7 @@ def _snapshots(s: Scenario, result: PlanResult, path: Path, count: int = 6) -> P
     from ._render import KIND_COLOURS, ROBOT_COLOUR, shape_mesh
 
     picks = np.linspace(0, len(result.path) - 1, count).round().astype(int)
-    fig = new_figure(figsize=(3.2 * count, 3.6))
+    fig = new_figure(figsize=(3.2 * count, 4.3))
     axes = fig.subplots(1, count)
     for k, (ax, i) in enumerate(zip(axes, picks)):
         for o in s.scene:
@@ -135,8 +135,19 @@ def _snapshots(s: Scenario, result: PlanResult, path: Path, count: int = 6) -> P
         ax.set_aspect("equal")
         ax.set_title(f"({k + 1}) waypoint {i}/{len(result.path) - 1}", fontsize=9)
         ax.tick_params(labelsize=7)
-    fig.suptitle("(e) workspace snapshots (top view); the star is the cucumber")
-    return save_figure(fig, path)
+        ax.set_xlabel("x [m]", fontsize=8)
+        if k == 0:
+            ax.set_ylabel("y [m]", fontsize=8)
+        ax.grid(alpha=0.3)
+    from matplotlib.lines import Line2D
+
+    handles = [Line2D([], [], marker="s", ls="", color=KIND_COLOURS[kind], label=f"{kind}s (seen from above)")
+               for kind in sorted({o.kind for o in s.scene})]
+    handles += [Line2D([], [], color=ROBOT_COLOUR, lw=6, label="arm (two links)"),
+                Line2D([], [], marker="*", ls="", color="#d62728", ms=10, label="cucumber (the goal's tool point)")]
+    fig.legend(handles=handles, loc="lower center", ncol=len(handles), fontsize=8, frameon=False)
+    fig.suptitle("(e) workspace snapshots along the forward A* path (top view)")
+    return save_figure(fig, path, rect=(0, 0.13, 1, 0.95))
 
 
 def example2(time_limit_s: float = 10.0, resolution_deg: float = 5.0, direction: str = "forward") -> PlanResult:

@@ -25,6 +25,7 @@ KIND_COLOURS = {
 }
 ROBOT_COLOUR = "#e0662b"
 ATTACHED_COLOUR = "#f2d43a"
+TARGET_COLOUR = "#d62728"
 
 
 def new_figure(**kwargs):
@@ -34,9 +35,10 @@ def new_figure(**kwargs):
     return Figure(**kwargs)
 
 
-def save_figure(fig, out: str | Path, dpi: int = 90) -> Path:
-    """Lay out `fig`, write it as a PNG to `out` (creating folders) and return the path."""
-    fig.tight_layout()
+def save_figure(fig, out: str | Path, dpi: int = 90, rect: tuple[float, float, float, float] | None = None) -> Path:
+    """Lay out `fig` (inside `rect`, figure fractions, if given), write it as a PNG to `out` (creating
+    folders) and return the path."""
+    fig.tight_layout(rect=rect)
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(out, dpi=dpi)
@@ -118,58 +120,91 @@ def _set_3d(persp, lo, hi) -> None:
 
 
 def draw_snapshots(robot: Robot, scene: Scene, configurations: Sequence[np.ndarray], labels: Sequence[str],
-                   out: str | Path, attached: Sequence[AttachedObject | None] | None = None, title: str = "") -> Path:
-    """One perspective panel per configuration (like the paper's Fig. 8 snapshots) into the PNG `out`.
+                   out: str | Path, attached: Sequence[AttachedObject | None] | None = None, title: str = "",
+                   target=None) -> Path:
+    """One perspective panel per configuration (like the paper's Fig. 8 snapshots), three a row, into
+    the PNG `out`, with a legend of what is drawn.
 
     attached : per configuration, the object held by the tool (or None).
+    target : an obstacle to highlight (red) in the panels where nothing is held (the fruit to pick).
     """
+    from matplotlib.patches import Patch
+
     attached = list(attached) if attached is not None else [None] * len(configurations)
     parts = [_robot_parts(robot, np.asarray(q, dtype=float), a) for q, a in zip(configurations, attached)]
     lo, hi = _view_box(parts)
     n = len(configurations)
-    fig = new_figure(figsize=(4.2 * n, 4.6))
+    columns = min(n, 3)
+    rows = -(-n // columns)
+    fig = new_figure(figsize=(5.2 * columns, 4.8 * rows + 0.8))
     for k, (robot_parts, label) in enumerate(zip(parts, labels)):
-        ax = fig.add_subplot(1, n, k + 1, projection="3d")
+        ax = fig.add_subplot(rows, columns, k + 1, projection="3d")
         for o in scene:
             _draw_shape(o.shape, o.pose, KIND_COLOURS.get(o.kind, "#aaaaaa"), 0.5, "k", lo, hi, persp=ax)
+        if target is not None and attached[k] is None:
+            _draw_shape(target.shape, target.pose, TARGET_COLOUR, 1.0, "#7a0000", lo, hi, persp=ax)
+            ax.scatter(*target.pose[:3, 3], s=160, facecolors="none", edgecolors=TARGET_COLOUR, linewidths=2)
         for shape, T, colour in robot_parts:
             _draw_shape(shape, T, colour, 0.9, "#5a2a10", lo, hi, persp=ax)
         _set_3d(ax, lo, hi)
-        ax.set_title(f"({k + 1}) {label}", fontsize=10)
-        ax.tick_params(labelsize=6)
-    fig.suptitle(title)
-    return save_figure(fig, out, dpi=70)
+        ax.set_title(f"({k + 1}) {label}", fontsize=11)
+        ax.tick_params(labelsize=7)
+        for axis, name in ((ax.set_xlabel, "x [m]"), (ax.set_ylabel, "y [m]"), (ax.set_zlabel, "z [m]")):
+            axis(name, fontsize=8)
+    kinds = sorted({o.kind for o in scene})
+    handles = [Patch(color=KIND_COLOURS.get(kind, "#aaaaaa"), label=kind) for kind in kinds]
+    handles.append(Patch(color=ROBOT_COLOUR, label="robot"))
+    if target is not None:
+        handles.append(Patch(color=TARGET_COLOUR, label=f"target: {target.name}"))
+    if any(a is not None for a in attached):
+        handles.append(Patch(color=ATTACHED_COLOUR, label="carried fruit"))
+    fig.legend(handles=handles, loc="lower center", ncol=min(len(handles), 8), fontsize=9, frameon=False)
+    fig.suptitle(title, fontsize=13)
+    return save_figure(fig, out, dpi=80, rect=(0, 0.05, 1, 0.95))
+
+
+def posture_colours(n: int) -> list:
+    """`n` colours of a sequential map (first posture dark purple, last orange), so the order shows."""
+    from matplotlib import colormaps
+
+    cmap = colormaps["plasma"]
+    return [cmap(0.05 + 0.65 * k / max(n - 1, 1)) for k in range(n)]  # purple to orange (yellow: the fruit)
 
 
 def draw_scene(robot: Robot, scene: Scene, configurations: Sequence[np.ndarray], out: str | Path,
                attached: AttachedObject | None = None, title: str = "", labels: Sequence[str] = ()) -> Path:
     """Draw `scene` and the robot at each configuration (top view + perspective) into the PNG `out`.
 
-    configurations : (dof,) arrays; later ones are drawn more opaque.
-    labels : one name per configuration, shown in the legend.
-    Returns the path written.
+    configurations : (dof,) arrays, coloured in order by a sequential colour map, each tool point
+    labelled in the top view; labels : one name per configuration (default 1, 2, ...).
+    The legend (obstacle kinds, postures) sits under the panels. Returns the path written.
     """
     from matplotlib.patches import Patch
 
+    labels = list(labels) or [str(k + 1) for k in range(len(configurations))]
     robot_parts = [_robot_parts(robot, np.asarray(q, dtype=float), attached) for q in configurations]
     lo, hi = _view_box(robot_parts)
-    fig = new_figure(figsize=(13, 6))
+    fig = new_figure(figsize=(13, 6.8))
     top = fig.add_subplot(1, 2, 1)
     persp = fig.add_subplot(1, 2, 2, projection="3d")
     for o in scene:
         _draw_shape(o.shape, o.pose, KIND_COLOURS.get(o.kind, "#aaaaaa"), 0.55, "k", lo, hi, top, persp)
-    n = len(robot_parts)
-    for k, parts in enumerate(robot_parts):
-        alpha = 0.35 + 0.6 * (k + 1) / n if n > 1 else 0.9
-        for shape, T, colour in parts:
-            _draw_shape(shape, T, colour, alpha, "#5a2a10", lo, hi, top, persp)
+    colours = posture_colours(len(robot_parts))
+    for k, (parts, colour) in enumerate(zip(robot_parts, colours)):
+        for shape, T, part_colour in parts:
+            own = colour if part_colour == ROBOT_COLOUR else part_colour
+            _draw_shape(shape, T, own, 0.75, "#333333", lo, hi, top, persp)
+        tcp = robot.collision_poses(np.asarray(configurations[k], dtype=float))[1][:3, 3]
+        top.plot(*tcp[:2], "o", color=colour, mec="black", ms=6, zorder=5)
+        top.annotate(labels[k], tcp[:2], xytext=(6, 6), textcoords="offset points", fontsize=8, zorder=6,
+                     bbox=dict(boxstyle="round,pad=0.2", fc="white", ec=colour, alpha=0.85))
 
     top.set_xlim(lo[0], hi[0])
     top.set_ylim(lo[1], hi[1])
     top.set_aspect("equal")
     top.set_xlabel("x along the row [m]")
     top.set_ylabel("y toward the crop [m]")
-    top.set_title("top view")
+    top.set_title("top view (dots: tool point)")
     top.grid(alpha=0.3)
     _set_3d(persp, lo, hi)
     persp.set_xlabel("x [m]")
@@ -178,9 +213,11 @@ def draw_scene(robot: Robot, scene: Scene, configurations: Sequence[np.ndarray],
     persp.set_title("perspective")
     kinds = sorted({o.kind for o in scene})
     handles = [Patch(color=KIND_COLOURS.get(k, "#aaaaaa"), label=k) for k in kinds]
-    handles.append(Patch(color=ROBOT_COLOUR, label="robot: " + ", ".join(labels) if labels else "robot"))
+    handles += [Patch(color=c, label=f"robot: {label}") for c, label in zip(colours, labels)]
     if attached is not None:
         handles.append(Patch(color=ATTACHED_COLOUR, label=f"carried: {attached.name}"))
-    top.legend(handles=handles, loc="upper left", fontsize=8, framealpha=0.8)
+    fig.legend(handles=handles, loc="lower center", ncol=min(len(handles), 6), fontsize=8, frameon=False)
     fig.suptitle(title)
-    return save_figure(fig, out, dpi=110)
+    return save_figure(fig, out, dpi=110, rect=(0, 0.09, 1, 0.95))
+
+

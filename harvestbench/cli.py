@@ -173,7 +173,8 @@ def cmd_plan(args: argparse.Namespace) -> int:
         picks = np.linspace(0, len(result.path) - 1, min(6, len(result.path))).round().astype(int)
         draw_scene(scenario.robot, scenario.scene, [result.path[i] for i in picks], args.out,
                    attached=scenario.attached, title=f"{args.planner} on {scenario.name}",
-                   labels=[f"waypoint {i}" for i in picks])
+                   labels=[("start" if i == 0 else "goal" if i == len(result.path) - 1 else f"waypoint {i}")
+                           for i in picks])
         print(f"wrote {args.out}")
     return 0
 
@@ -302,11 +303,17 @@ def cmd_cycle(args: argparse.Namespace) -> int:
     retreat_scale = args.retreat_scale if args.retreat_scale is not None else retreat.speed_scale
     from .harvest import CYCLE_BUDGET_S as budget
 
+    from .harvest import CycleSettings
+
+    fixed = CycleSettings().cut_time_s + CycleSettings().release_time_s
     print(f"approach {approach.name} + retreat {retreat.name} (retreat at {retreat_scale:g} of the limits), "
-          f"seed {args.seed}, planning limit {args.time_limit} s; cycle = planning + trajectory computation + motion")
-    header = (f"{'planner':12s} {'smoothing':9s} {'approach plan [s]':>17s} {'approach motion [s]':>19s} "
-              f"{'retreat plan [s]':>16s} {'retreat motion [s]':>18s} {'traj. compute [s]':>17s} "
-              f"{'cycle [s]':>9s} {'vs 10 s':>8s}")
+          f"seed {args.seed}, planning limit {args.time_limit} s")
+    print(f"cycle = motion (both trajectories; the same on any computer) + cut and release ({fixed:g} s, assumed)\n"
+          f"        + computation (planning and trajectory computation as measured here; the robot waits for it)")
+    header = (f"{'planner':12s} {'smoothed':8s} {'approach [s]':>12s} {'retreat [s]':>11s} {'cut+rel. [s]':>12s} "
+              f"{'planning [s]':>12s} {'trajectory [s]':>14s} {'cycle [s]':>9s} {'vs ' + format(budget, 'g') + ' s':>7s} "
+              f"{'compute':>7s}")
+    print("(approach, retreat: motion; planning, trajectory: computation; compute: its share of the cycle)")
     print(header)
     for planner in planners:
         for smooth in (False, True):
@@ -316,13 +323,15 @@ def cmd_cycle(args: argparse.Namespace) -> int:
                              retreat.goal, planner, time_limit_s=args.time_limit, seed=args.seed, smooth=smooth)]
             if not all(leg.success for leg in legs):
                 failed = "; ".join(leg.message for leg in legs if not leg.success)
-                print(f"{planner:12s} {'yes' if smooth else 'no':9s} failed: {failed[:110]}")
+                print(f"{planner:12s} {'yes' if smooth else 'no':8s} failed: {failed}")
                 continue
-            total = sum(leg.time_s for leg in legs)
-            print(f"{planner:12s} {'yes' if smooth else 'no':9s} {legs[0].planning_time_s:17.3f} "
-                  f"{legs[0].duration_s:19.3f} {legs[1].planning_time_s:16.3f} {legs[1].duration_s:18.3f} "
-                  f"{legs[0].compute_time_s + legs[1].compute_time_s:17.3f} {total:9.2f} "
-                  f"{'within' if total <= budget else 'OVER':>8s}")
+            motion = sum(leg.duration_s for leg in legs)
+            computation = sum(leg.time_s - leg.duration_s for leg in legs)
+            planning = sum(leg.planning_time_s for leg in legs)
+            total = motion + fixed + computation
+            print(f"{planner:12s} {'yes' if smooth else 'no':8s} {legs[0].duration_s:12.3f} {legs[1].duration_s:11.3f} "
+                  f"{fixed:12.2f} {planning:12.3f} {computation - planning:14.3f} {total:9.2f} "
+                  f"{'within' if total <= budget else 'OVER':>7s} {100 * computation / total:5.0f} %")
             if args.plot_dir:
                 from .trajectory import plot_trajectory
 
@@ -413,6 +422,20 @@ def cmd_harvest_row(args: argparse.Namespace) -> int:
           f"{s['cycle_time_median_s']:.1f} s | {PAPER_FIELD_CYCLE_S:.0f} s | {CYCLE_BUDGET_S:.0f} s |")
     print(f"| fruits per hour (all attempts counted) | {s['fruits_per_hour']:.0f} | "
           f"{3600 * PAPER_FIELD_SUCCESS / PAPER_FIELD_CYCLE_S:.0f} | |")
+    harvested = [p for p in result.picks if p.success]
+    if harvested:
+        def median(values):
+            return float(np.median(values))
+        motion = median([p.trajectory_duration_s for p in harvested])
+        ik = median([p.ik_time_s for p in harvested])
+        planning = median([p.planning_time_s for p in harvested])
+        trajectory = median([p.cycle_time_s - p.ik_time_s - p.planning_time_s - p.trajectory_duration_s
+                             - p.fixed_time_s for p in harvested])
+        fixed = median([p.fixed_time_s for p in harvested])
+        print(f"| per harvested fruit, medians: motion / cut+release / IK / planning / trajectory computation | "
+              f"{motion:.1f} / {fixed:.1f} / {ik:.2f} / {planning:.2f} / {trajectory:.2f} s | | |")
+        print(f"| motion + cut+release alone (what a faster computer cannot shrink) | {motion + fixed:.1f} s | | "
+              f"{CYCLE_BUDGET_S:.0f} s |")
     print("(OMPL's seed takes effect once per process: the first planned leg uses it, later legs continue its "
           "random stream)")
     if args.out:

@@ -26,8 +26,10 @@ def draw_pick_cycle(robot: Robot, row: GreenhouseRow, pick: PickResult, stop: in
     labels = ["home", "pre-grasp", "grasp and cut", "retreat with the fruit", "over the crate"]
     attached = [None, None, None, held, held]
     scene = row.scene_at(stop, without=(fruit.name,))
+    target = next(o for o in row.scene_at(stop) if o.name == fruit.name)
     return draw_snapshots(placed, scene, configs, labels, out, attached,
-                          title=f"pick cycle of {pick.fruit} ({pick.category}): {pick.cycle_time_s:.1f} s")
+                          title=f"pick cycle of {pick.fruit} ({pick.category}): {pick.cycle_time_s:.1f} s",
+                          target=target)
 
 
 def draw_row(result: RowResult, out: str | Path) -> Path:

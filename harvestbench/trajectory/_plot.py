@@ -25,13 +25,13 @@ def plot_trajectory(robot: Robot, trajectory: Trajectory, out: str | Path, title
         ax.plot(t, trajectory.positions[:, j] * scale, color="#1f77b4")
         for bound in (robot.lower[j], robot.upper[j]):
             ax.axhline(bound * scale, color="#d62728", ls="--", lw=0.8)
-        ax.set_title(robot.joint_names[j], fontsize=9)
-        ax.set_ylabel(f"position [{unit}]" if j == 0 else "", fontsize=8)
+        ax.set_title(f"{robot.joint_names[j]} ({robot.joint_types[j]})", fontsize=9)
+        ax.set_ylabel(f"position [{unit}]", fontsize=8)
         ax = axes[1, j]
         ax.plot(t, trajectory.velocities[:, j] * scale, color="#2ca02c")
         for bound in (-trajectory.velocity_limit[j], trajectory.velocity_limit[j]):
             ax.axhline(bound * scale, color="#d62728", ls="--", lw=0.8)
-        ax.set_ylabel(f"velocity [{unit}/s]" if j == 0 else "", fontsize=8)
+        ax.set_ylabel(f"velocity [{unit}/s]", fontsize=8)
         ax.set_xlabel("time [s]", fontsize=8)
         for a in axes[:, j]:
             a.tick_params(labelsize=7)
