@@ -1,0 +1,103 @@
+"""Every command on tiny inputs: exit 0, the files it promises exist, and its figures are real pictures
+(the expected size, not blank)."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from harvestbench.cli import main
+
+
+def assert_figure(path: Path, min_width: int = 400, min_height: int = 250) -> None:
+    """A PNG of at least the given size [px] whose pixels are not one colour."""
+    from matplotlib.image import imread
+
+    assert path.is_file(), path
+    image = imread(path)
+    assert image.shape[1] >= min_width and image.shape[0] >= min_height, (path, image.shape)
+    rgb = image[..., :3]
+    assert rgb.std() > 0.05, f"{path} looks blank"
+    # more than a few percent of the pixels differ from the background (white)
+    assert (np.abs(rgb - 1.0).sum(axis=-1) > 0.1).mean() > 0.02, f"{path} is almost empty"
+
+
+def test_show(tmp_path, capsys):
+    assert main(["show", "harvest_approach", "--out", str(tmp_path / "s.png")]) == 0
+    assert_figure(tmp_path / "s.png", 1200, 600)
+    assert "start:" in capsys.readouterr().out
+
+
+def test_show_writes_under_reports_runs_by_default(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    assert main(["show", "paper_2dof"]) == 0
+    assert (tmp_path / "reports" / "runs" / "show" / "paper_2dof.png").is_file()
+    assert not (tmp_path / "reports" / "paper_2dof.png").exists()
+
+
+def test_plan(tmp_path, capsys):
+    assert main(["plan", "harvest_retreat", "--planner", "rrt_connect", "--out", str(tmp_path / "p.png")]) == 0
+    assert_figure(tmp_path / "p.png", 1200, 600)
+    out = capsys.readouterr().out
+    assert "solved" in out and "wrote" in out
+
+
+def test_cycle(tmp_path, capsys):
+    assert main(["cycle", "--time-limit", "5", "--plot-dir", str(tmp_path)]) == 0
+    out = capsys.readouterr().out
+    rows = [line for line in out.splitlines() if line.startswith("rrt_connect ")]
+    assert len(rows) == 2 and "cut+rel." in out and all(("within" in r) != ("OVER" in r) for r in rows)
+    figures = sorted(tmp_path.glob("trajectory_*.png"))
+    assert len(figures) == 4
+    for f in figures:
+        assert_figure(f, 1200, 400)
+
+
+def test_harvest_row(tmp_path, capsys):
+    assert main(["harvest-row", "--length", "1.6", "--out", str(tmp_path)]) == 0
+    out = capsys.readouterr().out
+    assert "| harvest success |" in out and "motion + cut+release alone" in out
+    assert (tmp_path / "fruits.csv").read_text().count("\n") == 1 + 2
+    assert_figure(tmp_path / "row.png", 600, 500)
+    assert_figure(tmp_path / "pick_cycle.png", 1000, 700)
+
+
+def test_paper_fig7(tmp_path, capsys):
+    assert main(["paper", "fig7", "--out", str(tmp_path)]) == 0
+    assert "forward" in capsys.readouterr().out
+    for name in ("fig7_cspace_panels.png", "fig7e_snapshots.png"):
+        assert_figure(tmp_path / name, 1000, 300)
+
+
+def test_paper_example2(capsys):
+    assert main(["paper", "example2", "--time-limit", "0.2"]) == 0
+    out = capsys.readouterr().out
+    assert "paper's A* (compiled)" in out and "Manhattan" in out
+
+
+@pytest.mark.parametrize("argv, expect", [
+    (["speed", "--runs", "1", "--astar-limit", "0.2"], "RRT-Connect"),
+    (["check-agreement", "--samples", "50"], "| harvest_approach |"),
+    (["check-speed", "paper_2dof", "--samples", "200", "--repeats", "1"], "agreement"),
+    (["scenarios"], "harvest_approach"),
+    (["planners"], "rrt_connect"),
+])
+def test_printing_commands(argv, expect, capsys):
+    assert main(argv) == 0
+    assert expect in capsys.readouterr().out
+
+
+def test_bench_and_report(tmp_path, capsys):
+    run = tmp_path / "run"
+    assert main(["bench", "--scenario", "paper_2dof", "--planner", "rrt_connect,prm", "--runs", "2",
+                 "--out", str(run)]) == 0
+    out = capsys.readouterr().out
+    rows = [line for line in out.splitlines() if line.startswith("| paper_2dof")]
+    assert len(rows) == 2 and all("2/2 [" in r for r in rows)
+    for name in ("summary.md", "summary.csv", "pairwise.md", "trials.jsonl", "meta.json", "arena/benchmark.db"):
+        assert (run / name).is_file(), name
+    for name in ("planning_time.png", "success_rate.png", "time_to_solution.png"):
+        assert_figure(run / name, 400, 300)
+    (run / "summary.md").unlink()
+    assert main(["report", str(run)]) == 0
+    assert (run / "summary.md").read_text().startswith("# Benchmark bench")
