@@ -63,3 +63,21 @@ def test_the_default_table_fits_120_columns_and_marks_unsolved_cells():
     assert "0/3 [0-56%]" in astar and "5,010 [" in astar and astar.rstrip(" |").endswith("-")
     assert "3/3 [44-100%]" in table[2] and "3.00 [" in table[2]  # median of 2, 3, 4 ms
     assert "counted at its time limit" in text and "harvest_approach / astar: timeout 3" in text
+
+
+def test_an_anytime_run_records_its_best_cost_over_time():
+    import harvestbench as hb
+    from harvestbench.benchmark._report import best_cost_curve
+
+    s = hb.load_scenario("harvest_approach")
+    result = hb.make_planner("rrt_star", s.context(), stop_at_first_solution=False).plan(
+        s.start, s.goal, time_limit_s=0.4, seed=0)
+    progress = result.details["cost_progress"]
+    assert result.success and len(progress) >= 5
+    times, costs = np.array(progress).T
+    assert np.all(np.diff(times) > 0) and times[-1] <= 0.4 + 0.2 and np.all(np.diff(costs) <= 1e-9)
+    assert costs[-1] == pytest.approx(result.path_length, rel=1e-9)
+    curve = best_cost_curve(progress, np.array([0.0, times[0], times[-1] + 1]))
+    assert np.isnan(curve[0]) and curve[1] == costs[0] and curve[2] == costs[-1]
+    first_only = hb.make_planner("rrt_star", s.context()).plan(s.start, s.goal, time_limit_s=0.4, seed=0)
+    assert "cost_progress" not in first_only.details  # stopping at the first solution records none

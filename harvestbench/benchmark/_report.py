@@ -170,7 +170,42 @@ def _figures(trials: pd.DataFrame, folder: Path) -> list[Path]:
     axes[0][0].legend(fontsize=8)
     fig.suptitle("runs solved within a planning time")
     files.append(save_figure(fig, folder / "time_to_solution.png"))
+    if "best_cost_progress" in trials:
+        anytime = trials[trials["best_cost_progress"].map(lambda p: isinstance(p, list) and len(p) > 0)]
+        if not anytime.empty:
+            files.append(_best_cost_figure(anytime, folder / "best_cost.png"))
     return files
+
+
+def best_cost_curve(progress: list, grid: np.ndarray) -> np.ndarray:
+    """The best cost of one anytime run at each time of `grid` [s] (NaN before its first solution)."""
+    times = np.array([p[0] for p in progress])
+    costs = np.minimum.accumulate(np.array([p[1] for p in progress]))
+    index = np.searchsorted(times, grid, side="right") - 1
+    return np.where(index >= 0, costs[np.maximum(index, 0)], np.nan)
+
+
+def _best_cost_figure(anytime: pd.DataFrame, out: Path) -> Path:
+    """Median best path length over time per planner (anytime runs), one panel per scenario."""
+    scenarios = list(dict.fromkeys(anytime["scenario"]))
+    fig = new_figure(figsize=(min(4.8 * len(scenarios), 40.0), 4.0))
+    axes = fig.subplots(1, len(scenarios), squeeze=False)
+    for ax, scenario in zip(axes[0], scenarios):
+        data = anytime[anytime["scenario"] == scenario]
+        grid = np.linspace(0.0, float(data["time_limit_s"].max()), 200)
+        for label, d in data.groupby("planner_label", sort=False):
+            curves = np.array([best_cost_curve(p, grid) for p in d["best_cost_progress"]])
+            solved = (~np.isnan(curves)).sum(axis=0)
+            median = np.array([np.nanmedian(c) if n else np.nan for c, n in zip(curves.T, solved)])
+            ax.plot(grid, median, label=f"{label} ({len(d)} runs)")
+        ax.set_xlabel("planning time [s]")
+        ax.set_ylabel("best path length [rad, m]")
+        ax.set_title(scenario, fontsize=10)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.suptitle("best cost over time of the optimising planners run with their whole budget (median of the runs "
+                 "with a solution)")
+    return save_figure(fig, out)
 
 
 def run_heading(meta: dict, folder: Path) -> str:

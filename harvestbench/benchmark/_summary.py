@@ -75,6 +75,11 @@ def summarize(trials: pd.DataFrame) -> pd.DataFrame:
     out["planning_time_median_ci_low_s"] = [b[0] for b in boot]
     out["planning_time_median_ci_high_s"] = [b[1] for b in boot]
     out["censored"] = out["runs"] - out["solved"]
+    if "best_cost_progress" in df and df["best_cost_progress"].map(_has_progress).any():
+        first = df["best_cost_progress"].map(lambda p: p[0][1] if _has_progress(p) else np.nan)
+        final = df["best_cost_progress"].map(lambda p: p[-1][1] if _has_progress(p) else np.nan)
+        out["best_cost_first_median"] = df.assign(_c=first).groupby(["scenario", "planner_label"], sort=False)["_c"].median()
+        out["best_cost_final_median"] = df.assign(_c=final).groupby(["scenario", "planner_label"], sort=False)["_c"].median()
     statuses = groups["status"].agg(lambda s: ", ".join(f"{k} {v}" for k, v in s.value_counts().items()))
     out["statuses"] = statuses
     if "revalidated" in df:
@@ -86,7 +91,7 @@ def summarize(trials: pd.DataFrame) -> pd.DataFrame:
     order = ["runs", "solved", "success_rate", "success_ci_low", "success_ci_high", "planning_time_median_s",
              "planning_time_median_ci_low_s", "planning_time_median_ci_high_s", "planning_time_q1_s", "planning_time_q3_s",
              "planning_time_p95_s", "censored", "solve_time_median_s", "revalidation_time_median_s",
-             "states_checked_median", "path_length_raw_median",
+             "states_checked_median", "path_length_raw_median", "best_cost_first_median", "best_cost_final_median",
              "path_length_simplified_median", "trajectory_duration_median_s", "trajectory_compute_median_s",
              "cycle_time_median_s", "revalidation_failures", "reproducible", "seed_not_effective", "statuses"]
     return out[[c for c in order if c in out]].reset_index()
@@ -98,6 +103,10 @@ def markdown_table(view: pd.DataFrame) -> str:
     widths = [max(len(r[k]) for r in cells) for k in range(len(view.columns))]
     line = lambda r: "| " + " | ".join(c.ljust(w) for c, w in zip(r, widths)) + " |"  # noqa: E731
     return "\n".join([line(cells[0]), "|" + "|".join("-" * (w + 2) for w in widths) + "|"] + [line(r) for r in cells[1:]])
+
+
+def _has_progress(progress) -> bool:
+    return isinstance(progress, list) and len(progress) > 0
 
 
 def with_censored_times(df: pd.DataFrame) -> pd.DataFrame:
@@ -124,7 +133,9 @@ TABLE_NOTES = (
     f"success: solved/runs [{LEVEL:.0%} Wilson interval]. planning [ms]: median over all runs, a failed run counted "
     f"at its time limit [{LEVEL:.0%} bootstrap interval of the median]. states: median states "
     "checked. path [rad, m]: median joint-space length of the solved paths (rad for revolute, m for prismatic joints). "
-    "motion [s]: median trajectory duration of the solved runs. -: no solved run. Details (statuses, quartiles, "
+    "motion [s]: median trajectory duration of the solved runs. best cost (anytime runs: an optimising planner "
+    "with its whole budget): median path length at its first and its last record (figure best_cost.png). "
+    "-: no solved run. Details (statuses, quartiles, "
     "solve, re-validation and leg times) are in summary.csv.")
 
 
@@ -144,6 +155,9 @@ def format_table(summary: pd.DataFrame) -> str:
         "path [rad, m]": summary["path_length_raw_median"].map(sig3),
         "motion [s]": summary["trajectory_duration_median_s"].map(sig3),
     })
+    if "best_cost_final_median" in summary:  # anytime runs: the best path length at the first and the last slice
+        view["best cost, first -> final"] = [f"{sig3(a)} -> {sig3(b)}" if not pd.isna(b) else "-" for a, b in
+                                             zip(summary["best_cost_first_median"], summary["best_cost_final_median"])]
     if view["motion [s]"].eq("-").all():
         view = view.drop(columns=["motion [s]"])
     table = markdown_table(view)

@@ -74,7 +74,7 @@ def base_row(spec: TrialSpec) -> dict[str, Any]:
         "trajectory_status": None, "trajectory_method": None, "trajectory_duration_s": None,
         "trajectory_compute_time_s": None, "max_velocity_fraction": None, "max_acceleration_fraction": None,
         "trajectory_collision_free": None, "cycle_time_s": None,
-        "backend": None, "message": "", "wall_time_s": None, "path": None,
+        "backend": None, "message": "", "wall_time_s": None, "path": None, "best_cost_progress": None,
     }
 
 
@@ -95,6 +95,7 @@ def run_trial(spec: TrialSpec) -> dict[str, Any]:
         path_waypoints=len(result.path), revalidated=result.revalidated, backend=context.backend,
         message=result.message, path=result.path.tolist() if len(result.path) else None,
         path_length_raw=result.path_length if len(result.path) else None,
+        best_cost_progress=result.details.get("cost_progress"),  # [[s, path length], ...] of an anytime run
     )
     if result.status is PlanStatus.SOLVED and spec.simplify_s > 0:
         simplified = simplify_path(context, result.path, time_limit_s=spec.simplify_s, seed=spec.seed)

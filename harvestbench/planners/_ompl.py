@@ -187,6 +187,9 @@ class FMTOptions:
 
 
 #: option field -> OMPL setter
+#: calls an anytime run (an optimising planner with its whole budget) is split into, for its cost over time
+ANYTIME_SLICES = 20
+
 _SETTERS = {
     "range": "setRange", "goal_bias": "setGoalBias", "rewire_factor": "setRewireFactor",
     "max_nearest_neighbors": "setMaxNearestNeighbors", "samples_per_batch": "setSamplesPerBatch",
@@ -270,11 +273,16 @@ class OmplPlanner(BasePlanner):
             ss.setOptimizationObjective(objective)
         ss.setPlanner(planner)
         ss.setup()
-        remaining = max(1e-3, deadline - time.perf_counter())
-        timed = ob.timedPlannerTerminationCondition(remaining)
-        ptc = (ob.plannerOrTerminationCondition(timed, ob.exactSolnPlannerTerminationCondition(ss.getProblemDefinition()))
-               if stop_first else timed)
-        status = ss.solve(ptc)
+        started = time.perf_counter()
+        remaining = max(1e-3, deadline - started)
+        if stop_first or not self.spec.optimizing:
+            timed = ob.timedPlannerTerminationCondition(remaining)
+            ptc = (ob.plannerOrTerminationCondition(timed, ob.exactSolnPlannerTerminationCondition(
+                ss.getProblemDefinition())) if stop_first else timed)
+            status = ss.solve(ptc)
+        else:  # an anytime run: its whole budget in slices, the best cost after each (as OMPL's benchmark records it)
+            status, progress = self._solve_anytime(ss, ob, started, deadline)
+            details["cost_progress"] = progress
         details["ompl_status"] = status.asString()
         details["ompl_settings"] = self._settings(planner)
         details["stop_at_first_solution"] = stop_first
@@ -284,6 +292,22 @@ class OmplPlanner(BasePlanner):
         planner.clear()  # BIT* keeps its graph (and the space information) alive until cleared
         forward_ompl_log()
         return outcome
+
+    @staticmethod
+    def _solve_anytime(ss, ob, started: float, deadline: float, slices: int = ANYTIME_SLICES):
+        """Solve until `deadline` in `slices` calls (a planner continues where it stopped); returns the
+        last status and [[seconds since `started`, best path length], ...] after each call with a solution."""
+        step = max(0.005, (deadline - started) / slices)
+        progress: list[list[float]] = []
+        status = None
+        while True:
+            remaining = deadline - time.perf_counter()
+            if remaining <= 1e-3 and status is not None:
+                break
+            status = ss.solve(ob.timedPlannerTerminationCondition(max(1e-3, min(step, remaining))))
+            if ss.haveExactSolutionPath():
+                progress.append([time.perf_counter() - started, float(ss.getSolutionPath().length())])
+        return status, progress
 
     def _outcome(self, ss, status, problem: OmplProblem, iterations: int, details: dict,
                  out_of_time: bool) -> SolveOutcome:
