@@ -668,7 +668,7 @@ def main(argv: list[str] | None = None) -> int:
     handler.setFormatter(logging.Formatter("%(levelname)s %(name)s: %(message)s"))
     handler.addFilter(_public_logger_names)
     level = {0: logging.WARNING, 1: logging.INFO}.get(args.verbose, logging.DEBUG)
-    logging.basicConfig(level=level, handlers=[handler], force=True)
+    logging.basicConfig(level=level, handlers=[handler])  # a no-op where logging is set up already
     if args.verbose < 2:
         for chatty in ("toppra", "matplotlib", "numba", "distributed"):
             logging.getLogger(chatty).setLevel(logging.WARNING)
