@@ -218,6 +218,6 @@ def draw_scene(robot: Robot, scene: Scene, configurations: Sequence[np.ndarray],
         handles.append(Patch(color=ATTACHED_COLOUR, label=f"carried: {attached.name}"))
     fig.legend(handles=handles, loc="lower center", ncol=min(len(handles), 6), fontsize=8, frameon=False)
     fig.suptitle(title)
-    return save_figure(fig, out, dpi=110, rect=(0, 0.09, 1, 0.95))
+    return save_figure(fig, out, dpi=110, rect=(0, 0.12, 1, 0.95))
 
 

@@ -133,9 +133,7 @@ TABLE_NOTES = (
     f"success: solved/runs [{LEVEL:.0%} Wilson interval]. planning [ms]: median over all runs, a failed run counted "
     f"at its time limit [{LEVEL:.0%} bootstrap interval of the median]. states: median states "
     "checked. path [rad, m]: median joint-space length of the solved paths (rad for revolute, m for prismatic joints). "
-    "motion [s]: median trajectory duration of the solved runs. best cost (anytime runs: an optimising planner "
-    "with its whole budget): median path length at its first and its last record (figure best_cost.png). "
-    "-: no solved run. Details (statuses, quartiles, "
+    "motion [s]: median trajectory duration of the solved runs. -: no solved run. Details (statuses, quartiles, "
     "solve, re-validation and leg times) are in summary.csv.")
 
 
@@ -163,7 +161,10 @@ def format_table(summary: pd.DataFrame) -> str:
     table = markdown_table(view)
     failures = [f"- {sc} / {pl}: {st}" for sc, pl, st, ok, n in zip(summary["scenario"], summary["planner_label"],
                 summary["statuses"], summary["solved"], summary["runs"]) if ok < n]
-    notes = TABLE_NOTES + ("\n\nFailures:\n" + "\n".join(failures) if failures else "")
+    notes = TABLE_NOTES + (" best cost, first -> final: anytime runs (an optimising planner with its whole budget), "
+                           "median path length at its first and its last record (best_cost.png)"
+                           if "best_cost_final_median" in summary else "")
+    notes += ("\n\nFailures:\n" + "\n".join(failures) if failures else "")
     return f"{table}\n\n{notes}"
 
 
