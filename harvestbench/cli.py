@@ -401,7 +401,9 @@ def cmd_harvest_row(args: argparse.Namespace) -> int:
           f"planner {args.planner}, {args.time_limit} s per leg")
 
     def progress(i, n, pick):  # one line, rewritten in place on a terminal (the table below has the details)
-        if sys.stderr.isatty():
+        if args.verbose:  # beside the log: a line a fruit
+            print(f"  fruit {i}/{n}: {pick.fruit} {pick.outcome} ({pick.cycle_time_s:.1f} s)", file=sys.stderr)
+        elif sys.stderr.isatty():
             end = "\n" if i == n else ""
             print(f"\r\033[K  fruit {i}/{n}: {pick.fruit} {pick.outcome} ({pick.cycle_time_s:.1f} s)", end=end,
                   file=sys.stderr, flush=True)
@@ -628,8 +630,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("export-moveit", help="a scenario -> a MoveIt planning scene and motion plan request")
     p.add_argument("scenario", help="scenario file or shipped scenario name")
-    p.add_argument("-o", "--out", type=Path, default=Path("moveit"), help="folder for sceneNNNN.yaml and "
-                   "requestNNNN.yaml (default: ./moveit)")
+    p.add_argument("-o", "--out", type=Path, default=OUTPUT_DIR / "moveit", help="folder for sceneNNNN.yaml and "
+                   "requestNNNN.yaml")
     p.add_argument("--number", type=COUNT, default=1, help="the NNNN of the file names (default: 1)")
     p.add_argument("--no-attached", action="store_true", help="leave out the carried object (MoveIt would need "
                    "the link it is attached to)")

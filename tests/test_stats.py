@@ -41,6 +41,26 @@ def test_pairwise_comparisons_call_a_difference_only_where_the_seeds_allow_it():
     assert same.loc[0, "p_value"] == 1.0
 
 
+def test_the_faster_planner_is_told_by_ranks_even_where_the_medians_tie():
+    """A solves 8 of 20 runs in 0.5 s, B none: both medians are the 10 s limit, A is faster."""
+    pairs = pairwise_comparisons(_trials([0.5] * 8 + [10.0] * 12, [10.0] * 20))
+    assert pairs.loc[0, "median_a_s"] == pairs.loc[0, "median_b_s"] == 10.0
+    assert pairs.loc[0, "p_value"] < 0.05 and pairs.loc[0, "verdict"] == "a faster"
+    reverse = pairwise_comparisons(_trials([10.0] * 20, [0.5] * 8 + [10.0] * 12))
+    assert reverse.loc[0, "verdict"] == "b faster"
+
+
+def test_malformed_cost_records_are_missing_not_a_crash():
+    from harvestbench.benchmark._summary import normalized
+
+    rows = pd.DataFrame({"scenario": ["s"] * 4, "planner_label": ["a"] * 4, "success": [True] * 4,
+                         "status": ["solved"] * 4, "time_limit_s": [1.0] * 4, "planning_time_s": [0.5] * 4,
+                         "best_cost_progress": [[[0.1]], [1, 2], "x", [[0.2, 3.0], [0.4, 2.5]]]})
+    assert list(normalized(rows)["best_cost_progress"][:3]) == [None, None, None]
+    summary = summarize(rows)
+    assert summary.loc[0, "best_cost_first_median"] == 3.0 and summary.loc[0, "best_cost_final_median"] == 2.5
+
+
 def test_three_significant_figures_without_exponents():
     assert [sig3(v) for v in (0.000123456, 0.0123456, 1.23456, 12.3456, 123.456, 123456.0)] == \
         ["0.000123", "0.0123", "1.23", "12.3", "123", "123,456"]
@@ -73,9 +93,9 @@ def test_an_anytime_run_records_its_best_cost_over_time():
     result = hb.make_planner("rrt_star", s.context(), stop_at_first_solution=False).plan(
         s.start, s.goal, time_limit_s=0.4, seed=0)
     progress = result.details["cost_progress"]
-    assert result.success and len(progress) >= 5
+    assert result.success and len(progress) >= 2  # the first solution and at least one improvement
     times, costs = np.array(progress).T
-    assert np.all(np.diff(times) > 0) and times[-1] <= 0.4 + 0.2 and np.all(np.diff(costs) <= 1e-9)
+    assert np.all(np.diff(times) > 0) and times[-1] <= 0.4 + 0.2 and np.all(np.diff(costs) < 0)
     assert costs[-1] == pytest.approx(result.path_length, rel=1e-9)
     curve = best_cost_curve(progress, np.array([0.0, times[0], times[-1] + 1]))
     assert np.isnan(curve[0]) and curve[1] == costs[0] and curve[2] == costs[-1]

@@ -63,14 +63,20 @@ def pairwise_comparisons(trials: pd.DataFrame, column: str = "time_at_limit_s") 
             if len(xa) == 0 or len(xb) == 0:
                 continue
             together = np.concatenate([xa, xb])
-            p = 1.0 if np.ptp(together) == 0 else float(mannwhitneyu(xa, xb, alternative="two-sided").pvalue)
+            if np.ptp(together) == 0:
+                p, u = 1.0, len(xa) * len(xb) / 2
+            else:
+                test = mannwhitneyu(xa, xb, alternative="two-sided")
+                p, u = float(test.pvalue), float(test.statistic)
             ma, mb = float(np.median(xa)), float(np.median(xb))
-            if p < ALPHA:
-                verdict = f"{a if ma < mb else b} faster"
+            half = len(xa) * len(xb) / 2  # U of A below half: A's times rank lower (faster), whatever the medians
+            if p < ALPHA and u != half:
+                verdict = f"{a if u < half else b} faster"
             else:
                 floor = smallest_p(len(xa), len(xb))
+                ties = len(np.unique(together)) < len(together)
                 verdict = (f"not distinguishable at {len(xa)}/{len(xb)} seeds"
-                           + (f" (p >= {floor:.2g} at this size)" if floor >= ALPHA else ""))
+                           + (f" (p >= {floor:.2g} at this size)" if floor >= ALPHA and not ties else ""))
             rows.append({"scenario": scenario, "planner_a": a, "planner_b": b, "median_a_s": ma, "median_b_s": mb,
                          "runs_a": len(xa), "runs_b": len(xb), "p_value": p, "verdict": verdict})
     return pd.DataFrame(rows)

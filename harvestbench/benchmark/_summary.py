@@ -38,7 +38,20 @@ def normalized(trials: pd.DataFrame) -> pd.DataFrame:
     for column in NUMERIC_COLUMNS:
         df[column] = df[column].map(_measure) if column in df else np.nan
     df["success"] = df["success"].map(lambda v: v is True) if "success" in df else False
+    if "best_cost_progress" in df:  # a list of finite (time [s], cost) pairs, else missing
+        df["best_cost_progress"] = df["best_cost_progress"].map(_progress_or_none)
     return df
+
+
+def _progress_or_none(value):
+    if not isinstance(value, list) or not value:
+        return None
+    pairs = []
+    for item in value:
+        if not (isinstance(item, list) and len(item) == 2 and all(not np.isnan(_measure(v)) for v in item)):
+            return None
+        pairs.append([float(item[0]), float(item[1])])
+    return pairs
 
 
 def summarize(trials: pd.DataFrame) -> pd.DataFrame:
@@ -51,6 +64,10 @@ def summarize(trials: pd.DataFrame) -> pd.DataFrame:
     if trials.empty:
         return pd.DataFrame()
     df = with_censored_times(normalized(trials))
+    # the cycle's parts over the same rows: those whose trajectory succeeded (they have a cycle time)
+    cycled = df["cycle_time_s"].notna()
+    df["cycle_motion_s"] = df["trajectory_duration_s"].where(cycled)
+    df["cycle_compute_s"] = (df["cycle_time_s"] - df["trajectory_duration_s"]).where(cycled)
     groups = df.groupby(["scenario", "planner_label"], sort=False)
     out = groups.agg(
         runs=("success", "size"),
@@ -67,6 +84,8 @@ def summarize(trials: pd.DataFrame) -> pd.DataFrame:
         trajectory_duration_median_s=("trajectory_duration_s", "median"),
         trajectory_compute_median_s=("trajectory_compute_time_s", "median"),
         cycle_time_median_s=("cycle_time_s", "median"),
+        cycle_motion_median_s=("cycle_motion_s", "median"),
+        cycle_compute_median_s=("cycle_compute_s", "median"),
     )
     out["success_rate"] = out["solved"] / out["runs"]
     wilson = [wilson_interval(int(k), int(n)) for k, n in zip(out["solved"], out["runs"])]
@@ -93,7 +112,7 @@ def summarize(trials: pd.DataFrame) -> pd.DataFrame:
              "planning_time_p95_s", "censored", "solve_time_median_s", "revalidation_time_median_s",
              "states_checked_median", "path_length_raw_median", "best_cost_first_median", "best_cost_final_median",
              "path_length_simplified_median", "trajectory_duration_median_s", "trajectory_compute_median_s",
-             "cycle_time_median_s", "revalidation_failures", "reproducible", "seed_not_effective", "statuses"]
+             "cycle_time_median_s", "cycle_motion_median_s", "cycle_compute_median_s", "revalidation_failures", "reproducible", "seed_not_effective", "statuses"]
     return out[[c for c in order if c in out]].reset_index()
 
 
@@ -204,9 +223,8 @@ def harvest_cycle_table(summary: pd.DataFrame, approach: str = "harvest_approach
         if approach not in legs.index or retreat not in legs.index:
             continue
         a, r = legs.loc[approach], legs.loc[retreat]
-        motion = a["trajectory_duration_median_s"] + r["trajectory_duration_median_s"]
-        computation = (a["cycle_time_median_s"] - a["trajectory_duration_median_s"]
-                       + r["cycle_time_median_s"] - r["trajectory_duration_median_s"])
+        motion = a["cycle_motion_median_s"] + r["cycle_motion_median_s"]
+        computation = a["cycle_compute_median_s"] + r["cycle_compute_median_s"]
         total = motion + fixed + computation
         rows.append({
             "planner": label, "solved (a, r)": f"{a['solved']}/{a['runs']}, {r['solved']}/{r['runs']}",

@@ -280,7 +280,8 @@ def _fit(mesh: Mesh, excess_m: float, max_spheres: int) -> tuple[np.ndarray, np.
             rest_c, rest_r = _group_spheres(pieces[left], max(2 * excess, SUBDIVISION_EDGE_M), budget)
             if rest_r.max() <= max(2 * excess, SUBDIVISION_EDGE_M) or excess == excess_m * 1.5 ** 5:
                 return np.concatenate([np.array(centres).reshape(-1, 3), rest_c]), np.concatenate([radii, rest_r])
-    return _group_spheres(pieces, 2 * excess_m, max_spheres)  # no interior (an open surface)
+    # even at 7.6x the excess the interior cover needs every sphere and leaves pieces: spheres around groups
+    return _group_spheres(pieces, 2 * excess_m, max_spheres)
 
 
 def fit_spheres(mesh: Mesh, excess_m: float = SPHERE_EXCESS_M,

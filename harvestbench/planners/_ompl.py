@@ -186,10 +186,10 @@ class FMTOptions:
         _positive("radius_multiplier", self.radius_multiplier)
 
 
-#: option field -> OMPL setter
 #: calls an anytime run (an optimising planner with its whole budget) is split into, for its cost over time
 ANYTIME_SLICES = 20
 
+#: option field -> OMPL setter
 _SETTERS = {
     "range": "setRange", "goal_bias": "setGoalBias", "rewire_factor": "setRewireFactor",
     "max_nearest_neighbors": "setMaxNearestNeighbors", "samples_per_batch": "setSamplesPerBatch",
@@ -296,7 +296,10 @@ class OmplPlanner(BasePlanner):
     @staticmethod
     def _solve_anytime(ss, ob, started: float, deadline: float, slices: int = ANYTIME_SLICES):
         """Solve until `deadline` in `slices` calls (a planner continues where it stopped); returns the
-        last status and [[seconds since `started`, best path length], ...] after each call with a solution."""
+        last status and [[seconds since `started`, best path length], ...]: the first solution and every
+        improvement, at the end of the call that found it (a resolution of the budget / `slices`). A call
+        that returns early without an improvement (the planner has nothing left to do, e.g. BIT* at its
+        cost bound) ends the run."""
         step = max(0.005, (deadline - started) / slices)
         progress: list[list[float]] = []
         status = None
@@ -304,9 +307,17 @@ class OmplPlanner(BasePlanner):
             remaining = deadline - time.perf_counter()
             if remaining <= 1e-3 and status is not None:
                 break
-            status = ss.solve(ob.timedPlannerTerminationCondition(max(1e-3, min(step, remaining))))
+            budget = max(1e-3, min(step, remaining))
+            called = time.perf_counter()
+            status = ss.solve(ob.timedPlannerTerminationCondition(budget))
+            improved = False
             if ss.haveExactSolutionPath():
-                progress.append([time.perf_counter() - started, float(ss.getSolutionPath().length())])
+                cost = float(ss.getSolutionPath().length())
+                if not progress or cost < progress[-1][1] - 1e-12:
+                    progress.append([time.perf_counter() - started, cost])
+                    improved = True
+            if not improved and time.perf_counter() - called < 0.5 * budget:
+                break
         return status, progress
 
     def _outcome(self, ss, status, problem: OmplProblem, iterations: int, details: dict,
