@@ -394,9 +394,17 @@ def cmd_harvest_row(args: argparse.Namespace) -> int:
     build_options(planner_entry(args.planner).options, args.planner, options)
     if args.out:
         writable_folder(args.out, "--out")
-    row = generate_row(args.seed, length_m=args.length)
     settings = CycleSettings(planner=args.planner, options=options, time_limit_s=args.time_limit, seed=args.seed,
-                             smooth=args.smooth)
+                             smooth=args.smooth, chain_fruits=args.chain, pipeline=args.pipeline,
+                             ik_choice=args.ik_choice, carry_scale=args.carry_scale)
+    if args.all_options:
+        from .harvest import all_options
+
+        settings = all_options(settings)
+    expect_shared_seed()
+    if args.seeds is not None or args.waterfall:
+        return _harvest_rows(args, settings)
+    row = generate_row(args.seed, length_m=args.length)
     print(f"row seed {args.seed}: {args.length} m, {len(row.fruits)} fruits, {len(row.stops)} vehicle stops; "
           f"planner {args.planner}, {args.time_limit} s per leg")
 
@@ -408,7 +416,6 @@ def cmd_harvest_row(args: argparse.Namespace) -> int:
             print(f"\r\033[K  fruit {i}/{n}: {pick.fruit} {pick.outcome} ({pick.cycle_time_s:.1f} s)", end=end,
                   file=sys.stderr, flush=True)
 
-    expect_shared_seed()
     result = simulate_row(load_robot(ROW_ROBOT), row, settings, progress)
     table = result.table()
     cols = [c for c in ("fruit", "category", "outcome", "ik_time_s", "planning_time_s", "trajectory_duration_s",
@@ -451,6 +458,93 @@ def cmd_harvest_row(args: argparse.Namespace) -> int:
             stop = next(f.stop for f in row.fruits if f.fruit.name == first.fruit)
             print(f"wrote {draw_pick_cycle(load_robot(ROW_ROBOT), row, first, stop, out / 'pick_cycle.png')}")
     return 0
+
+
+def _harvest_rows(args: argparse.Namespace, settings) -> int:
+    """harvest-row over several seeded rows (--seeds), or the option-by-option waterfall (--waterfall)."""
+    from .harvest import CYCLE_OPTIONS, ROW_ROBOT, simulate_rows, summarize_rows, waterfall
+    from .harvest._figures import draw_breakdown, draw_waterfall
+    from .harvest._rows import rows_table
+    from ._robot import load_robot
+
+    seeds = args.seeds if args.seeds is not None else [args.seed]
+    robot = load_robot(ROW_ROBOT)
+    out = Path(args.out) if args.out else None
+    on = [label for label, change in CYCLE_OPTIONS
+          if all(getattr(settings, k) == v for k, v in change.items())]
+    print(f"rows {seeds[0]}-{seeds[-1]} ({len(seeds)}), {args.length} m each; planner {args.planner}, "
+          f"{args.time_limit} s per leg; retreat at {settings.carry_scale:g} of the limits; options on: "
+          f"{', '.join(on) or 'none'}")
+    if args.waterfall:
+        steps = waterfall(robot, seeds, args.length, settings,
+                          lambda label: print(f"  {label} done", file=sys.stderr) if sys.stderr.isatty() else None)
+        print("| cycle | harvested / reachable | median cycle [s] | 90th percentile [s] | change of the median [s] |")
+        print("|---|---|---|---|---|")
+        for k, (label, summary) in enumerate(steps):
+            change = "" if k == 0 else f"{summary.cycle_median_s - steps[k - 1][1].cycle_median_s:+.2f}"
+            print(f"| {label} | {summary.harvested}/{summary.reachable} | {summary.cycle_median_s:.2f} | "
+                  f"{summary.cycle_p90_s:.2f} | {change} |")
+        if out is not None:
+            print(f"wrote {draw_waterfall(steps, out / 'waterfall.png')}")
+        return 0
+
+    def progress(k, n, result):
+        s = result.summary()
+        print(f"  row {result.row.seed}: {s['harvested']}/{s['fruits']} harvested, median cycle "
+              f"{s['cycle_time_median_s']:.1f} s", file=sys.stderr if not args.verbose else sys.stdout)
+
+    results = simulate_rows(robot, seeds, args.length, settings, progress)
+    summary = summarize_rows(results)
+    print(rows_table(summary))
+    print()
+    print("mean parts of a harvested fruit's cycle: " + ", ".join(f"{name} {value:.2f} s"
+                                                                 for name, value in summary.parts_s.items()))
+    print("failures among the reachable fruits: " + ("; ".join(summary.failures) or "none"))
+    if args.speed_sweep:
+        from .harvest._rows import speed_sweep
+
+        print()
+        print("what the hardware would need: the same motions with an arm k times as fast (velocity limits x k, "
+              "acceleration limits x k^2)")
+        print("| arm speed k | median cycle [s] | 90th percentile [s] | harvested fruits within 10 s |")
+        print("|---|---|---|---|")
+        for speed, median, p90, within in speed_sweep(results, args.speed_sweep):
+            print(f"| {speed:g}x | {median:.2f} | {p90:.2f} | {100 * within:.0f} % |")
+    if out is not None:
+        import pandas as pd
+
+        rows = [dict(row_seed=r.row.seed, **p.record()) for r in results for p in r.picks]
+        pd.DataFrame(rows).to_csv(out / "fruits.csv", index=False)
+        print(f"wrote {out / 'fruits.csv'}")
+        print(f"wrote {draw_breakdown(results, out / 'breakdown.png')}")
+    return 0
+
+
+def _speed_list(text: str) -> list[float]:
+    """'0.5,1,2' as a list of positive speed factors."""
+    try:
+        speeds = [float(t) for t in text.split(",") if t.strip()]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected factors like 0.5,1,2, got {text!r}") from None
+    if not speeds or not all(0.05 <= k <= 20 for k in speeds):
+        raise argparse.ArgumentTypeError(f"expected factors in [0.05, 20] like 0.5,1,2, got {text!r}")
+    return speeds
+
+
+def _seed_list(text: str) -> list[int]:
+    """'0-9' or '0,3,5' (or both, '0-4,7') as a list of seeds."""
+    seeds: list[int] = []
+    for part in text.split(","):
+        part = part.strip()
+        low, _, high = part.partition("-")
+        try:
+            first, last = int(low), int(high) if high else int(low)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected seeds like 0-9 or 0,3,5, got {text!r}") from None
+        if first < 0 or last < first or last > MAX_SEED or last - first > 1000:
+            raise argparse.ArgumentTypeError(f"expected seeds like 0-9 or 0,3,5, got {text!r}")
+        seeds.extend(range(first, last + 1))
+    return seeds
 
 
 def _number(kind: type, low: float | None = None, high: float | None = None, low_open: bool = False,
@@ -606,7 +700,23 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--option", action="append", default=[], metavar="KEY=VALUE", help="planner option (repeatable)")
     p.add_argument("--time-limit", type=SECONDS, default=5.0, help="planning budget per leg [s]")
     p.add_argument("--smooth", action="store_true", help="shortcut planned paths before parametrisation")
-    p.add_argument("--out", type=Path, help="folder for fruits.csv, row.png and pick_cycle.png (default: no files)")
+    p.add_argument("--chain", action="store_true", help="from the crate straight to the next fruit at the same stop")
+    p.add_argument("--pipeline", action="store_true", help="plan each leg (and the next fruit's IK) while the one "
+                   "before it moves")
+    p.add_argument("--ik-choice", choices=("margin", "time"), default="margin",
+                   help="IK solution by joint-limit margin or by the quickest approach + retreat")
+    p.add_argument("--carry-scale", type=_number(float, MIN_SPEED_SCALE, 1.0, what=f"a fraction in "
+                   f"[{MIN_SPEED_SCALE:g}, 1]"), default=0.5, help="speed and acceleration scale of the retreat "
+                   "with the fruit (an assumption)")
+    p.add_argument("--all-options", action="store_true", help="smoothing, --chain, --pipeline and --ik-choice time")
+    p.add_argument("--seeds", type=_seed_list, help="several rows, e.g. 0-9: a summary across them (default: the "
+                   "one row of --seed)")
+    p.add_argument("--speed-sweep", type=_speed_list, metavar="K,K,...",
+                   help="with --seeds: the cycle were the arm K times as fast, e.g. 0.5,1,1.5,2")
+    p.add_argument("--waterfall", action="store_true", help="the rows once per option added in turn, from the "
+                   "options given to all of them")
+    p.add_argument("--out", type=Path, help="folder for fruits.csv, row.png and pick_cycle.png (with --seeds: "
+                   "fruits.csv, breakdown.png; --waterfall: waterfall.png) (default: no files)")
     p.set_defaults(func=cmd_harvest_row)
 
     p = sub.add_parser("import-moveit", help="a MoveIt planning scene and motion plan request -> a scenario file")

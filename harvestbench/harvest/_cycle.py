@@ -9,6 +9,8 @@ problems themselves come from `prepare_pick`.
 
 from __future__ import annotations
 
+import dataclasses
+
 import logging
 from dataclasses import dataclass, field
 from typing import Any
@@ -42,6 +44,10 @@ class PickResult:
     ik_time_s: float
     fixed_time_s: float
     configurations: dict[str, np.ndarray] = field(default_factory=dict)
+    #: each leg planned while the one before it moves (`CycleSettings.pipeline`)
+    pipelined: bool = False
+    #: the motion of the previous fruit's last leg, which this fruit's IK ran beside (pipelined) [s]
+    ik_overlap_s: float = 0.0
 
     @property
     def success(self) -> bool:
@@ -56,15 +62,59 @@ class PickResult:
         return sum(leg.duration_s for leg in self.legs)
 
     @property
+    def ik_hidden_s(self) -> float:
+        """Of `ik_time_s`, what ran while the previous fruit's last leg moved [s]."""
+        return min(self.ik_time_s, self.ik_overlap_s)
+
+    @property
+    def compute_time_s(self) -> float:
+        """Planning and trajectory computation of every leg [s] (IK not included)."""
+        return sum(leg.planning_time_s + leg.compute_time_s for leg in self.legs)
+
+    def exposed_compute_at(self, speed: float = 1.0) -> float:
+        """The computation the robot waits for [s] with every motion `speed` times as fast: all of it in
+        sequence; pipelined, the first leg's and, of each later leg's, what outlasts the motion of the
+        leg before it."""
+        if not self.pipelined:
+            return self.compute_time_s
+        exposed, motion_before = 0.0, None
+        for leg in self.legs:
+            compute = leg.planning_time_s + leg.compute_time_s
+            exposed += compute if motion_before is None else max(0.0, compute - motion_before)
+            motion_before = leg.duration_s / speed
+        return exposed
+
+    @property
+    def exposed_compute_time_s(self) -> float:
+        """The computation the robot waits for [s] (`exposed_compute_at` the arm's speeds)."""
+        return self.exposed_compute_at(1.0)
+
+    @property
+    def hidden_compute_time_s(self) -> float:
+        """The computation done while the robot moved [s]."""
+        return self.compute_time_s - self.exposed_compute_time_s
+
+    def cycle_time_at(self, speed: float = 1.0) -> float:
+        """The cycle time [s] were the arm `speed` times as fast (velocity limits x speed, acceleration
+        limits x speed^2: every time-optimal trajectory then takes 1 / speed of its time, along the same
+        checked path), with the same computation, IK and fixed task times."""
+        ik = self.ik_time_s - (min(self.ik_time_s, self.ik_overlap_s / speed) if self.pipelined else 0.0)
+        return (ik + self.trajectory_duration_s / speed + self.exposed_compute_at(speed)
+                + (self.fixed_time_s if self.success else 0.0))
+
+    @property
     def cycle_time_s(self) -> float:
-        """IK + every leg's planning, trajectory computation and motion + the fixed task times [s]."""
-        return self.ik_time_s + sum(leg.time_s for leg in self.legs) + (self.fixed_time_s if self.success else 0.0)
+        """IK (less what the previous fruit's motion hid) + the motions + the computation the robot waits
+        for + the fixed task times [s]."""
+        return self.cycle_time_at(1.0)
 
     def record(self) -> dict[str, Any]:
         """One flat row with unit-named columns."""
         row = {"fruit": self.fruit, "category": self.category, "outcome": self.outcome, "reason": self.reason,
                "ik_time_s": self.ik_time_s, "planning_time_s": self.planning_time_s,
-               "trajectory_duration_s": self.trajectory_duration_s, "cycle_time_s": self.cycle_time_s}
+               "trajectory_duration_s": self.trajectory_duration_s, "compute_time_s": self.compute_time_s,
+               "exposed_compute_time_s": self.exposed_compute_time_s, "fixed_time_s": self.fixed_time_s,
+               "cycle_time_s": self.cycle_time_s}
         for leg in self.legs:
             row[f"{leg.name}_time_s"] = leg.time_s
         return row
@@ -86,11 +136,13 @@ def pick_fruit(robot: Robot, row: GreenhouseRow, item: RowFruit, settings: Cycle
     return run_pick(problem)
 
 
-def run_pick(problem: PickProblem) -> PickResult:
-    """Move through the legs of a prepared pick problem: plan, parametrise and check each in turn."""
+def run_pick(problem: PickProblem, go_home: bool = True) -> PickResult:
+    """Move through the legs of a prepared pick problem: plan, parametrise and check each in turn
+    (without the home leg when `go_home` is False: the arm stays over the crate for the next fruit)."""
     s, fruit, item = problem.settings, problem.fruit, problem.item
     if not problem.ready:
-        return PickResult(fruit.name, item.category, problem.outcome, problem.reason, [], problem.ik_time_s, 0.0)
+        return PickResult(fruit.name, item.category, problem.outcome, problem.reason, [], problem.ik_time_s, 0.0,
+                          pipelined=s.pipeline)
     legs: list[Leg] = []
 
     def planned(name: str) -> Leg:
@@ -104,14 +156,28 @@ def run_pick(problem: PickProblem) -> PickResult:
         trajectory = time_parametrize(grasp.context, problem.grasp_line, velocity_scale=GRASP_SPEED_SCALE,
                                       acceleration_scale=GRASP_SPEED_SCALE)
         legs.append(Leg("grasp", None, trajectory, "grasp: straight line of the tool", grasp.context))
-        if legs[-1].success and planned("retreat").success and planned("home").success:
+        if legs[-1].success and planned("retreat").success and (not go_home or planned("home").success):
             return PickResult(fruit.name, item.category, "harvested", "", legs, problem.ik_time_s,
-                              s.cut_time_s + s.release_time_s, problem.configurations)
+                              s.cut_time_s + s.release_time_s, problem.configurations, s.pipeline)
     failed = next(leg for leg in legs if not leg.success)
     done_planning = failed.plan is None or failed.plan.success
     outcome = "trajectory_failed" if done_planning and failed.trajectory is not None else "planning_failed"
     return PickResult(fruit.name, item.category, outcome, failed.message, legs, problem.ik_time_s, 0.0,
-                      problem.configurations)
+                      problem.configurations, s.pipeline)
+
+
+def go_home(pick: PickResult, problem: PickProblem) -> PickResult:
+    """`pick` (harvested without its home leg) with the home leg planned and moved after all; a home
+    leg that fails makes the pick a failure with its reason."""
+    s = problem.settings
+    leg = problem.leg("home")
+    home = plan_leg("home", leg.context, leg.start, leg.goal, s.planner, options=s.options,
+                    time_limit_s=s.time_limit_s, seed=s.seed, smooth=s.smooth)
+    legs = pick.legs + [home]
+    if home.success:
+        return dataclasses.replace(pick, legs=legs)
+    outcome = "trajectory_failed" if home.plan is not None and home.plan.success else "planning_failed"
+    return dataclasses.replace(pick, legs=legs, outcome=outcome, reason=home.message, fixed_time_s=0.0)
 
 
 @dataclass(frozen=True, eq=False)
@@ -145,12 +211,39 @@ class RowResult:
 
 
 def simulate_row(robot: Robot, row: GreenhouseRow, settings: CycleSettings, progress=None) -> RowResult:
-    """Harvest every fruit of `row` in order with `settings` (`progress(i, n, pick)` after each)."""
-    picks = []
-    for i, item in enumerate(row.fruits):
-        pick = pick_fruit(robot, row, item, settings)
+    """Harvest every fruit of `row` in order with `settings` (`progress(i, n, pick)` after each).
+
+    With `settings.chain_fruits` a harvested fruit leaves the arm over the crate when the next fruit
+    is at the same vehicle stop: that fruit's approach starts there. The home leg is moved after all
+    where the next fruit is at another stop, is the last, cannot be prepared or its approach cannot
+    start from the crate posture (a failed pick leaves the arm at home for the next, as without it).
+    """
+    picks: list[PickResult] = []
+    waiting = None  # (index in picks, problem): a harvested fruit whose home leg is not decided yet
+    fruits = row.fruits
+    for i, item in enumerate(fruits):
+        start = None
+        if waiting is not None and fruits[i - 1].stop == item.stop:
+            start = picks[waiting[0]].configurations["drop"]
+        problem = prepare_pick(robot, row, item, settings, start=start)
+        if start is not None and not (problem.ready and problem.contexts["full"].planning.is_valid(start)):
+            picks[waiting[0]] = go_home(picks[waiting[0]], waiting[1])
+            problem = prepare_pick(robot, row, item, settings)
+        elif waiting is not None and start is None:
+            picks[waiting[0]] = go_home(picks[waiting[0]], waiting[1])
+        waiting = None
+        chain = (settings.chain_fruits and problem.ready and i + 1 < len(fruits)
+                 and fruits[i + 1].stop == item.stop)
+        pick = run_pick(problem, go_home=not chain)
+        if chain and pick.success:
+            waiting = (len(picks), problem)
+        if settings.pipeline and picks and picks[-1].success and picks[-1].legs:
+            # this fruit's IK ran while the previous fruit's last leg moved
+            pick = dataclasses.replace(pick, ik_overlap_s=picks[-1].legs[-1].duration_s)
         log.info("fruit %s (%s): %s %s", item.fruit.name, item.category, pick.outcome, pick.reason)
         picks.append(pick)
         if progress is not None:
-            progress(i + 1, len(row.fruits), pick)
+            progress(i + 1, len(fruits), pick)
+    if waiting is not None:
+        picks[waiting[0]] = go_home(picks[waiting[0]], waiting[1])
     return RowResult(row, settings, picks)

@@ -9,6 +9,7 @@ from .._render import draw_snapshots, new_figure, save_figure
 from .._robot import Robot
 from ._cycle import PickResult, RowResult, holding_links
 from ._row import GreenhouseRow
+from ._rows import RowsSummary, cycle_parts
 
 OUTCOME_COLOURS = {"harvested": "#2ca02c", "unreachable": "#7f7f7f", "colliding": "#d62728",
                    "planning_failed": "#ff7f0e", "trajectory_failed": "#9467bd", "no_drop_pose": "#8c564b"}
@@ -68,4 +69,57 @@ def draw_row(result: RowResult, out: str | Path) -> Path:
     top.legend(handles=handles, loc="upper right", fontsize=7, ncol=3)
     for ax in (side, top):
         ax.grid(alpha=0.3)
+    return save_figure(fig, out)
+
+
+def draw_breakdown(results: list[RowResult], out: str | Path) -> Path:
+    """A stacked bar per harvested fruit (rows side by side): the motion of each leg, cut and release,
+    exposed IK and exposed computation, against the 10 s requirement."""
+    from ._cycle import CYCLE_BUDGET_S
+
+    picks = [(r.row.seed, p) for r in results for p in r.picks if p.success]
+    names = list(dict.fromkeys(name for _, p in picks for name in cycle_parts(p)))
+    colours = dict(zip(names, ["#1f77b4", "#aec7e8", "#ff7f0e", "#ffbb78", "#2ca02c", "#98df8a", "#d62728",
+                               "#9467bd", "#8c564b"]))
+    fig = new_figure(figsize=(max(8.0, 0.32 * len(picks) + 3), 5.0))
+    ax = fig.add_subplot(1, 1, 1)
+    bottom = [0.0] * len(picks)
+    for name in names:
+        values = [cycle_parts(p).get(name, 0.0) for _, p in picks]
+        ax.bar(range(len(picks)), values, bottom=bottom, color=colours.get(name, "#7f7f7f"), label=name, width=0.8)
+        bottom = [b + v for b, v in zip(bottom, values)]
+    ax.axhline(CYCLE_BUDGET_S, color="black", ls="--", lw=1)
+    ax.text(len(picks) - 0.5, CYCLE_BUDGET_S, f"{CYCLE_BUDGET_S:g} s requirement", ha="right", va="bottom", fontsize=8)
+    ax.set_xticks(range(len(picks)), [f"{seed}:{p.fruit.split('_')[-1]}" for seed, p in picks], rotation=90, fontsize=7)
+    ax.set_xlabel("harvested fruit (row seed : fruit)")
+    ax.set_ylabel("cycle time [s]")
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    ax.grid(alpha=0.3, axis="y")
+    ax.set_title("where each harvested fruit's cycle goes")
+    return save_figure(fig, out)
+
+
+def draw_waterfall(steps: list[tuple[str, RowsSummary]], out: str | Path) -> Path:
+    """The median cycle per harvested fruit, option by option: a bar per step, each change drawn from
+    the level before it (green: faster, red: slower)."""
+    from ._cycle import CYCLE_BUDGET_S
+
+    fig = new_figure(figsize=(1.6 * len(steps) + 2, 4.6))
+    ax = fig.add_subplot(1, 1, 1)
+    levels = [s.cycle_median_s for _, s in steps]
+    for k, (label, summary) in enumerate(steps):
+        if k == 0 or k == len(steps) - 1:
+            ax.bar(k, levels[k], color="#4f6d8f", width=0.6)
+        if k > 0:
+            change = levels[k] - levels[k - 1]
+            ax.bar(k, change, bottom=levels[k - 1], color="#d62728" if change > 0 else "#2ca02c", width=0.6)
+            ax.text(k, max(levels[k], levels[k - 1]) + 0.15, f"{change:+.2f} s", ha="center", fontsize=8)
+        ax.text(k, 0.3, f"{levels[k]:.1f} s\n{summary.harvested}/{summary.reachable}", ha="center", fontsize=8,
+                color="white" if k in (0, len(steps) - 1) else "black")
+    ax.axhline(CYCLE_BUDGET_S, color="black", ls="--", lw=1, label=f"{CYCLE_BUDGET_S:g} s requirement")
+    ax.set_xticks(range(len(steps)), [label for label, _ in steps], rotation=20, fontsize=8)
+    ax.set_ylabel("median cycle per harvested fruit [s]")
+    ax.set_ylim(0, max(levels + [CYCLE_BUDGET_S]) * 1.15)
+    ax.legend(fontsize=8)
+    ax.set_title("from today's cycle to the time-aware one, option by option (harvested / reachable under the bars)")
     return save_figure(fig, out)

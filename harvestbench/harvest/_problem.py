@@ -35,6 +35,21 @@ GRASP_SPEED_SCALE = 0.5
 #: The legs of a pick cycle, in order: planned (approach, retreat, home) or a straight tool line (grasp).
 LEGS = ("approach", "grasp", "retreat", "home")
 PLANNED_LEGS = ("approach", "retreat", "home")
+#: how `prepare_pick` chooses among IK solutions (see `CycleSettings.ik_choice`)
+IK_CHOICES = ("margin", "time")
+#: pre-grasp solutions per approach direction that the time-aware choice follows through
+TIME_CHOICE_CANDIDATES = 3
+
+
+def straight_motion_time(robot: Robot, a: np.ndarray, b: np.ndarray, scale: float = 1.0) -> float:
+    """Duration [s] of the straight joint motion a -> b (dof,) at `scale` of the velocity and
+    acceleration limits, rest to rest, the joints synchronised to the slowest: per joint a trapezoid
+    (or triangle) profile, t = d / v + v / a, or 2 sqrt(d / a) where the top speed is not reached. The
+    time-optimal duration of a leg whose path is that straight line: an estimate for choosing IK."""
+    d = np.abs(np.asarray(b, dtype=float) - np.asarray(a, dtype=float))
+    v, acc = robot.velocity * scale, robot.acceleration * scale
+    t = np.where(d < v * v / acc, 2.0 * np.sqrt(d / acc), d / v + v / acc)
+    return float(np.max(t)) if len(t) else 0.0
 
 
 @dataclass(frozen=True)
@@ -48,6 +63,13 @@ class CycleSettings:
     approach_angles_deg : approach directions tried, turned about the vertical from +y (into the row).
     grasp_steps : IK-tracked points of the straight final approach. padding_m, resolution, backend :
     checker settings.
+    ik_choice : 'margin' (today's: the first approach direction that works, the IK solution with the
+    most joint-limit margin) or 'time' (among every direction's collision-free solutions, those whose
+    approach and retreat take least time, by `straight_motion_time`; margin breaks ties).
+    chain_fruits : from the crate straight to the next fruit's pre-grasp at the same vehicle stop (home
+    only before the vehicle moves, after the last fruit, or where the chain cannot start).
+    pipeline : plan and parametrise each leg while the one before it moves (computation counts only
+    where it outlasts that motion; the motions are the same).
     """
 
     planner: str = "rrt_connect"
@@ -63,13 +85,20 @@ class CycleSettings:
     padding_m: float = 0.005
     resolution: MotionResolution = field(default_factory=lambda: MotionResolution(0.01, 0.005))
     backend: str = DEFAULT_BACKEND
+    ik_choice: str = "margin"
+    chain_fruits: bool = False
+    pipeline: bool = False
 
     def __post_init__(self) -> None:
         require("CycleSettings.time_limit_s", self.time_limit_s, high=MAX_TIME_LIMIT_S, positive=True, unit="s")
         require("CycleSettings.seed", self.seed, 0, MAX_SEED, integer=True)
         require("CycleSettings.carry_scale", self.carry_scale, MIN_SPEED_SCALE, 1.0)
-        if not isinstance(self.smooth, bool):
-            raise InputError(f"CycleSettings.smooth: expected true or false, got {self.smooth!r}"[:160])
+        for name in ("smooth", "chain_fruits", "pipeline"):
+            if not isinstance(getattr(self, name), bool):
+                raise InputError(f"CycleSettings.{name}: expected true or false, got {getattr(self, name)!r}"[:160])
+        if self.ik_choice not in IK_CHOICES:
+            raise InputError(f"CycleSettings.ik_choice: expected one of {', '.join(IK_CHOICES)}, got "
+                             f"{self.ik_choice!r}"[:160])
         if self.backend not in BACKENDS:
             raise InputError(f"CycleSettings.backend: expected one of {', '.join(BACKENDS)}, got {self.backend!r}"[:160])
         if not isinstance(self.resolution, MotionResolution):
@@ -131,7 +160,7 @@ class PickProblem:
             raise InputError(f"fruit {self.fruit.name} has no legs: {self.outcome} ({self.reason})")
         c = self.configurations
         legs = {
-            "approach": ("full", c["home"], c["pregrasp"]),
+            "approach": ("full", c.get("start", c["home"]), c["pregrasp"]),
             "grasp": ("touch", c["pregrasp"], c["grasp"]),
             "retreat": ("carrying", c["grasp"], c["drop"]),
             "home": ("touch", c["drop"], c["home"]),
@@ -160,17 +189,20 @@ def cartesian_line(context: PlanningContext, q_start: np.ndarray, start: np.ndar
 
 
 def prepare_pick(robot: Robot, row: GreenhouseRow, item: RowFruit, settings: CycleSettings,
-                 home: np.ndarray | None = None) -> PickProblem:
+                 home: np.ndarray | None = None, start: np.ndarray | None = None) -> PickProblem:
     """The pick problem of one fruit of `row`, from the vehicle stop that serves it.
 
-    `robot` is placed at the stop (its URDF root on the vehicle); `home` defaults to its home posture.
-    The approach directions are tried in order; the first whose pre-grasp, grasp and straight line
-    are collision-free is taken.
+    `robot` is placed at the stop (its URDF root on the vehicle); `home` defaults to its home posture,
+    `start` (where the approach begins: the previous fruit's crate posture when chaining) to `home`.
+    With `ik_choice='margin'` the approach directions are tried in order and the first whose
+    pre-grasp, grasp and straight line are collision-free is taken; with 'time' every direction's
+    candidates are followed through and the quickest approach + retreat (`straight_motion_time`) wins.
     """
     fruit = item.fruit
     s = settings
     robot = robot.with_base_pose(row.vehicle_pose(item.stop))
     home = robot.home if home is None else np.asarray(home, dtype=float)
+    start = home if start is None else np.asarray(start, dtype=float)
     touch_scene = row.scene_at(item.stop, without=(fruit.name,))
     base = PlanningContext(robot, row.scene_at(item.stop), resolution=s.resolution, padding_m=s.padding_m,
                            backend=s.backend)
@@ -187,25 +219,58 @@ def prepare_pick(robot: Robot, row: GreenhouseRow, item: RowFruit, settings: Cyc
         return PickProblem(fruit, item, robot, s, contexts, outcome, reason, time.perf_counter() - t0, **found)
 
     failures: list[tuple[str, float, IKResult | None]] = []
-    for angle in s.approach_angles_deg:
+    candidates = []  # (estimated approach + retreat [s], order, configurations, line, angle)
+
+    def follow(angle: float, q_pre: np.ndarray, random: np.random.Generator, all_drops: bool):
+        """Grasp, straight line and crate posture after the pre-grasp `q_pre`: the candidates it gives
+        (added to `candidates`), or the crate's failed IKResult, or None where the grasp fails."""
         approach = approach_direction(angle)
-        pre = solve_ik(robot, contexts["full"].planning, fruit.pregrasp_pose(approach), home, rng=rng)
-        if not pre.success:
-            failures.append(("pre-grasp", angle, pre))
-            continue
-        grasp = solve_ik(robot, contexts["carrying"].planning, fruit.grasp_pose(approach), pre.q, seeds=8, rng=rng)
+        grasp = solve_ik(robot, contexts["carrying"].planning, fruit.grasp_pose(approach), q_pre, seeds=8, rng=random)
         if not grasp.success:
             failures.append(("grasp", angle, grasp))
-            continue
-        line = cartesian_line(contexts["touch"], pre.q, fruit.pregrasp_pose(approach), fruit.grasp_pose(approach),
+            return None
+        line = cartesian_line(contexts["touch"], q_pre, fruit.pregrasp_pose(approach), fruit.grasp_pose(approach),
                               s.grasp_steps)
         if line is None or not contexts["carrying"].planning.is_valid(line[-1]):
             failures.append(("grasp line", angle, None))
-            continue
-        drop = solve_ik(robot, contexts["carrying"].planning, row.drop_pose(item.stop), line[-1], rng=rng)
+            return None
+        drop = solve_ik(robot, contexts["carrying"].planning, row.drop_pose(item.stop), line[-1], rng=random)
         if not drop.success:
+            return drop
+        for q_drop in (drop.solutions if all_drops else [drop.q]):
+            estimate = (straight_motion_time(robot, start, q_pre)
+                        + straight_motion_time(robot, line[-1], q_drop, s.carry_scale))
+            configurations = {"home": home, "start": start, "pregrasp": q_pre, "grasp": line[-1], "drop": q_drop}
+            candidates.append((estimate, len(candidates), configurations, line, angle))
+        return drop
+
+    # the margin choice: the first direction that works, its best-margin solutions
+    pre_solutions = {}
+    for angle in s.approach_angles_deg:
+        pre = solve_ik(robot, contexts["full"].planning, fruit.pregrasp_pose(approach_direction(angle)), start, rng=rng)
+        if not pre.success:
+            failures.append(("pre-grasp", angle, pre))
+            continue
+        pre_solutions[angle] = pre.solutions
+        drop = follow(angle, pre.q, rng, all_drops=s.ik_choice == "time")
+        if drop is not None and not drop.success:
             return problem("no_drop_pose", f"crate: {drop.message}")
-        configurations = {"home": home, "pregrasp": pre.q, "grasp": line[-1], "drop": drop.q}
+        if candidates:
+            break
+    if s.ik_choice == "time" and candidates:
+        # then every direction's other solutions (their own random starts, so the margin choice above is
+        # one of the candidates whatever they find): the quickest approach + retreat wins
+        extra = np.random.default_rng([s.seed, 1])
+        for angle in s.approach_angles_deg:
+            if angle not in pre_solutions:
+                pre = solve_ik(robot, contexts["full"].planning, fruit.pregrasp_pose(approach_direction(angle)), start,
+                               rng=extra)
+                pre_solutions[angle] = pre.solutions if pre.success else []
+            first = 1 if angle == candidates[0][4] else 0
+            for q_pre in pre_solutions[angle][first:TIME_CHOICE_CANDIDATES]:
+                follow(angle, q_pre, extra, all_drops=True)
+    if candidates:
+        _, _, configurations, line, angle = min(candidates, key=lambda c: (c[0], c[1]))
         return problem("ready", "", configurations=configurations, grasp_line=line, approach_angle_deg=angle)
     return problem(*_why(failures))
 
