@@ -384,7 +384,7 @@ def cmd_check_moveit(args: argparse.Namespace) -> int:
 def cmd_harvest_row(args: argparse.Namespace) -> int:
     from .harvest import (CYCLE_BUDGET_S, PAPER_FIELD_CYCLE_S, PAPER_FIELD_SUCCESS, ROW_ROBOT, CycleSettings,
                           generate_row, simulate_row)
-    from .harvest._figures import draw_pick_cycle, draw_row
+    from .harvest._figures import draw_breakdown, draw_pick_cycle, draw_row
     from .planners import planner_entry
     from .planners._base import expect_shared_seed
     from .planners._options import build_options
@@ -453,6 +453,8 @@ def cmd_harvest_row(args: argparse.Namespace) -> int:
         table.to_csv(out / "fruits.csv", index=False)
         print(f"wrote {out / 'fruits.csv'}")
         print(f"wrote {draw_row(result, out / 'row.png')}")
+        if any(p.success for p in result.picks):
+            print(f"wrote {draw_breakdown([result], out / 'breakdown.png')}")
         first = next((p for p in result.picks if p.success), None)
         if first is not None:
             stop = next(f.stop for f in row.fruits if f.fruit.name == first.fruit)
@@ -699,7 +701,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--planner", default="rrt_connect", help="planner of every planned leg")
     p.add_argument("--option", action="append", default=[], metavar="KEY=VALUE", help="planner option (repeatable)")
     p.add_argument("--time-limit", type=SECONDS, default=5.0, help="planning budget per leg [s]")
-    p.add_argument("--smooth", action="store_true", help="shortcut planned paths before parametrisation")
+    p.add_argument("--no-smooth", dest="smooth", action="store_false",
+                   help="do not shortcut planned paths before parametrisation (smoothing is on by default)")
     p.add_argument("--chain", action="store_true", help="from the crate straight to the next fruit at the same stop")
     p.add_argument("--pipeline", action="store_true", help="plan each leg (and the next fruit's IK) while the one "
                    "before it moves")
@@ -709,13 +712,14 @@ def build_parser() -> argparse.ArgumentParser:
                    f"[{MIN_SPEED_SCALE:g}, 1]"), default=0.5, help="speed and acceleration scale of the retreat "
                    "with the fruit (an assumption)")
     p.add_argument("--all-options", action="store_true", help="smoothing, --chain, --pipeline and --ik-choice time")
+    p.set_defaults(smooth=True)
     p.add_argument("--seeds", type=_seed_list, help="several rows, e.g. 0-9: a summary across them (default: the "
                    "one row of --seed)")
     p.add_argument("--speed-sweep", type=_speed_list, metavar="K,K,...",
                    help="with --seeds: the cycle were the arm K times as fast, e.g. 0.5,1,1.5,2")
     p.add_argument("--waterfall", action="store_true", help="the rows once per option added in turn, from the "
                    "options given to all of them")
-    p.add_argument("--out", type=Path, help="folder for fruits.csv, row.png and pick_cycle.png (with --seeds: "
+    p.add_argument("--out", type=Path, help="folder for fruits.csv, row.png, breakdown.png and pick_cycle.png (with --seeds: "
                    "fruits.csv, breakdown.png; --waterfall: waterfall.png) (default: no files)")
     p.set_defaults(func=cmd_harvest_row)
 

@@ -58,7 +58,8 @@ class CycleSettings:
 
     planner, options, time_limit_s, seed : the planner of every planned leg and its budget per leg [s];
     `seed` also seeds the IK's random starts.
-    smooth : shortcut planned paths before parametrisation. carry_scale : speed/acceleration scale with
+    smooth : shortcut planned paths before parametrisation (on by default: it shortens the row's median
+    cycle from 13.5 to 8.2 s, README). carry_scale : speed/acceleration scale with
     the fruit. cut_time_s, release_time_s : fixed task times [s] (assumptions: the paper gives none).
     approach_angles_deg : approach directions tried, turned about the vertical from +y (into the row).
     grasp_steps : IK-tracked points of the straight final approach. padding_m, resolution, backend :
@@ -76,7 +77,7 @@ class CycleSettings:
     options: dict[str, Any] = field(default_factory=dict)
     time_limit_s: float = 5.0
     seed: int = 0
-    smooth: bool = False
+    smooth: bool = True
     carry_scale: float = FRUIT_CARRY_SCALE
     cut_time_s: float = 1.0
     release_time_s: float = 0.5

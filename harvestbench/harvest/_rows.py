@@ -14,6 +14,7 @@ from ._problem import CycleSettings
 from ._row import generate_row
 
 #: the time-aware cycle's options, in the order the waterfall adds them (label, settings changed)
+#: (the waterfall starts from the settings given: `harvest-row --no-smooth --waterfall` from today's)
 CYCLE_OPTIONS: tuple[tuple[str, dict[str, Any]], ...] = (
     ("smoothing", {"smooth": True}),
     ("crate -> next fruit", {"chain_fruits": True}),
