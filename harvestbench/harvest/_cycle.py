@@ -113,7 +113,8 @@ class PickResult:
         row = {"fruit": self.fruit, "category": self.category, "outcome": self.outcome, "reason": self.reason,
                "ik_time_s": self.ik_time_s, "planning_time_s": self.planning_time_s,
                "trajectory_duration_s": self.trajectory_duration_s, "compute_time_s": self.compute_time_s,
-               "exposed_compute_time_s": self.exposed_compute_time_s, "fixed_time_s": self.fixed_time_s,
+               "exposed_compute_time_s": self.exposed_compute_time_s, "hidden_compute_time_s": self.hidden_compute_time_s,
+               "ik_hidden_s": self.ik_hidden_s, "fixed_time_s": self.fixed_time_s,
                "cycle_time_s": self.cycle_time_s}
         for leg in self.legs:
             row[f"{leg.name}_time_s"] = leg.time_s
