@@ -402,6 +402,8 @@ def cmd_harvest_row(args: argparse.Namespace) -> int:
 
         settings = all_options(settings)
     expect_shared_seed()
+    if args.speed_sweep and args.seeds is None:
+        raise HarvestBenchError("--speed-sweep: give the rows with --seeds (e.g. --seeds 0-9)")
     if args.seeds is not None or args.waterfall:
         return _harvest_rows(args, settings)
     row = generate_row(args.seed, length_m=args.length)
@@ -436,13 +438,11 @@ def cmd_harvest_row(args: argparse.Namespace) -> int:
         def median(values):
             return float(np.median(values))
         motion = median([p.trajectory_duration_s for p in harvested])
-        ik = median([p.ik_time_s for p in harvested])
-        planning = median([p.planning_time_s for p in harvested])
-        trajectory = median([p.cycle_time_s - p.ik_time_s - p.planning_time_s - p.trajectory_duration_s
-                             - p.fixed_time_s for p in harvested])
+        ik = median([p.ik_time_s - p.ik_hidden_s + p.given_up_s for p in harvested])
+        compute = median([p.exposed_compute_time_s for p in harvested])
         fixed = median([p.fixed_time_s for p in harvested])
-        print(f"| per harvested fruit, medians: motion / cut+release / IK / planning / trajectory computation | "
-              f"{motion:.1f} / {fixed:.1f} / {ik:.2f} / {planning:.2f} / {trajectory:.2f} s | | |")
+        print(f"| per harvested fruit, medians: motion / cut+release / IK / planning and trajectory computation "
+              f"(what the robot waits for) | {motion:.1f} / {fixed:.1f} / {ik:.2f} / {compute:.2f} s | | |")
         print(f"| motion + cut+release alone (what a faster computer cannot shrink) | {motion + fixed:.1f} s | | "
               f"{CYCLE_BUDGET_S:.0f} s |")
     print("(OMPL's seed takes effect once per process: the first planned leg uses it, later legs continue its "
@@ -477,6 +477,8 @@ def _harvest_rows(args: argparse.Namespace, settings) -> int:
     print(f"rows {seeds[0]}-{seeds[-1]} ({len(seeds)}), {args.length} m each; planner {args.planner}, "
           f"{args.time_limit} s per leg; retreat at {settings.carry_scale:g} of the limits; options on: "
           f"{', '.join(on) or 'none'}")
+    if args.waterfall and args.speed_sweep:
+        raise HarvestBenchError("--speed-sweep and --waterfall: one at a time")
     if args.waterfall:
         steps = waterfall(robot, seeds, args.length, settings,
                           lambda label: print(f"  {label} done", file=sys.stderr) if sys.stderr.isatty() else None)

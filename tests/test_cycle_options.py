@@ -67,6 +67,10 @@ def test_pipelined_and_sequential_cycles_move_the_same():
     # the second fruit's IK ran while the first fruit's retreat moved
     assert pipelined.picks[1].ik_hidden_s == pytest.approx(min(pipelined.picks[1].ik_time_s,
                                                                pipelined.picks[0].legs[-1].duration_s))
+    from harvestbench.harvest import cycle_parts
+
+    for pick in sequential.picks + pipelined.picks:  # the parts of a cycle add up to it
+        assert sum(cycle_parts(pick).values()) == pytest.approx(pick.cycle_time_s)
     # a twice as fast arm: the motions halve, the cycle loses half its motion (and may hide less)
     for pick in pipelined.picks:
         assert pick.cycle_time_at(1.0) == pytest.approx(pick.cycle_time_s)
@@ -138,6 +142,6 @@ def test_harvest_row_over_seeds_with_the_waterfall_and_the_speed_sweep(tmp_path,
     assert "harvested among reachable fruits" in out and "| 2x |" in out and "options on: smoothing" in out
     assert (tmp_path / "breakdown.png").is_file() and (tmp_path / "fruits.csv").is_file()
     assert main(["harvest-row", "--seeds", "3", "--length", "1.6", "--planner", "rrt_connect_native",
-                 "--waterfall", "--out", str(tmp_path)]) == 0
+                 "--no-smooth", "--waterfall", "--out", str(tmp_path)]) == 0
     out = capsys.readouterr().out
     assert out.count("| + ") == 4 and (tmp_path / "waterfall.png").is_file()

@@ -48,6 +48,8 @@ class PickResult:
     pipelined: bool = False
     #: the motion of the previous fruit's last leg, which this fruit's IK ran beside (pipelined) [s]
     ik_overlap_s: float = 0.0
+    #: IK and planning of an approach from the crate that was given up (then started from home) [s]
+    given_up_s: float = 0.0
 
     @property
     def success(self) -> bool:
@@ -63,8 +65,8 @@ class PickResult:
 
     @property
     def ik_hidden_s(self) -> float:
-        """Of `ik_time_s`, what ran while the previous fruit's last leg moved [s]."""
-        return min(self.ik_time_s, self.ik_overlap_s)
+        """Of `ik_time_s`, what ran while the previous fruit's last leg moved [s] (pipelined only)."""
+        return min(self.ik_time_s, self.ik_overlap_s) if self.pipelined else 0.0
 
     @property
     def compute_time_s(self) -> float:
@@ -99,7 +101,7 @@ class PickResult:
         limits x speed^2: every time-optimal trajectory then takes 1 / speed of its time, along the same
         checked path), with the same computation, IK and fixed task times."""
         ik = self.ik_time_s - (min(self.ik_time_s, self.ik_overlap_s / speed) if self.pipelined else 0.0)
-        return (ik + self.trajectory_duration_s / speed + self.exposed_compute_at(speed)
+        return (ik + self.given_up_s + self.trajectory_duration_s / speed + self.exposed_compute_at(speed)
                 + (self.fixed_time_s if self.success else 0.0))
 
     @property
@@ -114,7 +116,7 @@ class PickResult:
                "ik_time_s": self.ik_time_s, "planning_time_s": self.planning_time_s,
                "trajectory_duration_s": self.trajectory_duration_s, "compute_time_s": self.compute_time_s,
                "exposed_compute_time_s": self.exposed_compute_time_s, "hidden_compute_time_s": self.hidden_compute_time_s,
-               "ik_hidden_s": self.ik_hidden_s, "fixed_time_s": self.fixed_time_s,
+               "ik_hidden_s": self.ik_hidden_s, "given_up_s": self.given_up_s, "fixed_time_s": self.fixed_time_s,
                "cycle_time_s": self.cycle_time_s}
         for leg in self.legs:
             row[f"{leg.name}_time_s"] = leg.time_s
@@ -215,29 +217,37 @@ def simulate_row(robot: Robot, row: GreenhouseRow, settings: CycleSettings, prog
     """Harvest every fruit of `row` in order with `settings` (`progress(i, n, pick)` after each).
 
     With `settings.chain_fruits` a harvested fruit leaves the arm over the crate when the next fruit
-    is at the same vehicle stop: that fruit's approach starts there. The home leg is moved after all
-    where the next fruit is at another stop, is the last, cannot be prepared or its approach cannot
-    start from the crate posture (a failed pick leaves the arm at home for the next, as without it).
+    is at the same vehicle stop: that fruit's approach starts there. Where that fruit cannot be
+    prepared from the crate posture, the posture collides in its scene, or its approach from there
+    fails before moving, the previous fruit's home leg is moved after all and the fruit starts from
+    home, charged with the time given up (`given_up_s`). A pick that fails after moving leaves the arm
+    at home for the next fruit, as without chaining.
     """
     picks: list[PickResult] = []
-    waiting = None  # (index in picks, problem): a harvested fruit whose home leg is not decided yet
+    waiting = None  # (index in picks, problem): a harvested fruit over the crate, its home leg not planned
     fruits = row.fruits
     for i, item in enumerate(fruits):
-        start = None
-        if waiting is not None and fruits[i - 1].stop == item.stop:
+        chain = settings.chain_fruits and i + 1 < len(fruits) and fruits[i + 1].stop == item.stop
+        pick, given_up = None, 0.0
+        if waiting is not None:  # the previous fruit, at this stop, left the arm over the crate
             start = picks[waiting[0]].configurations["drop"]
-        problem = prepare_pick(robot, row, item, settings, start=start)
-        if start is not None and not (problem.ready and problem.contexts["full"].planning.is_valid(start)):
-            picks[waiting[0]] = go_home(picks[waiting[0]], waiting[1])
+            problem = prepare_pick(robot, row, item, settings, start=start)
+            if problem.ready and problem.contexts["full"].planning.is_valid(start):
+                pick = run_pick(problem, go_home=not chain)
+                if not pick.success and not (pick.legs and pick.legs[0].success):
+                    # the approach from the crate failed before moving: give it up, go home, start there
+                    given_up, pick = problem.ik_time_s + sum(leg.planning_time_s + leg.compute_time_s
+                                                             for leg in pick.legs), None
+            else:
+                given_up = problem.ik_time_s
+            if pick is None:
+                picks[waiting[0]] = go_home(picks[waiting[0]], waiting[1])
+        if pick is None:
             problem = prepare_pick(robot, row, item, settings)
-        elif waiting is not None and start is None:
-            picks[waiting[0]] = go_home(picks[waiting[0]], waiting[1])
-        waiting = None
-        chain = (settings.chain_fruits and problem.ready and i + 1 < len(fruits)
-                 and fruits[i + 1].stop == item.stop)
-        pick = run_pick(problem, go_home=not chain)
-        if chain and pick.success:
-            waiting = (len(picks), problem)
+            pick = run_pick(problem, go_home=not chain)
+        waiting = (len(picks), problem) if chain and pick.success else None
+        if given_up:
+            pick = dataclasses.replace(pick, given_up_s=given_up)
         if settings.pipeline and picks and picks[-1].success and picks[-1].legs:
             # this fruit's IK ran while the previous fruit's last leg moved
             pick = dataclasses.replace(pick, ik_overlap_s=picks[-1].legs[-1].duration_s)
@@ -245,6 +255,4 @@ def simulate_row(robot: Robot, row: GreenhouseRow, settings: CycleSettings, prog
         picks.append(pick)
         if progress is not None:
             progress(i + 1, len(fruits), pick)
-    if waiting is not None:
-        picks[waiting[0]] = go_home(picks[waiting[0]], waiting[1])
     return RowResult(row, settings, picks)

@@ -64,9 +64,10 @@ class CycleSettings:
     approach_angles_deg : approach directions tried, turned about the vertical from +y (into the row).
     grasp_steps : IK-tracked points of the straight final approach. padding_m, resolution, backend :
     checker settings.
-    ik_choice : 'margin' (today's: the first approach direction that works, the IK solution with the
-    most joint-limit margin) or 'time' (among every direction's collision-free solutions, those whose
-    approach and retreat take least time, by `straight_motion_time`; margin breaks ties).
+    ik_choice : 'margin' (the first approach direction that works, the IK solution with the most
+    joint-limit margin) or 'time' (that choice and, per direction, up to `TIME_CHOICE_CANDIDATES`
+    pre-grasp solutions with every crate solution: the quickest approach + retreat by
+    `straight_motion_time` wins; ties go to the earlier candidate, the margin choice first).
     chain_fruits : from the crate straight to the next fruit's pre-grasp at the same vehicle stop (home
     only before the vehicle moves, after the last fruit, or where the chain cannot start).
     pipeline : plan and parametrise each leg while the one before it moves (computation counts only
@@ -246,13 +247,14 @@ def prepare_pick(robot: Robot, row: GreenhouseRow, item: RowFruit, settings: Cyc
         return drop
 
     # the margin choice: the first direction that works, its best-margin solutions
-    pre_solutions = {}
+    pre_solutions, followed = {}, set()
     for angle in s.approach_angles_deg:
         pre = solve_ik(robot, contexts["full"].planning, fruit.pregrasp_pose(approach_direction(angle)), start, rng=rng)
         if not pre.success:
             failures.append(("pre-grasp", angle, pre))
             continue
         pre_solutions[angle] = pre.solutions
+        followed.add(angle)
         drop = follow(angle, pre.q, rng, all_drops=s.ik_choice == "time")
         if drop is not None and not drop.success:
             return problem("no_drop_pose", f"crate: {drop.message}")
@@ -267,7 +269,7 @@ def prepare_pick(robot: Robot, row: GreenhouseRow, item: RowFruit, settings: Cyc
                 pre = solve_ik(robot, contexts["full"].planning, fruit.pregrasp_pose(approach_direction(angle)), start,
                                rng=extra)
                 pre_solutions[angle] = pre.solutions if pre.success else []
-            first = 1 if angle == candidates[0][4] else 0
+            first = 1 if angle in followed else 0  # its best-margin solution was followed above
             for q_pre in pre_solutions[angle][first:TIME_CHOICE_CANDIDATES]:
                 follow(angle, q_pre, extra, all_drops=True)
     if candidates:

@@ -73,6 +73,8 @@ def cycle_parts(pick) -> dict[str, float]:
     parts["cut + release"] = pick.fixed_time_s if pick.success else 0.0
     parts["IK (exposed)"] = pick.ik_time_s - pick.ik_hidden_s
     parts["planning + trajectory (exposed)"] = pick.exposed_compute_time_s
+    if pick.given_up_s:
+        parts["given-up approach from the crate"] = pick.given_up_s
     return parts
 
 
@@ -94,11 +96,13 @@ def summarize_rows(results: list[RowResult]) -> RowsSummary:
 
 def waterfall(robot: Robot, seeds: list[int], length_m: float, settings: CycleSettings,
               progress: Callable[[str], None] | None = None) -> list[tuple[str, RowsSummary]]:
-    """The rows harvested with `settings`, then with each option of `CYCLE_OPTIONS` added in turn:
-    [(label, summary), ...], 'as given' first."""
+    """The rows harvested with `settings`, then with each option of `CYCLE_OPTIONS` that is not on yet
+    added in turn: [(label, summary), ...], 'as given' first."""
     steps = [("as given", settings)]
     current = settings
     for label, change in CYCLE_OPTIONS:
+        if all(getattr(current, k) == v for k, v in change.items()):
+            continue  # already on in the settings given
         current = dataclasses.replace(current, **change)
         steps.append((f"+ {label}", current))
     out = []
