@@ -194,7 +194,7 @@ def draw_scene(robot: Robot, scene: Scene, configurations: Sequence[np.ndarray],
         for shape, T, part_colour in parts:
             own = colour if part_colour == ROBOT_COLOUR else part_colour
             _draw_shape(shape, T, own, 0.75, "#333333", lo, hi, top, persp)
-        tcp = robot.collision_poses(np.asarray(configurations[k], dtype=float))[1][:3, 3]
+        tcp = robot.tcp_pose(np.asarray(configurations[k], dtype=float))[:3, 3]
         top.plot(*tcp[:2], "o", color=colour, mec="black", ms=6, zorder=5)
         top.annotate(labels[k], tcp[:2], xytext=(6, 6), textcoords="offset points", fontsize=8, zorder=6,
                      bbox=dict(boxstyle="round,pad=0.2", fc="white", ec=colour, alpha=0.85))

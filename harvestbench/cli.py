@@ -305,7 +305,7 @@ def cmd_cycle(args: argparse.Namespace) -> int:
 
     from .harvest import CycleSettings
 
-    fixed = CycleSettings().cut_time_s + CycleSettings().release_time_s
+    fixed = CycleSettings().fixed_time_s
     print(f"approach {approach.name} + retreat {retreat.name} (retreat at {retreat_scale:g} of the limits), "
           f"seed {args.seed}, planning limit {args.time_limit} s")
     print(f"cycle = motion (both trajectories; the same on any computer) + cut and release ({fixed:g} s, assumed)\n"
@@ -438,7 +438,7 @@ def cmd_harvest_row(args: argparse.Namespace) -> int:
         def median(values):
             return float(np.median(values))
         motion = median([p.trajectory_duration_s for p in harvested])
-        ik = median([p.ik_time_s - p.ik_hidden_s + p.given_up_s for p in harvested])
+        ik = median([p.exposed_ik_s for p in harvested])
         compute = median([p.exposed_compute_time_s for p in harvested])
         fixed = median([p.fixed_time_s for p in harvested])
         print(f"| per harvested fruit, medians: motion / cut+release / IK / planning and trajectory computation "
@@ -464,16 +464,15 @@ def cmd_harvest_row(args: argparse.Namespace) -> int:
 
 def _harvest_rows(args: argparse.Namespace, settings) -> int:
     """harvest-row over several seeded rows (--seeds), or the option-by-option waterfall (--waterfall)."""
-    from .harvest import CYCLE_OPTIONS, ROW_ROBOT, simulate_rows, summarize_rows, waterfall
+    from .harvest import CYCLE_BUDGET_S, CYCLE_OPTIONS, ROW_ROBOT, simulate_rows, summarize_rows, waterfall
     from .harvest._figures import draw_breakdown, draw_waterfall
-    from .harvest._rows import rows_table
+    from .harvest._rows import option_on, rows_table
     from ._robot import load_robot
 
     seeds = args.seeds if args.seeds is not None else [args.seed]
     robot = load_robot(ROW_ROBOT)
     out = Path(args.out) if args.out else None
-    on = [label for label, change in CYCLE_OPTIONS
-          if all(getattr(settings, k) == v for k, v in change.items())]
+    on = [label for label, change in CYCLE_OPTIONS if option_on(settings, change)]
     print(f"rows {seeds[0]}-{seeds[-1]} ({len(seeds)}), {args.length} m each; planner {args.planner}, "
           f"{args.time_limit} s per leg; retreat at {settings.carry_scale:g} of the limits; options on: "
           f"{', '.join(on) or 'none'}")
@@ -510,7 +509,7 @@ def _harvest_rows(args: argparse.Namespace, settings) -> int:
         print()
         print("what the hardware would need: the same motions with an arm k times as fast (velocity limits x k, "
               "acceleration limits x k^2)")
-        print("| arm speed k | median cycle [s] | 90th percentile [s] | harvested fruits within 10 s |")
+        print(f"| arm speed k | median cycle [s] | 90th percentile [s] | harvested fruits within {CYCLE_BUDGET_S:g} s |")
         print("|---|---|---|---|")
         for speed, median, p90, within in speed_sweep(results, args.speed_sweep):
             print(f"| {speed:g}x | {median:.2f} | {p90:.2f} | {100 * within:.0f} % |")
@@ -592,6 +591,8 @@ OUTPUT_DIR = Path("reports") / "runs"
 
 
 def build_parser() -> argparse.ArgumentParser:
+    from .harvest._problem import IK_CHOICES
+
     parser = argparse.ArgumentParser(prog="harvestbench", description=__doc__, formatter_class=_Help)
     parser.add_argument("-v", "--verbose", action="count", default=0,
                         help="log progress (-v: what the library does, -vv: debug messages)")
@@ -708,7 +709,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--chain", action="store_true", help="from the crate straight to the next fruit at the same stop")
     p.add_argument("--pipeline", action="store_true", help="plan each leg (and the next fruit's IK) while the one "
                    "before it moves")
-    p.add_argument("--ik-choice", choices=("margin", "time"), default="margin",
+    p.add_argument("--ik-choice", choices=IK_CHOICES, default="margin",
                    help="IK solution by joint-limit margin or by the quickest approach + retreat")
     p.add_argument("--carry-scale", type=_number(float, MIN_SPEED_SCALE, 1.0, what=f"a fraction in "
                    f"[{MIN_SPEED_SCALE:g}, 1]"), default=0.5, help="speed and acceleration scale of the retreat "

@@ -43,7 +43,7 @@ def check_moveit_folder(folder: str | Path, robot: Robot, samples: int = 100, se
         out["samples"] += samples
         out["misses"] += agreement["misses"]
         out["false_positives"] += agreement["false_positives"]
-        out["reference_valid_samples"] += samples - round(agreement["invalid_fraction"] * samples)
+        out["reference_valid_samples"] += agreement["reference_valid"]
     out["refused"] = dict(out["refused"])
     return out
 

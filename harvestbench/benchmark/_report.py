@@ -12,7 +12,7 @@ import pandas as pd
 from .._render import new_figure, save_figure
 from ._arena import build_database, write_logs
 from ._store import RunStore
-from ._stats import ALPHA, pairwise_comparisons
+from ._stats import ALPHA, pairwise_comparisons, wilson_interval
 from ._summary import (CYCLE_NOTES, format_table, harvest_cycle_table, markdown_table, normalized, seed_warning, sig3,
                        summarize, with_censored_times)
 
@@ -78,13 +78,11 @@ def _plain_time_axis(axis) -> None:
 
 
 def _figures(trials: pd.DataFrame, folder: Path) -> list[Path]:
-    from ._stats import wilson_interval
-
+    """The report's figures of `trials` (normalized, with `time_at_limit_s`)."""
     files = []
     scenarios = list(dict.fromkeys(trials["scenario"]))
     labels = list(dict.fromkeys(trials["planner_label"]))
     n = len(scenarios)
-    trials = with_censored_times(trials)
     width = min(4.5 * n, 40.0)
 
     fig = new_figure(figsize=(width, 4.4))
@@ -171,7 +169,7 @@ def _figures(trials: pd.DataFrame, folder: Path) -> list[Path]:
     fig.suptitle("runs solved within a planning time")
     files.append(save_figure(fig, folder / "time_to_solution.png"))
     if "best_cost_progress" in trials:
-        anytime = trials[trials["best_cost_progress"].map(lambda p: isinstance(p, list) and len(p) > 0)]
+        anytime = trials[trials["best_cost_progress"].notna()]
         if not anytime.empty:
             files.append(_best_cost_figure(anytime, folder / "best_cost.png"))
     return files
@@ -260,7 +258,9 @@ def build_report(run_dir: str | Path, figures: bool = True, arena: bool = True) 
     if not cycle.empty:
         markdown += ("\n\nHarvest cycle (approach + retreat, medians of the solved trials):\n\n"
                      + markdown_table(cycle) + "\n\n" + CYCLE_NOTES)
-    pairs = pairwise_comparisons(with_censored_times(trials)) if not trials.empty else pd.DataFrame()
+    timed = with_censored_times(trials) if not trials.empty else trials
+    pairs = pairwise_comparisons(timed) if not trials.empty else pd.DataFrame()
+    pairs_table = pairwise_markdown(pairs) if not pairs.empty else ""
     if not pairs.empty:
         called = int((pairs["p_value"] < ALPHA).sum())
         markdown += (f"\n\nPairwise (planning time, failures at the limit; two-sided Mann-Whitney, p < {ALPHA:g} "
@@ -268,17 +268,17 @@ def build_report(run_dir: str | Path, figures: bool = True, arena: bool = True) 
         markdown += "; every pair in pairwise.md."
     markdown = _wrap(markdown)
     files = []
-    pairs_section = f"\n\n{pairwise_markdown(pairs)}" if not pairs.empty and len(pairs) <= 60 else ""
+    pairs_section = f"\n\n{pairs_table}" if pairs_table and len(pairs) <= 60 else ""
     (folder / "summary.md").write_text(_wrap(run_heading(meta, folder)) + "\n\n" + markdown + pairs_section + "\n")
     summary.to_csv(folder / "summary.csv", index=False)
     (folder / "summary.tex").write_text(_latex(summary) if not summary.empty else "")
     files += [folder / "summary.md", folder / "summary.csv", folder / "summary.tex"]
     if not pairs.empty:
-        (folder / "pairwise.md").write_text(pairwise_markdown(pairs) + "\n")
+        (folder / "pairwise.md").write_text(pairs_table + "\n")
         pairs.to_csv(folder / "pairwise.csv", index=False)
         files += [folder / "pairwise.md", folder / "pairwise.csv"]
     if not trials.empty and figures:
-        files += _figures(trials, folder)
+        files += _figures(timed, folder)
     if not trials.empty and arena:
         logs = write_logs(trials, meta, folder / "arena")
         files += logs + [build_database(logs, folder / "arena" / "benchmark.db")]

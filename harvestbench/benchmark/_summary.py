@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from ..harvest import CYCLE_BUDGET_S
+from ..harvest import CYCLE_BUDGET_S, CycleSettings
 from ._stats import LEVEL, bootstrap_median_interval, wilson_interval
 
 
@@ -68,6 +68,10 @@ def summarize(trials: pd.DataFrame) -> pd.DataFrame:
     cycled = df["cycle_time_s"].notna()
     df["cycle_motion_s"] = df["trajectory_duration_s"].where(cycled)
     df["cycle_compute_s"] = (df["cycle_time_s"] - df["trajectory_duration_s"]).where(cycled)
+    progress = "best_cost_progress" in df and bool(df["best_cost_progress"].notna().any())
+    if progress:
+        df["best_cost_first"] = df["best_cost_progress"].map(lambda p: p[0][1] if p is not None else np.nan)
+        df["best_cost_final"] = df["best_cost_progress"].map(lambda p: p[-1][1] if p is not None else np.nan)
     groups = df.groupby(["scenario", "planner_label"], sort=False)
     out = groups.agg(
         runs=("success", "size"),
@@ -94,11 +98,9 @@ def summarize(trials: pd.DataFrame) -> pd.DataFrame:
     out["planning_time_median_ci_low_s"] = [b[0] for b in boot]
     out["planning_time_median_ci_high_s"] = [b[1] for b in boot]
     out["censored"] = out["runs"] - out["solved"]
-    if "best_cost_progress" in df and df["best_cost_progress"].map(_has_progress).any():
-        first = df["best_cost_progress"].map(lambda p: p[0][1] if _has_progress(p) else np.nan)
-        final = df["best_cost_progress"].map(lambda p: p[-1][1] if _has_progress(p) else np.nan)
-        out["best_cost_first_median"] = df.assign(_c=first).groupby(["scenario", "planner_label"], sort=False)["_c"].median()
-        out["best_cost_final_median"] = df.assign(_c=final).groupby(["scenario", "planner_label"], sort=False)["_c"].median()
+    if progress:  # normalized: a list of (time, cost) pairs or None
+        out["best_cost_first_median"] = groups["best_cost_first"].median()
+        out["best_cost_final_median"] = groups["best_cost_final"].median()
     statuses = groups["status"].agg(lambda s: ", ".join(f"{k} {v}" for k, v in s.value_counts().items()))
     out["statuses"] = statuses
     if "revalidated" in df:
@@ -122,10 +124,6 @@ def markdown_table(view: pd.DataFrame) -> str:
     widths = [max(len(r[k]) for r in cells) for k in range(len(view.columns))]
     line = lambda r: "| " + " | ".join(c.ljust(w) for c, w in zip(r, widths)) + " |"  # noqa: E731
     return "\n".join([line(cells[0]), "|" + "|".join("-" * (w + 2) for w in widths) + "|"] + [line(r) for r in cells[1:]])
-
-
-def _has_progress(progress) -> bool:
-    return isinstance(progress, list) and len(progress) > 0
 
 
 def with_censored_times(df: pd.DataFrame) -> pd.DataFrame:
@@ -211,12 +209,10 @@ def harvest_cycle_table(summary: pd.DataFrame, approach: str = "harvest_approach
     (the robot waits for them); the cycle is their sum. Medians over the solved trials; empty when
     the summary lacks either scenario or has no trajectories.
     """
-    from ..harvest import CycleSettings
-
     if summary.empty or not {approach, retreat} <= set(summary["scenario"]) \
             or summary["cycle_time_median_s"].isna().all():
         return pd.DataFrame()
-    fixed = CycleSettings().cut_time_s + CycleSettings().release_time_s
+    fixed = CycleSettings().fixed_time_s
     rows = []
     for label, group in summary.groupby("planner_label", sort=False):
         legs = group.set_index("scenario")

@@ -17,7 +17,7 @@ from .._robot import JOINT_LIMIT_TOLERANCE, Robot
 from .._scene import AttachedObject, Scene
 from . import _kernels as K
 from ._fcl import moving_shapes
-from ._spheres import MAX_SPHERES, SPHERE_EXCESS_M, fit_spheres
+from ._spheres import fit_spheres
 
 
 def kernel_shape(shape: Shape, padding: float = 0.0) -> tuple[int, np.ndarray]:
@@ -190,7 +190,7 @@ def _primitive_parts(shapes: list[Shape], joints: list[int], placements: list[np
     for shape, j, T in zip(shapes, joints, placements):
         if isinstance(shape, Mesh):
             hulls.append(mesh_hull(shape) @ np.asarray(T, dtype=float)[:3, :3].T + np.asarray(T, dtype=float)[:3, 3])
-            centres, radii = fit_spheres(shape, *(sphere_fit or (SPHERE_EXCESS_M, MAX_SPHERES)))
+            centres, radii = fit_spheres(shape, *(sphere_fit or ()))
             members = []
             for c, r in zip(centres, radii):
                 P = np.array(T, dtype=float).copy()

@@ -265,7 +265,9 @@ def _fit(mesh: Mesh, excess_m: float, max_spheres: int) -> tuple[np.ndarray, np.
     triangles = mesh.vertices[mesh.triangles]
     pieces = subdivide(triangles, SUBDIVISION_EDGE_M)
     candidates, depth = _interior_candidates(triangles)
-    for excess in excess_m * 1.5 ** np.arange(6):  # fewer, larger spheres until `max_spheres` suffice
+    tries = 6
+    for step in range(tries):  # fewer, larger spheres until `max_spheres` suffice
+        excess = excess_m * 1.5 ** step
         chosen, owned = _interior_cover(pieces, candidates, depth + excess, max_spheres)
         left = np.ones(len(pieces), bool)
         centres, radii = [], []
@@ -277,8 +279,9 @@ def _fit(mesh: Mesh, excess_m: float, max_spheres: int) -> tuple[np.ndarray, np.
         if not left.any():
             return np.array(centres).reshape(-1, 3), np.array(radii)
         if budget >= 1:
-            rest_c, rest_r = _group_spheres(pieces[left], max(2 * excess, SUBDIVISION_EDGE_M), budget)
-            if rest_r.max() <= max(2 * excess, SUBDIVISION_EDGE_M) or excess == excess_m * 1.5 ** 5:
+            largest = max(2 * excess, SUBDIVISION_EDGE_M)
+            rest_c, rest_r = _group_spheres(pieces[left], largest, budget)
+            if rest_r.max() <= largest or step == tries - 1:
                 return np.concatenate([np.array(centres).reshape(-1, 3), rest_c]), np.concatenate([radii, rest_r])
     # even at 7.6x the excess the interior cover needs every sphere and leaves pieces: spheres around groups
     return _group_spheres(pieces, 2 * excess_m, max_spheres)

@@ -54,12 +54,14 @@ def compare_backends(checker: CollisionChecker, samples: int = 10000, seed: int 
     the fast backend.
 
     misses : configurations python-fcl finds in collision that the fast backend calls free (must be 0);
-    false_positives : configurations python-fcl finds free that the fast backend calls a contact.
+    false_positives : configurations python-fcl finds free that the fast backend calls a contact;
+    reference_valid : configurations python-fcl finds free. `checker` itself checks on its backend.
     """
     Q = sample_configurations(checker.robot, samples, seed, around, spread)
-    reference = checker.with_backend("fcl").is_valid_batch(Q)
-    fast = checker.with_backend("fast").is_valid_batch(Q)
-    return {"samples": samples, "agree": int(np.sum(reference == fast)),
+    of = {b: checker if checker.backend == b else checker.with_backend(b) for b in ("fcl", "fast")}
+    reference = of["fcl"].is_valid_batch(Q)
+    fast = of["fast"].is_valid_batch(Q)
+    return {"samples": samples, "agree": int(np.sum(reference == fast)), "reference_valid": int(reference.sum()),
             "misses": int(np.sum(fast & ~reference)), "false_positives": int(np.sum(~fast & reference)),
             "false_positive_rate": float(np.sum(~fast & reference) / max(1, np.sum(reference))),
             "invalid_fraction": float(1.0 - reference.mean())}

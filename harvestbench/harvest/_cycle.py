@@ -63,10 +63,20 @@ class PickResult:
     def trajectory_duration_s(self) -> float:
         return sum(leg.duration_s for leg in self.legs)
 
+    def ik_hidden_at(self, speed: float = 1.0) -> float:
+        """Of `ik_time_s`, what ran while the previous fruit's last leg moved [s] (pipelined only), were
+        the arm `speed` times as fast."""
+        return min(self.ik_time_s, self.ik_overlap_s / speed) if self.pipelined else 0.0
+
     @property
     def ik_hidden_s(self) -> float:
-        """Of `ik_time_s`, what ran while the previous fruit's last leg moved [s] (pipelined only)."""
-        return min(self.ik_time_s, self.ik_overlap_s) if self.pipelined else 0.0
+        """Of `ik_time_s`, what ran while the previous fruit's last leg moved [s]."""
+        return self.ik_hidden_at(1.0)
+
+    @property
+    def exposed_ik_s(self) -> float:
+        """The IK the robot waits for [s], a given-up approach from the crate included."""
+        return self.ik_time_s - self.ik_hidden_s + self.given_up_s
 
     @property
     def compute_time_s(self) -> float:
@@ -100,8 +110,8 @@ class PickResult:
         """The cycle time [s] were the arm `speed` times as fast (velocity limits x speed, acceleration
         limits x speed^2: every time-optimal trajectory then takes 1 / speed of its time, along the same
         checked path), with the same computation, IK and fixed task times."""
-        ik = self.ik_time_s - (min(self.ik_time_s, self.ik_overlap_s / speed) if self.pipelined else 0.0)
-        return (ik + self.given_up_s + self.trajectory_duration_s / speed + self.exposed_compute_at(speed)
+        return (self.ik_time_s - self.ik_hidden_at(speed) + self.given_up_s + self.trajectory_duration_s / speed
+                + self.exposed_compute_at(speed)
                 + (self.fixed_time_s if self.success else 0.0))
 
     @property
@@ -149,9 +159,7 @@ def run_pick(problem: PickProblem, go_home: bool = True) -> PickResult:
     legs: list[Leg] = []
 
     def planned(name: str) -> Leg:
-        leg = problem.leg(name)
-        legs.append(plan_leg(name, leg.context, leg.start, leg.goal, s.planner, options=s.options,
-                             time_limit_s=s.time_limit_s, seed=s.seed, smooth=s.smooth))
+        legs.append(_plan(problem, name))
         return legs[-1]
 
     if planned("approach").success:
@@ -161,26 +169,33 @@ def run_pick(problem: PickProblem, go_home: bool = True) -> PickResult:
         legs.append(Leg("grasp", None, trajectory, "grasp: straight line of the tool", grasp.context))
         if legs[-1].success and planned("retreat").success and (not go_home or planned("home").success):
             return PickResult(fruit.name, item.category, "harvested", "", legs, problem.ik_time_s,
-                              s.cut_time_s + s.release_time_s, problem.configurations, s.pipeline)
+                              s.fixed_time_s, problem.configurations, s.pipeline)
     failed = next(leg for leg in legs if not leg.success)
-    done_planning = failed.plan is None or failed.plan.success
-    outcome = "trajectory_failed" if done_planning and failed.trajectory is not None else "planning_failed"
-    return PickResult(fruit.name, item.category, outcome, failed.message, legs, problem.ik_time_s, 0.0,
+    return PickResult(fruit.name, item.category, _failure(failed), failed.message, legs, problem.ik_time_s, 0.0,
                       problem.configurations, s.pipeline)
+
+
+def _plan(problem: PickProblem, name: str) -> Leg:
+    """Plan, parametrise and check the leg `name` of `problem` with its settings."""
+    s, leg = problem.settings, problem.leg(name)
+    return plan_leg(name, leg.context, leg.start, leg.goal, s.planner, options=s.options,
+                    time_limit_s=s.time_limit_s, seed=s.seed, smooth=s.smooth)
+
+
+def _failure(leg: Leg) -> str:
+    """The outcome of a pick that `leg` failed: its trajectory (after planning) or its planning."""
+    planned = leg.plan is None or leg.plan.success
+    return "trajectory_failed" if planned and leg.trajectory is not None else "planning_failed"
 
 
 def go_home(pick: PickResult, problem: PickProblem) -> PickResult:
     """`pick` (harvested without its home leg) with the home leg planned and moved after all; a home
     leg that fails makes the pick a failure with its reason."""
-    s = problem.settings
-    leg = problem.leg("home")
-    home = plan_leg("home", leg.context, leg.start, leg.goal, s.planner, options=s.options,
-                    time_limit_s=s.time_limit_s, seed=s.seed, smooth=s.smooth)
+    home = _plan(problem, "home")
     legs = pick.legs + [home]
     if home.success:
         return dataclasses.replace(pick, legs=legs)
-    outcome = "trajectory_failed" if home.plan is not None and home.plan.success else "planning_failed"
-    return dataclasses.replace(pick, legs=legs, outcome=outcome, reason=home.message, fixed_time_s=0.0)
+    return dataclasses.replace(pick, legs=legs, outcome=_failure(home), reason=home.message, fixed_time_s=0.0)
 
 
 @dataclass(frozen=True, eq=False)
@@ -236,8 +251,7 @@ def simulate_row(robot: Robot, row: GreenhouseRow, settings: CycleSettings, prog
                 pick = run_pick(problem, go_home=not chain)
                 if not pick.success and not (pick.legs and pick.legs[0].success):
                     # the approach from the crate failed before moving: give it up, go home, start there
-                    given_up, pick = problem.ik_time_s + sum(leg.planning_time_s + leg.compute_time_s
-                                                             for leg in pick.legs), None
+                    given_up, pick = problem.ik_time_s + pick.compute_time_s, None
             else:
                 given_up = problem.ik_time_s
             if pick is None:

@@ -7,7 +7,7 @@ from pathlib import Path
 
 from .._render import draw_snapshots, new_figure, save_figure
 from .._robot import Robot
-from ._cycle import PickResult, RowResult, holding_links
+from ._cycle import CYCLE_BUDGET_S, PickResult, RowResult, holding_links
 from ._row import GreenhouseRow
 from ._rows import RowsSummary, cycle_parts
 
@@ -75,17 +75,16 @@ def draw_row(result: RowResult, out: str | Path) -> Path:
 def draw_breakdown(results: list[RowResult], out: str | Path) -> Path:
     """A stacked bar per harvested fruit (rows side by side): the motion of each leg, cut and release,
     exposed IK and exposed computation, against the 10 s requirement."""
-    from ._cycle import CYCLE_BUDGET_S
-
     picks = [(r.row.seed, p) for r in results for p in r.picks if p.success]
-    names = list(dict.fromkeys(name for _, p in picks for name in cycle_parts(p)))
+    parts = [cycle_parts(p) for _, p in picks]
+    names = list(dict.fromkeys(name for part in parts for name in part))
     colours = dict(zip(names, ["#1f77b4", "#aec7e8", "#ff7f0e", "#ffbb78", "#2ca02c", "#98df8a", "#d62728",
                                "#9467bd", "#8c564b"]))
     fig = new_figure(figsize=(max(8.0, 0.32 * len(picks) + 3), 5.0))
     ax = fig.add_subplot(1, 1, 1)
     bottom = [0.0] * len(picks)
     for name in names:
-        values = [cycle_parts(p).get(name, 0.0) for _, p in picks]
+        values = [part.get(name, 0.0) for part in parts]
         ax.bar(range(len(picks)), values, bottom=bottom, color=colours.get(name, "#7f7f7f"), label=name, width=0.8)
         bottom = [b + v for b, v in zip(bottom, values)]
     ax.axhline(CYCLE_BUDGET_S, color="black", ls="--", lw=1)
@@ -102,8 +101,6 @@ def draw_breakdown(results: list[RowResult], out: str | Path) -> Path:
 def draw_waterfall(steps: list[tuple[str, RowsSummary]], out: str | Path) -> Path:
     """The median cycle per harvested fruit, option by option: a bar per step, each change drawn from
     the level before it (green: faster, red: slower)."""
-    from ._cycle import CYCLE_BUDGET_S
-
     fig = new_figure(figsize=(1.6 * len(steps) + 2, 4.6))
     ax = fig.add_subplot(1, 1, 1)
     levels = [s.cycle_median_s for _, s in steps]

@@ -91,6 +91,11 @@ class CycleSettings:
     chain_fruits: bool = False
     pipeline: bool = False
 
+    @property
+    def fixed_time_s(self) -> float:
+        """Cut and release, the task times that no planning or motion changes [s]."""
+        return self.cut_time_s + self.release_time_s
+
     def __post_init__(self) -> None:
         require("CycleSettings.time_limit_s", self.time_limit_s, high=MAX_TIME_LIMIT_S, positive=True, unit="s")
         require("CycleSettings.seed", self.seed, 0, MAX_SEED, integer=True)
@@ -162,7 +167,7 @@ class PickProblem:
             raise InputError(f"fruit {self.fruit.name} has no legs: {self.outcome} ({self.reason})")
         c = self.configurations
         legs = {
-            "approach": ("full", c.get("start", c["home"]), c["pregrasp"]),
+            "approach": ("full", c["start"], c["pregrasp"]),
             "grasp": ("touch", c["pregrasp"], c["grasp"]),
             "retreat": ("carrying", c["grasp"], c["drop"]),
             "home": ("touch", c["drop"], c["home"]),
@@ -221,7 +226,7 @@ def prepare_pick(robot: Robot, row: GreenhouseRow, item: RowFruit, settings: Cyc
         return PickProblem(fruit, item, robot, s, contexts, outcome, reason, time.perf_counter() - t0, **found)
 
     failures: list[tuple[str, float, IKResult | None]] = []
-    candidates = []  # (estimated approach + retreat [s], order, configurations, line, angle)
+    candidates = []  # (estimated approach + retreat [s], configurations, line, angle), in the order found
 
     def follow(angle: float, q_pre: np.ndarray, random: np.random.Generator, all_drops: bool):
         """Grasp, straight line and crate posture after the pre-grasp `q_pre`: the candidates it gives
@@ -243,18 +248,17 @@ def prepare_pick(robot: Robot, row: GreenhouseRow, item: RowFruit, settings: Cyc
             estimate = (straight_motion_time(robot, start, q_pre)
                         + straight_motion_time(robot, line[-1], q_drop, s.carry_scale))
             configurations = {"home": home, "start": start, "pregrasp": q_pre, "grasp": line[-1], "drop": q_drop}
-            candidates.append((estimate, len(candidates), configurations, line, angle))
+            candidates.append((estimate, configurations, line, angle))
         return drop
 
     # the margin choice: the first direction that works, its best-margin solutions
-    pre_solutions, followed = {}, set()
+    pre_solutions = {}  # per direction whose pre-grasp was solved: its solutions, best margin first
     for angle in s.approach_angles_deg:
         pre = solve_ik(robot, contexts["full"].planning, fruit.pregrasp_pose(approach_direction(angle)), start, rng=rng)
         if not pre.success:
             failures.append(("pre-grasp", angle, pre))
             continue
         pre_solutions[angle] = pre.solutions
-        followed.add(angle)
         drop = follow(angle, pre.q, rng, all_drops=s.ik_choice == "time")
         if drop is not None and not drop.success:
             return problem("no_drop_pose", f"crate: {drop.message}")
@@ -265,15 +269,15 @@ def prepare_pick(robot: Robot, row: GreenhouseRow, item: RowFruit, settings: Cyc
         # one of the candidates whatever they find): the quickest approach + retreat wins
         extra = np.random.default_rng([s.seed, 1])
         for angle in s.approach_angles_deg:
+            first = 1 if angle in pre_solutions else 0  # its best-margin solution was followed above
             if angle not in pre_solutions:
                 pre = solve_ik(robot, contexts["full"].planning, fruit.pregrasp_pose(approach_direction(angle)), start,
                                rng=extra)
                 pre_solutions[angle] = pre.solutions if pre.success else []
-            first = 1 if angle in followed else 0  # its best-margin solution was followed above
             for q_pre in pre_solutions[angle][first:TIME_CHOICE_CANDIDATES]:
                 follow(angle, q_pre, extra, all_drops=True)
     if candidates:
-        _, _, configurations, line, angle = min(candidates, key=lambda c: (c[0], c[1]))
+        _, configurations, line, angle = min(candidates, key=lambda c: c[0])  # the first of equals
         return problem("ready", "", configurations=configurations, grasp_line=line, approach_angle_deg=angle)
     return problem(*_why(failures))
 

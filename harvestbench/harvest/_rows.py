@@ -23,6 +23,11 @@ CYCLE_OPTIONS: tuple[tuple[str, dict[str, Any]], ...] = (
 )
 
 
+def option_on(settings: CycleSettings, change: dict[str, Any]) -> bool:
+    """Whether `settings` already has the option `change` (a `CYCLE_OPTIONS` entry's settings)."""
+    return all(getattr(settings, k) == v for k, v in change.items())
+
+
 def all_options(settings: CycleSettings) -> CycleSettings:
     """`settings` with every option of `CYCLE_OPTIONS` on."""
     changes: dict[str, Any] = {}
@@ -101,7 +106,7 @@ def waterfall(robot: Robot, seeds: list[int], length_m: float, settings: CycleSe
     steps = [("as given", settings)]
     current = settings
     for label, change in CYCLE_OPTIONS:
-        if all(getattr(current, k) == v for k, v in change.items()):
+        if option_on(current, change):
             continue  # already on in the settings given
         current = dataclasses.replace(current, **change)
         steps.append((f"+ {label}", current))
