@@ -234,3 +234,9 @@ def test_locked_joints_are_a_setting_of_robots_and_scenarios(tmp_path):
     path.write_text("robot: panda\nstart: home\ngoal: home\nlocked_joints: {panda_joint3: 0.03}\n")
     with pytest.raises(hb.ScenarioError, match="locked_joints"):
         hb.load_scenario(path)
+
+
+def test_the_readme_s_mbm_spec_loads_every_problem():
+    """tests/data/mbm/spec.yaml (README "MotionBenchMaker-format problems"): 60 problems x 4 planners x 3."""
+    spec = load_spec(MBM / "spec.yaml")
+    assert len(spec.trials()) == 720 and all(not f["skipped"] for f in spec.families)
