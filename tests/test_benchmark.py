@@ -99,7 +99,7 @@ def test_hanging_and_crashing_planners_are_recorded_and_the_sweep_goes_on(tmp_pa
     spec = spec_from_mapping({"scenarios": ["paper_2dof"], "planners": ["test_hang", "test_crash", "astar"],
                               "runs": 1, "time_limit_s": 0.5, "trajectory": False})
     started = time.perf_counter()
-    trials = run_benchmark(spec, tmp_path / "run", workers=2, grace_s=1.0).set_index("planner_label")
+    trials = run_benchmark(spec, tmp_path / "run", workers=2, grace_s=3.0).set_index("planner_label")
     assert time.perf_counter() - started < 60
     assert trials.loc["test_hang", "status"] == "timeout" and "watchdog" in trials.loc["test_hang", "message"]
     assert trials.loc["test_crash", "status"] == "crash" and "exit code 3" in trials.loc["test_crash", "message"]

@@ -8,6 +8,7 @@ from harvestbench.collision import _kernels as K
 from harvestbench.collision._fast import FastWorld, merge_capsules
 from harvestbench.collision._throughput import compare_backends
 from harvestbench._resources import scenarios_dir
+from _limits import GENEROUS_LIMIT_S
 
 SCENARIOS = sorted(p.stem for p in scenarios_dir().glob("*.yaml"))
 
@@ -170,7 +171,7 @@ def test_motion_checks_and_counters_match(planar):
 def test_every_planner_has_the_same_outcome_on_both_backends(name, planners):
     s = hb.load_scenario(name)
     for planner in planners:
-        limit = 1.0 if name == "no_path" else 5.0
+        limit = 1.0 if name == "no_path" else GENEROUS_LIMIT_S
         options = {"resolution_deg": 10.0} if planner == "astar" and name == "no_path" else {}
         outcomes = [hb.make_planner(planner, s.context(backend=b), **options).plan(
             s.start, s.goal, time_limit_s=limit, seed=1).success for b in ("fcl", "fast")]

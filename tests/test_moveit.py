@@ -13,6 +13,7 @@ from harvestbench._moveit import (import_moveit, matrix_quaternion, matrix_rpy, 
                                   quaternion_matrix, save_scenario, write_moveit)
 from harvestbench.benchmark import load_spec, run_benchmark
 from harvestbench.cli import main
+from _limits import GENEROUS_LIMIT_S
 
 MBM = Path(__file__).parent / "data" / "mbm"
 FOLDERS = ("table", "shelf_cans", "cage")
@@ -144,7 +145,7 @@ def test_a_moveit_family_in_a_spec_runs_and_lists_the_problems_it_skipped(tmp_pa
     shutil.copy(MBM / "table" / "scene0003.yaml", folder / "scene0003.yaml")  # without its request
     spec_file = tmp_path / "spec.yaml"
     spec_file.write_text(yaml.safe_dump({"name": "mbm", "families": [{"type": "moveit", "dir": "mini"}],
-                                         "planners": ["rrt_connect"], "runs": 2, "time_limit_s": 5.0,
+                                         "planners": ["rrt_connect"], "runs": 2, "time_limit_s": GENEROUS_LIMIT_S,
                                          "trajectory": False}))
     spec = load_spec(spec_file)
     family = spec.families[0]

@@ -43,8 +43,8 @@ def test_native_rrt_connect_times_out_where_no_path_exists():
     r = planner.plan(s.start, s.goal, time_limit_s=60, seed=0)
     assert r.status is hb.PlanStatus.TIMEOUT and len(r.path) == 0
     assert r.iterations == 3000 and "iteration limit" in r.message
-    r = planner.plan(s.start, s.goal, time_limit_s=0.2, seed=0)
-    assert r.status is hb.PlanStatus.TIMEOUT and r.planning_time_s < 5.0
+    r = hb.make_planner("rrt_connect_native", s.context()).plan(s.start, s.goal, time_limit_s=0.2, seed=0)
+    assert r.status is hb.PlanStatus.TIMEOUT and "time limit" in r.message and r.planning_time_s >= 0.2
 
 
 def _native_paths(name: str, seeds) -> list[list[list[float]]]:

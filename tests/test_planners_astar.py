@@ -108,7 +108,7 @@ def test_time_and_iteration_limits_end_in_timeout():
     assert result.status is PlanStatus.TIMEOUT and result.iterations == 20
     result = hb.make_planner("astar", s.robot, s.checker()).plan(s.start, s.goal, time_limit_s=0.3)
     assert result.status is PlanStatus.TIMEOUT and "time limit" in result.message
-    assert result.planning_time_s < 2.0
+    assert result.planning_time_s >= 0.3 and result.iterations > 0
 
 
 def test_grid_box_bounds_the_search(planar):

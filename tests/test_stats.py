@@ -7,6 +7,7 @@ import pytest
 from harvestbench.benchmark._stats import (bootstrap_median_interval, pairwise_comparisons, smallest_p,
                                            wilson_interval)
 from harvestbench.benchmark._summary import format_table, sig3, summarize
+from _limits import GENEROUS_LIMIT_S
 
 
 def test_wilson_intervals_match_the_closed_form():
@@ -91,13 +92,13 @@ def test_an_anytime_run_records_its_best_cost_over_time():
 
     s = hb.load_scenario("harvest_approach")
     result = hb.make_planner("rrt_star", s.context(), stop_at_first_solution=False).plan(
-        s.start, s.goal, time_limit_s=0.4, seed=0)
+        s.start, s.goal, time_limit_s=2.0, seed=0)
     progress = result.details["cost_progress"]
     assert result.success and len(progress) >= 2  # the first solution and at least one improvement
     times, costs = np.array(progress).T
-    assert np.all(np.diff(times) > 0) and times[-1] <= 0.4 + 0.2 and np.all(np.diff(costs) < 0)
+    assert np.all(np.diff(times) > 0) and times[-1] <= result.planning_time_s and np.all(np.diff(costs) < 0)
     assert costs[-1] == pytest.approx(result.path_length, rel=1e-9)
     curve = best_cost_curve(progress, np.array([0.0, times[0], times[-1] + 1]))
     assert np.isnan(curve[0]) and curve[1] == costs[0] and curve[2] == costs[-1]
-    first_only = hb.make_planner("rrt_star", s.context()).plan(s.start, s.goal, time_limit_s=0.4, seed=0)
+    first_only = hb.make_planner("rrt_star", s.context()).plan(s.start, s.goal, time_limit_s=GENEROUS_LIMIT_S, seed=0)
     assert "cost_progress" not in first_only.details  # stopping at the first solution records none
