@@ -22,6 +22,15 @@ from ._scenario import Scenario, load_scenario
 from ._scene import OBSTACLE_KINDS, AttachedObject, Obstacle, Scene
 from .trajectory import Trajectory, TrajectoryError, TrajectoryStatus, time_parametrize
 
+
+def view(target, **kwargs):
+    """Show a scenario, a benchmark trial or a harvest row in the browser (`harvestbench.viewer.view`:
+    returns the running `Viewer`, or the file written with `export=` / `gif=`)."""
+    from .viewer import view as _view
+
+    return _view(target, **kwargs)
+
+
 logging.getLogger(__name__).addHandler(logging.NullHandler())
 
 __version__ = "0.1.0"
@@ -32,5 +41,5 @@ __all__ = [
     "PlanStatus", "PlanningContext", "Planner", "PlannerOptionError", "Robot", "RobotModelError", "Scenario", "ScenarioError", "Scene",
     "SimplifiedPath", "SolveOutcome", "Sphere", "Trajectory", "TrajectoryError", "TrajectoryStatus",
     "available_planners", "load_robot", "load_scenario", "make_planner", "pose", "register_planner",
-    "simplify_path", "time_parametrize", "unregister_planner", "__version__",
+    "simplify_path", "time_parametrize", "unregister_planner", "view", "__version__",
 ]

@@ -43,6 +43,17 @@ class LinkGeometry:
     shape: Shape
 
 
+@dataclass(frozen=True)
+class VisualGeometry:
+    """One visual shape of a robot link (what a viewer draws; never checked): `rgba` its URDF colour
+    (0..1 each; meshes whose colour lives in the mesh file come out light grey)."""
+
+    name: str
+    link: str
+    shape: Shape
+    rgba: tuple[float, float, float, float]
+
+
 class Robot:
     """A serial robot: limits, forward kinematics and its collision geometry.
 
@@ -102,6 +113,9 @@ class Robot:
         self._geom_placement = np.array([g.placement.homogeneous for g in geom_model.geometryObjects])
         self.self_collision_pairs = self._self_collision_pairs(allowed_links)
         self.link_names = tuple(f.name for f in model.frames if f.type == pin.FrameType.BODY)
+        #: where `visual_geometries` reads from: the URDF and the locked joint values (set by the loader)
+        self._visual_source: tuple[Path, dict[str, float]] | None = None
+        self._visuals: tuple[tuple[VisualGeometry, ...], np.ndarray, np.ndarray] | None = None
 
     # ----------------------------------------------------------------- set-up checks
     def _check_limits(self) -> None:
@@ -184,6 +198,19 @@ class Robot:
         self._fk(q)
         return pin.computeFrameJacobian(self._model, self._data, q, self._tcp_id, pin.LOCAL)
 
+    def visual_geometries(self) -> tuple[VisualGeometry, ...]:
+        """The URDF's visual shapes (empty where it has none or they cannot be read), loaded on first
+        use: meshes can take a second or more. Posed by `visual_poses`."""
+        if self._visuals is None:
+            self._visuals = _load_visuals(self._visual_source, self._model, self.source)
+        return self._visuals[0]
+
+    def visual_poses(self, q: np.ndarray) -> np.ndarray:
+        """World poses (V, 4, 4) of the `visual_geometries` at configuration `q` (dof,)."""
+        visuals = self.visual_geometries()
+        _, joints, placements = self._visuals
+        return self.joint_poses(q)[joints] @ placements if len(visuals) else np.zeros((0, 4, 4))
+
     def link_poses(self, q: np.ndarray) -> dict[str, np.ndarray]:
         """World pose (4, 4) of every URDF link at `q`, by link name."""
         self._fk(q)
@@ -240,6 +267,36 @@ class Robot:
 
     def __repr__(self) -> str:
         return f"Robot('{self.name}', dof={self.dof}, geometries={len(self.geometries)})"
+
+
+def _load_visuals(where: tuple[Path, dict[str, float]] | None, model: "pin.Model", source: str):
+    """(visual geometries, their parent joints (V,), their placements (V, 4, 4)) of the URDF, reduced
+    like the collision model where joints are locked; nothing where the URDF has no visual shape or
+    they cannot be read (a warning names the reason)."""
+    empty = ((), np.zeros(0, dtype=int), np.zeros((0, 4, 4)))
+    if where is None:
+        return empty
+    urdf, locked = where
+    try:
+        full = pin.buildModelFromUrdf(str(urdf))
+        visual = pin.buildGeomFromUrdf(full, str(urdf), pin.GeometryType.VISUAL, package_dirs=package_dirs(urdf))
+        if locked:
+            q_ref = pin.neutral(full)
+            ids = [full.getJointId(j) for j in locked]
+            for joint, value in locked.items():
+                q_ref[full.idx_qs[full.getJointId(joint)]] = value
+            _, visual = pin.buildReducedModel(full, visual, ids, q_ref)
+        shapes = []
+        for g in visual.geometryObjects:
+            link = model.frames[g.parentFrame].name
+            rgba = tuple(float(c) for c in g.meshColor) if g.overrideMaterial else (0.9, 0.9, 0.9, 1.0)
+            shapes.append(VisualGeometry(g.name, link, _shape_of(g, link, source), rgba))  # type: ignore[arg-type]
+    except Exception as exc:  # a viewer draws the collision geometry instead
+        log.warning("%s: the visual shapes of %s cannot be read (%s); only the collision geometry is shown",
+                    source, urdf.name, exc)
+        return empty
+    return (tuple(shapes), np.array([g.parentJoint for g in visual.geometryObjects], dtype=int),
+            np.array([g.placement.homogeneous for g in visual.geometryObjects]).reshape(-1, 4, 4))
 
 
 def _joint_type(model: "pin.Model", j: int, source: str) -> str:
@@ -586,6 +643,8 @@ def _build(urdf: Path, config: Fields | None, locked: dict[str, float], allowed:
         sphere_fit = (sf.number("excess_m", low=1e-4, high=0.1, unit="m"), sf.integer("max_per_mesh", low=1, high=10_000))
         sf.finish()
     f.finish()
-    return Robot(name=name, model=model, geom_model=geom_model, tcp_frame=tcp_frame, home=home_q,
-                 acceleration=acceleration, allowed_links=allowed, base_pose=base_pose,
-                 source=source, description=description, assumptions=assumptions, sphere_fit=sphere_fit)
+    robot = Robot(name=name, model=model, geom_model=geom_model, tcp_frame=tcp_frame, home=home_q,
+                  acceleration=acceleration, allowed_links=allowed, base_pose=base_pose,
+                  source=source, description=description, assumptions=assumptions, sphere_fit=sphere_fit)
+    robot._visual_source = (urdf, dict(locked))
+    return robot

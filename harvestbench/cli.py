@@ -53,6 +53,36 @@ def cmd_show(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_view(args: argparse.Namespace) -> int:
+    from .viewer import content_of, export_gif, export_html
+
+    for flag, value, suffix in (("--export", args.export, (".html",)), ("--gif", args.gif, (".gif",))):
+        if value is not None:
+            writable_file(value, flag, suffix)
+    content = content_of(args.target, trial=args.trial, planner=None if args.no_plan else args.planner,
+                         seed=args.seed, time_limit_s=args.time_limit)
+    for note in content.notes:
+        print(note.replace("**", ""))
+    if args.export or args.gif:
+        if args.export:
+            print(f"wrote {export_html(content, args.export, visual=args.visual)}")
+        if args.gif:
+            print(f"wrote {export_gif(content, args.gif)}")
+        return 0
+    return _serve(content, args)
+
+
+def _serve(content, args: argparse.Namespace) -> int:
+    """Serve `content` in the browser until Ctrl-C."""
+    from .viewer import Viewer
+
+    viewer = Viewer(content, host=args.host, port=args.port, visual=getattr(args, "visual", False))
+    print(f"viewer: open {viewer.url} in a browser (over SSH: ssh -L {viewer.port}:localhost:{viewer.port} HOST); "
+          "Ctrl-C stops it", flush=True)
+    viewer.wait()
+    return 0
+
+
 def cmd_check_speed(args: argparse.Namespace) -> int:
     from .collision._throughput import compare_backends, measure_throughput
     from ._scenario import load_scenario
@@ -459,6 +489,10 @@ def cmd_harvest_row(args: argparse.Namespace) -> int:
         if first is not None:
             stop = next(f.stop for f in row.fruits if f.fruit.name == first.fruit)
             print(f"wrote {draw_pick_cycle(load_robot(ROW_ROBOT), row, first, stop, out / 'pick_cycle.png')}")
+    if args.view:
+        from .viewer import row_content
+
+        return _serve(row_content(result), args)
     return 0
 
 
@@ -571,6 +605,7 @@ def _number(kind: type, low: float | None = None, high: float | None = None, low
 SECONDS = _number(float, 0.0, MAX_TIME_LIMIT_S, low_open=True, what="a positive number of seconds")
 SECONDS_OR_ZERO = _number(float, 0.0, MAX_TIME_LIMIT_S, what="a number of seconds of at least 0")
 SEED = _number(int, 0, MAX_SEED, what="an integer seed of at least 0")
+PORT = _number(int, 1024, 65535, what="a port number from 1024 to 65535")
 COUNT = _number(int, 1, 1_000_000, what="a positive integer")
 
 
@@ -612,6 +647,21 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", type=Path, help="PNG (or .pdf / .svg) file (default: reports/runs/show/SCENARIO.png)")
     p.add_argument("--no-attached", action="store_true", help="do not draw the carried object")
     p.set_defaults(func=cmd_show)
+
+    p = sub.add_parser("view", help="an interactive 3-D view in the browser of a scenario (planned) or of a trial of a run")
+    p.add_argument("target", help="scenario file or shipped scenario name, or a benchmark run folder (with --trial)")
+    p.add_argument("--trial", help="trial id of the run folder, SCENARIO|PLANNER_LABEL|SEED (quote it; the report "
+                   "and trials.jsonl list them)")
+    p.add_argument("--planner", default="rrt_connect", help="planner of a scenario's motion")
+    p.add_argument("--no-plan", action="store_true", help="show the scenario's start and goal only")
+    p.add_argument("--seed", type=SEED, default=0, help="planner seed")
+    p.add_argument("--time-limit", type=SECONDS, default=30.0, help="planning budget [s]")
+    p.add_argument("--visual", action="store_true", help="draw the URDF's visual meshes too (where it has them)")
+    p.add_argument("--export", type=Path, metavar="FILE.html", help="write a self-contained page of the motion "
+                   "(no server, no network needed to view it) instead of serving")
+    p.add_argument("--gif", type=Path, metavar="FILE.gif", help="write an animated GIF of the motion instead of serving")
+    _viewer_flags(p)
+    p.set_defaults(func=cmd_view)
 
     p = sub.add_parser("check-speed", help="print the collision checker's throughput on a scenario")
     p.add_argument("scenario", help="scenario file or shipped scenario name")
@@ -724,6 +774,9 @@ def build_parser() -> argparse.ArgumentParser:
                    "options given to all of them")
     p.add_argument("--out", type=Path, help="folder for fruits.csv, row.png, breakdown.png and pick_cycle.png (with --seeds: "
                    "fruits.csv, breakdown.png; --waterfall: waterfall.png) (default: no files)")
+    p.add_argument("--view", action="store_true", help="then show the row in the browser: fruits coloured by outcome, "
+                   "any fruit's pick cycle replayed")
+    _viewer_flags(p)
     p.set_defaults(func=cmd_harvest_row)
 
     p = sub.add_parser("import-moveit", help="a MoveIt planning scene and motion plan request -> a scenario file")
@@ -779,6 +832,11 @@ def _public_logger_names(record: logging.LogRecord) -> bool:
     if record.name.startswith("harvestbench."):
         record.name = ".".join(part for part in record.name.split(".") if not part.startswith("_"))
     return True
+
+
+def _viewer_flags(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--port", type=PORT, default=8080, help="viewer port (the next free one if it is taken)")
+    p.add_argument("--host", default="127.0.0.1", help="viewer address (0.0.0.0: reachable from other machines)")
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -1,0 +1,40 @@
+"""Make the viewer's pictures that the README shows: screenshots of the live viewer in headless
+Chromium (the software-rendering notice hidden) and an animated GIF of the approach.
+
+    python tests/make_viewer_screenshots.py     # writes reports/viewer_*.png and reports/harvest_approach.gif
+"""
+
+from pathlib import Path
+
+from playwright.sync_api import sync_playwright
+
+import harvestbench as hb
+from _browser import CHROMIUM_FLAGS, chromium_path
+from harvestbench.harvest import CycleSettings, generate_row, simulate_row
+from harvestbench.viewer import Viewer, export_gif, row_content, scenario_content
+
+REPORTS = Path(__file__).resolve().parents[1] / "reports"
+
+
+def main() -> None:
+    approach = scenario_content("harvest_approach", seed=0, time_limit_s=60)
+    row = row_content(simulate_row(hb.load_robot("rv_e2_slide"), generate_row(0, 3.2), CycleSettings(seed=0)))
+    with sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=chromium_path(), args=CHROMIUM_FLAGS)
+        for name, content, t in (("approach", approach, 1.2), ("row", row, 3.0)):
+            with Viewer(content, port=8800) as viewer:
+                viewer.seek(t)
+                page = browser.new_page(viewport={"width": 1280, "height": 800})
+                page.goto(viewer.url)
+                page.get_by_text("Connected").wait_for(timeout=60_000)
+                page.add_style_tag(content=".mantine-Notification-root{display:none !important}")
+                page.wait_for_timeout(6000)  # the scene arrives and is drawn (software WebGL)
+                page.screenshot(path=REPORTS / f"viewer_{name}.png")
+                print(f"wrote {REPORTS / f'viewer_{name}.png'}")
+                page.close()
+        browser.close()
+    print(f"wrote {export_gif(approach, REPORTS / 'harvest_approach.gif', fps=6, size_px=(480, 360))}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,154 @@
+"""What the viewer shows (no browser: tests/test_viewer_browser.py drives one): scenarios, trials of a
+run and harvest rows become clips that play the real motion; exports and the command's errors."""
+
+import dataclasses
+import re
+
+import numpy as np
+import pytest
+
+import harvestbench as hb
+from _limits import GENEROUS_LIMIT_S
+from harvestbench.benchmark import run_benchmark, spec_from_mapping
+from harvestbench.cli import main
+from harvestbench.harvest import CycleSettings, generate_row, simulate_row
+from harvestbench.viewer import (OUTCOME_COLOURS, content_of, export_gif, row_content, scenario_content,
+                                 trial_content)
+
+
+def test_a_scenario_plays_its_planned_trajectory_from_start_to_goal():
+    s = hb.load_scenario("harvest_retreat")
+    content = scenario_content(s, seed=1, time_limit_s=GENEROUS_LIMIT_S)
+    (clip,) = content.clips
+    (segment,) = clip.segments
+    assert clip.duration > 0 and segment.attached is s.attached  # the carried fruit moves with the tool
+    assert np.allclose(clip.at(0.0)[1], s.start) and np.allclose(clip.at(clip.duration)[1], s.goal, atol=1e-6)
+    assert np.allclose(clip.at(-1.0)[1], s.start) and np.allclose(clip.at(1e9)[1], s.goal, atol=1e-6)
+    # what is played is the checked motion: collision-free on the exact geometry, sample to sample
+    assert s.context().validation.is_path_valid(segment.positions)
+    tool = clip.tool_path()
+    assert tool.shape == (len(segment.positions), 3)
+    assert np.allclose(tool[0], s.robot.tcp_pose(s.start)[:3, 3]) and np.allclose(tool[-1], s.robot.tcp_pose(s.goal)[:3, 3])
+    assert any("solved" in note for note in content.notes) and not clip.contacts
+
+
+def test_an_invalid_start_is_shown_with_its_contacts_and_not_planned():
+    s = hb.load_scenario("paper_2dof")
+    stem = hb.Obstacle("stem_x", "stem", hb.Box((0.04, 0.04, 1.0)), hb.pose([0.7, 0.0, 0.0]))
+    bad = dataclasses.replace(s, scene=s.scene.with_obstacles(stem), start=np.zeros(2))  # the arm along x, in it
+    content = scenario_content(bad)
+    (clip,) = content.clips
+    assert clip.duration == 0 and np.allclose(clip.at(0.0)[1], bad.start)
+    assert clip.contacts and {where for where, _ in clip.contacts} == {"start"}
+    named = {name for _, c in clip.contacts for name in (c.first, c.second)}
+    assert "stem_x" in named and any(n.startswith("link") for n in named)
+    assert any(note.startswith("not planned") and "stem_x" in note for note in content.notes)
+
+
+def test_a_trial_of_a_run_replays_the_trajectory_the_trial_computed(tmp_path):
+    spec = spec_from_mapping({"scenarios": ["paper_2dof"], "planners": ["astar"], "runs": 1,
+                              "time_limit_s": GENEROUS_LIMIT_S, "trajectory": True})
+    trials = run_benchmark(spec, tmp_path / "run", workers=1)
+    row = trials.iloc[0]
+    content = trial_content(tmp_path / "run", row["trial_id"])
+    (clip,) = content.clips
+    assert clip.duration == pytest.approx(row["trajectory_duration_s"], rel=1e-9)
+    assert np.allclose(clip.segments[0].positions[[0, -1]], np.array(row["path"])[[0, -1]])
+    assert content_of(tmp_path / "run").clips[0].duration == clip.duration  # the only trial needs no id
+    with pytest.raises(hb.HarvestBenchError, match=r"no trial 'x\|y\|0'.*paper_2dof\|astar\|0"):
+        trial_content(tmp_path / "run", "x|y|0")
+    with pytest.raises(hb.HarvestBenchError, match="run folder"):
+        content_of("paper_2dof", trial="paper_2dof|astar|0")
+
+
+def test_a_harvest_row_gives_a_clip_per_pick_with_fruits_coloured_by_outcome():
+    robot = hb.load_robot("rv_e2_slide")
+    row = generate_row(3, 1.6)
+    result = simulate_row(robot, row, CycleSettings(planner="rrt_connect_native", seed=3, smooth=False))
+    content = row_content(result)
+    moved = [p for p in result.picks if any(leg.trajectory is not None for leg in p.legs)]
+    assert len(content.clips) == len(moved) > 0
+    for pick in result.picks:
+        assert content.colours[pick.fruit] == OUTCOME_COLOURS["harvested" if pick.success else "failed"]
+    clip = content.clips[0]
+    pick = moved[0]
+    legs = [leg for leg in pick.legs if leg.trajectory is not None]
+    assert [s.name for s in clip.segments] == [leg.name for leg in legs]
+    assert clip.duration == pytest.approx(sum(leg.trajectory.duration for leg in legs))
+    assert clip.carried == pick.fruit and any(s.attached is not None for s in clip.segments)
+    assert {o.kind for o in clip.obstacles} >= {"vehicle"}  # the vehicle at the fruit's stop comes with its clip
+    stop = next(f.stop for f in row.fruits if f.fruit.name == pick.fruit)
+    assert np.allclose(clip.segments[0].robot.base_pose, row.vehicle_pose(stop))
+
+
+def test_a_gif_shows_the_motion_frame_by_frame(tmp_path):
+    from PIL import Image
+
+    content = scenario_content("paper_2dof", time_limit_s=GENEROUS_LIMIT_S)
+    out = export_gif(content, tmp_path / "motion.gif", max_frames=4, size_px=(320, 240))
+    with Image.open(out) as gif:
+        assert gif.n_frames == 4 and gif.size == (320, 240)
+        frames = []
+        for k in range(gif.n_frames):
+            gif.seek(k)
+            frames.append(np.asarray(gif.convert("RGB")).astype(int))
+    assert all(np.abs(a - b).max() > 0 for a, b in zip(frames, frames[1:]))  # the robot moves between frames
+
+
+@pytest.mark.parametrize("argv, expect", [
+    (["view", "paper_2dof", "--export", "x.png"], r"--export.*\.html"),
+    (["view", "paper_2dof", "--gif", "x.html"], r"--gif.*\.gif"),
+    (["view", "paper_2dof", "--trial", "a|b|0"], r"run folder"),
+    (["view", "paper_2dof", "--port", "80"], r"--port"),
+    (["view", "no_such_scenario"], r"no_such_scenario"),
+])
+def test_the_view_command_refuses_bad_input(argv, expect, capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    try:
+        code = main(argv)
+    except SystemExit as exc:  # argparse's own checks
+        code = exc.code
+    assert code == 2 and re.search(expect, capsys.readouterr().err)
+    assert not list(tmp_path.iterdir())  # nothing written
+
+
+def test_the_view_command_exports_a_page_and_a_gif(tmp_path, capsys):
+    page, gif = tmp_path / "p.html", tmp_path / "p.gif"
+    assert main(["view", "paper_2dof", "--export", str(page), "--gif", str(gif)]) == 0
+    out = capsys.readouterr().out
+    assert f"wrote {page}" in out and f"wrote {gif}" in out and "solved" in out
+    assert page.stat().st_size > 100_000 and "__VISER_EMBED_DATA__" in page.read_text()
+
+
+def test_the_viewer_switches_clips_seeks_and_plays_then_stops(monkeypatch, capsys):
+    """The live viewer without a browser: a harvest row's clips, the slider's range, the joint values,
+    the playback thread; the commands `harvest-row --view` and `view` serve it until it is stopped."""
+    import time
+
+    from harvestbench.viewer import Viewer
+
+    robot = hb.load_robot("rv_e2_slide")
+    result = simulate_row(robot, generate_row(3, 1.6), CycleSettings(planner="rrt_connect_native", seed=3, smooth=False))
+    content = row_content(result)
+    with Viewer(content, port=8775) as viewer:
+        assert viewer.url == f"http://localhost:{viewer.port}"
+        viewer.select(len(content.clips) - 1)
+        clip = content.clips[-1]
+        assert viewer.slider.max == pytest.approx(np.ceil(clip.duration * 100) / 100)
+        before = viewer.joints.content
+        viewer.seek(clip.duration / 2)
+        assert viewer.joints.content != before and viewer.info.content == clip.info
+        viewer.seek(0.0)
+        viewer.play()
+        deadline = time.monotonic() + 120
+        while viewer.slider.value == 0.0 and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert viewer.slider.value > 0.0  # the playback thread moves the time on
+    assert not viewer._thread.is_alive()
+
+    served = []
+    monkeypatch.setattr(Viewer, "wait", lambda self: (served.append(self.content.title), self.stop()))
+    assert main(["harvest-row", "--seed", "3", "--length", "1.6", "--no-smooth", "--view", "--port", "8776"]) == 0
+    assert main(["view", "paper_2dof", "--no-plan", "--port", "8776"]) == 0
+    assert served == ["harvest row 3", "paper_2dof"]
+    assert "viewer: open http://localhost:8776" in capsys.readouterr().out

@@ -1,0 +1,116 @@
+"""The viewer in a real browser (headless Chromium, WebGL in software): the live viewer of a shipped
+scenario and an exported page show the robot and the crop in their colours, the time slider changes
+the picture, no request leaves the machine, and the server stops cleanly."""
+
+import socket
+import threading
+
+import numpy as np
+import pytest
+
+from _browser import VIEWPORT, browser, hue_mask, scene_region, screenshot, wait_for  # noqa: F401 (fixture)
+from _limits import GENEROUS_LIMIT_S
+from harvestbench._render import KIND_COLOURS, ROBOT_COLOUR
+from harvestbench.viewer import Viewer, export_html, scenario_content
+
+#: at least this many pixels of a colour: the robot or the crop is really drawn, not a stray pixel
+MIN_PIXELS = 300
+
+
+@pytest.fixture(scope="module")
+def approach():
+    return scenario_content("harvest_approach", seed=0, time_limit_s=GENEROUS_LIMIT_S)
+
+
+def _counts(image):
+    region = scene_region(image)
+    return {"robot": int(hue_mask(region, ROBOT_COLOUR, hue_tol_deg=8).sum()),
+            "crop": int((hue_mask(region, KIND_COLOURS["stem"]) | hue_mask(region, KIND_COLOURS["leaf"])).sum())}
+
+
+def _drawn(page):
+    """The screenshot once the robot and the crop are both on it (None until then)."""
+    image = screenshot(page)
+    counts = _counts(image)
+    return image if counts["robot"] >= MIN_PIXELS and counts["crop"] >= MIN_PIXELS else None
+
+
+def _changed(page, before):
+    image = screenshot(page)
+    moved = np.abs(scene_region(image).astype(int) - scene_region(before).astype(int)).max(axis=-1) > 40
+    return image if moved.sum() >= MIN_PIXELS else None
+
+
+def _network_guard(page) -> list[str]:
+    """Abort (and list) every request that is not this machine's or the page's own."""
+    refused = []
+
+    def route(r):
+        url = r.request.url
+        if url.startswith(("file:", "data:", "blob:", "http://localhost", "http://127.0.0.1", "ws://")):
+            return r.continue_()
+        refused.append(url)
+        return r.abort()
+
+    page.route("**/*", route)
+    return refused
+
+
+def _timeline_button(page):
+    """The export's play / pause button: the leftmost button of the timeline at the bottom."""
+    buttons = [b for b in page.locator("button").all() if (box := b.bounding_box()) and box["y"] > VIEWPORT["height"] - 60]
+    return min(buttons, key=lambda b: b.bounding_box()["x"])
+
+
+def test_the_live_viewer_shows_the_scene_and_its_slider_moves_the_robot(browser, approach):
+    viewer = Viewer(approach, port=8765)
+    try:
+        page = browser.new_page(viewport=VIEWPORT)
+        refused = _network_guard(page)
+        page.goto(viewer.url)
+        page.get_by_text("Connected").wait_for(timeout=60_000)
+        first = wait_for(lambda: _drawn(page), "the robot and the crop")
+        joints_before = page.get_by_text("deg").all_inner_texts()
+        slider = page.get_by_role("slider").first
+        slider.focus()
+        page.keyboard.press("End")  # the slider to the end of the motion
+        last = wait_for(lambda: _changed(page, first), "a new picture after moving the time slider")
+        assert _counts(last)["robot"] >= MIN_PIXELS
+        assert viewer.slider.value == pytest.approx(approach.clips[0].duration, abs=0.01)  # at the end
+        assert page.get_by_text("deg").all_inner_texts() != joints_before  # the joint values follow
+        assert refused == []
+        page.close()
+    finally:
+        viewer.stop()
+    with pytest.raises(ConnectionRefusedError):  # nothing listens on the port any more
+        socket.create_connection(("127.0.0.1", viewer.port), timeout=10).close()
+    assert not any(t.name == "harvestbench-viewer" and t.is_alive() for t in threading.enumerate())
+    with Viewer(approach, port=viewer.port) as again:  # and a new viewer gets the same port
+        assert again.port == viewer.port
+
+
+def test_an_exported_page_plays_without_a_server_or_network(browser, approach, tmp_path):
+    out = export_html(approach, tmp_path / "approach.html")
+    assert "__VISER_EMBED_DATA__" in out.read_text()[:4_000_000]
+    page = browser.new_page(viewport=VIEWPORT)
+    refused = _network_guard(page)
+    page.goto(out.resolve().as_uri())
+    wait_for(lambda: _drawn(page), "the robot and the crop")
+    _timeline_button(page).click()  # pause the playback
+    time_field = page.locator("input.mantine-NumberInput-input").first
+    paused_at = time_field.input_value()
+    page.wait_for_timeout(1000)
+    assert time_field.input_value() == paused_at  # paused: the time stays
+
+    def seek(t):
+        time_field.fill(f"{t:.2f}")
+        time_field.press("Enter")
+
+    seek(0.0)  # the start of the motion
+    early = wait_for(lambda: _drawn(page) if float(time_field.input_value()) < 0.1 else None,
+                     "the robot at the start")
+    seek(approach.clips[0].duration - 0.1)  # near its end
+    late = wait_for(lambda: _changed(page, early), "a new picture after seeking on the timeline")
+    assert _counts(late)["robot"] >= MIN_PIXELS
+    assert refused == []
+    page.close()
