@@ -21,3 +21,9 @@ def test_the_licence_is_an_spdx_expression_with_its_file():
     project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
     assert project["license"] == "BSD-3-Clause" and project["license-files"] == ["LICENSE"]
     assert "BSD 3-Clause License" in (ROOT / "LICENSE").read_text()
+
+
+def test_every_python_subpackage_is_in_the_wheel():
+    config = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]
+    folders = sorted("harvestbench." + p.parent.name for p in (ROOT / "harvestbench").glob("*/__init__.py"))
+    assert set(folders) <= set(config["packages"]), set(folders) - set(config["packages"])

@@ -152,3 +152,23 @@ def test_the_viewer_switches_clips_seeks_and_plays_then_stops(monkeypatch, capsy
     assert main(["view", "paper_2dof", "--no-plan", "--port", "8776"]) == 0
     assert served == ["harvest row 3", "paper_2dof"]
     assert "viewer: open http://localhost:8776" in capsys.readouterr().out
+
+
+def test_the_urdfs_visual_meshes_are_drawn_where_it_has_them():
+    from harvestbench.viewer import Clip, Segment, ViewContent, Viewer
+
+    panda = hb.load_robot("panda")  # example-robot-data's panda.urdf: COLLADA visual meshes beside STL collision ones
+    visuals = panda.visual_geometries()
+    assert len(visuals) == 11 and all(isinstance(v.shape, hb.Mesh) for v in visuals)
+    assert {v.link for v in visuals} <= set(panda.link_names)
+    poses = panda.visual_poses(panda.home)
+    assert poses.shape == (11, 4, 4)
+    link = {v.link: T for v, T in zip(visuals, poses)}["panda_link4"]
+    assert np.allclose(link, panda.link_poses(panda.home)["panda_link4"])  # placed on its link
+    assert hb.load_robot("rv_e2_slide").visual_geometries() == ()  # primitives only: the collision shapes are drawn
+    still = Segment("rest", panda, np.zeros(1), panda.home[None, :])
+    content = ViewContent("panda", panda, hb.Scene(), (Clip("home", (still,), panda.home, panda.home),))
+    with Viewer(content, port=8777, visual=True) as viewer:
+        assert len(viewer.view.visual_nodes) == 11 and viewer.show_visual.value and not viewer.show_visual.disabled
+    with Viewer(content, port=8777) as viewer:  # off unless asked for (loading the meshes takes a second)
+        assert viewer.view.visual_nodes == [] and viewer.show_visual.disabled

@@ -114,3 +114,26 @@ def test_an_exported_page_plays_without_a_server_or_network(browser, approach, t
     assert _counts(late)["robot"] >= MIN_PIXELS
     assert refused == []
     page.close()
+
+
+def test_an_invalid_start_is_drawn_in_the_contact_colour_with_its_name(browser):
+    import dataclasses
+
+    import harvestbench as hb
+    from harvestbench.viewer._scene3d import CONTACT_COLOUR
+
+    s = hb.load_scenario("paper_2dof")
+    stem = hb.Obstacle("stem_x", "stem", hb.Box((0.04, 0.04, 1.0)), hb.pose([0.7, 0.0, 0.0]))
+    content = scenario_content(dataclasses.replace(s, scene=s.scene.with_obstacles(stem), start=np.zeros(2)))
+    with Viewer(content, port=8766) as viewer:
+        page = browser.new_page(viewport=VIEWPORT)
+        page.goto(viewer.url)
+        page.get_by_text("Connected").wait_for(timeout=60_000)
+        def in_contact_colour():
+            image = screenshot(page)
+            return image if hue_mask(scene_region(image), CONTACT_COLOUR, hue_tol_deg=8).sum() >= MIN_PIXELS else None
+
+        wait_for(in_contact_colour, "the obstacle in contact in the contact colour")
+        page.get_by_text("start: link").first.wait_for(timeout=60_000)  # the contact's label
+        assert "stem_x" in page.get_by_text("start: link").first.inner_text()
+        page.close()

@@ -26,6 +26,8 @@ GOAL_COLOUR = "#8e44ad"    # purple ghost
 PATH_COLOUR = "#d6336c"    # the tool point's path
 CONTACT_COLOUR = "#ff1744"  # what touches at an invalid start or goal
 GHOST_OPACITY = 0.25
+#: obstacle kinds of the robot's own surroundings (the camera looks past them, at the rest)
+OWN_KINDS = ("floor", "pipe", "vehicle", "camera", "crate", "post")
 #: ghosts are drawn a little smaller than the robot, so that where the robot stands in its start or
 #: goal posture the ghost hides inside it instead of tinting it
 GHOST_SCALE = 0.97
@@ -116,21 +118,24 @@ class SceneView:
 
     def _frame_camera(self) -> None:
         """Point the initial camera at the robot's motion (its start and goal postures and the tool
-        path of the first clip), from behind the robot and to its side, above, looking towards the
-        obstacles around the motion; a floor grid under it."""
+        path of the first clip) and the obstacles given their own colour (a row's fruits), from behind
+        the robot and to its side, above, looking towards the obstacles around; a floor grid under it."""
         clip = self.clip
         robot = clip.segments[0].robot
         points = [T[:3, 3] for q, seg in ((clip.start, clip.segments[0]), (clip.goal, clip.segments[-1]))
                   for T in seg.robot.geometry_poses(q)]
-        points = np.vstack([points, clip.tool_path()])
+        points = np.vstack([points, clip.tool_path()]
+                           + [o.pose[None, :3, 3] for o in self.content.scene if o.name in self.content.colours])
         lo, hi = points.min(axis=0), points.max(axis=0)
         centre = (lo + hi) / 2
         reach = max(float(np.linalg.norm(hi - lo)), 1.0)
-        near = [o.pose[:3, 3] for o in self.content.scene
-                if o.kind not in ("floor", "pipe") and np.linalg.norm(o.pose[:2, 3] - centre[:2]) < reach]
-        towards = (np.mean(near, axis=0) if near else centre + [0.0, 1.0, 0.0])[:2] - robot.base_pose[:2, 3]
+        base = robot.base_pose[:2, 3]
+        around = np.array([o.pose[:2, 3] for o in self.content.scene if o.kind not in OWN_KINDS]).reshape(-1, 2)
+        nearest = around[np.argsort(np.linalg.norm(around - base, axis=1))[:3]]  # what the robot works on
+        towards = (nearest.mean(axis=0) if len(nearest) else base + [0.0, 1.0]) - base
         towards = towards / np.linalg.norm(towards) if np.linalg.norm(towards) > 0.05 else np.array([0.0, 1.0])
-        side = np.array([[np.cos(0.55), -np.sin(0.55)], [np.sin(0.55), np.cos(0.55)]]) @ -towards
+        turn = 0.3 if self.content.colours else 0.55  # a row is seen more from the front, so that all of it shows
+        side = np.array([[np.cos(turn), -np.sin(turn)], [np.sin(turn), np.cos(turn)]]) @ -towards
         direction = np.r_[side, 0.55]
         self.server.initial_camera.look_at = tuple(centre)
         self.server.initial_camera.position = tuple(centre + direction / np.linalg.norm(direction) * 1.6 * reach)
