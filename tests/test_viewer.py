@@ -138,6 +138,13 @@ def test_the_viewer_switches_clips_seeks_and_plays_then_stops(monkeypatch, capsy
         before = viewer.joints.content
         viewer.seek(clip.duration / 2)
         assert viewer.joints.content != before and viewer.info.content == clip.info
+        ghosts = [n for n in viewer.view._clip_nodes if n.name.startswith("/ghost/")]
+        assert len(ghosts) == 2 * len(robot.geometries) and all(n.visible for n in ghosts)
+        viewer.view.set_visibility(ghosts=False, path=False, collision=False)
+        assert not any(n.visible for n in ghosts + viewer.view.collision_nodes)
+        assert not any(n.visible for n in viewer.view._clip_nodes if n.name == "/clip/tool_path")
+        viewer.select(0)  # a new clip: what to show comes from the checkboxes again
+        assert all(n.visible for n in viewer.view.collision_nodes)
         viewer.seek(0.0)
         viewer.play()
         deadline = time.monotonic() + 120
