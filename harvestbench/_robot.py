@@ -202,7 +202,11 @@ class Robot:
         """The URDF's visual shapes (empty where it has none or they cannot be read), loaded on first
         use: meshes can take a second or more. Posed by `visual_poses`."""
         if self._visuals is None:
-            self._visuals = _load_visuals(self._visual_source, self._model, self.source)
+            where = self._visual_source
+            key = None if where is None else (str(where[0]), tuple(sorted(where[1].items())))
+            if key not in _VISUALS:  # the same robot at other base poses (a row's stops) shares them
+                _VISUALS[key] = _load_visuals(where, self._model, self.source)
+            self._visuals = _VISUALS[key]
         return self._visuals[0]
 
     def visual_poses(self, q: np.ndarray) -> np.ndarray:
@@ -267,6 +271,10 @@ class Robot:
 
     def __repr__(self) -> str:
         return f"Robot('{self.name}', dof={self.dof}, geometries={len(self.geometries)})"
+
+
+#: visual shapes read so far, by (URDF, locked joint values)
+_VISUALS: dict = {}
 
 
 def _load_visuals(where: tuple[Path, dict[str, float]] | None, model: "pin.Model", source: str):

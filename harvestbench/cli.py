@@ -77,6 +77,8 @@ def _serve(content, args: argparse.Namespace) -> int:
     from .viewer import Viewer
 
     viewer = Viewer(content, host=args.host, port=args.port, visual=getattr(args, "visual", False))
+    if viewer.port != args.port:
+        print(f"viewer: port {args.port} is taken; serving on {viewer.port} instead", flush=True)
     print(f"viewer: open {viewer.url} in a browser (over SSH: ssh -L {viewer.port}:localhost:{viewer.port} HOST); "
           "Ctrl-C stops it", flush=True)
     viewer.wait()
@@ -435,6 +437,8 @@ def cmd_harvest_row(args: argparse.Namespace) -> int:
     if args.speed_sweep and args.seeds is None:
         raise HarvestBenchError("--speed-sweep: give the rows with --seeds (e.g. --seeds 0-9)")
     if args.seeds is not None or args.waterfall:
+        if args.view:
+            raise HarvestBenchError("--view shows one row: leave out --seeds and --waterfall (or view a row with --seed)")
         return _harvest_rows(args, settings)
     row = generate_row(args.seed, length_m=args.length)
     print(f"row seed {args.seed}: {args.length} m, {len(row.fruits)} fruits, {len(row.stops)} vehicle stops; "
@@ -605,7 +609,15 @@ def _number(kind: type, low: float | None = None, high: float | None = None, low
 SECONDS = _number(float, 0.0, MAX_TIME_LIMIT_S, low_open=True, what="a positive number of seconds")
 SECONDS_OR_ZERO = _number(float, 0.0, MAX_TIME_LIMIT_S, what="a number of seconds of at least 0")
 SEED = _number(int, 0, MAX_SEED, what="an integer seed of at least 0")
-PORT = _number(int, 1024, 65535, what="a port number from 1024 to 65535")
+def _port(text: str) -> int:
+    """An argparse type: a TCP port a user may open (1024-65535)."""
+    try:
+        value = int(text)
+    except ValueError:
+        value = -1
+    if not 1024 <= value <= 65535:
+        raise argparse.ArgumentTypeError(f"expected a port number from 1024 to 65535, got {text!r}")
+    return value
 COUNT = _number(int, 1, 1_000_000, what="a positive integer")
 
 
@@ -650,13 +662,14 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("view", help="an interactive 3-D view in the browser of a scenario (planned) or of a trial of a run")
     p.add_argument("target", help="scenario file or shipped scenario name, or a benchmark run folder (with --trial)")
-    p.add_argument("--trial", help="trial id of the run folder, SCENARIO|PLANNER_LABEL|SEED (quote it; the report "
-                   "and trials.jsonl list them)")
+    p.add_argument("--trial", help="trial id of the run folder, SCENARIO|PLANNER_LABEL|SEED (quote it in the shell; "
+                   "the run's trials.jsonl lists them, and a wrong id lists the nearest)")
     p.add_argument("--planner", default="rrt_connect", help="planner of a scenario's motion")
     p.add_argument("--no-plan", action="store_true", help="show the scenario's start and goal only")
     p.add_argument("--seed", type=SEED, default=0, help="planner seed")
     p.add_argument("--time-limit", type=SECONDS, default=30.0, help="planning budget [s]")
-    p.add_argument("--visual", action="store_true", help="draw the URDF's visual meshes too (where it has them)")
+    p.add_argument("--visual", action="store_true", help="draw the URDF's visual meshes (where it has them): beside "
+                   "the collision geometry in the viewer (a checkbox), instead of it in --export")
     p.add_argument("--export", type=Path, metavar="FILE.html", help="write a self-contained page of the motion "
                    "(no server, no network needed to view it) instead of serving")
     p.add_argument("--gif", type=Path, metavar="FILE.gif", help="write an animated GIF of the motion instead of serving")
@@ -835,7 +848,7 @@ def _public_logger_names(record: logging.LogRecord) -> bool:
 
 
 def _viewer_flags(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--port", type=PORT, default=8080, help="viewer port (the next free one if it is taken)")
+    p.add_argument("--port", type=_port, default=8080, help="viewer port (the next free one if it is taken)")
     p.add_argument("--host", default="127.0.0.1", help="viewer address (0.0.0.0: reachable from other machines)")
 
 

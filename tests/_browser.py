@@ -23,6 +23,15 @@ VIEWPORT = {"width": 1200, "height": 800}
 PATIENCE_S = 120.0
 
 
+def free_port() -> int:
+    """A port nothing listens on now (the OS's choice), for a test's server."""
+    import socket
+
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
 def chromium_path() -> str | None:
     return os.environ.get("HARVESTBENCH_CHROMIUM") or shutil.which("chromium") or shutil.which("chromium-browser")
 

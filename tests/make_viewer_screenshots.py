@@ -21,7 +21,7 @@ def main() -> None:
     row = row_content(simulate_row(hb.load_robot("rv_e2_slide"), generate_row(0, 3.2), CycleSettings(seed=0)))
     with sync_playwright() as p:
         browser = p.chromium.launch(executable_path=chromium_path(), args=CHROMIUM_FLAGS)
-        for name, content, t in (("approach", approach, 1.2), ("row", row, 3.0)):
+        for name, content, t in (("approach", approach, 1.2), ("row", row, 0.0)):  # the row: its fruits in place
             with Viewer(content, port=8800) as viewer:
                 viewer.seek(t)
                 page = browser.new_page(viewport={"width": 1280, "height": 800})

@@ -90,7 +90,7 @@ def test_an_anytime_run_records_its_best_cost_over_time():
     import harvestbench as hb
     from harvestbench.benchmark._report import best_cost_curve
 
-    s = hb.load_scenario("harvest_approach")
+    s = hb.load_scenario("paper_2dof")  # 2-D: a first solution and improvements in milliseconds
     result = hb.make_planner("rrt_star", s.context(), stop_at_first_solution=False).plan(
         s.start, s.goal, time_limit_s=2.0, seed=0)
     progress = result.details["cost_progress"]

@@ -12,7 +12,10 @@ from _limits import GENEROUS_LIMIT_S
 from harvestbench.benchmark import run_benchmark, spec_from_mapping
 from harvestbench.cli import main
 from harvestbench.harvest import CycleSettings, generate_row, simulate_row
-from harvestbench.viewer import (OUTCOME_COLOURS, content_of, export_gif, row_content, scenario_content,
+from _browser import free_port, hue_mask
+from harvestbench._render import ROBOT_COLOUR
+from harvestbench.harvest._figures import OUTCOME_COLOURS
+from harvestbench.viewer import (Clip, Segment, ViewContent, content_of, export_gif, row_content, scenario_content,
                                  trial_content)
 
 
@@ -55,10 +58,20 @@ def test_a_trial_of_a_run_replays_the_trajectory_the_trial_computed(tmp_path):
     assert clip.duration == pytest.approx(row["trajectory_duration_s"], rel=1e-9)
     assert np.allclose(clip.segments[0].positions[[0, -1]], np.array(row["path"])[[0, -1]])
     assert content_of(tmp_path / "run").clips[0].duration == clip.duration  # the only trial needs no id
-    with pytest.raises(hb.HarvestBenchError, match=r"no trial 'x\|y\|0'.*paper_2dof\|astar\|0"):
+    smoothed = run_benchmark(spec_from_mapping({**spec.to_mapping(), "smooth": True}), tmp_path / "smooth", workers=1)
+    row = smoothed.iloc[0]  # smoothing has a time budget: the viewer plays the smoothed path the trial stored
+    assert row["trajectory_path"] is not None and row["trajectory_path"] != row["path"]
+    assert trial_content(tmp_path / "smooth").clips[0].duration == pytest.approx(row["trajectory_duration_s"], rel=1e-9)
+    with pytest.raises(hb.HarvestBenchError, match=r"no trial 'x\|y\|0'; nearest trials: paper_2dof\|astar\|0"):
         trial_content(tmp_path / "run", "x|y|0")
-    with pytest.raises(hb.HarvestBenchError, match="run folder"):
+    with pytest.raises(hb.HarvestBenchError, match=r"no trial 'paper_2dof'.*quote"):  # cut at the shell's pipe
+        trial_content(tmp_path / "run", "paper_2dof")
+    with pytest.raises(hb.HarvestBenchError, match="paper_2dof: no such run folder; --trial needs"):
         content_of("paper_2dof", trial="paper_2dof|astar|0")
+    with pytest.raises(hb.HarvestBenchError, match="missing: no such run folder"):
+        content_of(tmp_path / "missing", trial="paper_2dof|astar|0")
+    with pytest.raises(hb.HarvestBenchError, match="not a benchmark run folder"):
+        content_of(tmp_path)
 
 
 def test_a_harvest_row_gives_a_clip_per_pick_with_fruits_coloured_by_outcome():
@@ -69,13 +82,17 @@ def test_a_harvest_row_gives_a_clip_per_pick_with_fruits_coloured_by_outcome():
     moved = [p for p in result.picks if any(leg.trajectory is not None for leg in p.legs)]
     assert len(content.clips) == len(moved) > 0
     for pick in result.picks:
-        assert content.colours[pick.fruit] == OUTCOME_COLOURS["harvested" if pick.success else "failed"]
+        assert content.colours[pick.fruit] == OUTCOME_COLOURS[pick.outcome]  # the row figure's palette
     clip = content.clips[0]
     pick = moved[0]
     legs = [leg for leg in pick.legs if leg.trajectory is not None]
     assert [s.name for s in clip.segments] == [leg.name for leg in legs]
     assert clip.duration == pytest.approx(sum(leg.trajectory.duration for leg in legs))
     assert clip.carried == pick.fruit and any(s.attached is not None for s in clip.segments)
+    carrying = [s.attached is not None for s in clip.segments]
+    first = carrying.index(True)  # the fruit stays picked after it is dropped (home leg): never back on the plant
+    assert [clip.picked(s) for s in clip.segments] == [i >= first for i in range(len(clip.segments))]
+    assert not carrying[-1] and clip.picked(clip.segments[-1])
     assert {o.kind for o in clip.obstacles} >= {"vehicle"}  # the vehicle at the fruit's stop comes with its clip
     stop = next(f.stop for f in row.fruits if f.fruit.name == pick.fruit)
     assert np.allclose(clip.segments[0].robot.base_pose, row.vehicle_pose(stop))
@@ -84,15 +101,28 @@ def test_a_harvest_row_gives_a_clip_per_pick_with_fruits_coloured_by_outcome():
 def test_a_gif_shows_the_motion_frame_by_frame(tmp_path):
     from PIL import Image
 
-    content = scenario_content("paper_2dof", time_limit_s=GENEROUS_LIMIT_S)
+    content = scenario_content("paper_2dof", "rrt_connect_native", time_limit_s=GENEROUS_LIMIT_S)  # seeded here
     out = export_gif(content, tmp_path / "motion.gif", max_frames=4, size_px=(320, 240))
     with Image.open(out) as gif:
         assert gif.n_frames == 4 and gif.size == (320, 240)
-        frames = []
+        assert abs(gif.info["duration"] - 1000 * content.clips[0].duration / 3) <= 10  # real time (GIF: 10 ms steps)
+        robot = []
         for k in range(gif.n_frames):
             gif.seek(k)
-            frames.append(np.asarray(gif.convert("RGB")).astype(int))
-    assert all(np.abs(a - b).max() > 0 for a, b in zip(frames, frames[1:]))  # the robot moves between frames
+            robot.append(hue_mask(np.asarray(gif.convert("RGB")), ROBOT_COLOUR, hue_tol_deg=8))
+    assert all(m.sum() > 100 for m in robot)  # the robot is drawn in every frame ...
+    assert all((a != b).sum() > 150 for a, b in zip(robot, robot[1:]))  # ... and it moves between frames
+    still = ViewContent("still", content.robot, content.scene,
+                        (Clip("rest", (Segment("rest", content.robot, np.array([0.0, 1.0]),
+                                               np.repeat(content.clips[0].start[None], 2, axis=0)),),
+                              content.clips[0].start, content.clips[0].start),))
+    with Image.open(export_gif(still, tmp_path / "still.gif", max_frames=3, size_px=(320, 240))) as gif:
+        masks = []
+        for k in range(gif.n_frames):
+            gif.seek(k)
+            masks.append(hue_mask(np.asarray(gif.convert("RGB")), ROBOT_COLOUR, hue_tol_deg=8))
+    # a robot at rest stays put (a few edge pixels change with each frame's palette): the check can fail
+    assert all((a != b).sum() < 60 for a, b in zip(masks, masks[1:]))
 
 
 @pytest.mark.parametrize("argv, expect", [
@@ -130,7 +160,7 @@ def test_the_viewer_switches_clips_seeks_and_plays_then_stops(monkeypatch, capsy
     robot = hb.load_robot("rv_e2_slide")
     result = simulate_row(robot, generate_row(3, 1.6), CycleSettings(planner="rrt_connect_native", seed=3, smooth=False))
     content = row_content(result)
-    with Viewer(content, port=8775) as viewer:
+    with Viewer(content, port=free_port()) as viewer:
         assert viewer.url == f"http://localhost:{viewer.port}"
         viewer.select(len(content.clips) - 1)
         clip = content.clips[-1]
@@ -155,10 +185,18 @@ def test_the_viewer_switches_clips_seeks_and_plays_then_stops(monkeypatch, capsy
 
     served = []
     monkeypatch.setattr(Viewer, "wait", lambda self: (served.append(self.content.title), self.stop()))
-    assert main(["harvest-row", "--seed", "3", "--length", "1.6", "--no-smooth", "--view", "--port", "8776"]) == 0
-    assert main(["view", "paper_2dof", "--no-plan", "--port", "8776"]) == 0
+    port = free_port()
+    assert main(["harvest-row", "--seed", "3", "--length", "1.6", "--no-smooth", "--view", "--port", str(port)]) == 0
+    assert main(["view", "paper_2dof", "--no-plan", "--port", str(port)]) == 0
     assert served == ["harvest row 3", "paper_2dof"]
-    assert "viewer: open http://localhost:8776" in capsys.readouterr().out
+    assert "viewer: open http://localhost:" in capsys.readouterr().out
+    assert main(["harvest-row", "--seeds", "3-4", "--view"]) == 2  # one row only
+    assert "--view shows one row" in capsys.readouterr().err
+    with pytest.raises(hb.HarvestBenchError, match="--host 10.255.255.1: this machine cannot listen there"):
+        Viewer(content, host="10.255.255.1", port=free_port())  # an address of another machine: refused, not a hang
+    with Viewer(content, port=free_port()) as busy:  # a port already taken: said, and the next free one served
+        assert main(["view", "paper_2dof", "--no-plan", "--port", str(busy.port)]) == 0
+    assert f"port {busy.port} is taken; serving on" in capsys.readouterr().out
 
 
 def test_the_urdfs_visual_meshes_are_drawn_where_it_has_them():
@@ -175,7 +213,7 @@ def test_the_urdfs_visual_meshes_are_drawn_where_it_has_them():
     assert hb.load_robot("rv_e2_slide").visual_geometries() == ()  # primitives only: the collision shapes are drawn
     still = Segment("rest", panda, np.zeros(1), panda.home[None, :])
     content = ViewContent("panda", panda, hb.Scene(), (Clip("home", (still,), panda.home, panda.home),))
-    with Viewer(content, port=8777, visual=True) as viewer:
+    with Viewer(content, port=free_port(), visual=True) as viewer:
         assert len(viewer.view.visual_nodes) == 11 and viewer.show_visual.value and not viewer.show_visual.disabled
-    with Viewer(content, port=8777) as viewer:  # off unless asked for (loading the meshes takes a second)
+    with Viewer(content, port=free_port()) as viewer:  # off unless asked for (loading the meshes takes a second)
         assert viewer.view.visual_nodes == [] and viewer.show_visual.disabled

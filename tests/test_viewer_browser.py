@@ -8,7 +8,7 @@ import threading
 import numpy as np
 import pytest
 
-from _browser import VIEWPORT, browser, hue_mask, scene_region, screenshot, wait_for  # noqa: F401 (fixture)
+from _browser import VIEWPORT, browser, free_port, hue_mask, scene_region, screenshot, wait_for  # noqa: F401
 from _limits import GENEROUS_LIMIT_S
 from harvestbench._render import KIND_COLOURS, ROBOT_COLOUR
 from harvestbench.viewer import Viewer, export_html, scenario_content
@@ -19,7 +19,7 @@ MIN_PIXELS = 300
 
 @pytest.fixture(scope="module")
 def approach():
-    return scenario_content("harvest_approach", seed=0, time_limit_s=GENEROUS_LIMIT_S)
+    return scenario_content("harvest_approach", "rrt_connect_native", seed=0, time_limit_s=GENEROUS_LIMIT_S)
 
 
 def _counts(image):
@@ -41,19 +41,35 @@ def _changed(page, before):
     return image if moved.sum() >= MIN_PIXELS else None
 
 
-def _network_guard(page) -> list[str]:
-    """Abort (and list) every request that is not this machine's or the page's own."""
+def _network_guard(page, origin: str | None = None) -> list[str]:
+    """Abort (and list) every request and websocket that is not the page's own: file:, data: and blob:
+    URLs, and `origin` (the live viewer's http://localhost:PORT and its ws://) where given."""
+    allowed = ("file:", "data:", "blob:") + ((origin, origin.replace("http", "ws", 1)) if origin else ())
     refused = []
 
     def route(r):
-        url = r.request.url
-        if url.startswith(("file:", "data:", "blob:", "http://localhost", "http://127.0.0.1", "ws://")):
+        if r.request.url.startswith(allowed):
             return r.continue_()
-        refused.append(url)
+        refused.append(r.request.url)
         return r.abort()
 
+    def route_socket(ws):
+        if ws.url.startswith(allowed):
+            return ws.connect_to_server()
+        refused.append(ws.url)
+        return ws.close()
+
     page.route("**/*", route)
+    page.route_web_socket("**/*", route_socket)
     return refused
+
+
+def _centred(image) -> bool:
+    """The robot's pixels are centred in the scene region (the camera looks at the motion's centre)."""
+    region = scene_region(image)
+    ys, xs = np.nonzero(hue_mask(region, ROBOT_COLOUR, hue_tol_deg=8))
+    h, w = region.shape[:2]
+    return bool(0.2 * w < xs.mean() < 0.8 * w and 0.1 * h < ys.mean() < 0.9 * h)
 
 
 def _timeline_button(page):
@@ -63,13 +79,14 @@ def _timeline_button(page):
 
 
 def test_the_live_viewer_shows_the_scene_and_its_slider_moves_the_robot(browser, approach):
-    viewer = Viewer(approach, port=8765)
+    viewer = Viewer(approach, port=free_port())
     try:
         page = browser.new_page(viewport=VIEWPORT)
-        refused = _network_guard(page)
+        refused = _network_guard(page, viewer.url)
         page.goto(viewer.url)
-        page.get_by_text("Connected").wait_for(timeout=60_000)
+        page.get_by_text("Connected").wait_for(timeout=60_000)  # its websocket passed the guard
         first = wait_for(lambda: _drawn(page), "the robot and the crop")
+        assert _centred(first)
         joints_before = page.get_by_text("deg").all_inner_texts()
         slider = page.get_by_role("slider").first
         slider.focus()
@@ -95,12 +112,18 @@ def test_an_exported_page_plays_without_a_server_or_network(browser, approach, t
     page = browser.new_page(viewport=VIEWPORT)
     refused = _network_guard(page)
     page.goto(out.resolve().as_uri())
-    wait_for(lambda: _drawn(page), "the robot and the crop")
+    assert _centred(wait_for(lambda: _drawn(page), "the robot and the crop"))
     _timeline_button(page).click()  # pause the playback
     time_field = page.locator("input.mantine-NumberInput-input").first
-    paused_at = time_field.input_value()
+
+    def still():  # the time field the same twice, half a second apart
+        before = time_field.input_value()
+        page.wait_for_timeout(500)
+        return before if time_field.input_value() == before else None
+
+    paused_at = wait_for(still, "the playback paused")
     page.wait_for_timeout(1000)
-    assert time_field.input_value() == paused_at  # paused: the time stays
+    assert time_field.input_value() == paused_at  # and it stays paused
 
     def seek(t):
         time_field.fill(f"{t:.2f}")
@@ -125,7 +148,7 @@ def test_an_invalid_start_is_drawn_in_the_contact_colour_with_its_name(browser):
     s = hb.load_scenario("paper_2dof")
     stem = hb.Obstacle("stem_x", "stem", hb.Box((0.04, 0.04, 1.0)), hb.pose([0.7, 0.0, 0.0]))
     content = scenario_content(dataclasses.replace(s, scene=s.scene.with_obstacles(stem), start=np.zeros(2)))
-    with Viewer(content, port=8766) as viewer:
+    with Viewer(content, port=free_port()) as viewer:
         page = browser.new_page(viewport=VIEWPORT)
         page.goto(viewer.url)
         page.get_by_text("Connected").wait_for(timeout=60_000)

@@ -74,7 +74,8 @@ def base_row(spec: TrialSpec) -> dict[str, Any]:
         "trajectory_status": None, "trajectory_method": None, "trajectory_duration_s": None,
         "trajectory_compute_time_s": None, "max_velocity_fraction": None, "max_acceleration_fraction": None,
         "trajectory_collision_free": None, "cycle_time_s": None,
-        "backend": None, "message": "", "wall_time_s": None, "path": None, "best_cost_progress": None,
+        "backend": None, "message": "", "wall_time_s": None, "path": None, "trajectory_path": None,
+        "best_cost_progress": None,
     }
 
 
@@ -109,7 +110,9 @@ def run_trial(spec: TrialSpec) -> dict[str, Any]:
                    trajectory_duration_s=trajectory.duration, trajectory_compute_time_s=trajectory.compute_time_s,
                    max_velocity_fraction=trajectory.max_velocity_fraction,
                    max_acceleration_fraction=trajectory.max_acceleration_fraction,
-                   trajectory_collision_free=trajectory.collision_free)
+                   trajectory_collision_free=trajectory.collision_free,
+                   # the smoothed path the trajectory follows (smoothing has a time budget: it does not repeat)
+                   trajectory_path=trajectory.path.tolist() if spec.smooth else None)
         if trajectory.success:
             # the robot waits for its plan: planning, simplification and parametrisation, then the motion
             row["cycle_time_s"] = (result.planning_time_s + (row["simplify_time_s"] or 0.0)

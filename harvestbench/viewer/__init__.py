@@ -14,11 +14,11 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from ._content import Clip, OUTCOME_COLOURS, Segment, ViewContent, row_content, scenario_content, trial_content
+from ._content import Clip, Segment, ViewContent, row_content, scenario_content, trial_content
 from ._export import export_gif, export_html
 from ._viewer import Viewer
 
-__all__ = ["Clip", "OUTCOME_COLOURS", "Segment", "ViewContent", "Viewer", "export_gif", "export_html",
+__all__ = ["Clip", "Segment", "ViewContent", "Viewer", "export_gif", "export_html",
            "content_of", "row_content", "scenario_content", "trial_content", "view"]
 
 
@@ -27,6 +27,7 @@ def content_of(target: Any, *, trial: str | None = None, planner: str | None = "
     """What to show for `target`: a `ViewContent` as it is; a harvest `RowResult`; a benchmark run folder
     (with `trial`, its id); a `Scenario`, shipped scenario name or scenario file (planned by `planner`
     with `seed` within `time_limit_s`; None: not planned)."""
+    from .._errors import HarvestBenchError
     from .._scenario import Scenario
     from ..benchmark._store import META_FILE
     from ..harvest import RowResult
@@ -35,12 +36,14 @@ def content_of(target: Any, *, trial: str | None = None, planner: str | None = "
         return target
     if isinstance(target, RowResult):
         return row_content(target)
-    if isinstance(target, (str, Path)) and Path(target).is_dir() and (Path(target) / META_FILE).is_file():
-        return trial_content(target, trial)
+    path = Path(target) if isinstance(target, (str, Path)) else None
+    if path is not None and path.is_dir():
+        if (path / META_FILE).is_file():
+            return trial_content(path, trial)
+        raise HarvestBenchError(f"{target}: not a benchmark run folder (no {META_FILE})")
     if trial is not None:
-        from .._errors import HarvestBenchError
-
-        raise HarvestBenchError(f"{target}: --trial needs a benchmark run folder (one with {META_FILE})")
+        raise HarvestBenchError(f"{target}: no such run folder; --trial needs a folder that `harvestbench bench` "
+                                f"wrote (with {META_FILE})")
     if isinstance(target, (Scenario, str, Path)):
         return scenario_content(target, planner, seed=seed, time_limit_s=time_limit_s)
     raise TypeError(f"cannot view a {type(target).__name__}")

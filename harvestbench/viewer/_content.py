@@ -10,6 +10,7 @@ its stored path re-parametrised as the trial did) and `row_content` (a simulated
 
 from __future__ import annotations
 
+import difflib
 import logging
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -25,8 +26,11 @@ from ..planners import make_planner
 
 log = logging.getLogger(__name__)
 
-#: colours of fruits in a harvest row view, by pick outcome ('harvested' or the reason group)
-OUTCOME_COLOURS = {"harvested": "#2ca02c", "failed": "#d62728", "not attempted": "#9e9e9e"}
+#: a row's fruit that no pick attempted
+NOT_ATTEMPTED_COLOUR = "#d9d9d9"
+#: names of the row figure's outcome colours, for the legend
+COLOUR_NAMES = {"#2ca02c": "green", "#7f7f7f": "grey", "#d62728": "red", "#ff7f0e": "orange", "#9467bd": "purple",
+                "#8c564b": "brown"}
 
 
 @dataclass(frozen=True, eq=False)
@@ -78,6 +82,12 @@ class Clip:
                 return segment, q
             t -= segment.duration
         raise AssertionError("a clip has at least one segment")
+
+    def picked(self, segment: Segment) -> bool:
+        """Whether `carried` is gone from its place during `segment`: from the first segment that
+        carries an object on (the fruit is in the gripper, then in the crate)."""
+        first = next((i for i, s in enumerate(self.segments) if s.attached is not None), None)
+        return first is not None and self.segments.index(segment) >= first
 
     def tool_path(self) -> np.ndarray:
         """World positions (P, 3) [m] of the tool-centre point at every sample of every segment."""
@@ -148,11 +158,12 @@ def scenario_content(scenario: Scenario | str | Path, planner: str | None = "rrt
 
 def trial_content(run_dir: str | Path, trial_id: str | None = None) -> ViewContent:
     """A trial of the benchmark run in `run_dir`: its scenario (rebuilt from the run's spec), its stored
-    path, and the trajectory the trial computed, re-parametrised from that path with the trial's
-    settings. `trial_id` is 'SCENARIO|PLANNER_LABEL|SEED' (None: the run's only trial, or an error
-    that lists the ids)."""
+    path and the trajectory the trial computed: re-parametrised (deterministic) from the path it
+    followed (the row's `trajectory_path` where the trial smoothed, else its `path`). `trial_id` is
+    'SCENARIO|PLANNER_LABEL|SEED' (None: the run's only trial, or an error that lists the ids). A path
+    of an unsolved trial (approximate, failing re-validation) is shown, and said to be no solution."""
     from ..benchmark._families import reference_name, resolve_scenario
-    from ..benchmark._store import RunStore
+    from ..benchmark._store import META_FILE, RunStore
     from ..trajectory import time_parametrize
 
     store = RunStore(run_dir)
@@ -161,40 +172,72 @@ def trial_content(run_dir: str | Path, trial_id: str | None = None) -> ViewConte
     if trial_id is None and len(rows) == 1:
         trial_id = next(iter(rows))
     if trial_id not in rows:
-        listed = ", ".join(list(rows)[:8]) + (f" (and {len(rows) - 8} more)" if len(rows) > 8 else "")
-        what = "pass --trial ID" if trial_id is None else f"no trial '{trial_id}'"
-        raise HarvestBenchError(f"{run_dir}: {what}; its trials are: {listed or 'none'}")
+        raise HarvestBenchError(f"{run_dir}: {_unknown_trial(trial_id, list(rows))}")
     row = rows[trial_id]
-    spec = meta.get("spec", {})
-    refs = [ref for ref in spec.get("scenarios", []) if reference_name(ref) == row["scenario"]]
-    scenario = resolve_scenario(refs[0] if refs else row["scenario"])
-    planners = [p for p in spec.get("planners", []) if (p.get("label") or p.get("planner")) == row["planner_label"]]
-    smooth = planners[0].get("smooth") if planners and planners[0].get("smooth") is not None else spec.get("smooth", False)
+    refs = [ref for ref in meta.get("spec", {}).get("scenarios", []) if reference_name(ref) == row["scenario"]]
+    ref = refs[0] if refs else row["scenario"]
+    try:
+        scenario = resolve_scenario(ref)
+    except HarvestBenchError as exc:
+        raise HarvestBenchError(f"{run_dir}: the run's scenario '{ref}' ({META_FILE}, spec.scenarios; a relative "
+                                f"file is read from the current folder) cannot be loaded: {exc}") from None
     ctx = scenario.context(backend=row.get("backend") or "fast")
     notes = [f"run **{Path(run_dir).name}**, trial {trial_id}",
              f"{row['planner_label']}: {row['status']} in {row['planning_time_s'] or 0:.3g} s"
              + (f" - {row['message']}" if row.get("message") and not row.get("success") else "")]
     segment = _rest(scenario.robot, scenario.start, scenario.attached, "start")
-    if row.get("path"):
-        path = np.asarray(row["path"], dtype=float)
-        trajectory = time_parametrize(ctx, path, smooth=bool(smooth), seed=int(row["seed"]))
+    followed = row.get("trajectory_path") or row.get("path")
+    if followed:
+        path = np.asarray(followed, dtype=float)
+        trajectory = time_parametrize(ctx, path)
         segment, note = _trajectory_segment("motion", scenario.robot, trajectory, path, scenario.attached)
-        notes.append(note or f"trajectory {trajectory.duration:.2f} s (re-parametrised from the stored path)")
+        if not row.get("success"):
+            note = f"NOT a solution ({row['status']}): its path played as a motion" + (f"; {note}" if note else "")
+        elif row.get("trajectory_status") is None:
+            note = note or f"trajectory {trajectory.duration:.2f} s (the trial computed none; parametrised here)"
+        elif row.get("trajectory_path") is None and _smoothed(meta.get("spec", {}), row["planner_label"]):
+            note = note or (f"trajectory {trajectory.duration:.2f} s of the unsmoothed path (the trial smoothed it: "
+                            f"{row['trajectory_duration_s']:.2f} s; its run predates storing the smoothed path)")
+        notes.append(note or f"trajectory {trajectory.duration:.2f} s (re-parametrised from the path it followed)")
     contacts = _contacts(ctx.planning, scenario.start, scenario.goal)
     clip = Clip(trial_id, (segment,), scenario.start, scenario.goal, contacts=contacts, info=notes[-1])
     return ViewContent(f"{row['scenario']} - {row['planner_label']} seed {row['seed']}", scenario.robot,
                        scenario.scene, (clip,), notes=tuple(notes))
 
 
+def _smoothed(spec: dict, label: str) -> bool:
+    """Whether the run's spec (meta.json) smoothed the trajectories of planner `label`."""
+    planners = [p for p in spec.get("planners", []) if (p.get("label") or p.get("planner")) == label]
+    own = planners[0].get("smooth") if planners else None
+    return bool(spec.get("smooth", False) if own is None else own)
+
+
+def _unknown_trial(trial_id: str | None, ids: list[str]) -> str:
+    """Why `trial_id` names no trial of `ids`, with the nearest ids (or the first ones)."""
+    if not ids:
+        return "the run has no trials yet"
+    if trial_id is None:
+        head = "pass --trial SCENARIO|PLANNER_LABEL|SEED"
+        shown = ids[:8]
+    else:
+        head = f"no trial '{trial_id}'" + ("" if "|" in trial_id else " (ids are SCENARIO|PLANNER_LABEL|SEED; quote "
+                                                                    "them in the shell, | is its pipe)")
+        shown = difflib.get_close_matches(trial_id, ids, n=8, cutoff=0.0)
+    more = f" (of {len(ids)}; all in trials.jsonl)" if len(ids) > len(shown) else ""
+    return f"{head}; {'nearest' if trial_id else 'its'} trials: {', '.join(shown)}{more}"
+
+
 def row_content(result) -> ViewContent:
     """A simulated harvest row (`harvest.simulate_row`'s `RowResult`): the crop, fruits coloured by
-    outcome (`OUTCOME_COLOURS`), and one clip per fruit whose pick moved the arm: its legs back to back,
+    outcome (the palette of the row figure, `harvest._figures.OUTCOME_COLOURS`), and one clip per fruit whose pick moved the arm: its legs back to back,
     with the vehicle at the fruit's stop."""
+    from ..harvest._figures import OUTCOME_COLOURS
+
     row = result.row
     crop_names = {o.name for o in row.crop}
     colours, clips = {}, []
     for pick in result.picks:
-        colours[pick.fruit] = OUTCOME_COLOURS["harvested" if pick.success else "failed"]
+        colours[pick.fruit] = OUTCOME_COLOURS.get(pick.outcome, NOT_ATTEMPTED_COLOUR)
         legs = [leg for leg in pick.legs if leg.trajectory is not None and leg.context is not None]
         if not legs:
             continue
@@ -209,10 +252,11 @@ def row_content(result) -> ViewContent:
     if not clips:
         raise HarvestBenchError(f"row seed {row.seed}: no pick moved the arm; nothing to replay")
     for name in (f.fruit.name for f in row.fruits):
-        colours.setdefault(name, OUTCOME_COLOURS["not attempted"])
+        colours.setdefault(name, NOT_ATTEMPTED_COLOUR)
     summary = result.summary()
     notes = (f"row seed {row.seed}, {row.length_m:g} m: {summary['harvested']}/{summary['fruits']} harvested, "
              f"median cycle {summary['cycle_time_median_s']:.1f} s",
-             "fruits: green harvested, red failed, grey not attempted")
+             "fruits by outcome: " + ", ".join(f"{o.replace('_', ' ')} {COLOUR_NAMES.get(c, c)}"
+                                               for o, c in OUTCOME_COLOURS.items()) + ", not attempted light grey")
     robot = clips[0].segments[0].robot
     return ViewContent(f"harvest row {row.seed}", robot, Scene(row.crop), tuple(clips), colours, notes)

@@ -59,8 +59,8 @@ def export_html(content: ViewContent, out: str | Path, *, clip: int = 0, fps: fl
 def export_gif(content: ViewContent, out: str | Path, *, clip: int = 0, fps: float = 8.0,
                size_px: tuple[int, int] = (720, 540), max_frames: int = 120) -> Path:
     """Write clip `clip` of `content` as an animated GIF `out` (*.gif): a perspective view of the scene
-    and the robot (matplotlib), `fps` frames per second (at most `max_frames`), `size_px` (width,
-    height) pixels; returns the path."""
+    and the robot (matplotlib), `fps` frames per second (at most `max_frames`, spread over the clip so
+    that it plays in real time), `size_px` (width, height) pixels; returns the path."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from PIL import Image
 
@@ -80,16 +80,16 @@ def export_gif(content: ViewContent, out: str | Path, *, clip: int = 0, fps: flo
         robot = [(g.shape, T, ROBOT_COLOUR) for g, T in zip(segment.robot.geometries, poses)]
         if segment.attached is not None:
             robot.append((segment.attached.shape, tcp @ segment.attached.pose, ATTACHED_COLOUR))
-        parts.append((robot, segment.attached is not None))
+        parts.append((robot, c.picked(segment)))
     lo, hi = _view_box([p for p, _ in parts])
     tool = c.tool_path()
     images = []
     dpi = 90
-    for (robot, carrying), t in zip(parts, times):
+    for (robot, picked), t in zip(parts, times):
         fig = new_figure(figsize=(size_px[0] / dpi, size_px[1] / dpi), dpi=dpi)
         ax = fig.add_subplot(projection="3d")
         for o in obstacles:
-            if carrying and o.name == c.carried:
+            if picked and o.name == c.carried:
                 continue
             colour = content.colours.get(o.name) or KIND_COLOURS.get(o.kind, KIND_COLOURS["other"])
             _draw_shape(o.shape, o.pose, colour, 0.6, "k", lo, hi, persp=ax)
@@ -104,6 +104,7 @@ def export_gif(content: ViewContent, out: str | Path, *, clip: int = 0, fps: flo
         canvas = FigureCanvasAgg(fig)
         canvas.draw()
         images.append(Image.fromarray(np.asarray(canvas.buffer_rgba())[..., :3]).quantize(colors=128))
-    images[0].save(out, save_all=True, append_images=images[1:], duration=int(1000 / fps), loop=0, optimize=True)
+    frame_ms = int(round(1000 * duration / (frames - 1))) if duration > 0 else int(1000 / fps)  # real time
+    images[0].save(out, save_all=True, append_images=images[1:], duration=frame_ms, loop=0, optimize=True)
     log.info("wrote %s (%d frames)", out, len(images))
     return out

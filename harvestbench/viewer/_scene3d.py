@@ -166,10 +166,10 @@ class SceneView:
         touching = {where: set() for where in ("start", "goal")}
         for i, (where, contact) in enumerate(clip.contacts):
             touching[where] |= {contact.first, contact.second}
-            other = self.content.scene.obstacles if contact.second in self.obstacle_nodes else ()
-            anchor = next((o.pose[:3, 3] for o in other if o.name == contact.second), None)
-            if anchor is None:
-                anchor = clip.segments[0].robot.tcp_pose(clip.start if where == "start" else clip.goal)[:3, 3]
+            robot, q = (clip.segments[0].robot, clip.start) if where == "start" else (clip.segments[-1].robot, clip.goal)
+            poses, tcp = robot.collision_poses(q)
+            at_link = [T[:3, 3] for g, T in zip(robot.geometries, poses) if g.link == contact.first]
+            anchor = at_link[0] if at_link else tcp[:3, 3]  # the link that touches (the carried object: the tool)
             self._clip_nodes.append(scene.add_label(f"/clip/contacts/{i}", f"{where}: {contact}",
                                                     position=tuple(anchor)))
         for name in touching["start"] | touching["goal"]:
@@ -201,7 +201,7 @@ class SceneView:
             self._show_attached(segment.attached, tcp)
             carried = self.clip.carried
             if carried in self.obstacle_nodes:
-                self.obstacle_nodes[carried].visible = segment.attached is None
+                self.obstacle_nodes[carried].visible = not self.clip.picked(segment)
         return q
 
     def _show_attached(self, attached, tcp: np.ndarray) -> None:

@@ -11,11 +11,13 @@ import contextlib
 import io
 import logging
 import math
+import socket
 import threading
 import time
 
 import numpy as np
 
+from .._errors import HarvestBenchError
 from ._content import ViewContent
 from ._scene3d import SceneView
 
@@ -37,8 +39,17 @@ def _quiet():
 
 
 def start_server(host: str, port: int):
-    """A viser server on `host`:`port` (or the next free port), quietly."""
+    """A viser server on `host`:`port` (or the next free port), quietly; an address this machine cannot
+    listen on is an error (viser would wait for it forever)."""
     import viser
+
+    try:
+        family = socket.getaddrinfo(host, port, type=socket.SOCK_STREAM)[0][0]
+        with socket.socket(family, socket.SOCK_STREAM) as probe:
+            probe.bind((host, 0))
+    except OSError as exc:
+        raise HarvestBenchError(f"--host {host}: this machine cannot listen there ({exc}); use 127.0.0.1 (this "
+                                "machine only) or 0.0.0.0 (every interface)") from None
 
     with _quiet():
         return viser.ViserServer(host=host, port=port, verbose=False)
@@ -119,8 +130,12 @@ class Viewer:
 
     # ----------------------------------------------------------------- control
     def select(self, index: int) -> None:
-        """Play clip `index` from its start."""
+        """Show clip `index` at its start (playing on if the playback was on); the dropdown follows."""
         with self._lock:
+            if len(self.content.clips) > 1 and self.clip_choice.value != self.content.clips[index].label:
+                self.clip_choice.value = self.content.clips[index].label  # its callback comes back here
+                if self.view.clip is self.content.clips[index]:
+                    return
             self.view.select(index)
             self._apply_visibility()
             self.info.content = self.view.clip.info
