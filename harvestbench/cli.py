@@ -609,6 +609,9 @@ def _number(kind: type, low: float | None = None, high: float | None = None, low
 SECONDS = _number(float, 0.0, MAX_TIME_LIMIT_S, low_open=True, what="a positive number of seconds")
 SECONDS_OR_ZERO = _number(float, 0.0, MAX_TIME_LIMIT_S, what="a number of seconds of at least 0")
 SEED = _number(int, 0, MAX_SEED, what="an integer seed of at least 0")
+COUNT = _number(int, 1, 1_000_000, what="a positive integer")
+
+
 def _port(text: str) -> int:
     """An argparse type: a TCP port a user may open (1024-65535)."""
     try:
@@ -618,7 +621,6 @@ def _port(text: str) -> int:
     if not 1024 <= value <= 65535:
         raise argparse.ArgumentTypeError(f"expected a port number from 1024 to 65535, got {text!r}")
     return value
-COUNT = _number(int, 1, 1_000_000, what="a positive integer")
 
 
 class _Help(argparse.HelpFormatter):

@@ -60,20 +60,12 @@ def screenshot(page) -> np.ndarray:
 
 def hue_mask(image: np.ndarray, colour: str, hue_tol_deg: float = 12.0, min_saturation: float = 0.35) -> np.ndarray:
     """(H, W) bool: the pixels of `colour`'s hue (any shading of it), saturated enough to not be grey."""
-    target = np.array([int(colour[i:i + 2], 16) for i in (1, 3, 5)], dtype=float)[None, None, :] / 255
-    rgb = image.astype(float) / 255
+    from matplotlib.colors import rgb_to_hsv, to_rgb
 
-    def hue_sat(x):
-        hi, lo = x.max(axis=-1), x.min(axis=-1)
-        delta = np.where(hi - lo == 0, 1e-9, hi - lo)
-        r, g, b = x[..., 0], x[..., 1], x[..., 2]
-        hue = np.where(hi == r, ((g - b) / delta) % 6, np.where(hi == g, (b - r) / delta + 2, (r - g) / delta + 4)) * 60
-        return hue, np.where(hi == 0, 0, (hi - lo) / np.where(hi == 0, 1, hi))
-
-    hue, sat = hue_sat(rgb)
-    target_hue, _ = hue_sat(target)
-    gap = np.abs((hue - target_hue[0, 0] + 180) % 360 - 180)
-    return (gap <= hue_tol_deg) & (sat >= min_saturation) & (rgb.max(axis=-1) > 0.15)
+    hsv = rgb_to_hsv(image.astype(float) / 255)
+    target_hue = rgb_to_hsv(np.array(to_rgb(colour)))[0]
+    gap = np.abs((hsv[..., 0] - target_hue + 0.5) % 1.0 - 0.5) * 360
+    return (gap <= hue_tol_deg) & (hsv[..., 1] >= min_saturation) & (hsv[..., 2] > 0.15)
 
 
 def scene_region(image: np.ndarray) -> np.ndarray:

@@ -10,7 +10,6 @@ problems themselves come from `prepare_pick`.
 from __future__ import annotations
 
 import dataclasses
-
 import logging
 from dataclasses import dataclass, field
 from typing import Any

@@ -64,7 +64,7 @@ def export_gif(content: ViewContent, out: str | Path, *, clip: int = 0, fps: flo
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from PIL import Image
 
-    from .._render import KIND_COLOURS, ROBOT_COLOUR, ATTACHED_COLOUR, _draw_shape, _set_3d, _view_box, new_figure
+    from .._render import KIND_COLOURS, _draw_shape, _robot_parts, _set_3d, _view_box, new_figure
     from ._scene3d import PATH_COLOUR
 
     out = writable_file(out, "GIF", (".gif",))
@@ -76,11 +76,7 @@ def export_gif(content: ViewContent, out: str | Path, *, clip: int = 0, fps: flo
     parts = []
     for t in times:
         segment, q = c.at(t)
-        poses, tcp = segment.robot.collision_poses(q)
-        robot = [(g.shape, T, ROBOT_COLOUR) for g, T in zip(segment.robot.geometries, poses)]
-        if segment.attached is not None:
-            robot.append((segment.attached.shape, tcp @ segment.attached.pose, ATTACHED_COLOUR))
-        parts.append((robot, c.picked(segment)))
+        parts.append((_robot_parts(segment.robot, q, segment.attached), c.picked(segment)))
     lo, hi = _view_box([p for p, _ in parts])
     tool = c.tool_path()
     images = []

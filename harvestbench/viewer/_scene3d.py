@@ -34,9 +34,10 @@ GHOST_SCALE = 0.97
 
 
 def rgb(colour: str) -> tuple[int, int, int]:
-    """'#rrggbb' -> (r, g, b), 0..255."""
-    colour = colour.lstrip("#")
-    return int(colour[0:2], 16), int(colour[2:4], 16), int(colour[4:6], 16)
+    """A matplotlib colour ('#rrggbb') -> (r, g, b), 0..255."""
+    from matplotlib.colors import to_rgb
+
+    return tuple(int(round(255 * c)) for c in to_rgb(colour))  # type: ignore[return-value]
 
 
 @lru_cache(maxsize=4096)
