@@ -217,3 +217,15 @@ def test_the_urdfs_visual_meshes_are_drawn_where_it_has_them():
         assert len(viewer.view.visual_nodes) == 11 and viewer.show_visual.value and not viewer.show_visual.disabled
     with Viewer(content, port=free_port()) as viewer:  # off unless asked for (loading the meshes takes a second)
         assert viewer.view.visual_nodes == [] and viewer.show_visual.disabled
+
+
+def test_hb_view_serves_or_writes_what_it_is_given(tmp_path):
+    from harvestbench.viewer import Viewer
+
+    out = hb.view("paper_2dof", planner="rrt_connect_native", gif=tmp_path / "p.gif")
+    assert out == tmp_path / "p.gif" and out.stat().st_size > 0
+    viewer = hb.view("paper_2dof", planner=None, port=free_port())
+    try:
+        assert isinstance(viewer, Viewer) and viewer.content.clips[0].duration == 0  # not planned: at rest
+    finally:
+        viewer.stop()
