@@ -331,13 +331,16 @@ def import_moveit(scene_path: str | Path, request_path: str | Path, robot: Robot
     return MoveItProblem(name, scenario, notes + request_notes)
 
 
-def moveit_folder(folder: str | Path, robot: Robot, padding_m: float = 0.0) -> list[MoveItProblem]:
-    """Every sceneNNNN.yaml / requestNNNN.yaml pair of a MotionBenchMaker folder, in order; a scene
-    without its request (or the reverse) is refused by name."""
+def moveit_folder(folder: str | Path, robot: Robot, padding_m: float = 0.0,
+                  count: int | None = None) -> list[MoveItProblem]:
+    """Every sceneNNNN.yaml / requestNNNN.yaml pair of a MotionBenchMaker folder, in order (the first
+    `count` numbers where given); a scene without its request (or the reverse) is refused by name."""
     folder = Path(folder)
     if not folder.is_dir():
         raise MoveItImportError(f"{folder}: not a folder of MoveIt scenes and requests")
     numbers = sorted({m.group(2) for p in folder.iterdir() if (m := re.fullmatch(r"(scene|request)(\d+)\.yaml", p.name))})
+    if count is not None:
+        numbers = numbers[:count]
     problems = []
     for number in numbers:
         scene, request = folder / f"scene{number}.yaml", folder / f"request{number}.yaml"

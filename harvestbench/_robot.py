@@ -22,6 +22,7 @@ from ._geometry import Box, Capsule, Cylinder, Mesh, Shape, Sphere, checked_pose
 from ._limits import (MAX_ACCELERATION, MAX_DOF, MAX_GEOMETRIES, MAX_NAME_CHARS, MAX_PRISMATIC_LIMIT_M,
                       MAX_REVOLUTE_LIMIT_RAD, MAX_SIZE_M, MAX_VELOCITY, MIN_ACCELERATION, MIN_SIZE_M, MIN_VELOCITY)
 from ._resources import cmeel_share_dirs, resolve_package_url, robots_dir
+from ._robot_spheres import SphereModel, check_sphere_links, read_sphere_model, read_spherized_urdf, urdf_link_poses
 
 log = logging.getLogger(__name__)
 
@@ -83,6 +84,8 @@ class Robot:
         #: the fast backend's spheres for mesh links: (bulge out of the mesh [m], most spheres per mesh);
         #: None: the defaults of `collision._spheres.fit_spheres`
         self.sphere_fit: tuple[float, int] | None = sphere_fit
+        #: the fast backend's spheres per link (config `collision_spheres`); None: fitted to the meshes
+        self.sphere_model: SphereModel | None = None
         self._model = model
         self._data = model.createData()
         self._geom_model = geom_model
@@ -111,6 +114,8 @@ class Robot:
             for g in geom_model.geometryObjects)
         self._geom_joint = np.array([g.parentJoint for g in geom_model.geometryObjects], dtype=int)
         self._geom_placement = np.array([g.placement.homogeneous for g in geom_model.geometryObjects])
+        #: pairs of links allowed to touch (the SRDF's disabled pairs and the config's allowed_collisions)
+        self.allowed_link_pairs: frozenset[frozenset[str]] = frozenset(allowed_links)
         self.self_collision_pairs = self._self_collision_pairs(allowed_links)
         self.link_names = tuple(f.name for f in model.frames if f.type == pin.FrameType.BODY)
         #: where `visual_geometries` reads from: the URDF and the locked joint values (set by the loader)
@@ -226,6 +231,14 @@ class Robot:
     def tool_links(self) -> tuple[str, ...]:
         """Links rigidly attached to the tool-centre point (the gripper), sorted."""
         return tuple(sorted({g.link for g, j in zip(self.geometries, self._geom_joint) if j == self._tcp_joint}))
+
+    def link_frame(self, link: str) -> tuple[int, np.ndarray]:
+        """(pinocchio joint index, (4, 4) placement in that joint's frame) of a URDF link."""
+        fid = self._model.getFrameId(link, pin.FrameType.BODY)
+        if fid >= len(self._model.frames):
+            raise InputError(f"robot '{self.name}': no link named '{link}'")
+        frame = self._model.frames[fid]
+        return int(frame.parentJoint), np.array(frame.placement.homogeneous)
 
     def kinematic_tree(self) -> dict[str, np.ndarray]:
         """The chain as plain arrays (for compiled kinematics).
@@ -352,8 +365,9 @@ def check_urdf(urdf: Path, locked: set[str] = frozenset()) -> int:
     returns the number of primitive collision shapes the file declares.
 
     The file must be UTF-8 XML of at most `MAX_FILE_BYTES`; joints must be revolute, prismatic or fixed
-    (continuous, floating and planar joints have no single bounded coordinate), none may mimic
-    another unless it is locked (the coupling would be dropped: two independent joints), each
+    (continuous, floating and planar joints have no single bounded coordinate), a moving joint may
+    mimic another only if it is locked (`mimic_locks` locks it with the joint it follows; a fixed
+    joint's <mimic>, as in MotionBenchMaker's Panda, is ignored), each
     movable joint needs a unit axis, at least one must move; primitive collision shapes need all their
     numbers, sizes in [MIN_SIZE_M, MAX_SIZE_M], finite origins; at most `MAX_GEOMETRIES` shapes.
     `locked` : the names of the joints the robot's config locks.
@@ -375,10 +389,10 @@ def check_urdf(urdf: Path, locked: set[str] = frozenset()) -> int:
         if kind not in JOINT_TYPES + ("fixed",):
             raise RobotModelError(f"{where} has type '{short(kind, 40)}'; expected revolute, prismatic or fixed")
         mimic = joint.find("mimic")
-        if mimic is not None and joint.get("name") not in locked:
-            raise RobotModelError(f"{where} mimics joint '{short(mimic.get('joint', '?'), 60)}': mimic joints are not "
-                                  "supported (harvestbench would plan them as independent joints); lock one of them "
-                                  "or remove the coupling")
+        if mimic is not None and kind != "fixed" and joint.get("name") not in locked:
+            raise RobotModelError(f"{where} mimics joint '{short(mimic.get('joint', '?'), 60)}' and moves: a moving "
+                                  "mimic joint must be locked (locked_joints; locking the joint it mimics locks it "
+                                  "too, at multiplier x value + offset); a fixed joint's <mimic> is ignored")
         origin = joint.find("origin")
         if origin is not None:
             for attribute in ("xyz", "rpy"):
@@ -594,6 +608,7 @@ def _load_robot(name_or_path: str | Path, base_pose: np.ndarray | None, override
         if not (isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)):
             raise RobotModelError(f"{config_path}: locked_joints.{joint}: expected a number, got {short(value)!r}")
         locked[joint] = float(value)
+    locked = mimic_locks(urdf, locked)
     robot = _build(urdf, f, locked, allowed, name=name, base_pose=base_pose, source=str(config_path))
     robot.locked_joints = dict(locked)
     return robot
@@ -645,6 +660,10 @@ def _build(urdf: Path, config: Fields | None, locked: dict[str, float], allowed:
         home_q = f.vector("home", length=model.nq)
     else:
         home_q = (np.array(model.lowerPositionLimit) + np.array(model.upperPositionLimit)) / 2.0
+    spheres_file = None
+    if f.has("collision_spheres"):  # the fast backend's sphere model (spherized URDF or cuRobo YAML)
+        spheres_file = _resolve_file(f.string("collision_spheres", max_chars=4096), Path(source).parent, Path(source),
+                                     "collision_spheres")
     sphere_fit = None
     if f.has("sphere_fit"):  # the fast backend's spheres for mesh links (collision/_spheres.py)
         sf = f.mapping("sphere_fit")
@@ -655,4 +674,39 @@ def _build(urdf: Path, config: Fields | None, locked: dict[str, float], allowed:
                   acceleration=acceleration, allowed_links=allowed, base_pose=base_pose,
                   source=source, description=description, assumptions=assumptions, sphere_fit=sphere_fit)
     robot._visual_source = (urdf, dict(locked))
+    if spheres_file is not None:
+        robot.sphere_model = _sphere_model(robot, spheres_file, locked, source)
     return robot
+
+
+def _sphere_model(robot: Robot, path: Path, locked: dict[str, float], source: str) -> SphereModel:
+    """The robot's sphere model from `path`, its links checked against the robot's (and, for a
+    spherized URDF, its kinematics too)."""
+    if path.suffix.lower() == ".urdf":
+        model, root = read_spherized_urdf(path)
+        values = {**locked, **dict(zip(robot.joint_names, robot.home.tolist()))}
+        reference = urdf_link_poses(root, values, str(path))
+    else:
+        model, reference = read_sphere_model(path), None
+    poses = robot.link_poses(robot.home)
+    if reference is not None:
+        base_inverse = np.linalg.inv(robot.base_pose)
+        poses = {name: base_inverse @ T for name, T in poses.items()}
+    check_sphere_links(model, poses, reference, source)
+    return model
+
+
+def mimic_locks(urdf: Path, locked: dict[str, float]) -> dict[str, float]:
+    """`locked` with every moving joint that mimics a locked joint locked too, at multiplier x value +
+    offset (URDF <mimic>: a gripper's second finger follows the first)."""
+    root = ET.fromstring(read_text(urdf, RobotModelError, "URDF"))
+    out = dict(locked)
+    for joint in root.findall("joint"):
+        mimic, name = joint.find("mimic"), joint.get("name", "")
+        if mimic is None or joint.get("type") == "fixed" or name in out or mimic.get("joint") not in out:
+            continue
+        where = f"{urdf}: joint '{short(name, 80)}' <mimic>"
+        multiplier = _urdf_numbers(f"{where} multiplier", mimic.get("multiplier", "1"), 1)[0]
+        offset = _urdf_numbers(f"{where} offset", mimic.get("offset", "0"), 1)[0]
+        out[name] = float(multiplier * out[mimic.get("joint")] + offset)
+    return out

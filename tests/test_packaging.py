@@ -13,8 +13,18 @@ def test_every_robot_folder_is_a_package_with_its_files():
     assert folders == listed
     for name in folders:
         patterns = config["package-data"][f"harvestbench.robots.{name}"]
-        for f in (ROOT / "robots" / name).iterdir():
-            assert any(f.match(p) for p in patterns), f"{f} would not be in the wheel"
+        for f in (ROOT / "robots" / name).rglob("*"):
+            if f.is_file() and "__pycache__" not in f.parts:
+                assert any(f.match(p) for p in patterns), f"{f} would not be in the wheel"
+
+
+def test_the_shipped_mbm_set_is_in_the_wheel():
+    patterns = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]["package-data"][
+        "harvestbench.scenarios"]
+    files = [f for f in (ROOT / "scenarios" / "mbm_panda").rglob("*") if f.is_file()]
+    assert len(files) >= 1400
+    for f in files:
+        assert any(f.match(p) for p in patterns), f"{f} would not be in the wheel"
 
 
 def test_the_licence_is_an_spdx_expression_with_its_file():

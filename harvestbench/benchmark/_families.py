@@ -52,14 +52,15 @@ def moveit_reference(robot: str, padding_m: float, problem: str, folder: Path) -
     return f"{MOVEIT_PREFIX}{robot}:{padding_m!r}:{problem}:{folder}"
 
 
-def moveit_family(folder: Path, robot: str, padding_m: float = 0.0) -> tuple[list[str], dict[str, str], dict[str, list[str]]]:
+def moveit_family(folder: Path, robot: str, padding_m: float = 0.0,
+                  count: int | None = None) -> tuple[list[str], dict[str, str], dict[str, list[str]]]:
     """(references of the problems of a MoveIt folder that import, {problem: why refused},
-    {problem: notes}) for `robot` (a shipped name or a path)."""
+    {problem: notes}) for `robot` (a shipped name or a path); the first `count` problems where given."""
     from .._moveit import moveit_folder
     from .._robot import load_robot
 
     refs, skipped, notes = [], {}, {}
-    for problem in moveit_folder(folder, load_robot(robot), padding_m):
+    for problem in moveit_folder(folder, load_robot(robot), padding_m, count):
         if problem.scenario is None:
             skipped[problem.name] = problem.refused
             continue

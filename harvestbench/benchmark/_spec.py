@@ -237,23 +237,26 @@ def _families(items: list[Any], where: Fields) -> tuple[list[str], tuple[dict, .
 
 
 def _moveit_family(ff: Fields, where: Fields) -> tuple[list[str], dict[str, Any]]:
-    """`{type: moveit, dir: FOLDER, robot: panda, padding_m: 0}`: the problems of a MoveIt folder
-    (relative to the spec file), those that do not import listed with their reasons."""
+    """`{type: moveit, dir: FOLDER, robot: panda, padding_m: 0, count: N}`: the problems of a MoveIt
+    folder (relative to the spec file; the first `count` of them where given), those that do not
+    import listed with their reasons."""
     folder_text = ff.string("dir", max_chars=4096)
     robot = ff.string("robot", default="panda", max_chars=4096)
     padding = ff.number("padding_m", default=0.0, low=0.0, high=MAX_PADDING_M, unit="m")
+    count = ff.integer("count", default=0, low=0, high=100_000) if ff.has("count") else None
     ff.finish()
     folder = Path(folder_text)
     if not folder.is_absolute() and Path(where.source).is_file():
         folder = Path(where.source).parent / folder
     try:
-        members, skipped, notes = moveit_family(folder.resolve(), robot, padding)
+        members, skipped, notes = moveit_family(folder.resolve(), robot, padding, count)
     except HarvestBenchError as exc:
         raise BenchSpecError(f"{where.source}: field '{ff.where}': {exc}") from None
     if skipped:
         log.warning("MoveIt folder %s: %d of %d problems do not import (see the spec's families)", folder,
                     len(skipped), len(skipped) + len(members))
-    return members, {"type": "moveit", "dir": folder_text, "robot": robot, "padding_m": padding, "members": members,
+    return members, {"type": "moveit", "dir": folder_text, "robot": robot, "padding_m": padding, "count": count,
+                     "members": members,
                      "skipped": skipped, "notes": notes}
 
 

@@ -217,6 +217,45 @@ def _primitive_parts(shapes: list[Shape], joints: list[int], placements: list[np
             np.concatenate(hulls).reshape(-1, 3) if hulls else np.empty((0, 3)))
 
 
+def sphere_model_parts(robot: Robot, attached: AttachedObject | None, tree: dict):
+    """The moving shapes of a robot with a sphere model (`Robot.sphere_model`), as `_primitive_parts`
+    returns them: one group per link that has spheres (the link's spheres, centred in its joint's
+    frame), then the carried object as a group of its own; the checked pairs are the pairs of link
+    groups on joints that are neither the same nor adjacent and not allowed to touch (the rule of
+    `Robot.self_collision_pairs`), and the carried object against every link but its touch links.
+    No convex hulls: the spheres are the model."""
+    kinds, dims, joint, local, starts, links = [], [], [], [], [0], []
+    for link, (centres, radii) in robot.sphere_model.links.items():
+        j, placement = robot.link_frame(link)
+        for c, r in zip(centres, radii):
+            P = placement.copy()
+            P[:3, 3] = placement[:3, :3] @ c + placement[:3, 3]
+            kinds.append(K.SPHERE)
+            dims.append([r, 0.0, 0.0])
+            joint.append(j)
+            local.append(P)
+        starts.append(len(kinds))
+        links.append((link, j))
+    parents = tree["parents"]
+    allowed = robot.allowed_link_pairs
+    pairs = [(a, b) for a in range(len(links)) for b in range(a + 1, len(links))
+             if links[a][1] != links[b][1] and parents[links[a][1]] != links[b][1] and parents[links[b][1]] != links[a][1]
+             and frozenset((links[a][0], links[b][0])) not in allowed]
+    if attached is not None:
+        kind, d = kernel_shape(attached.shape)
+        kinds.append(kind)
+        dims.append(d)
+        joint.append(tree["tcp_joint"])
+        local.append(tree["tcp_placement"] @ attached.pose)
+        pairs += [(g, len(links)) for g, (link, _) in enumerate(links) if link not in attached.touch_links]
+        starts.append(len(kinds))
+    G = len(starts) - 1
+    return (np.array(kinds, dtype=np.int64), np.array(dims, dtype=float).reshape(-1, 3),
+            np.array(joint, dtype=np.int64), _rigid(np.array(local, dtype=float).reshape(-1, 4, 4)),
+            np.array(pairs, dtype=np.int64).reshape(-1, 2), np.array(starts, dtype=np.int64),
+            np.zeros(G + 1, dtype=np.int64), np.empty((0, 3)))
+
+
 def mesh_hull(mesh: Mesh) -> np.ndarray:
     """The vertices (H, 3) [m, mesh frame] of the convex hull of `mesh` (all its vertices where qhull
     finds no hull, e.g. a flat mesh: GJK's support over them is the same)."""
@@ -243,9 +282,13 @@ class FastWorld:
         carried = [tree["tcp_placement"] @ attached.pose] if attached is not None else []
         joints = list(tree["geom_joint"]) + [tree["tcp_joint"]] * len(carried)
         locals_ = list(tree["geom_placement"]) + carried
-        m_kind, m_dims, m_joint, m_local, pairs, group_start, g_hull, h_vertices = _primitive_parts(
-            shapes, joints, locals_, pairs, robot.sphere_fit)
-        if not any(isinstance(shape, Mesh) for shape in shapes):
+        if robot.sphere_model is not None:  # the robot's own sphere model: a group of spheres per link
+            m_kind, m_dims, m_joint, m_local, pairs, group_start, g_hull, h_vertices = sphere_model_parts(
+                robot, attached, tree)
+        else:
+            m_kind, m_dims, m_joint, m_local, pairs, group_start, g_hull, h_vertices = _primitive_parts(
+                shapes, joints, locals_, pairs, robot.sphere_fit)
+        if robot.sphere_model is None and not any(isinstance(shape, Mesh) for shape in shapes):
             # primitives only: capped cylinders become capsules, each its own group
             m_kind, m_dims, m_joint, m_local, pairs, _ = merge_capsules(m_kind, m_dims, m_joint, m_local, pairs)
             group_start = np.arange(len(m_kind) + 1, dtype=np.int64)

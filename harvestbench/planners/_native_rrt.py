@@ -6,8 +6,11 @@ algorithm is OMPL's RRT-Connect (Kuffner and LaValle 2000) as the `rrt_connect` 
 two trees, from the start and from the goal, take turns; the active tree extends by at most `range`
 toward a uniform sample, the other tree then connects toward the new node in steps of `range` until
 it reaches it (solved) or is blocked; Euclidean joint-space distance, nearest neighbour by a linear
-scan (the harvest problems' trees hold tens to hundreds of nodes). Motions are checked as the shared
-checker checks them (end first, then by bisection, at the checker's joint steps) and counted on it.
+scan (the harvest problems' trees hold tens to hundreds of nodes). Before any tree grows, the straight
+motion start -> goal is checked (VAMP does the same; a free problem is solved at once). Motions are
+checked by the block kernel (`collision._block.motion_valid_block`: at the checker's joint steps,
+`LANES` states at a time spread over the motion, the end in the first block) and counted on the
+checker (whole blocks).
 
 Random numbers come from the planner's own splitmix64 generator seeded by `seed`: no process-global
 state, so a seed gives the same path in any process.
@@ -16,19 +19,21 @@ state, so a seed gives the same path in any process.
 from __future__ import annotations
 
 import math
+import threading
 import time
 from dataclasses import dataclass
 
 import numpy as np
 from numba import njit
 
+from ..collision import _block as B
 from ..collision import _kernels as K
 from .._numba_cache import drop_stale_cache
 from .._errors import InputError
 from ._base import BasePlanner, SolveOutcome
 from ._result import PlanStatus
 
-drop_stale_cache(__file__, K.__file__)  # this module's kernels are compiled with _kernels' code
+drop_stale_cache(__file__, K.__file__, B.__file__)  # this module's kernels are compiled with _kernels' code
 
 #: tree capacity of a first batch (doubled whenever a tree fills)
 INITIAL_NODES = 1024
@@ -44,11 +49,12 @@ SOLVED, RAN_OUT, TREE_FULL = 1, 0, 2
 
 @dataclass(frozen=True)
 class NativeRRTConnectOptions:
-    """Compiled RRT-Connect. range : longest motion added to a tree, joint-space units (None: 20 % of
-    the joint space's extent, as OMPL); max_iterations : stop with timeout after this many samples
-    (None: the time limit only)."""
+    """Compiled RRT-Connect. range : longest motion added to a tree, joint-space units (default 1.0,
+    VAMP's: on MotionBenchMaker's 700 Panda problems it halved the 95th percentile of planning time
+    against OMPL's 20 % of the joint space's extent; None: that OMPL default); max_iterations : stop
+    with timeout after this many samples (None: the time limit only)."""
 
-    range: float | None = None
+    range: float | None = 1.0
     max_iterations: int | None = None
 
     def __post_init__(self) -> None:
@@ -109,24 +115,21 @@ def _steer(a, b, range_, out):
     return False
 
 
-@njit(cache=True)
-def rrt_connect_grow(nodes, parents, sizes, turn, rng, lower, upper, range_, step, iterations, counts, link, F, I):
+@njit(cache=True, nogil=True)
+def rrt_connect_grow(nodes, parents, sizes, turn, rng, lower, upper, range_, step, iterations, counts, link, stop, F, I):
     """Run up to `iterations` RRT-Connect iterations on the trees held in the arrays.
 
     nodes (2, cap, dof), parents (2, cap), sizes (2,): tree 0 from the start, tree 1 from the goal;
     turn (1,): the tree that extends next; rng (1,) uint64: the generator state; lower, upper,
     step (dof,): sampling box and the checker's joint steps; counts (3,): states evaluated, motions
-    checked, iterations (added to); link (2,): the joined nodes of trees 0 and 1 when solved.
+    checked, iterations (added to); link (2,): the joined nodes of trees 0 and 1 when solved; stop
+    (1,): another thread sets stop[0] to end the call at its next iteration (RAN_OUT). Runs without
+    the GIL (a portfolio grows trees in several threads).
     Returns SOLVED, RAN_OUT (iterations used up) or TREE_FULL (grow the arrays and call again).
     """
     world = K.unpack_world(F, I)
-    work = K.work_arrays(world)
+    work = B.block_work(world)
     dof, cap = lower.shape[0], nodes.shape[1]
-    longest = 0.0
-    for i in range(dof):
-        longest = max(longest, range_ / step[i])
-    n_max = int(math.ceil(longest)) + 2
-    buffers = K.motion_buffers(n_max, dof)
     sample = np.empty(dof)
     new = np.empty(dof)
     towards = np.empty(dof)
@@ -136,6 +139,8 @@ def rrt_connect_grow(nodes, parents, sizes, turn, rng, lower, upper, range_, ste
         extent += (upper[i] - lower[i]) ** 2
     room = int(math.ceil(math.sqrt(extent) / range_)) + 3
     for _ in range(iterations):
+        if stop[0] != 0:
+            return RAN_OUT
         if sizes[0] + room > cap or sizes[1] + room > cap:
             return TREE_FULL  # before the iteration starts, so the trees never depend on the capacity
         a = turn[0]
@@ -146,7 +151,7 @@ def rrt_connect_grow(nodes, parents, sizes, turn, rng, lower, upper, range_, ste
             sample[i] = lower[i] + uniform01(rng) * (upper[i] - lower[i])
         near = _nearest(nodes[a], sizes[a], sample)
         _steer(nodes[a, near], sample, range_, new)
-        if not K.motion_valid_into(nodes[a, near], new, step, False, world, work, buffers, counts):
+        if not B.motion_valid_block(nodes[a, near], new, step, False, world, work, counts):
             continue
         added = sizes[a]
         nodes[a, added] = new
@@ -156,7 +161,7 @@ def rrt_connect_grow(nodes, parents, sizes, turn, rng, lower, upper, range_, ste
         while sizes[b] < cap:
             near_b = _nearest(nodes[b], sizes[b], new)
             reached = _steer(nodes[b, near_b], new, range_, towards)
-            if not K.motion_valid_into(nodes[b, near_b], towards, step, False, world, work, buffers, counts):
+            if not B.motion_valid_block(nodes[b, near_b], towards, step, False, world, work, counts):
                 break
             nodes[b, sizes[b]] = towards
             parents[b, sizes[b]] = near_b
@@ -170,16 +175,10 @@ def rrt_connect_grow(nodes, parents, sizes, turn, rng, lower, upper, range_, ste
 @njit(cache=True)
 def shortcut_vertices(path, step, attempts, rng, counts, F, I):
     """Random vertex shortcuts of path (N, dof): `attempts` times, two random waypoints i < j - 1 are
-    joined by a straight motion when it is valid (`_kernels.motion_valid_into`), dropping those between.
+    joined by a straight motion when it is valid (`_block.motion_valid_block`), dropping those between.
     Returns (the shortened path as an (M, dof) copy); counts (3,) gets the states and motions."""
     world = K.unpack_world(F, I)
-    work = K.work_arrays(world)
-    dof = path.shape[1]
-    longest = 0.0
-    for i in range(dof):
-        longest = max(longest, (np.max(path[:, i]) - np.min(path[:, i])) / step[i])
-    n_max = int(math.ceil(longest)) + 2
-    buffers = K.motion_buffers(n_max, dof)
+    work = B.block_work(world)
     out = path.copy()
     m = out.shape[0]
     for _ in range(attempts):
@@ -190,7 +189,7 @@ def shortcut_vertices(path, step, attempts, rng, counts, F, I):
             i, j = j, i
         if j - i < 2:
             continue
-        if K.motion_valid_into(out[i], out[j], step, False, world, work, buffers, counts):
+        if B.motion_valid_block(out[i], out[j], step, False, world, work, counts):
             gone = j - i - 1
             for k in range(j, m):
                 out[k - gone] = out[k]
@@ -258,25 +257,42 @@ class NativeRRTConnect(BasePlanner):
         self._step = np.ascontiguousarray(self.checker.joint_steps, dtype=float)
         home = np.asarray(self.robot.home, dtype=float)  # compile or load the kernel now, not in a plan
         self._run(_Trees(home, home, 0, 2), 1, np.zeros(3, dtype=np.int64))
+        B.check_motion_block(home, home, self._step, False, *self.checker.compiled_world)
 
-    def _run(self, trees: _Trees, iterations: int, counts: np.ndarray) -> int:
+    def _run(self, trees: _Trees, iterations: int, counts: np.ndarray, stop: np.ndarray | None = None) -> int:
         F, I = self.checker.compiled_world
+        stop = np.zeros(1, dtype=np.int64) if stop is None else stop
         return int(rrt_connect_grow(trees.nodes, trees.parents, trees.sizes, trees.turn, trees.rng, self._lower,
-                                    self._upper, self.range, self._step, iterations, counts, trees.link, F, I))
+                                    self._upper, self.range, self._step, iterations, counts, trees.link, stop, F, I))
 
-    def _solve(self, start: np.ndarray, goal: np.ndarray, deadline: float, seed: int) -> SolveOutcome:
+    def _direct(self, start: np.ndarray, goal: np.ndarray) -> SolveOutcome | None:
+        """The path [start, goal] where the straight motion is valid (counted on the checker), else None."""
+        F, I = self.checker.compiled_world
+        t0 = time.perf_counter()
+        direct, evaluated = B.check_motion_block(start, goal, self._step, False, F, I)
+        self.checker.count_checks(int(evaluated), 1, time.perf_counter() - t0)
+        if not direct:
+            return None
+        return SolveOutcome(PlanStatus.SOLVED, path=np.array([start, goal]), iterations=0,
+                            details={"range": self.range, "tree_sizes": [1, 1], "batches": 0, "direct": True},
+                            message="solved by the straight motion start -> goal")
+
+    def _grow(self, start: np.ndarray, goal: np.ndarray, deadline: float, seed: int,
+              stop: np.ndarray) -> tuple[int, _Trees, np.ndarray, int, float]:
+        """Grow the two trees in batches until solved, the deadline, the iteration limit or `stop`:
+        (code, trees, counts (states, motions, iterations), batches, kernel seconds)."""
         trees = _Trees(start, goal, seed, INITIAL_NODES)
         counts = np.zeros(3, dtype=np.int64)  # states evaluated, motions checked, iterations
         limit = self.options.max_iterations
         batch, batches, kernel_s, code = FIRST_BATCH, 0, 0.0, RAN_OUT
-        while True:
+        while stop[0] == 0:
             if limit is not None:
                 batch = min(batch, limit - int(counts[2]))
                 if batch <= 0:
                     break
             done_before = int(counts[2])
             t0 = time.perf_counter()
-            code = self._run(trees, batch, counts)
+            code = self._run(trees, batch, counts, stop)
             now = time.perf_counter()
             kernel_s += now - t0
             batches += 1
@@ -288,14 +304,100 @@ class NativeRRTConnect(BasePlanner):
             per_iteration = (now - t0) / max(1, int(counts[2]) - done_before)
             seconds = min(MAX_BATCH_S, BATCH_SHARE * (deadline - now))  # the most a batch overruns the limit
             batch = int(min(10**6, max(16, seconds / max(per_iteration, 1e-9))))
-        self.checker.count_checks(counts[0], counts[1], kernel_s)
-        iterations = int(counts[2])
-        details = {"range": self.range, "tree_sizes": [int(v) for v in trees.sizes], "batches": batches,
-                   "kernel_time_s": kernel_s}
+        return code, trees, counts, batches, kernel_s
+
+    def _outcome(self, code: int, trees: _Trees, iterations: int, details: dict) -> SolveOutcome:
         if code == SOLVED:
             return SolveOutcome(PlanStatus.SOLVED, path=trees.path(), iterations=iterations, details=details,
                                 message=f"solved in {iterations} iterations (trees of {trees.sizes[0]} and "
                                         f"{trees.sizes[1]} nodes)")
+        limit = self.options.max_iterations
         why = "iteration limit" if limit is not None and iterations >= limit else "time limit"
         return SolveOutcome(PlanStatus.TIMEOUT, iterations=iterations, details=details,
                             message=f"{why} reached after {iterations} iterations without a path")
+
+    def _solve(self, start: np.ndarray, goal: np.ndarray, deadline: float, seed: int) -> SolveOutcome:
+        direct = self._direct(start, goal)
+        if direct is not None:
+            return direct
+        code, trees, counts, batches, kernel_s = self._grow(start, goal, deadline, seed, np.zeros(1, dtype=np.int64))
+        self.checker.count_checks(counts[0], counts[1], kernel_s)
+        details = {"range": self.range, "tree_sizes": [int(v) for v in trees.sizes], "batches": batches,
+                   "kernel_time_s": kernel_s, "direct": False}
+        return self._outcome(code, trees, int(counts[2]), details)
+
+
+@dataclass(frozen=True)
+class PortfolioOptions(NativeRRTConnectOptions):
+    """`rrt_connect_native` in `threads` threads at once, each with its own seed (derived from the
+    plan's seed and the thread's index); the first solution wins and stops the others."""
+
+    threads: int = 2
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        if not (isinstance(self.threads, int) and not isinstance(self.threads, bool) and 1 <= self.threads <= 64):
+            raise ValueError(f"threads must be an integer in [1, 64], got {self.threads!r}")
+
+
+def thread_seed(seed: int, thread: int) -> int:
+    """The seed of a portfolio's thread: the plan's seed for thread 0, a splitmix64 step of it for the rest."""
+    if thread == 0:
+        return seed
+    z = (seed + thread * 0x9E3779B97F4A7C15) & 0xFFFFFFFFFFFFFFFF
+    z = ((z ^ (z >> 30)) * 0xBF58476D1CE4E5B9) & 0xFFFFFFFFFFFFFFFF
+    z = ((z ^ (z >> 27)) * 0x94D049BB133111EB) & 0xFFFFFFFFFFFFFFFF
+    return z ^ (z >> 31)
+
+
+class PortfolioRRTConnect(NativeRRTConnect):
+    """A parallel portfolio of compiled RRT-Connect runs (numba, no GIL): `threads` seeds race, the
+    first solution wins, the others stop at their next iteration and every thread is joined before
+    `plan` returns. Which thread wins depends on timing, so the result is not reproducible from its
+    seed (`details['winner']` says which seed won). For the tail of the planning-time distribution."""
+
+    name = "rrt_connect_portfolio"
+    Options = PortfolioOptions
+    reproducible = False
+
+    def _solve(self, start: np.ndarray, goal: np.ndarray, deadline: float, seed: int) -> SolveOutcome:
+        direct = self._direct(start, goal)
+        if direct is not None:
+            return direct
+        n = self.options.threads
+        seeds = [thread_seed(seed, k) for k in range(n)]
+        stop = np.zeros(1, dtype=np.int64)
+        results: list = [None] * n
+        winner: list[int] = []
+        lock = threading.Lock()
+
+        def race(k: int) -> None:
+            try:
+                results[k] = self._grow(start, goal, deadline, seeds[k], stop)
+            except BaseException as exc:  # recorded; the other threads go on
+                results[k] = exc
+            with lock:
+                if isinstance(results[k], tuple) and results[k][0] == SOLVED and not winner:
+                    winner.append(k)
+                    stop[0] = 1
+
+        threads = [threading.Thread(target=race, args=(k,), name=f"{self.name}-{k}", daemon=True) for k in range(n)]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+        failures = [r for r in results if not isinstance(r, tuple)]
+        if len(failures) == n:
+            raise failures[0]
+        done = [r for r in results if isinstance(r, tuple)]
+        states = sum(int(r[2][0]) for r in done)
+        motions = sum(int(r[2][1]) for r in done)
+        iterations = sum(int(r[2][2]) for r in done)
+        self.checker.count_checks(states, motions, max(r[4] for r in done))
+        best = winner[0] if winner else 0
+        code, trees = (results[best][0], results[best][1]) if winner else (RAN_OUT, done[0][1])
+        details = {"range": self.range, "threads": n, "thread_seeds": seeds, "winner": best if winner else None,
+                   "winner_seed": seeds[best] if winner else None, "tree_sizes": [int(v) for v in trees.sizes],
+                   "iterations_per_thread": [int(r[2][2]) if isinstance(r, tuple) else None for r in results],
+                   "direct": False}
+        return self._outcome(code, trees, iterations, details)

@@ -1,0 +1,222 @@
+"""A robot's sphere model: the spheres per link that the fast backend checks in place of the meshes.
+
+Two formats the field uses, read into one `SphereModel` (centres in each link's frame):
+
+- a *spherized URDF* (VAMP's and MotionBenchMaker's convention): the robot's URDF with every collision
+  element a `<sphere>` (`panda_spherized.urdf`); its kinematics must be the robot's own (checked:
+  every link it names stands where the robot's link stands, at the home configuration);
+- cuRobo's robot YAML: `collision_spheres: {link: [{center: [x, y, z], radius: r}, ...]}`, at the top
+  level or under `robot_cfg.kinematics` (cuRobo marks unused spheres with a negative radius: skipped).
+
+A robot's `config.yaml` names one with `collision_spheres: FILE`; without it, mesh links get spheres
+fitted to their meshes (`collision._spheres.fit_spheres`, `sphere_fit`).
+"""
+
+from __future__ import annotations
+
+import math
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from ._errors import RobotModelError
+from ._fields import load_yaml_mapping, read_text, short
+from ._limits import MAX_GEOMETRIES, MAX_SIZE_M, MIN_SIZE_M
+
+#: how far [m] a link of a spherized URDF may stand from the robot's own link and still be the same
+SAME_PLACE_M = 1e-6
+
+
+@dataclass(frozen=True)
+class SphereModel:
+    """Spheres per link: `links[name] = (centres (k, 3) [m, link frame], radii (k,) [m])`, in file
+    order; `source` the file they came from."""
+
+    links: dict[str, tuple[np.ndarray, np.ndarray]]
+    source: str
+
+    @property
+    def count(self) -> int:
+        return sum(len(r) for _, r in self.links.values())
+
+
+def _numbers(text: str | None, count: int, where: str) -> np.ndarray:
+    try:
+        values = np.array([float(v) for v in str(text).split()])
+    except ValueError:
+        raise RobotModelError(f"{where}: expected {count} numbers, got {short(text)!r}") from None
+    if len(values) != count or not np.all(np.isfinite(values)):
+        raise RobotModelError(f"{where}: expected {count} finite numbers, got {short(text)!r}")
+    return values
+
+
+def _rpy_matrix(r: float, p: float, y: float) -> np.ndarray:
+    cr, sr, cp, sp, cy, sy = math.cos(r), math.sin(r), math.cos(p), math.sin(p), math.cos(y), math.sin(y)
+    return np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+                     [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+                     [-sp, cp * sr, cp * cr]])
+
+
+def _checked(link: str, centres: list, radii: list, where: str) -> tuple[np.ndarray, np.ndarray]:
+    c, r = np.array(centres, dtype=float).reshape(-1, 3), np.array(radii, dtype=float)
+    for k in range(len(r)):
+        if not (np.all(np.isfinite(c[k])) and np.all(np.abs(c[k]) <= MAX_SIZE_M)):
+            raise RobotModelError(f"{where}: link '{link}' sphere {k}: centre {c[k].tolist()} must be finite "
+                                  f"and within {MAX_SIZE_M:g} m of the link's frame")
+        if not (np.isfinite(r[k]) and MIN_SIZE_M <= r[k] <= MAX_SIZE_M):
+            raise RobotModelError(f"{where}: link '{link}' sphere {k}: radius {r[k]:g} must be in "
+                                  f"[{MIN_SIZE_M:g}, {MAX_SIZE_M:g}] m")
+    return np.ascontiguousarray(c), np.ascontiguousarray(r)
+
+
+def read_spherized_urdf(path: Path) -> tuple[SphereModel, ET.Element]:
+    """The spheres of a URDF whose collision elements are all spheres, and its parsed root element."""
+    text = read_text(path, RobotModelError, "spherized URDF")
+    try:
+        root = ET.fromstring(text)
+    except ET.ParseError as exc:
+        raise RobotModelError(f"{path}: not valid URDF XML ({exc})") from None
+    if root.tag != "robot":
+        raise RobotModelError(f"{path}: not valid URDF (the top element is <{short(root.tag, 40)}>, not <robot>)")
+    links: dict[str, tuple[np.ndarray, np.ndarray]] = {}
+    for link in root.findall("link"):
+        name = link.get("name", "")
+        centres, radii = [], []
+        for k, collision in enumerate(link.findall("collision")):
+            where = f"{path}: link '{short(name, 80)}' collision {k}"
+            geometry = collision.find("geometry")
+            shape = None if geometry is None or len(geometry) != 1 else geometry[0]
+            if shape is None or shape.tag != "sphere":
+                raise RobotModelError(f"{where}: expected a <sphere> (a spherized URDF has only spheres), got "
+                                      f"<{short(getattr(shape, 'tag', 'nothing'), 40)}>")
+            origin = collision.find("origin")
+            xyz = _numbers(origin.get("xyz", "0 0 0") if origin is not None else "0 0 0", 3, f"{where}: <origin xyz>")
+            rpy = _numbers(origin.get("rpy", "0 0 0") if origin is not None else "0 0 0", 3, f"{where}: <origin rpy>")
+            del rpy  # a sphere's orientation does not matter
+            centres.append(xyz)
+            radii.append(_numbers(shape.get("radius"), 1, f"{where}: <sphere radius>")[0])
+        if radii:
+            links[name] = _checked(name, centres, radii, str(path))
+    model = SphereModel(links, str(path))
+    _check_count(model)
+    return model, root
+
+
+def read_curobo_spheres(path: Path) -> SphereModel:
+    """cuRobo's `collision_spheres` (top level or under robot_cfg.kinematics) of a robot YAML."""
+    data = load_yaml_mapping(path, RobotModelError)
+    table = data.get("collision_spheres")
+    if table is None:
+        table = ((data.get("robot_cfg") or {}).get("kinematics") or {}).get("collision_spheres") \
+            if isinstance(data.get("robot_cfg"), dict) else None
+    if not isinstance(table, dict):
+        raise RobotModelError(f"{path}: field 'collision_spheres': expected a mapping link -> list of "
+                              "{center: [x, y, z], radius: r} (cuRobo's robot YAML), at the top level or under "
+                              "robot_cfg.kinematics")
+    links = {}
+    for name, items in table.items():
+        if not isinstance(items, list):
+            raise RobotModelError(f"{path}: field 'collision_spheres.{short(name, 80)}': expected a list of spheres, "
+                                  f"got {type(items).__name__} (a file reference is not followed)")
+        centres, radii = [], []
+        for k, item in enumerate(items):
+            where = f"{path}: field 'collision_spheres.{short(name, 80)}[{k}]'"
+            if not (isinstance(item, dict) and set(item) == {"center", "radius"}):
+                raise RobotModelError(f"{where}: expected {{center: [x, y, z], radius: r}}, got {short(item)}")
+            radius = item["radius"]
+            if not isinstance(radius, (int, float)) or isinstance(radius, bool):
+                raise RobotModelError(f"{where}: radius: expected a number, got {short(radius)!r}")
+            if radius < 0:
+                continue  # cuRobo's placeholder for a sphere not in use
+            centre = item["center"]
+            if not (isinstance(centre, list) and len(centre) == 3
+                    and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in centre)):
+                raise RobotModelError(f"{where}: center: expected three numbers, got {short(centre)}")
+            centres.append(centre)
+            radii.append(float(radius))
+        if radii:
+            links[str(name)] = _checked(str(name), centres, radii, str(path))
+    model = SphereModel(links, str(path))
+    _check_count(model)
+    return model
+
+
+def _check_count(model: SphereModel) -> None:
+    if model.count == 0:
+        raise RobotModelError(f"{model.source}: no collision spheres")
+    if model.count > MAX_GEOMETRIES:
+        raise RobotModelError(f"{model.source}: {model.count} collision spheres; at most {MAX_GEOMETRIES} are supported")
+
+
+def read_sphere_model(path: Path) -> SphereModel:
+    """A sphere model from a spherized URDF (.urdf) or a cuRobo robot YAML (.yml / .yaml)."""
+    if path.suffix.lower() == ".urdf":
+        return read_spherized_urdf(path)[0]
+    if path.suffix.lower() in (".yml", ".yaml"):
+        return read_curobo_spheres(path)
+    raise RobotModelError(f"{path}: collision spheres: expected a spherized URDF (.urdf) or cuRobo's robot YAML "
+                          "(.yml, .yaml)")
+
+
+def check_sphere_links(model: SphereModel, link_poses: dict[str, np.ndarray], reference: dict[str, np.ndarray] | None,
+                       config: str) -> None:
+    """Refuse spheres on a link the robot does not have, and (where the spheres come with kinematics
+    of their own, `reference`: link poses of the spherized URDF at the robot's home) links that stand
+    elsewhere than the robot's own."""
+    for link in model.links:
+        if link not in link_poses:
+            raise RobotModelError(f"{config}: field 'collision_spheres': {model.source} has spheres on link "
+                                  f"'{short(link, 80)}', which the robot does not have")
+        if reference is not None:
+            if link not in reference:
+                raise RobotModelError(f"{config}: field 'collision_spheres': {model.source}: link '{short(link, 80)}' "
+                                      "is not placed by the file's joints")
+            gap = float(np.max(np.abs(reference[link] - link_poses[link])))
+            if gap > SAME_PLACE_M:
+                raise RobotModelError(f"{config}: field 'collision_spheres': {model.source}: link '{short(link, 80)}' "
+                                      f"stands {gap:.3g} (m or rotation entry) away from the robot's own at home: "
+                                      "the spheres were made for other kinematics")
+
+
+def urdf_link_poses(root: ET.Element, joint_values: dict[str, float], source: str) -> dict[str, np.ndarray]:
+    """World poses (4, 4) of every link of a parsed URDF at `joint_values` (rad / m by joint name; 0 where
+    absent), its root at the identity: for comparing a spherized URDF's kinematics with the robot's."""
+    children: dict[str, list[ET.Element]] = {}
+    child_links = set()
+    for joint in root.findall("joint"):
+        parent, child = joint.find("parent"), joint.find("child")
+        if parent is None or child is None:
+            raise RobotModelError(f"{source}: joint '{short(joint.get('name', '?'), 80)}' needs a parent and a child")
+        children.setdefault(parent.get("link", ""), []).append(joint)
+        child_links.add(child.get("link", ""))
+    roots = [link.get("name", "") for link in root.findall("link") if link.get("name", "") not in child_links]
+    poses: dict[str, np.ndarray] = {r: np.eye(4) for r in roots}
+    stack = list(roots)
+    while stack:
+        parent = stack.pop()
+        for joint in children.get(parent, []):
+            where = f"{source}: joint '{short(joint.get('name', '?'), 80)}'"
+            origin = joint.find("origin")
+            T = np.eye(4)
+            if origin is not None:
+                T[:3, 3] = _numbers(origin.get("xyz", "0 0 0"), 3, f"{where}: <origin xyz>")
+                T[:3, :3] = _rpy_matrix(*_numbers(origin.get("rpy", "0 0 0"), 3, f"{where}: <origin rpy>"))
+            value = joint_values.get(joint.get("name", ""), 0.0)
+            if joint.get("type") in ("revolute", "continuous", "prismatic") and value:
+                axis_element = joint.find("axis")
+                axis = _numbers(axis_element.get("xyz", "1 0 0") if axis_element is not None else "1 0 0", 3,
+                                f"{where}: <axis xyz>")
+                axis = axis / max(np.linalg.norm(axis), 1e-12)
+                M = np.eye(4)
+                if joint.get("type") == "prismatic":
+                    M[:3, 3] = value * axis
+                else:
+                    k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+                    M[:3, :3] = np.eye(3) + math.sin(value) * k + (1 - math.cos(value)) * k @ k
+                T = T @ M
+            child = joint.find("child").get("link", "")
+            poses[child] = poses[parent] @ T
+            stack.append(child)
+    return poses
