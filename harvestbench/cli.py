@@ -112,11 +112,51 @@ def cmd_check_speed(args: argparse.Namespace) -> int:
 
 
 def cmd_speed(args: argparse.Namespace) -> int:
-    from .benchmark._speed import format_speed, speed_report
+    from .benchmark._speed import block_speeds, format_blocks, format_speed, speed_report
 
-    print(f"both checker backends, {args.runs} seeded runs each, on {platform.processor() or platform.machine()} "
-          f"({os.cpu_count()} cores)")
+    print(f"CPU time per state, the block kernel and the one-at-a-time kernel, {args.block_samples:,} seeded uniform "
+          f"states a scene, on {platform.processor() or platform.machine()} ({os.cpu_count()} cores, load "
+          f"{os.getloadavg()[0]:.1f})", flush=True)
+    print(format_blocks(block_speeds(args.block_samples)), flush=True)
+    if args.blocks:
+        return 0
+    print(f"\nboth checker backends, {args.runs} seeded runs each")
     print(format_speed(speed_report(runs=args.runs, astar_limit_s=args.astar_limit)))
+    return 0
+
+
+def _progress_printer(what: str):
+    """progress(done, total): one line on stderr, rewritten in place on a terminal, every tenth elsewhere."""
+    def progress(done: int, total: int) -> None:
+        if sys.stderr.isatty():
+            print(f"\r\033[K  {done}/{total} {what}", end="\n" if done == total else "", file=sys.stderr, flush=True)
+        elif done == total or done % max(1, total // 10) == 0:
+            print(f"  {done}/{total} {what}", file=sys.stderr, flush=True)
+    return progress
+
+
+def cmd_mbm(args: argparse.Namespace) -> int:
+    from .benchmark._mbm import summarise, warm_planning
+
+    planners = [p.strip() for p in args.planners.split(",") if p.strip()]
+    print(f"MotionBenchMaker's Panda problems ({args.per_scene or 100} a scene, 7 scenes), robot panda_mbm, "
+          f"{', '.join(planners)}, {args.time_limit:g} s, one warm process, on {platform.processor() or platform.machine()} "
+          f"({os.cpu_count()} cores, load {os.getloadavg()[0]:.1f} at the start)", flush=True)
+    progress = _progress_printer("problems")
+    rows = warm_planning(planners, args.per_scene, args.time_limit, args.seed, progress)
+    print(f"load {os.getloadavg()[0]:.1f} at the end")
+    print("| planner | solved | median planning [ms] | p95 [ms] | median CPU [ms] | failures |")
+    print("|---|---|---|---|---|---|")
+    for r in summarise(rows):
+        failures = ", ".join(f"{k} {v}" for k, v in sorted(r["failures"].items())) or "-"
+        print(f"| {r['planner']} | {r['solved']}/{r['problems']} | {1000 * r['median_s']:.2f} | {1000 * r['p95_s']:.1f} "
+              f"| {1000 * r['median_cpu_s']:.2f} | {failures} |")
+    if args.out:
+        import pandas as pd
+
+        args.out.parent.mkdir(parents=True, exist_ok=True)
+        pd.DataFrame(rows).to_csv(args.out, index=False)
+        print(f"rows: {args.out}")
     return 0
 
 
@@ -691,7 +731,18 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--runs", type=_number(int, 1, MAX_RUNS, what="a positive integer"), default=20,
                    help="seeded runs per measure")
     p.add_argument("--astar-limit", type=SECONDS, default=10.0, help="A* budget on paper_6dof [s]")
+    p.add_argument("--block-samples", type=COUNT, default=100_000, help="seeded states per scene of the block table")
+    p.add_argument("--blocks", action="store_true", help="print only the block table")
     p.set_defaults(func=cmd_speed)
+
+    p = sub.add_parser("mbm", help="plan MotionBenchMaker's 700 Panda problems in one warm process (the field's table)")
+    p.add_argument("--planners", default="rrt_connect_native", help="planners, comma-separated")
+    p.add_argument("--per-scene", type=_number(int, 1, 100, what="an integer in [1, 100]"), default=None,
+                   help="problems per scene, the first ones (default: all 100)")
+    p.add_argument("--time-limit", type=SECONDS, default=1.0, help="planning budget per problem [s]")
+    p.add_argument("--seed", type=SEED, default=0, help="seed of the first problem (+1 for each next one)")
+    p.add_argument("--out", type=Path, help="write every (problem, planner) row to this CSV file")
+    p.set_defaults(func=cmd_mbm)
 
     p = sub.add_parser("check-agreement", help="fast backend vs python-fcl on every shipped scenario")
     p.add_argument("--samples", type=COUNT, default=10000, help="random configurations per scenario")

@@ -183,7 +183,7 @@ ROBOT_CASES = {
     "continuous joint": ("misleading", urdf(joint_type="continuous"), r"joint 'j' is continuous.*not supported"),
     "floating joint": ("misleading", urdf(joint_type="floating"), r"joint 'j' is floating.*not supported"),
     "planar joint": ("misleading", urdf(joint_type="planar"), r"joint 'j' is planar.*not supported"),
-    "mimic joint": ("silent", MIMIC, r"joint 'k' mimics joint 'j'.*not supported"),
+    "mimic joint": ("silent", MIMIC, r"joint 'k' mimics joint 'j' and moves: a moving mimic joint must be locked"),
     "binary URDF": ("decoding", "\x00\x01\x02garbage", r"not valid URDF"),
     "huge box": ("huge", urdf("<box size='1e300 1 1'/>"), r"collision geometry .*link1.*at most"),
     "huge joint limit": ("huge", urdf(lower="-1e300"), r"joint 'j'.*limits"),

@@ -24,7 +24,7 @@ def test_native_rrt_connect_solves_with_paths_that_pass_the_fine_recheck(name):
         assert r.status is hb.PlanStatus.SOLVED, r.message
         assert r.revalidated and np.allclose(r.path[0], s.start) and np.allclose(r.path[-1], s.goal)
         assert ctx.validate_path(r.path, s.start, s.goal).valid
-        assert r.states_checked > 0 and r.iterations >= 1
+        assert r.states_checked > 0 and (r.iterations >= 1 or r.details["direct"])  # direct: start -> goal is free
 
 
 def test_native_rrt_connect_has_the_outcome_class_of_ompl_rrt_connect():

@@ -6,25 +6,31 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 
 
+def _unshipped(root: str) -> list[Path]:
+    """The files under ROOT/root that no package-data pattern ships (a file belongs to the package of
+    its folder, harvestbench.<root>.<sub.folders>)."""
+    config = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]
+    missing = []
+    for f in (ROOT / root).rglob("*"):
+        if not f.is_file() or "__pycache__" in f.parts:
+            continue
+        name = ".".join(["harvestbench", root, *f.parent.relative_to(ROOT / root).parts])
+        if name not in config["packages"] or not any(f.match(p) for p in config["package-data"].get(name, [])):
+            missing.append(f)
+    return missing
+
+
 def test_every_robot_folder_is_a_package_with_its_files():
     config = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]
     folders = sorted(p.name for p in (ROOT / "robots").iterdir() if (p / "config.yaml").is_file())
-    listed = sorted(p.rsplit(".", 1)[1] for p in config["packages"] if p.startswith("harvestbench.robots."))
+    listed = sorted({p.split(".")[2] for p in config["packages"] if p.startswith("harvestbench.robots.")})
     assert folders == listed
-    for name in folders:
-        patterns = config["package-data"][f"harvestbench.robots.{name}"]
-        for f in (ROOT / "robots" / name).rglob("*"):
-            if f.is_file() and "__pycache__" not in f.parts:
-                assert any(f.match(p) for p in patterns), f"{f} would not be in the wheel"
+    assert _unshipped("robots") == []
 
 
-def test_the_shipped_mbm_set_is_in_the_wheel():
-    patterns = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]["package-data"][
-        "harvestbench.scenarios"]
-    files = [f for f in (ROOT / "scenarios" / "mbm_panda").rglob("*") if f.is_file()]
-    assert len(files) >= 1400
-    for f in files:
-        assert any(f.match(p) for p in patterns), f"{f} would not be in the wheel"
+def test_every_scenario_file_is_in_the_wheel():
+    assert len(list((ROOT / "scenarios" / "mbm_panda").rglob("*.yaml"))) == 1401  # 700 problems and the spec
+    assert _unshipped("scenarios") == []
 
 
 def test_the_licence_is_an_spdx_expression_with_its_file():

@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 
 from ..collision._kernels_v1 import FirstKernelWorld
+from ._mbm import BlockSpeed, block_speed, mbm_block_speeds
 from ..collision._throughput import measure_throughput
 from ..planners import make_planner
 from .._scenario import load_scenario
@@ -99,3 +100,25 @@ def format_speed(r: dict[str, Any]) -> str:
                  f"{af['status']} ({af['iterations']:,} nodes, {af['time_s']:.1f} s) | |")
     return "\n".join(lines) + (f"\n\n(throughput: medians of repeated batches of seeded uniform configurations, one "
                                f"thread; RRT-Connect: medians of {r['runs']} seeds, one fresh process per seed)")
+
+
+def block_speeds(samples: int = 100_000, repeats: int = 3) -> list[BlockSpeed]:
+    """The block table: every MBM scene (`panda_mbm`, its sphere model) and the throughput scenarios."""
+    rows = mbm_block_speeds(samples, repeats=repeats)
+    for name in THROUGHPUT_SCENARIOS:
+        rows.append(block_speed(name, load_scenario(name).context(backend="fast").planning, samples, repeats=repeats))
+    return rows
+
+
+def format_blocks(rows: list[BlockSpeed]) -> str:
+    """The block table as Markdown: CPU us per state of the three kernels and the verdicts that differ
+    from the one-at-a-time kernel's."""
+    lines = ["| scene | obstacles | valid | one at a time [us/state] | numba blocks of 8 | C blocks of 8 | one / C "
+             "| verdicts differing (numba, C) |", "|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        c = "-" if np.isnan(r.c_block_us) else f"{r.c_block_us:.3f}"
+        ratio = "-" if np.isnan(r.c_block_us) else f"{r.one_at_a_time_us / r.c_block_us:.2f}x"
+        lines.append(f"| {r.scene} | {r.obstacles} | {100 * r.valid_fraction:.1f} % | {r.one_at_a_time_us:.3f} | "
+                     f"{r.block_us:.3f} | {c} | {ratio} | {r.disagreements}, {r.c_disagreements} of {r.states:,} |")
+    return "\n".join(lines) + ("\n\n(CPU time, medians of 3 passes over the same seeded uniform states, one thread; "
+                               "'-': not a sphere-model robot, which the C kernel does not serve)")

@@ -16,6 +16,10 @@ verdict, state for state (tested on 100,000 states per scene); only the order of
 3. the checked pairs of groups: their bounding spheres for every lane at once, then their shapes;
 4. a lane stops at its first contact and the block as soon as every lane has one.
 
+That is the path of sphere-model robots (`sphere_world`); for primitive robots and mesh links with
+convex hulls, whose one-at-a-time kernel is faster (tight boxes before exact tests), a block's states
+go through `_kernels.validity_into` one at a time, in the same block order.
+
 All in float64 (no margins needed, no fastmath: the exact tests keep their order of operations).
 A motion is checked in VAMP's order: its states are dealt into `LANES` stripes of the segment, and
 block k checks the k-th state of every stripe, so the first block already samples the whole motion
@@ -40,7 +44,8 @@ def block_work(world):
     """The block kernel's work arrays for `world`: lane frames (J, 12, LANES), group centres (G, 3,
     LANES), lane states (LANES, dof), alive (LANES,), one lane's frames (J, 3, 4) and shape poses
     (M, 3, 4) for the shapes that need a pose, two lists of a group's shapes with their centres
-    (as long as the largest group) and every sphere's centre (M, 3, LANES)."""
+    (as long as the largest group), every sphere's centre (M, 3, LANES), whether the world is a
+    `sphere_world` (1,) and the one-at-a-time kernel's work arrays (for the other worlds)."""
     J, M = world[2].shape[0], world[9].shape[0]
     G = world[24].shape[0] - 1
     dof = world[0].shape[0]
@@ -51,7 +56,20 @@ def block_work(world):
     return (np.empty((J, 12, LANES)), np.empty((G, 3, LANES)), np.empty((LANES, dof)),
             np.zeros(LANES, dtype=np.bool_), np.empty((J, 3, 4)), np.empty((M, 3, 4)),
             np.empty(largest, dtype=np.int64), np.empty(largest, dtype=np.int64), np.empty((largest, 3)),
-            np.empty((largest, 3)), np.empty((M, 3, LANES)))
+            np.empty((largest, 3)), np.empty((M, 3, LANES)), np.array([sphere_world(world)]), K.work_arrays(world))
+
+
+@njit(cache=True)
+def sphere_world(world):
+    """Whether every moving shape is a sphere and no group has a convex hull (a sphere-model robot):
+    the worlds whose blocks run lane-parallel. Other worlds (primitive robots, mesh links with hulls)
+    check a block's states one at a time with `_kernels.validity_into`, which is faster for them (its
+    tight boxes spare most exact tests), in the same block order."""
+    m_kind, g_hull = world[9], world[28]
+    for m in range(m_kind.shape[0]):
+        if m_kind[m] != K.SPHERE:
+            return False
+    return g_hull[g_hull.shape[0] - 1] == 0
 
 
 @njit(cache=True, inline="always")
@@ -192,13 +210,41 @@ def _lane_frames(T, ln, out):
 
 
 @njit(cache=True, inline="always")
-def _member_touches_static(T, SC, ln, m, j, m_kind, m_dims, m_local, m_pure, s_kind, s_dims, s_pose, s):
+def _box_of(kind, P, D):
+    """Half extents (3-tuple) of the world axis-aligned box of a shape at pose P (12-tuple), dims D,
+    about its centre (P[3], P[7], P[11]), as `_kernels.aabb_into`."""
+    r0, r1, r2 = 0.0, 0.0, 0.0
+    for i in range(3):
+        a0, a1, a2 = abs(P[4 * i]), abs(P[4 * i + 1]), abs(P[4 * i + 2])
+        if kind == K.BOX:
+            r = a0 * D[0] + a1 * D[1] + a2 * D[2]
+        elif kind == K.SPHERE:
+            r = D[0]
+        elif kind == K.CAPSULE:
+            r = a2 * D[1] + D[0]
+        else:
+            r = a2 * D[1] + D[0] * np.sqrt(max(0.0, 1.0 - a2 * a2))
+        if i == 0:
+            r0 = r
+        elif i == 1:
+            r1 = r
+        else:
+            r2 = r
+    return r0, r1, r2
+
+
+@njit(cache=True, inline="always")
+def _member_touches_static(T, SC, ln, m, j, m_kind, m_dims, m_local, m_pure, s_kind, s_dims, s_pose, s_lo, s_hi, s):
     """Whether moving shape m (on joint j) touches static s, in lane ln."""
     if m_kind[m] == K.SPHERE:
         return sphere_touches(SC[m, 0, ln], SC[m, 1, ln], SC[m, 2, ln], m_dims[m, 0], s_kind[s], K.pose_of(s_pose, s),
                               K.dims_of(s_dims, s))
-    return K.shapes_touch(m_kind[m], _lane_pose(T, j, ln, m_local, m, m_pure[m]), K.dims_of(m_dims, m), s_kind[s],
-                          K.pose_of(s_pose, s), K.dims_of(s_dims, s))
+    P, D = _lane_pose(T, j, ln, m_local, m, m_pure[m]), K.dims_of(m_dims, m)
+    r0, r1, r2 = _box_of(m_kind[m], P, D)
+    if (P[3] - r0 > s_hi[s, 0] or P[3] + r0 < s_lo[s, 0] or P[7] - r1 > s_hi[s, 1] or P[7] + r1 < s_lo[s, 1]
+            or P[11] - r2 > s_hi[s, 2] or P[11] + r2 < s_lo[s, 2]):
+        return False  # their boxes are apart
+    return K.shapes_touch(m_kind[m], P, D, s_kind[s], K.pose_of(s_pose, s), K.dims_of(s_dims, s))
 
 
 @njit(cache=True, inline="always")
@@ -209,8 +255,13 @@ def _members_touch(T, ln, a, ja, b, jb, m_kind, m_dims, m_local, m_pure):
         bx, by, bz = _point(T, jb, ln, m_local[b, 0, 3], m_local[b, 1, 3], m_local[b, 2, 3])
         rr = m_dims[a, 0] + m_dims[b, 0]
         return (ax - bx) ** 2 + (ay - by) ** 2 + (az - bz) ** 2 <= rr * rr
-    return K.shapes_touch(m_kind[a], _lane_pose(T, ja, ln, m_local, a, m_pure[a]), K.dims_of(m_dims, a),
-                          m_kind[b], _lane_pose(T, jb, ln, m_local, b, m_pure[b]), K.dims_of(m_dims, b))
+    Pa, Da = _lane_pose(T, ja, ln, m_local, a, m_pure[a]), K.dims_of(m_dims, a)
+    Pb, Db = _lane_pose(T, jb, ln, m_local, b, m_pure[b]), K.dims_of(m_dims, b)
+    a0, a1, a2 = _box_of(m_kind[a], Pa, Da)
+    b0, b1, b2 = _box_of(m_kind[b], Pb, Db)
+    if abs(Pa[3] - Pb[3]) > a0 + b0 or abs(Pa[7] - Pb[7]) > a1 + b1 or abs(Pa[11] - Pb[11]) > a2 + b2:
+        return False  # their boxes are apart
+    return K.shapes_touch(m_kind[a], Pa, Da, m_kind[b], Pb, Db)
 
 
 @njit(cache=True, inline="always")
@@ -222,7 +273,8 @@ def _group_hits_static(T, ln, g, s, world, work):
      g_joint, g_center, g_radius, g_hull, h_vertices) = world
     j = g_joint[g]
     for m in range(group_start[g], group_start[g + 1]):
-        if _member_touches_static(T, work[10], ln, m, j, m_kind, m_dims, m_local, m_pure, s_kind, s_dims, s_pose, s):
+        if _member_touches_static(T, work[10], ln, m, j, m_kind, m_dims, m_local, m_pure, s_kind, s_dims, s_pose, s_lo,
+                                  s_hi, s):
             if g_hull[g + 1] == g_hull[g]:
                 return True
             frames = work[4]
@@ -295,6 +347,12 @@ def block_validity(Qb, lanes, out, world, work):
      m_pure, s_kind, s_dims, s_pose, s_lo, s_hi, grid, grid_dims, cell_start, cell_items, pairs, group_start,
      g_joint, g_center, g_radius, g_hull, h_vertices) = world
     T, C, _, alive = work[0], work[1], work[2], work[3]
+    if not work[11][0]:  # not a sphere world: one state at a time
+        every = True
+        for ln in range(lanes):
+            K.validity_into(Qb[ln:ln + 1], True, out[ln:ln + 1], world, work[12])
+            every = every and out[ln]
+        return every
     dof, n_groups = Qb.shape[1], group_start.shape[0] - 1
     gx, gy, gz, per_cell = grid[0], grid[1], grid[2], 1.0 / grid[3]
     nx, ny, nz = grid_dims[0], grid_dims[1], grid_dims[2]
@@ -377,6 +435,9 @@ def block_validity(Qb, lanes, out, world, work):
 @njit(cache=True)
 def states_validity(Q, out, world, work):
     """Validity of every row of Q (N, dof) into out (N,), a block of `LANES` rows at a time."""
+    if not work[11][0]:  # not a sphere world: the one-at-a-time kernel's one loop
+        K.validity_into(Q, False, out, world, work[12])
+        return
     Qb = work[2]
     verdict = np.empty(LANES, dtype=np.bool_)
     for b in range(0, Q.shape[0], LANES):
@@ -417,10 +478,26 @@ def motion_valid_block(a, b, step, skip_end, world, work, counts):
     counts[1] += 1
     if m <= 0:
         return True
-    Qb = work[2]
-    verdict = np.empty(LANES, dtype=np.bool_)
     stride = (m + LANES - 1) // LANES
     dof = a.shape[0]
+    if not work[11][0]:  # not a sphere world: the same order, one state at a time, in one call
+        Qm = np.empty((m, dof))
+        row = 0
+        for k in range(stride):
+            for ln in range(LANES):
+                p = ln * stride + k
+                if p >= m:
+                    break
+                t = (m - p) / n
+                for i in range(dof):
+                    Qm[row, i] = a[i] + t * (b[i] - a[i])
+                row += 1
+        verdicts = np.empty(m, dtype=np.bool_)
+        evaluated = K.validity_into(Qm, True, verdicts, world, work[12])
+        counts[0] += evaluated
+        return verdicts[evaluated - 1]
+    Qb = work[2]
+    verdict = np.empty(LANES, dtype=np.bool_)
     for k in range(stride):
         lanes = 0
         for ln in range(LANES):

@@ -10,6 +10,7 @@ import math
 import time
 from dataclasses import dataclass
 from functools import lru_cache
+from pathlib import Path
 
 import numpy as np
 
@@ -137,6 +138,15 @@ class CollisionChecker:
         """The fast backend's packed world (F, I) that compiled code passes to the kernels
         (`collision._kernels`), or None on the python-fcl backend."""
         return None if self._fast is None else self._fast.world
+
+    @property
+    def compiled_sphere_world(self) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+        """(F, I, work) of the C block kernel (`collision._rake`) where the fast backend's world is a
+        sphere model's (`_block.sphere_world`), else None; each thread needs its own copy of work."""
+        if self._fast is None or self._fast.rake is None:
+            return None
+        rake = self._fast.rake
+        return rake.F, rake.I, rake.work
 
     @property
     def joint_steps(self) -> np.ndarray:
@@ -428,6 +438,21 @@ class CollisionChecker:
         problems = self.limit_violations(q) + [str(c) for c in self.contacts(q)]
         return "; ".join(problems) if problems else "valid"
 
+    def _sphere_contact(self, q: np.ndarray) -> str:
+        """Which obstacle a sphere of the sphere model touches at q (the first found), in words."""
+        from ._block import sphere_touches
+
+        arrays = self._fast.arrays
+        poses = self.robot.link_poses(q)
+        for link, (centres, radii) in self.robot.sphere_model.links.items():
+            for c, r in zip((poses[link][:3, :3] @ centres.T + poses[link][:3, 3:4]).T, radii):
+                for k, obstacle in enumerate(self.scene):
+                    P = tuple(float(v) for v in arrays["s_pose"][k].ravel())
+                    D = tuple(float(v) for v in arrays["s_dims"][k])
+                    if sphere_touches(float(c[0]), float(c[1]), float(c[2]), float(r), int(arrays["s_kind"][k]), P, D):
+                        return f"obstacle '{obstacle.name}' with a sphere of {link} (radius {1000 * r:.0f} mm)"
+        return "itself (two links' spheres touch)"
+
     def explain_invalid(self, q: np.ndarray) -> str:
         """Why this checker finds `q` invalid, from python-fcl: its limits and contacts; when the fast
         backend calls `q` invalid and python-fcl finds nothing, both verdicts are said."""
@@ -436,6 +461,9 @@ class CollisionChecker:
         if why != "valid":
             return why
         if self._fast is not None and not self._fast.check(q[None])[0][0]:
+            if self.robot.sphere_model is not None:
+                return (f"the robot's sphere model ({Path(self.robot.sphere_model.source).name}, the fast backend's "
+                        f"geometry) touches {self._sphere_contact(q)}; its meshes (python-fcl) touch nothing")
             return ("the fast backend finds a contact that python-fcl does not (a pair within floating-point "
                     "rounding of touching, counted as a contact: the fast backend never misses one)")
         return "valid for this checker too (nothing to explain)"

@@ -16,7 +16,9 @@ from .._geometry import Box, Capsule, Cylinder, Mesh, Shape, Sphere
 from .._robot import JOINT_LIMIT_TOLERANCE, Robot
 from .._scene import AttachedObject, Scene
 from . import _kernels as K
+from ._block import sphere_world
 from ._fcl import moving_shapes
+from ._rake import MAX_C_DOF, SphereWorldC
 from ._spheres import fit_spheres
 
 
@@ -317,6 +319,10 @@ class FastWorld:
             g_center=g_center, g_radius=g_radius, g_hull=g_hull, h_vertices=h_vertices)
         self.world = pack_world(self.arrays)
         self.dof = robot.dof
+        #: the C block kernel's world where this is a sphere world and the robot fits its stack
+        self.rake = None
+        if robot.dof <= MAX_C_DOF and sphere_world(K.unpack_world(*self.world)):
+            self.rake = SphereWorldC(self.arrays)
         self._warm_up(robot.home)
 
     def _warm_up(self, q: np.ndarray) -> None:

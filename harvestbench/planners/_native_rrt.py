@@ -28,12 +28,13 @@ from numba import njit
 
 from ..collision import _block as B
 from ..collision import _kernels as K
+from ..collision import _rake as R
 from .._numba_cache import drop_stale_cache
 from .._errors import InputError
 from ._base import BasePlanner, SolveOutcome
 from ._result import PlanStatus
 
-drop_stale_cache(__file__, K.__file__, B.__file__)  # this module's kernels are compiled with _kernels' code
+drop_stale_cache(__file__, K.__file__, B.__file__, R.__file__)  # this module's kernels are compiled with _kernels' code
 
 #: tree capacity of a first batch (doubled whenever a tree fills)
 INITIAL_NODES = 1024
@@ -116,7 +117,8 @@ def _steer(a, b, range_, out):
 
 
 @njit(cache=True, nogil=True)
-def rrt_connect_grow(nodes, parents, sizes, turn, rng, lower, upper, range_, step, iterations, counts, link, stop, F, I):
+def rrt_connect_grow(nodes, parents, sizes, turn, rng, lower, upper, range_, step, iterations, counts, link, stop, F, I,
+                     RF, RI, rwork):
     """Run up to `iterations` RRT-Connect iterations on the trees held in the arrays.
 
     nodes (2, cap, dof), parents (2, cap), sizes (2,): tree 0 from the start, tree 1 from the goal;
@@ -124,7 +126,8 @@ def rrt_connect_grow(nodes, parents, sizes, turn, rng, lower, upper, range_, ste
     step (dof,): sampling box and the checker's joint steps; counts (3,): states evaluated, motions
     checked, iterations (added to); link (2,): the joined nodes of trees 0 and 1 when solved; stop
     (1,): another thread sets stop[0] to end the call at its next iteration (RAN_OUT). Runs without
-    the GIL (a portfolio grows trees in several threads).
+    the GIL (a portfolio grows trees in several threads). (RF, RI, rwork): the C block kernel's world
+    and this call's own work array (`collision._rake`; RI empty: the numba block kernel).
     Returns SOLVED, RAN_OUT (iterations used up) or TREE_FULL (grow the arrays and call again).
     """
     world = K.unpack_world(F, I)
@@ -151,7 +154,7 @@ def rrt_connect_grow(nodes, parents, sizes, turn, rng, lower, upper, range_, ste
             sample[i] = lower[i] + uniform01(rng) * (upper[i] - lower[i])
         near = _nearest(nodes[a], sizes[a], sample)
         _steer(nodes[a, near], sample, range_, new)
-        if not B.motion_valid_block(nodes[a, near], new, step, False, world, work, counts):
+        if not _motion_valid(nodes[a, near], new, step, world, work, counts, RF, RI, rwork):
             continue
         added = sizes[a]
         nodes[a, added] = new
@@ -161,7 +164,7 @@ def rrt_connect_grow(nodes, parents, sizes, turn, rng, lower, upper, range_, ste
         while sizes[b] < cap:
             near_b = _nearest(nodes[b], sizes[b], new)
             reached = _steer(nodes[b, near_b], new, range_, towards)
-            if not B.motion_valid_block(nodes[b, near_b], towards, step, False, world, work, counts):
+            if not _motion_valid(nodes[b, near_b], towards, step, world, work, counts, RF, RI, rwork):
                 break
             nodes[b, sizes[b]] = towards
             parents[b, sizes[b]] = near_b
@@ -172,8 +175,28 @@ def rrt_connect_grow(nodes, parents, sizes, turn, rng, lower, upper, range_, ste
     return RAN_OUT
 
 
+@njit(cache=True, inline="always")
+def _motion_valid(a, b, step, world, work, counts, RF, RI, rwork):
+    """The motion a -> b by the C block kernel where it serves this world (RI not empty), else by the
+    numba block kernel (the same verdicts)."""
+    if RI.shape[0] > 0:
+        valid = R.motion_c(RF, RI, a, b, step, 0, counts, rwork)
+        if valid >= 0:
+            return valid == 1
+    return B.motion_valid_block(a, b, step, False, world, work, counts)
+
+
 @njit(cache=True)
-def shortcut_vertices(path, step, attempts, rng, counts, F, I):
+def check_motion(a, b, step, F, I, RF, RI, rwork):
+    """(valid, states evaluated) of the motion a -> b, as the compiled planners check it (`_motion_valid`)."""
+    world = K.unpack_world(F, I)
+    counts = np.zeros(2, dtype=np.int64)
+    valid = _motion_valid(a, b, step, world, B.block_work(world), counts, RF, RI, rwork)
+    return valid, counts[0]
+
+
+@njit(cache=True)
+def shortcut_vertices(path, step, attempts, rng, counts, F, I, RF, RI, rwork):
     """Random vertex shortcuts of path (N, dof): `attempts` times, two random waypoints i < j - 1 are
     joined by a straight motion when it is valid (`_block.motion_valid_block`), dropping those between.
     Returns (the shortened path as an (M, dof) copy); counts (3,) gets the states and motions."""
@@ -189,7 +212,7 @@ def shortcut_vertices(path, step, attempts, rng, counts, F, I):
             i, j = j, i
         if j - i < 2:
             continue
-        if B.motion_valid_block(out[i], out[j], step, False, world, work, counts):
+        if _motion_valid(out[i], out[j], step, world, work, counts, RF, RI, rwork):
             gone = j - i - 1
             for k in range(j, m):
                 out[k - gone] = out[k]
@@ -233,6 +256,15 @@ class _Trees:
 
 
 # --------------------------------------------------------------------------- the planner
+_NO_C_WORLD = (np.zeros(0), np.zeros(0, dtype=np.int64), np.zeros(1))
+
+
+def c_world(checker) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(RF, RI, work) of the checker's C block kernel, or empty arrays where it has none."""
+    found = checker.compiled_sphere_world
+    return _NO_C_WORLD if found is None else found
+
+
 def require_compiled_world(planner: BasePlanner) -> None:
     """An `InputError` unless the planner's checker is on the fast backend (compiled planners call
     its kernels directly)."""
@@ -257,19 +289,21 @@ class NativeRRTConnect(BasePlanner):
         self._step = np.ascontiguousarray(self.checker.joint_steps, dtype=float)
         home = np.asarray(self.robot.home, dtype=float)  # compile or load the kernel now, not in a plan
         self._run(_Trees(home, home, 0, 2), 1, np.zeros(3, dtype=np.int64))
-        B.check_motion_block(home, home, self._step, False, *self.checker.compiled_world)
+        check_motion(home, home, self._step, *self.checker.compiled_world, *c_world(self.checker))
 
-    def _run(self, trees: _Trees, iterations: int, counts: np.ndarray, stop: np.ndarray | None = None) -> int:
+    def _run(self, trees: _Trees, iterations: int, counts: np.ndarray, stop: np.ndarray | None = None,
+             rwork: np.ndarray | None = None) -> int:
         F, I = self.checker.compiled_world
+        RF, RI, shared = c_world(self.checker)
         stop = np.zeros(1, dtype=np.int64) if stop is None else stop
         return int(rrt_connect_grow(trees.nodes, trees.parents, trees.sizes, trees.turn, trees.rng, self._lower,
-                                    self._upper, self.range, self._step, iterations, counts, trees.link, stop, F, I))
+                                    self._upper, self.range, self._step, iterations, counts, trees.link, stop, F, I,
+                                    RF, RI, shared if rwork is None else rwork))
 
     def _direct(self, start: np.ndarray, goal: np.ndarray) -> SolveOutcome | None:
         """The path [start, goal] where the straight motion is valid (counted on the checker), else None."""
-        F, I = self.checker.compiled_world
         t0 = time.perf_counter()
-        direct, evaluated = B.check_motion_block(start, goal, self._step, False, F, I)
+        direct, evaluated = check_motion(start, goal, self._step, *self.checker.compiled_world, *c_world(self.checker))
         self.checker.count_checks(int(evaluated), 1, time.perf_counter() - t0)
         if not direct:
             return None
@@ -283,6 +317,7 @@ class NativeRRTConnect(BasePlanner):
         (code, trees, counts (states, motions, iterations), batches, kernel seconds)."""
         trees = _Trees(start, goal, seed, INITIAL_NODES)
         counts = np.zeros(3, dtype=np.int64)  # states evaluated, motions checked, iterations
+        rwork = np.zeros_like(c_world(self.checker)[2])  # this thread's own
         limit = self.options.max_iterations
         batch, batches, kernel_s, code = FIRST_BATCH, 0, 0.0, RAN_OUT
         while stop[0] == 0:
@@ -292,7 +327,7 @@ class NativeRRTConnect(BasePlanner):
                     break
             done_before = int(counts[2])
             t0 = time.perf_counter()
-            code = self._run(trees, batch, counts, stop)
+            code = self._run(trees, batch, counts, stop, rwork)
             now = time.perf_counter()
             kernel_s += now - t0
             batches += 1

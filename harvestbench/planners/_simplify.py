@@ -93,7 +93,7 @@ NATIVE_SHORTCUT_ATTEMPTS = 20
 
 def _native_shortcuts(ctx: PlanningContext, path: np.ndarray, raw: float, seed: int, t0: float) -> SimplifiedPath:
     """`simplify_path` with compiled random vertex shortcuts checked by `ctx.shortcut`."""
-    from ._native_rrt import shortcut_vertices
+    from ._native_rrt import c_world, shortcut_vertices
 
     shortcut = ctx.shortcut
     if shortcut.compiled_world is None:
@@ -103,7 +103,8 @@ def _native_shortcuts(ctx: PlanningContext, path: np.ndarray, raw: float, seed: 
     rng = np.array([seed], dtype=np.uint64)
     t_kernel = time.perf_counter()
     simplified = shortcut_vertices(np.ascontiguousarray(path, dtype=float), np.ascontiguousarray(shortcut.joint_steps),
-                                   NATIVE_SHORTCUT_ATTEMPTS * len(path), rng, counts, *shortcut.compiled_world)
+                                   NATIVE_SHORTCUT_ATTEMPTS * len(path), rng, counts, *shortcut.compiled_world,
+                                   *c_world(shortcut))
     shortcut.count_checks(counts[0], counts[1], time.perf_counter() - t_kernel)
     elapsed = time.perf_counter() - t0
     ok = ctx.validate_path(simplified).valid and path_length(simplified) <= raw + 1e-9

@@ -1,0 +1,195 @@
+"""MotionBenchMaker's Panda problems as shipped (`scenarios/mbm_panda/`): loading, the per-state cost of
+the block kernel on their scenes, and planning over them in one warm process.
+
+The benchmark proper (trials in worker processes, run folders, reports) runs the same problems from
+`scenarios/mbm_panda/spec.yaml`; the functions here are what `harvestbench speed` and `harvestbench mbm`
+print.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Callable
+
+import numpy as np
+
+from .._moveit import MoveItProblem, moveit_folder
+from .._resources import scenarios_dir
+from .._robot import Robot, load_robot
+
+log = logging.getLogger(__name__)
+
+#: the robot the problems were made for, and the obstacle padding the shipped spec plans with [m]
+MBM_ROBOT = "panda_mbm"
+MBM_PADDING_M = 0.002
+
+
+def mbm_dir() -> Path:
+    """The shipped set's folder (one sub-folder of scenes and requests per scene)."""
+    return scenarios_dir() / "mbm_panda"
+
+
+def mbm_scenes() -> list[str]:
+    """The scene folders' names (e.g. 'bookshelf_small_panda'), sorted."""
+    return sorted(p.name for p in mbm_dir().iterdir() if p.is_dir())
+
+
+def load_mbm(per_scene: int | None = None, robot: Robot | str = MBM_ROBOT,
+             padding_m: float = MBM_PADDING_M) -> dict[str, list[MoveItProblem]]:
+    """{scene: its first `per_scene` problems (all where None)} imported for `robot`; a problem that
+    does not import has `scenario` None and its reason in `refused`."""
+    robot = load_robot(robot) if isinstance(robot, str) else robot
+    return {scene: moveit_folder(mbm_dir() / scene, robot, padding_m, per_scene) for scene in mbm_scenes()}
+
+
+@dataclass(frozen=True)
+class BlockSpeed:
+    """CPU time per state [us] of one scene's seeded uniform states: the one-at-a-time kernel (batch
+    call), the numba block kernel and (sphere models) the C block kernel, and how many verdicts of each
+    block kernel differ from the one-at-a-time kernel's (0: state for state the same)."""
+
+    scene: str
+    obstacles: int
+    states: int
+    valid_fraction: float
+    one_at_a_time_us: float
+    block_us: float
+    disagreements: int
+    #: the C block kernel where the world is a sphere model's (else NaN, and no disagreement)
+    c_block_us: float = float("nan")
+    c_disagreements: int = 0
+
+
+def block_speed(name: str, checker, samples: int = 100_000, seed: int = 0, repeats: int = 3) -> BlockSpeed:
+    """`BlockSpeed` of a fast-backend checker: medians of `repeats` passes, CPU time (process time)."""
+    from ..collision import _block as B
+    from ..collision import _kernels as K
+
+    F, I = checker.compiled_world
+    robot = checker.robot
+    Q = np.ascontiguousarray(np.random.default_rng(seed).uniform(robot.lower, robot.upper, size=(samples, robot.dof)))
+    one, block = np.zeros(samples, dtype=np.bool_), np.zeros(samples, dtype=np.bool_)
+    K.check_states(Q[:8], False, one[:8], F, I)  # compiled or loaded before any timing
+    B.check_states_block(Q[:8], block[:8], F, I)
+    c_world = checker._fast.rake if checker._fast is not None else None
+    t_one, t_block, t_c = [], [], []
+    c_verdict = one
+    for _ in range(repeats):
+        t0 = time.process_time()
+        K.check_states(Q, False, one, F, I)
+        t1 = time.process_time()
+        B.check_states_block(Q, block, F, I)
+        t2 = time.process_time()
+        if c_world is not None and c_world.available:
+            c_verdict = c_world.states(Q)
+        t_one.append(t1 - t0)
+        t_block.append(t2 - t1)
+        t_c.append(time.process_time() - t2)
+    c_us = 1e6 * float(np.median(t_c)) / samples if c_world is not None and c_world.available else float("nan")
+    return BlockSpeed(name, len(checker.scene), samples, float(one.mean()), 1e6 * float(np.median(t_one)) / samples,
+                      1e6 * float(np.median(t_block)) / samples, int(np.count_nonzero(one != block)), c_us,
+                      int(np.count_nonzero(one != c_verdict)))
+
+
+def mbm_block_speeds(samples: int = 100_000, seed: int = 0, repeats: int = 3) -> list[BlockSpeed]:
+    """`block_speed` on each MBM scene (its first problem's obstacles, planning padding, `panda_mbm`)."""
+    out = []
+    for scene, problems in load_mbm(1).items():
+        scenario = problems[0].scenario
+        out.append(block_speed(scene, scenario.context(backend="fast").planning, samples, seed, repeats))
+    return out
+
+
+def warm_planning(planners: list[str], per_scene: int | None = None, time_limit_s: float = 1.0, seed: int = 0,
+                  progress: Callable[[int, int], None] | None = None) -> list[dict[str, Any]]:
+    """Plan every imported problem with every planner, interleaved per problem, in this (warm) process:
+    one row per (problem, planner) with status, planning time (wall, as the planner measures it) and
+    CPU time [s]. Problems that do not import are rows with status 'refused'. `seed` + the problem's
+    index is each plan's seed."""
+    from ..planners import make_planner
+
+    sets = load_mbm(per_scene)
+    total = sum(len(v) for v in sets.values())
+    rows, done = [], 0
+    for scene, problems in sets.items():
+        for index, problem in enumerate(problems):
+            done += 1
+            if problem.scenario is None:
+                rows += [{"scene": scene, "problem": problem.name, "planner": p, "status": "refused",
+                          "planning_time_s": np.nan, "cpu_time_s": np.nan, "message": problem.refused} for p in planners]
+                continue
+            s = problem.scenario
+            context = s.context(backend="fast")
+            for name in planners:
+                planner = make_planner(name, context)
+                c0 = time.process_time()
+                result = planner.plan(s.start, s.goal, time_limit_s=time_limit_s, seed=seed + index)
+                rows.append({"scene": scene, "problem": problem.name, "planner": name, "status": result.status.value,
+                             "planning_time_s": result.planning_time_s, "cpu_time_s": time.process_time() - c0,
+                             "message": result.message})
+            if progress is not None:
+                progress(done, total)
+    return rows
+
+
+def summarise(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    """Per planner: solved / problems, median and 95th percentile of planning time over the solved
+    problems [s] (the field's way), and the count of each other status."""
+    out = []
+    for name in dict.fromkeys(r["planner"] for r in rows):
+        mine = [r for r in rows if r["planner"] == name]
+        solved = np.array([r["planning_time_s"] for r in mine if r["status"] == "solved"])
+        cpu = np.array([r["cpu_time_s"] for r in mine if r["status"] == "solved"])
+        others: dict[str, int] = {}
+        for r in mine:
+            if r["status"] != "solved":
+                others[r["status"]] = others.get(r["status"], 0) + 1
+        out.append({"planner": name, "solved": len(solved), "problems": len(mine),
+                    "median_s": float(np.median(solved)) if len(solved) else np.nan,
+                    "p95_s": float(np.percentile(solved, 95)) if len(solved) else np.nan,
+                    "median_cpu_s": float(np.median(cpu)) if len(cpu) else np.nan, "failures": others})
+    return out
+
+
+@dataclass(frozen=True)
+class EndpointCounts:
+    """Per scene: problems imported, and starts and goals valid on the exact geometry (no padding) of
+    the meshes (python-fcl) and of the sphere model (fast backend); `sphere_only` names every start or
+    goal the meshes reject while the spheres accept it, with the meshes' contact (never dropped), and
+    `mesh_only` the reverse (the spheres are conservative, so these are expected)."""
+
+    scene: str
+    problems: int
+    imported: int
+    valid_meshes: int
+    valid_spheres: int
+    sphere_only: tuple[str, ...]
+    mesh_only: tuple[str, ...]
+
+
+def endpoint_counts(per_scene: int | None = None) -> list[EndpointCounts]:
+    """`EndpointCounts` of every scene of the shipped set (its first `per_scene` problems)."""
+    from ..collision import CollisionChecker
+
+    out = []
+    for scene, problems in load_mbm(per_scene, padding_m=0.0).items():
+        valid = {"fcl": 0, "fast": 0}
+        sphere_only, mesh_only = [], []
+        imported = [p for p in problems if p.scenario is not None]
+        for problem in imported:
+            s = problem.scenario
+            checkers = {b: CollisionChecker(s.robot, s.scene, s.attached, backend=b) for b in ("fcl", "fast")}
+            for which, q in (("start", s.start), ("goal", s.goal)):
+                verdict = {b: c.is_valid(q) for b, c in checkers.items()}
+                for b in verdict:
+                    valid[b] += verdict[b]
+                if verdict["fast"] and not verdict["fcl"]:
+                    sphere_only.append(f"{problem.name} {which}: {checkers['fcl'].explain_invalid(q)}")
+                elif verdict["fcl"] and not verdict["fast"]:
+                    mesh_only.append(f"{problem.name} {which}: {checkers['fast'].explain_invalid(q)}")
+        out.append(EndpointCounts(scene, len(problems), len(imported), valid["fcl"], valid["fast"], tuple(sphere_only),
+                                  tuple(mesh_only)))
+    return out

@@ -1,0 +1,197 @@
+"""The C block kernel of sphere-model robots (`_rake.c`): its world layout, the library and its calls.
+
+`SPHERE_WORLD` is the one table of the layout the C kernel reads: `pack_sphere_world` writes it (the
+offsets of the fields first, so that the C side only names the fields in the table's order) and
+`unpack_sphere_world` reads it back (tested: a round trip gives every array back).
+
+The library is built with the package (a C extension without Python API, `_rake_c*.so`); numba code
+calls it by symbol name (`hb_motion`, `hb_states`), so that compiled planners keep their disk cache.
+Where the library is missing (a build without a compiler), the symbols are bound to stubs that
+answer -1 and the callers use the numba block kernel (`_block`), with the same verdicts.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import importlib.machinery
+import logging
+from pathlib import Path
+
+import numpy as np
+from llvmlite import binding
+from numba import cfunc, njit, types
+
+log = logging.getLogger(__name__)
+
+#: (name, array: 'F' float64 / 'I' int64): the fields in the order of `enum field` in `_rake.c`
+SPHERE_WORLD = (
+    ("lower", "F"), ("upper", "F"), ("placements", "F"), ("axes", "F"), ("base", "F"), ("q_scale", "F"),
+    ("q_offset", "F"), ("g_center", "F"), ("g_radius", "F"), ("m_center", "F"), ("m_radius", "F"), ("s_dims", "F"),
+    ("s_pose", "F"), ("s_lo", "F"), ("s_hi", "F"),
+    ("parents", "I"), ("kinds", "I"), ("qidx", "I"), ("g_joint", "I"), ("group_start", "I"), ("m_joint", "I"),
+    ("s_kind", "I"), ("pairs", "I"),
+)
+#: the sizes after the offsets, in the order of `enum size` in `_rake.c`
+SIZES = ("dof", "joints", "groups", "spheres", "statics", "pairs")
+#: the most joints of a configuration the C kernel holds on its stack
+MAX_C_DOF = 64
+
+
+def sphere_world_fields(arrays: dict) -> dict[str, np.ndarray]:
+    """The C kernel's fields from a fast world's arrays (`_fast.FastWorld.arrays`, a sphere world)."""
+    J = len(arrays["parents"])
+    return {
+        "lower": arrays["lower"], "upper": arrays["upper"], "placements": arrays["placements"], "axes": arrays["axes"],
+        "base": arrays["base"], "q_scale": arrays.get("q_scale", np.ones(J)), "q_offset": arrays.get("q_offset", np.zeros(J)),
+        "g_center": arrays["g_center"], "g_radius": arrays["g_radius"], "m_center": arrays["m_local"][:, :, 3],
+        "m_radius": arrays["m_dims"][:, 0], "s_dims": arrays["s_dims"], "s_pose": arrays["s_pose"], "s_lo": arrays["s_lo"],
+        "s_hi": arrays["s_hi"], "parents": arrays["parents"], "kinds": arrays["kinds"], "qidx": arrays["qidx"],
+        "g_joint": arrays["g_joint"], "group_start": arrays["group_start"], "m_joint": arrays["m_joint"],
+        "s_kind": arrays["s_kind"], "pairs": arrays["pairs"],
+    }
+
+
+def pack_sphere_world(fields: dict[str, np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+    """(F float64, I int64) in the layout of `SPHERE_WORLD`: I begins with each field's offset (into F
+    or I), then `SIZES`, then the int fields; F holds the float fields."""
+    sizes = [len(fields["lower"]), len(fields["parents"]), len(fields["group_start"]) - 1, len(fields["m_joint"]),
+             len(fields["s_kind"]), len(fields["pairs"])]
+    header = len(SPHERE_WORLD) + len(SIZES)
+    offsets, f_parts, i_parts = [], [], []
+    f_at, i_at = 0, header
+    for name, kind in SPHERE_WORLD:
+        flat = np.ascontiguousarray(fields[name], dtype=float if kind == "F" else np.int64).ravel()
+        if kind == "F":
+            offsets.append(f_at)
+            f_parts.append(flat)
+            f_at += flat.size
+        else:
+            offsets.append(i_at)
+            i_parts.append(flat)
+            i_at += flat.size
+    I = np.concatenate([np.array(offsets + sizes, dtype=np.int64)] + i_parts)
+    F = np.concatenate(f_parts) if f_parts else np.zeros(0)
+    return np.ascontiguousarray(F), np.ascontiguousarray(I)
+
+
+def unpack_sphere_world(F: np.ndarray, I: np.ndarray) -> dict[str, np.ndarray]:
+    """The flat fields of a packed sphere world back, by name (each field's values, flattened)."""
+    n = len(SPHERE_WORLD)
+    ends_f = sorted(I[k] for k, (_, kind) in enumerate(SPHERE_WORLD) if kind == "F") + [len(F)]
+    ends_i = sorted(I[k] for k, (_, kind) in enumerate(SPHERE_WORLD) if kind == "I") + [len(I)]
+    out = {}
+    for k, (name, kind) in enumerate(SPHERE_WORLD):
+        start = int(I[k])
+        ends = ends_f if kind == "F" else ends_i
+        end = int(min(e for e in ends if e > start)) if any(e > start for e in ends) else start
+        out[name] = (F if kind == "F" else I)[start:end].copy()
+    out.update({name: int(I[n + k]) for k, name in enumerate(SIZES)})
+    return out
+
+
+# --------------------------------------------------------------------------- the library
+def _library_path() -> Path | None:
+    here = Path(__file__).parent
+    for suffix in importlib.machinery.EXTENSION_SUFFIXES:
+        path = here / f"_rake_c{suffix}"
+        if path.is_file():
+            return path
+    return None
+
+
+_MOTION_SIG = types.int64(types.uintp, types.uintp, types.uintp, types.uintp, types.uintp, types.int64, types.uintp,
+                          types.uintp)
+_STATES_SIG = types.int64(types.uintp, types.uintp, types.uintp, types.int64, types.uintp, types.uintp)
+_WORK_SIG = types.int64(types.uintp)
+
+
+@cfunc(_MOTION_SIG, cache=False)
+def _motion_stub(F, I, a, b, step, skip_end, counts, work):
+    return -1
+
+
+@cfunc(_STATES_SIG, cache=False)
+def _states_stub(F, I, Q, n, out, work):
+    return -1
+
+
+@cfunc(_WORK_SIG, cache=False)
+def _work_stub(I):
+    return -1
+
+
+def _bind() -> ctypes.CDLL | None:
+    """Make the symbols hb_motion, hb_states and hb_work_size resolvable by numba: the library's, or
+    the stubs' (answering -1) where it cannot be loaded."""
+    path = _library_path()
+    library = None
+    if path is not None:
+        try:
+            library = ctypes.CDLL(str(path))
+            binding.load_library_permanently(str(path))
+        except OSError as exc:
+            log.warning("the C block kernel %s cannot be loaded (%s): the numba block kernel is used", path, exc)
+            library = None
+    if library is None:
+        log.info("no C block kernel: sphere-model robots use the numba block kernel")
+        binding.add_symbol("hb_motion", _motion_stub.address)
+        binding.add_symbol("hb_states", _states_stub.address)
+        binding.add_symbol("hb_work_size", _work_stub.address)
+        return None
+    for name in ("hb_motion", "hb_states", "hb_work_size"):
+        binding.add_symbol(name, ctypes.cast(getattr(library, name), ctypes.c_void_p).value)
+    return library
+
+
+LIBRARY = _bind()
+#: whether the C kernel is in use
+AVAILABLE = LIBRARY is not None
+
+hb_motion = types.ExternalFunction("hb_motion", _MOTION_SIG)
+hb_states = types.ExternalFunction("hb_states", _STATES_SIG)
+hb_work_size = types.ExternalFunction("hb_work_size", _WORK_SIG)
+
+
+@njit(cache=True)
+def work_size(I):
+    """Doubles of work array the C kernel needs for the world I (-1 without the library)."""
+    return hb_work_size(I.ctypes.data)
+
+
+@njit(cache=True)
+def motion_c(F, I, a, b, step, skip_end, counts, work):
+    """`_rake.c`'s hb_motion: 1 valid, 0 invalid, -1 without the library (counts (2+,) int64 added to)."""
+    return hb_motion(F.ctypes.data, I.ctypes.data, a.ctypes.data, b.ctypes.data, step.ctypes.data, skip_end,
+                     counts.ctypes.data, work.ctypes.data)
+
+
+@njit(cache=True)
+def states_c(F, I, Q, out, work):
+    """`_rake.c`'s hb_states: validity of Q (N, dof) into out (N,) uint8; the count of valid states, -1
+    without the library."""
+    return hb_states(F.ctypes.data, I.ctypes.data, Q.ctypes.data, Q.shape[0], out.ctypes.data, work.ctypes.data)
+
+
+class SphereWorldC:
+    """The C kernel's packed world of one fast world, with its work array."""
+
+    def __init__(self, arrays: dict):
+        self.F, self.I = pack_sphere_world(sphere_world_fields(arrays))
+        size = int(work_size(self.I))
+        #: whether the library is there (else the calls answer -1 and callers use the numba block kernel)
+        self.available = size >= 0
+        self.work = np.zeros(max(size, 1))
+
+    def states(self, Q: np.ndarray) -> np.ndarray:
+        """Validity (N,) bool of Q (N, dof)."""
+        Q = np.ascontiguousarray(Q, dtype=float)
+        out = np.zeros(len(Q), dtype=np.uint8)
+        states_c(self.F, self.I, Q, out, self.work)
+        return out.astype(bool)
+
+    def motion(self, a: np.ndarray, b: np.ndarray, step: np.ndarray, skip_end: bool = False) -> tuple[bool, int]:
+        """(valid, states evaluated) of the motion a -> b at joint steps `step`."""
+        counts = np.zeros(2, dtype=np.int64)
+        valid = motion_c(self.F, self.I, np.ascontiguousarray(a, dtype=float), np.ascontiguousarray(b, dtype=float),
+                         np.ascontiguousarray(step, dtype=float), int(skip_end), counts, self.work)
+        return bool(valid == 1), int(counts[0])

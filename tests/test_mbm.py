@@ -1,0 +1,207 @@
+"""MotionBenchMaker's real Panda set as shipped, the sphere model of `panda_mbm`, the block kernel and
+the planners on it (issue 25)."""
+
+import threading
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import harvestbench as hb
+from harvestbench._errors import RobotModelError
+from harvestbench.benchmark._mbm import endpoint_counts, load_mbm, mbm_scenes
+from harvestbench.collision import CollisionChecker
+from harvestbench.collision import _block as B
+from harvestbench.collision import _kernels as K
+from harvestbench.collision._throughput import compare_backends
+
+SCENES = ("bookshelf_small_panda", "bookshelf_tall_panda", "bookshelf_thin_panda", "box_panda", "cage_panda",
+          "table_pick_panda", "table_under_pick_panda")
+
+
+@pytest.fixture(scope="module")
+def first_problems():
+    return {scene: problems[0].scenario for scene, problems in load_mbm(3).items()}
+
+
+def test_the_shipped_set_loads_and_its_endpoints_are_counted_per_backend(capsys):
+    assert tuple(mbm_scenes()) == SCENES
+    counts = endpoint_counts()
+    assert sum(c.problems for c in counts) == 700 and sum(c.imported for c in counts) == 700
+    with capsys.disabled():
+        print("\nscene | problems | starts and goals valid: meshes (python-fcl) | sphere model (fast)")
+        for c in counts:
+            print(f"{c.scene} | {c.imported} | {c.valid_meshes}/{2 * c.imported} | {c.valid_spheres}/{2 * c.imported}")
+            for line in c.sphere_only + c.mesh_only:
+                print("   ", line)
+    for c in counts:
+        # every start and goal the meshes reject and the spheres accept is reported with its contact
+        assert c.valid_spheres + len(c.mesh_only) - len(c.sphere_only) == c.valid_meshes
+        assert all(" touches " in line or "outside" in line for line in c.sphere_only)
+        assert all("sphere model" in line for line in c.mesh_only)
+    # the problems were made for this robot: its meshes accept every start and goal
+    assert sum(c.valid_meshes for c in counts) == 1400
+
+
+def test_the_block_kernel_gives_the_one_at_a_time_verdict_on_100000_states_per_scene(first_problems):
+    for scene, scenario in first_problems.items():
+        F, I = scenario.context(backend="fast").planning.compiled_world
+        rng = np.random.default_rng(25)
+        Q = rng.uniform(scenario.robot.lower - 0.05, scenario.robot.upper + 0.05, size=(100_000, 7))
+        one, block = np.zeros(len(Q), dtype=np.bool_), np.ones(len(Q), dtype=np.bool_)
+        K.check_states(Q, False, one, F, I)
+        B.check_states_block(Q, block, F, I)
+        assert np.array_equal(one, block), f"{scene}: {np.count_nonzero(one != block)} verdicts differ"
+        assert 0.3 < one.mean() < 0.95  # both verdicts occur often
+
+
+@pytest.mark.parametrize("name", ["harvest_approach", "paper_6dof", "cans_top_grasp"])
+def test_the_block_kernel_serves_primitive_robots_with_the_same_verdicts(name):
+    scenario = hb.load_scenario(name)
+    checker = scenario.context(backend="fast").planning
+    F, I = checker.compiled_world
+    Q = scenario.robot.random_configurations(20_000, np.random.default_rng(3))
+    one, block = np.zeros(len(Q), dtype=np.bool_), np.ones(len(Q), dtype=np.bool_)
+    K.check_states(Q, False, one, F, I)
+    B.check_states_block(Q, block, F, I)
+    assert np.array_equal(one, block)
+    # a motion in block order has the verdict of the checker's own motion check
+    for k in range(0, 200, 2):
+        a, b = Q[k], Q[k + 1]
+        valid, _ = B.check_motion_block(a, b, checker.joint_steps, False, F, I)
+        assert valid == checker.is_motion_valid(a, b), k
+
+
+def test_block_motions_match_the_checker_on_the_sphere_model(first_problems):
+    scenario = first_problems["box_panda"]
+    checker = scenario.context(backend="fast").planning
+    F, I = checker.compiled_world
+    rng = np.random.default_rng(7)
+    starts = scenario.robot.random_configurations(300, rng)
+    ends = starts + rng.normal(0, 0.4, size=starts.shape)
+    ends = np.clip(ends, scenario.robot.lower, scenario.robot.upper)
+    verdicts = []
+    for a, b in zip(starts, ends):
+        valid, evaluated = B.check_motion_block(a, b, checker.joint_steps, False, F, I)
+        assert valid == checker.is_motion_valid(a, b)
+        verdicts.append(valid)
+        assert evaluated >= 1
+    assert 0.1 < np.mean(verdicts) < 0.9
+
+
+def test_the_sphere_model_is_measured_against_the_meshes(first_problems, capsys):
+    for scene, scenario in first_problems.items():
+        agreement = compare_backends(scenario.checker(backend="fast"), samples=300, seed=1)
+        with capsys.disabled():
+            print(f"\n{scene}: spheres vs meshes on 300 states: misses {agreement['misses']}, false positives "
+                  f"{agreement['false_positives']} ({100 * agreement['false_positive_rate']:.1f} % of the valid ones)")
+        assert agreement["agree"] + agreement["misses"] + agreement["false_positives"] == agreement["samples"]
+        assert agreement["agree"] >= 0.8 * agreement["samples"]
+
+
+def test_panda_mbm_is_the_robot_the_problems_were_made_for():
+    robot = hb.load_robot("panda_mbm")
+    assert robot.dof == 7 and robot.sphere_model.count == 59
+    assert robot.upper[3] == pytest.approx(0.0873) and robot.lower[3] == pytest.approx(-3.1416)
+    fingers = robot.link_poses(robot.home)
+    hand = fingers["panda_hand"]
+    left = np.linalg.inv(hand) @ fingers["panda_leftfinger"]
+    assert left[1, 3] == pytest.approx(0.065)  # the fingers fixed open at 0.065 m (a fixed joint with <mimic>)
+
+
+def test_rrt_connect_native_solves_real_problems_with_paths_valid_when_rechecked(first_problems):
+    for scene, scenario in first_problems.items():
+        context = scenario.context(backend="fast")
+        result = hb.make_planner("rrt_connect_native", context).plan(scenario.start, scenario.goal,
+                                                                     time_limit_s=300.0, seed=2)
+        assert result.status is hb.PlanStatus.SOLVED, (scene, result.message)
+        assert result.revalidated
+        assert context.validation.is_path_valid(result.path)
+
+
+def test_the_portfolio_returns_a_valid_path_and_leaves_no_thread_running(first_problems):
+    scenario = first_problems["cage_panda"]
+    context = scenario.context(backend="fast")
+    before = set(threading.enumerate())
+    result = hb.make_planner("rrt_connect_portfolio", context, threads=3).plan(
+        scenario.start, scenario.goal, time_limit_s=300.0, seed=5)
+    assert set(threading.enumerate()) == before
+    assert result.status is hb.PlanStatus.SOLVED and result.revalidated
+    assert context.validation.is_path_valid(result.path)
+    if not result.details["direct"]:
+        assert result.details["threads"] == 3 and result.details["winner"] in (0, 1, 2)
+        assert result.details["winner_seed"] == result.details["thread_seeds"][result.details["winner"]]
+        assert result.details["thread_seeds"][0] == 5
+    assert hb.planners.planner_entry("rrt_connect_portfolio").factory.reproducible is False
+
+
+def test_a_timed_out_portfolio_stops_every_thread():
+    scenario = hb.load_scenario("no_path")
+    context = scenario.context(backend="fast")
+    before = set(threading.enumerate())
+    result = hb.make_planner("rrt_connect_portfolio", context, threads=2).plan(
+        scenario.start, scenario.goal, time_limit_s=0.3, seed=0)
+    assert result.status is hb.PlanStatus.TIMEOUT and result.planning_time_s >= 0.3
+    assert set(threading.enumerate()) == before
+
+
+# --------------------------------------------------------------------------- sphere models and mimic joints
+def _arm(tmp_path: Path, extra_joint: str = "") -> Path:
+    (tmp_path / "arm.urdf").write_text(f"""<robot name="arm">
+  <link name="base"/><link name="l1"><collision><geometry><box size="0.1 0.1 0.5"/></geometry>
+  <origin xyz="0 0 0.25"/></collision></link>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="l1"/><axis xyz="0 0 1"/>
+  <limit lower="-2" upper="2" velocity="1" effort="1"/></joint>{extra_joint}
+</robot>""")
+    return tmp_path / "arm.urdf"
+
+
+def test_a_curobo_sphere_model_is_the_fast_backends_geometry(tmp_path):
+    _arm(tmp_path)
+    (tmp_path / "spheres.yml").write_text("robot_cfg:\n  kinematics:\n    collision_spheres:\n      l1:\n"
+                                          "        - {center: [0, 0, 0.25], radius: 0.08}\n"
+                                          "        - {center: [0, 0, 0.9], radius: 0.05}\n"
+                                          "        - {center: [0, 0, 0], radius: -1}\n")
+    (tmp_path / "config.yaml").write_text("urdf: arm.urdf\ncollision_spheres: spheres.yml\n")
+    robot = hb.load_robot(tmp_path / "config.yaml")
+    assert robot.sphere_model.count == 2  # cuRobo's negative radius: a sphere not in use
+    probe = np.eye(4)
+    probe[:3, 3] = [0.0, 0.0, 0.9]
+    scene = hb.Scene([hb.Obstacle("ball", "other", hb.Sphere(0.01), probe)])
+    # the box stops at 0.5 m; the sphere model reaches 0.95 m: the fast backend checks the spheres
+    assert CollisionChecker(robot, scene, backend="fcl").is_valid(np.zeros(1))
+    assert not CollisionChecker(robot, scene, backend="fast").is_valid(np.zeros(1))
+
+
+def test_sphere_models_that_do_not_fit_the_robot_are_named_errors(tmp_path):
+    _arm(tmp_path)
+    (tmp_path / "spheres.yml").write_text("collision_spheres:\n  elbow:\n    - {center: [0, 0, 0], radius: 0.1}\n")
+    (tmp_path / "config.yaml").write_text("urdf: arm.urdf\ncollision_spheres: spheres.yml\n")
+    with pytest.raises(RobotModelError, match=r"link 'elbow', which the robot does not have"):
+        hb.load_robot(tmp_path / "config.yaml")
+    (tmp_path / "spheres.yml").write_text("collision_spheres:\n  l1:\n    - {center: [0, 0], radius: 0.1}\n")
+    with pytest.raises(RobotModelError, match=r"spheres.yml: field 'collision_spheres.l1\[0\]': center"):
+        hb.load_robot(tmp_path / "config.yaml")
+    # a spherized URDF made for other kinematics
+    moved = (tmp_path / "arm.urdf").read_text().replace('<axis xyz="0 0 1"/>', '<origin xyz="0 0 0.3"/><axis xyz="0 0 1"/>')
+    moved = moved.replace('<box size="0.1 0.1 0.5"/>', '<sphere radius="0.1"/>')
+    (tmp_path / "spherized.urdf").write_text(moved)
+    (tmp_path / "config.yaml").write_text("urdf: arm.urdf\ncollision_spheres: spherized.urdf\n")
+    with pytest.raises(RobotModelError, match=r"link 'l1' stands .* away from the robot's own"):
+        hb.load_robot(tmp_path / "config.yaml")
+
+
+def test_a_moving_mimic_joint_follows_the_joint_it_mimics_when_that_is_locked(tmp_path):
+    _arm(tmp_path, """
+  <link name="l2"/><joint name="j2" type="prismatic"><parent link="l1"/><child link="l2"/><axis xyz="1 0 0"/>
+  <limit lower="0" upper="0.1" velocity="1" effort="1"/></joint>
+  <link name="l3"/><joint name="j3" type="prismatic"><parent link="l1"/><child link="l3"/><axis xyz="0 1 0"/>
+  <limit lower="0" upper="0.1" velocity="1" effort="1"/><mimic joint="j2" multiplier="0.5" offset="0.01"/></joint>""")
+    (tmp_path / "config.yaml").write_text("urdf: arm.urdf\nlocked_joints: {j2: 0.06}\n")
+    robot = hb.load_robot(tmp_path / "config.yaml")
+    assert robot.joint_names == ("j1",)
+    assert robot.locked_joints["j3"] == pytest.approx(0.04)
+    assert robot.link_poses(np.zeros(1))["l3"][1, 3] == pytest.approx(0.04)
+    (tmp_path / "config.yaml").write_text("urdf: arm.urdf\nlocked_joints: {j1: 0.0}\n")
+    with pytest.raises(RobotModelError, match=r"joint 'j3' mimics joint 'j2' and moves"):
+        hb.load_robot(tmp_path / "config.yaml")
