@@ -13,6 +13,7 @@ from harvestbench.benchmark._mbm import endpoint_counts, load_mbm, mbm_scenes
 from harvestbench.collision import CollisionChecker
 from harvestbench.collision import _block as B
 from harvestbench.collision import _kernels as K
+from harvestbench.collision import _rake as R
 from harvestbench.collision._throughput import compare_backends
 
 SCENES = ("bookshelf_small_panda", "bookshelf_tall_panda", "bookshelf_thin_panda", "box_panda", "cage_panda",
@@ -53,6 +54,48 @@ def test_the_block_kernel_gives_the_one_at_a_time_verdict_on_100000_states_per_s
         B.check_states_block(Q, block, F, I)
         assert np.array_equal(one, block), f"{scene}: {np.count_nonzero(one != block)} verdicts differ"
         assert 0.3 < one.mean() < 0.95  # both verdicts occur often
+        rake = scenario.context(backend="fast").planning._fast.rake
+        assert rake is not None  # a sphere model: the C kernel's world
+        if R.AVAILABLE:
+            c = rake.states(Q)
+            assert np.array_equal(one, c), f"{scene}: the C kernel differs on {np.count_nonzero(one != c)} states"
+
+
+def test_the_c_world_layout_round_trips(first_problems):
+    arrays = first_problems["cage_panda"].context(backend="fast").planning._fast.arrays
+    fields = R.sphere_world_fields(arrays)
+    F, I = R.pack_sphere_world(fields)
+    back, sizes = R.unpack_sphere_world(F, I)
+    assert set(back) == {name for name, _ in R.SPHERE_WORLD}
+    for name, _ in R.SPHERE_WORLD:
+        assert np.array_equal(back[name], np.asarray(fields[name]).ravel()), name
+    assert sizes == {"dof": 7, "joints": 8, "groups": 11, "spheres": 59, "statics": len(arrays["s_kind"]),
+                     "pairs": len(arrays["pairs"])}
+
+
+def test_the_c_and_numba_kernels_grow_the_same_trees(first_problems):
+    """The planner calls the C kernel where it serves the world and the numba block kernel elsewhere:
+    the same verdicts, so the same seed gives the same path either way."""
+    scenario = first_problems["bookshelf_tall_panda"]
+    paths = []
+    for use_c in (True, False):
+        context = scenario.context(backend="fast")
+        if not use_c:
+            context.planning._fast.rake = None
+        result = hb.make_planner("rrt_connect_native", context).plan(scenario.start, scenario.goal,
+                                                                     time_limit_s=300.0, seed=11)
+        assert result.status is hb.PlanStatus.SOLVED
+        paths.append(result.path)
+    assert np.array_equal(paths[0], paths[1])
+
+
+def test_without_the_library_the_stubs_answer_minus_one():
+    import ctypes
+
+    motion = ctypes.CFUNCTYPE(ctypes.c_int64, *[ctypes.c_uint64] * 5, ctypes.c_int64, ctypes.c_uint64,
+                              ctypes.c_uint64)(R._motion_stub.address)
+    assert motion(0, 0, 0, 0, 0, 0, 0, 0) == -1
+    assert ctypes.CFUNCTYPE(ctypes.c_int64, ctypes.c_uint64)(R._work_stub.address)(0) == -1
 
 
 @pytest.mark.parametrize("name", ["harvest_approach", "paper_6dof", "cans_top_grasp"])

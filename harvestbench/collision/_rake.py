@@ -74,19 +74,15 @@ def pack_sphere_world(fields: dict[str, np.ndarray]) -> tuple[np.ndarray, np.nda
     return np.ascontiguousarray(F), np.ascontiguousarray(I)
 
 
-def unpack_sphere_world(F: np.ndarray, I: np.ndarray) -> dict[str, np.ndarray]:
-    """The flat fields of a packed sphere world back, by name (each field's values, flattened)."""
+def unpack_sphere_world(F: np.ndarray, I: np.ndarray) -> tuple[dict[str, np.ndarray], dict[str, int]]:
+    """The packed sphere world back: ({field: its values, flattened}, {size name: value})."""
     n = len(SPHERE_WORLD)
-    ends_f = sorted(I[k] for k, (_, kind) in enumerate(SPHERE_WORLD) if kind == "F") + [len(F)]
-    ends_i = sorted(I[k] for k, (_, kind) in enumerate(SPHERE_WORLD) if kind == "I") + [len(I)]
-    out = {}
-    for k, (name, kind) in enumerate(SPHERE_WORLD):
-        start = int(I[k])
-        ends = ends_f if kind == "F" else ends_i
-        end = int(min(e for e in ends if e > start)) if any(e > start for e in ends) else start
-        out[name] = (F if kind == "F" else I)[start:end].copy()
-    out.update({name: int(I[n + k]) for k, name in enumerate(SIZES)})
-    return out
+    fields: dict[str, np.ndarray] = {}
+    for kind, flat in (("F", F), ("I", I)):
+        mine = [(int(I[k]), name) for k, (name, k_kind) in enumerate(SPHERE_WORLD) if k_kind == kind]
+        for (start, name), following in zip(mine, mine[1:] + [(len(flat), "")]):
+            fields[name] = flat[start:following[0]].copy()
+    return fields, {name: int(I[n + k]) for k, name in enumerate(SIZES)}
 
 
 # --------------------------------------------------------------------------- the library
