@@ -458,22 +458,12 @@ def check_states_block(Q, out, F, I):
 
 
 @njit(cache=True)
-def motion_steps(a, b, step):
-    """n = max(1, ceil(max_i |b_i - a_i| / step_i)): the steps of the motion a -> b at joint steps
-    `step`, as the checker counts them."""
-    ratio = 0.0
-    for i in range(a.shape[0]):
-        ratio = max(ratio, abs(b[i] - a[i]) / step[i])
-    return max(1, int(np.ceil(ratio - 1e-9)))
-
-
-@njit(cache=True)
 def motion_valid_block(a, b, step, skip_end, world, work, counts):
     """Whether the straight motion a -> b is valid at joint steps `step`: its states i / n (i = 1..n,
     without n when `skip_end`) dealt into `LANES` stripes from the end backward, block k checking the
     k-th state of every stripe (so the first block holds the end and spans the motion), to the first
     block with a contact. counts[0] += states evaluated (whole blocks), counts[1] += 1."""
-    n = motion_steps(a, b, step)
+    n = K.motion_steps(a, b, step)
     m = n - 1 if skip_end else n  # states 1..m
     counts[1] += 1
     if m <= 0:

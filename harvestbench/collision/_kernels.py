@@ -926,16 +926,23 @@ def motion_buffers(n, dof):
 
 
 @njit(cache=True)
+def motion_steps(a, b, step):
+    """n = max(1, ceil(max_i |b_i - a_i| / step_i)): the steps of the straight motion a -> b at joint
+    steps `step` (dof,), the one formula of every compiled motion check (1e-9 absorbs rounding)."""
+    ratio = 0.0
+    for i in range(a.shape[0]):
+        ratio = max(ratio, abs(b[i] - a[i]) / step[i])
+    return max(1, int(np.ceil(ratio - 1e-9)))
+
+
+@njit(cache=True)
 def motion_valid_into(a, b, step, skip_end, world, work, buffers, counts):
     """Whether the straight motion a -> b is valid, checked as the shared checker checks it (n =
     ceil(max_i |b_i - a_i| / step_i) steps, end first unless `skip_end`, then by bisection, to the
     first invalid state), for compiled planners: work (`work_arrays`) and buffers (`motion_buffers`,
     at least n states) are reused; counts[0] += states evaluated, counts[1] += 1."""
     Q, out, order, queue = buffers
-    ratio = 0.0
-    for i in range(a.shape[0]):
-        ratio = max(ratio, abs(b[i] - a[i]) / step[i])
-    n = max(1, int(np.ceil(ratio - 1e-9)))
+    n = motion_steps(a, b, step)
     count = bisection_order_into(n, skip_end, order, queue)
     for c in range(count):
         t = order[c] / n
@@ -1003,12 +1010,10 @@ def check_motion_at(q1, q2, step, max_steps, skip_end, F, I):
     step_i)) steps, checked as `check_motion`. Returns (valid, states evaluated, n); with n above
     `max_steps` nothing is evaluated (the caller refuses the motion)."""
     lower, upper = F[0:q1.shape[0]], F[q1.shape[0]:2 * q1.shape[0]]
-    ratio = 0.0
     for i in range(q1.shape[0]):
         if not (lower[i] <= q1[i] <= upper[i] and lower[i] <= q2[i] <= upper[i]):  # NaN is outside too
             return False, 1, 0
-        ratio = max(ratio, abs(q2[i] - q1[i]) / step[i])
-    n = max(1, int(np.ceil(ratio - 1e-9)))
+    n = motion_steps(q1, q2, step)
     if n > max_steps:
         return False, 0, n
     valid, evaluated = check_motion(q1, q2, n, skip_end, F, I)

@@ -29,7 +29,7 @@ from numba import njit
 from ..collision import _kernels as K
 from .._numba_cache import drop_stale_cache
 from ._astar import AStarOptions, GridAStar
-from ._native_rrt import require_compiled_world
+from ._compiled import next_batch, require_compiled_world
 from ._base import SolveOutcome
 from ._options import PlannerOptionError
 from ._result import PlanStatus
@@ -41,8 +41,6 @@ UNKNOWN, VALID, INVALID = 0, 1, 2
 EUCLIDEAN, MANHATTAN = 0, 1
 HEURISTICS = {"euclidean": EUCLIDEAN, "manhattan": MANHATTAN}
 FIRST_BATCH = 64
-#: the longest a batch of iterations may take [s] (the time limit is checked between batches)
-MAX_BATCH_S = 0.05
 #: the most grid nodes a node id can address (ids are int64)
 MAX_GRID_NODES = 2 ** 62
 
@@ -466,9 +464,7 @@ class NativeGridAStar(GridAStar):
                 continue
             if now >= deadline:
                 break
-            per_iteration = (now - t0) / max(1, int(counters[0]) - done)
-            seconds = min(MAX_BATCH_S, 0.5 * (deadline - now))  # a batch overruns the limit by at most this
-            batch = int(min(10**7, max(16, seconds / max(per_iteration, 1e-9))))
+            batch = next_batch((now - t0) / max(1, int(counters[0]) - done), now, deadline, 10**7)
         checker.count_checks(counters[3], counters[4], kernel_s)
         return self._finish(search, code, counters, start, goal, start_node, goal_node, validity)
 

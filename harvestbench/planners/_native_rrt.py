@@ -30,8 +30,8 @@ from ..collision import _block as B
 from ..collision import _kernels as K
 from ..collision import _rake as R
 from .._numba_cache import drop_stale_cache
-from .._errors import InputError
 from ._base import BasePlanner, SolveOutcome
+from ._compiled import c_world, next_batch, require_compiled_world
 from ._result import PlanStatus
 
 drop_stale_cache(__file__, K.__file__, B.__file__, R.__file__)  # this module's kernels are compiled with _kernels' code
@@ -40,10 +40,6 @@ drop_stale_cache(__file__, K.__file__, B.__file__, R.__file__)  # this module's 
 INITIAL_NODES = 1024
 #: iterations of a first batch (later batches are sized from the measured time per iteration)
 FIRST_BATCH = 32
-#: the share of the remaining time a batch may take
-BATCH_SHARE = 0.5
-#: the longest a batch may take [s] (the time limit is checked between batches)
-MAX_BATCH_S = 0.05
 
 SOLVED, RAN_OUT, TREE_FULL = 1, 0, 2
 
@@ -256,23 +252,6 @@ class _Trees:
 
 
 # --------------------------------------------------------------------------- the planner
-_NO_C_WORLD = (np.zeros(0), np.zeros(0, dtype=np.int64), np.zeros(1))
-
-
-def c_world(checker) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(RF, RI, work) of the checker's C block kernel, or empty arrays where it has none."""
-    found = checker.compiled_sphere_world
-    return _NO_C_WORLD if found is None else found
-
-
-def require_compiled_world(planner: BasePlanner) -> None:
-    """An `InputError` unless the planner's checker is on the fast backend (compiled planners call
-    its kernels directly)."""
-    if planner.checker.compiled_world is None:
-        raise InputError(f"planner '{planner.name}' runs on the fast backend's kernels; this context uses "
-                         f"backend '{planner.checker.backend}' (use backend='fast')")
-
-
 class NativeRRTConnect(BasePlanner):
     """RRT-Connect compiled end to end (numba) on the fast backend: no Python per iteration."""
 
@@ -336,9 +315,7 @@ class NativeRRTConnect(BasePlanner):
             if code == TREE_FULL:
                 trees.double()
                 continue
-            per_iteration = (now - t0) / max(1, int(counts[2]) - done_before)
-            seconds = min(MAX_BATCH_S, BATCH_SHARE * (deadline - now))  # the most a batch overruns the limit
-            batch = int(min(10**6, max(16, seconds / max(per_iteration, 1e-9))))
+            batch = next_batch((now - t0) / max(1, int(counts[2]) - done_before), now, deadline, 10**6)
         return code, trees, counts, batches, kernel_s
 
     def _outcome(self, code: int, trees: _Trees, iterations: int, details: dict) -> SolveOutcome:

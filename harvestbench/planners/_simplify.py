@@ -93,7 +93,8 @@ NATIVE_SHORTCUT_ATTEMPTS = 20
 
 def _native_shortcuts(ctx: PlanningContext, path: np.ndarray, raw: float, seed: int, t0: float) -> SimplifiedPath:
     """`simplify_path` with compiled random vertex shortcuts checked by `ctx.shortcut`."""
-    from ._native_rrt import c_world, shortcut_vertices
+    from ._compiled import c_world
+    from ._native_rrt import shortcut_vertices
 
     shortcut = ctx.shortcut
     if shortcut.compiled_world is None:
