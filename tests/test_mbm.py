@@ -61,6 +61,22 @@ def test_the_block_kernel_gives_the_one_at_a_time_verdict_on_100000_states_per_s
             assert np.array_equal(one, c), f"{scene}: the C kernel differs on {np.count_nonzero(one != c)} states"
 
 
+def test_the_c_kernel_finds_the_first_invalid_segment_of_a_path_as_the_numba_kernel(first_problems):
+    scenario = first_problems["table_pick_panda"]
+    world = scenario.context(backend="fast").validation._fast
+    rng = np.random.default_rng(4)
+    answers = []
+    for _ in range(60):
+        path = np.vstack([scenario.start, scenario.start + rng.normal(0, 0.5, size=(3, 7))])
+        path = np.clip(path, scenario.robot.lower, scenario.robot.upper)
+        steps = np.array([12, 30, 7])
+        c = world.rake.path(path, steps)
+        numba = K.check_path(np.ascontiguousarray(path), steps, *world.world)
+        assert c[0] == numba[0]
+        answers.append(c[0])
+    assert len(set(answers)) >= 3  # valid paths, and paths invalid on different segments
+
+
 def test_the_c_world_layout_round_trips(first_problems):
     arrays = first_problems["cage_panda"].context(backend="fast").planning._fast.arrays
     fields = R.sphere_world_fields(arrays)

@@ -22,9 +22,10 @@ from .._robot import Robot, load_robot
 
 log = logging.getLogger(__name__)
 
-#: the robot the problems were made for, and the obstacle padding the shipped spec plans with [m]
+#: the robot the problems were made for, and the obstacle padding the shipped spec plans with [m] (none,
+#: as MoveIt and VAMP plan them)
 MBM_ROBOT = "panda_mbm"
-MBM_PADDING_M = 0.002
+MBM_PADDING_M = 0.0
 
 
 def mbm_dir() -> Path:

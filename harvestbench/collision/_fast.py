@@ -362,6 +362,10 @@ class FastWorld:
         return valid, evaluated
 
     def path(self, path: np.ndarray, steps: np.ndarray) -> tuple[int, int]:
-        """(-1 if valid, -2 for an invalid first state, else the first invalid segment; states evaluated)."""
+        """(-1 if valid, -2 for an invalid first state, else the first invalid segment; states evaluated):
+        the C block kernel's answer where it serves this world (the same verdicts, in block order), else
+        `_kernels.check_path`'s."""
+        if self.rake is not None and self.rake.available:
+            return self.rake.path(path, steps)
         result, evaluated = K.check_path(np.ascontiguousarray(path, dtype=float), steps, *self.world)
         return int(result), int(evaluated)

@@ -382,23 +382,16 @@ int64_t hb_states(const double *F, const int64_t *I, const double *Q, int64_t n,
     return valid;
 }
 
-/* Whether the motion a -> b is valid at joint steps `step`: n = max(1, ceil(max_i |b_i - a_i| /
- * step_i - 1e-9)) steps, states i / n for i = 1..n (without n when skip_end) dealt into LANES stripes
- * from the end backward, block k checking the k-th state of every stripe, to the first block with a
- * contact (the order of `_block.motion_valid_block`). counts[0] += states evaluated, counts[1] += 1. */
+/* Whether the n-step motion a -> b is valid: its states i / n for i = 1..n (without n when skip_end)
+ * dealt into LANES stripes from the end backward, block k checking the k-th state of every stripe, to
+ * the first block with a contact (the order of `_block.motion_valid_block`). counts[0] += states
+ * evaluated, counts[1] += 1. */
 VECTOR_CLONES
-int64_t hb_motion(const double *F, const int64_t *I, const double *a, const double *b, const double *step,
-                  int64_t skip_end, int64_t *counts, double *work) {
+int64_t hb_motion_steps(const double *F, const int64_t *I, const double *a, const double *b, int64_t n,
+                        int64_t skip_end, int64_t *counts, double *work) {
     World w;
     unpack(F, I, &w);
     const int64_t dof = w.dof;
-    double ratio = 0.0;
-    for (int64_t i = 0; i < dof; i++) {
-        double r = fabs(b[i] - a[i]) / step[i];
-        if (r > ratio) ratio = r;
-    }
-    int64_t n = (int64_t)ceil(ratio - 1e-9);
-    if (n < 1) n = 1;
     const int64_t m = skip_end ? n - 1 : n;
     counts[1] += 1;
     if (m <= 0) return 1;
@@ -418,4 +411,19 @@ int64_t hb_motion(const double *F, const int64_t *I, const double *a, const doub
         if (!block_validity(&w, Qb, lanes, verdict, work)) return 0;
     }
     return 1;
+}
+
+/* The motion a -> b at joint steps `step`: n = max(1, ceil(max_i |b_i - a_i| / step_i - 1e-9)) steps
+ * (`_kernels.motion_steps`), checked as hb_motion_steps. */
+int64_t hb_motion(const double *F, const int64_t *I, const double *a, const double *b, const double *step,
+                  int64_t skip_end, int64_t *counts, double *work) {
+    const int64_t dof = I[S_DOF];
+    double ratio = 0.0;
+    for (int64_t i = 0; i < dof; i++) {
+        double r = fabs(b[i] - a[i]) / step[i];
+        if (r > ratio) ratio = r;
+    }
+    int64_t n = (int64_t)ceil(ratio - 1e-9);
+    if (n < 1) n = 1;
+    return hb_motion_steps(F, I, a, b, n, skip_end, counts, work);
 }

@@ -185,6 +185,23 @@ class SphereWorldC:
         states_c(self.F, self.I, Q, out, self.work)
         return out.astype(bool)
 
+    def path(self, path: np.ndarray, steps: np.ndarray) -> tuple[int, int]:
+        """`_kernels.check_path`'s answer for path (N, dof) with steps[k] steps on segment k, by blocks:
+        (-1 if valid, -2 for an invalid first state, else the first invalid segment; states evaluated)."""
+        path = np.ascontiguousarray(path, dtype=float)
+        if not self.states(path[:1])[0]:
+            return -2, 1
+        counts = np.zeros(2, dtype=np.int64)
+        vp = ctypes.c_void_p
+        motion = LIBRARY.hb_motion_steps
+        motion.argtypes = [vp, vp, vp, vp, ctypes.c_int64, ctypes.c_int64, vp, vp]
+        motion.restype = ctypes.c_int64
+        F, I, work, c = self.F.ctypes.data, self.I.ctypes.data, self.work.ctypes.data, counts.ctypes.data
+        for k in range(len(path) - 1):
+            if motion(F, I, path[k].ctypes.data, path[k + 1].ctypes.data, int(steps[k]), 0, c, work) != 1:
+                return k, 1 + int(counts[0])
+        return -1, 1 + int(counts[0])
+
     def motion(self, a: np.ndarray, b: np.ndarray, step: np.ndarray, skip_end: bool = False) -> tuple[bool, int]:
         """(valid, states evaluated) of the motion a -> b at joint steps `step`."""
         counts = np.zeros(2, dtype=np.int64)

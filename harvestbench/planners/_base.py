@@ -84,6 +84,10 @@ class BasePlanner:
     Options: ClassVar[type] = type(None)
     #: True when the same context, start, goal, options and seed give the same path on any machine.
     reproducible: ClassVar[bool] = True
+    #: True for a planner whose `_solve` can simply run again with another seed: a path that fails
+    #: the fine re-validation is then discarded and the planner runs again (seed + 1000003 k for the
+    #: k-th run) while its time lasts, instead of returning `invalid_path` (details['discarded_paths'])
+    retries_invalid_paths: ClassVar[bool] = False
 
     def __init__(self, context: PlanningContext, options: Any = None):
         if not isinstance(context, PlanningContext):
@@ -130,20 +134,36 @@ class BasePlanner:
         ctx.validation  # the re-validation checker is built once per context, outside the timings
         states_before = checker.states_checked
         random_before = random_source_state()
+        validated = None  # (path, its PathCheck) where the retry loop below re-validated it already
+        solved_at = None  # when the last path came back
         t0 = time.perf_counter()
         if not checker.is_valid(start):
             outcome = SolveOutcome(PlanStatus.INVALID_START, message=f"start is invalid: {checker.explain_invalid(start)}")
         elif not checker.is_valid(goal):
             outcome = SolveOutcome(PlanStatus.INVALID_GOAL, message=f"goal is invalid: {checker.explain_invalid(goal)}")
         else:
-            try:
-                outcome = self._solve(start, goal, t0 + time_limit_s, seed)
-            except MemoryError:
-                outcome = SolveOutcome(PlanStatus.MEMORY_LIMIT, message="the planner ran out of memory")
-            except Exception as exc:  # a planner failure is an outcome, recorded with its reason
-                log.exception("planner %s failed", self.name)
-                outcome = SolveOutcome(PlanStatus.ERROR, message=f"{type(exc).__name__}: {exc}")
-        planning_time = time.perf_counter() - t0
+            outcome = self._solve_checked(start, goal, t0 + time_limit_s, seed)
+            solved_at = time.perf_counter()
+            discarded = []
+            while (self.retries_invalid_paths and outcome.status is PlanStatus.SOLVED and outcome.path is not None
+                   and len(np.shape(outcome.path)) == 2 and time.perf_counter() < t0 + time_limit_s):
+                check = ctx.validate_path(outcome.path, start, goal)
+                if check.valid:
+                    validated = (outcome.path, check)
+                    break
+                discarded.append(check.problem)
+                log.debug("planner %s: a path failed the fine re-validation (%s); planning again", self.name,
+                          check.problem)
+                outcome = self._solve_checked(start, goal, t0 + time_limit_s,
+                                              (seed + 1000003 * len(discarded)) % 2**63)
+                solved_at = time.perf_counter()
+            if discarded:
+                outcome.details["discarded_paths"] = len(discarded)
+                outcome.message += (f" (after {len(discarded)} path(s) that failed the fine re-validation, "
+                                    f"discarded: {discarded[0]})")
+        # the time to the last path: a discarded path's re-validation counts, the kept one's does not (it is
+        # every planner's re-validation, reported apart)
+        planning_time = (time.perf_counter() if solved_at is None else solved_at) - t0
         states = checker.states_checked - states_before
         took_effect = seed_took_effect(random_before, seed)
         if not took_effect:
@@ -152,7 +172,8 @@ class BasePlanner:
         status, message, revalidated = outcome.status, outcome.message, None
         details = dict(outcome.details)
         if len(path):
-            check = ctx.validate_path(path, start, goal)
+            check = (validated[1] if validated is not None and validated[0] is outcome.path
+                     else ctx.validate_path(path, start, goal))
             revalidated = check.valid
             details.update(revalidation_time_s=check.time_s, revalidation_states_checked=check.states_checked)
             if status is PlanStatus.SOLVED and not check.valid:
@@ -165,6 +186,16 @@ class BasePlanner:
                             reproducible=self.is_reproducible)
         log.debug("%s", result)
         return result
+
+    def _solve_checked(self, start: np.ndarray, goal: np.ndarray, deadline: float, seed: int) -> SolveOutcome:
+        """`_solve`, its failures as outcomes (out of memory, an exception) rather than exceptions."""
+        try:
+            return self._solve(start, goal, deadline, seed)
+        except MemoryError:
+            return SolveOutcome(PlanStatus.MEMORY_LIMIT, message="the planner ran out of memory")
+        except Exception as exc:  # a planner failure is an outcome, recorded with its reason
+            log.exception("planner %s failed", self.name)
+            return SolveOutcome(PlanStatus.ERROR, message=f"{type(exc).__name__}: {exc}")
 
     def _checked_outcome(self, outcome: Any) -> tuple[SolveOutcome, np.ndarray]:
         """The outcome and its path as an (N, dof) array; what a planner returned that is not one is an

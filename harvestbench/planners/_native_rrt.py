@@ -257,6 +257,7 @@ class NativeRRTConnect(BasePlanner):
 
     name = "rrt_connect_native"
     Options = NativeRRTConnectOptions
+    retries_invalid_paths = True
 
     def __init__(self, context, options=None):
         super().__init__(context, options)
@@ -280,12 +281,13 @@ class NativeRRTConnect(BasePlanner):
                                     RF, RI, shared if rwork is None else rwork))
 
     def _direct(self, start: np.ndarray, goal: np.ndarray) -> SolveOutcome | None:
-        """The path [start, goal] where the straight motion is valid (counted on the checker), else None."""
+        """The path [start, goal] where the straight motion is valid, at the planning resolution (counted
+        on the checker) and at the fine one, else None."""
         t0 = time.perf_counter()
         direct, evaluated = check_motion(start, goal, self._step, *self.checker.compiled_world, *c_world(self.checker))
         self.checker.count_checks(int(evaluated), 1, time.perf_counter() - t0)
-        if not direct:
-            return None
+        if not direct or not self.context.validate_path(np.array([start, goal])).valid:
+            return None  # a straight motion that grazes between its checked states is no shortcut to take
         return SolveOutcome(PlanStatus.SOLVED, path=np.array([start, goal]), iterations=0,
                             details={"range": self.range, "tree_sizes": [1, 1], "batches": 0, "direct": True},
                             message="solved by the straight motion start -> goal")
