@@ -22,7 +22,8 @@ from ._geometry import Box, Capsule, Cylinder, Mesh, Shape, Sphere, checked_pose
 from ._limits import (MAX_ACCELERATION, MAX_DOF, MAX_GEOMETRIES, MAX_NAME_CHARS, MAX_PRISMATIC_LIMIT_M,
                       MAX_REVOLUTE_LIMIT_RAD, MAX_SIZE_M, MAX_VELOCITY, MIN_ACCELERATION, MIN_SIZE_M, MIN_VELOCITY)
 from ._resources import cmeel_share_dirs, resolve_package_url, robots_dir
-from ._robot_spheres import SphereModel, check_sphere_links, read_sphere_model, read_spherized_urdf, urdf_link_poses
+from ._robot_spheres import (SphereModel, check_sphere_links, parse_urdf, read_sphere_model, read_spherized_urdf,
+                             urdf_link_poses, urdf_numbers as _urdf_numbers)
 
 log = logging.getLogger(__name__)
 
@@ -372,13 +373,7 @@ def check_urdf(urdf: Path, locked: set[str] = frozenset()) -> int:
     numbers, sizes in [MIN_SIZE_M, MAX_SIZE_M], finite origins; at most `MAX_GEOMETRIES` shapes.
     `locked` : the names of the joints the robot's config locks.
     """
-    text = read_text(urdf, RobotModelError, "URDF")
-    try:
-        root = ET.fromstring(text)
-    except ET.ParseError as exc:
-        raise RobotModelError(f"{urdf}: not valid URDF XML ({exc})") from None
-    if root.tag != "robot":
-        raise RobotModelError(f"{urdf}: not valid URDF (the top element is <{short(root.tag, 40)}>, not <robot>)")
+    root = parse_urdf(urdf)
     movable = 0
     for joint in root.findall("joint"):  # the robot's own joints (not those of <transmission> elements)
         name, kind = short(joint.get("name", "?"), MAX_NAME_CHARS), joint.get("type", "?")
@@ -465,17 +460,6 @@ def package_dirs(urdf: Path) -> list[str]:
     the installed cmeel packages, and the URDF's own folder and its parents."""
     roots = [str(p) for p in cmeel_share_dirs()]
     return roots + [str(p) for p in [urdf.parent, *urdf.parent.parents][:4]]
-
-
-def _urdf_numbers(where: str, text: str, count: int) -> np.ndarray:
-    """The `count` finite numbers of a URDF attribute, or a `RobotModelError` naming it."""
-    try:
-        values = np.array([float(v) for v in str(text).split()])
-    except ValueError:
-        raise RobotModelError(f"{where}: expected {count} numbers, got {short(text)!r}") from None
-    if len(values) != count or not np.all(np.isfinite(values)):
-        raise RobotModelError(f"{where}: expected {count} finite numbers, got {short(text)!r}")
-    return values
 
 
 # --------------------------------------------------------------------------- loading
@@ -699,7 +683,7 @@ def _sphere_model(robot: Robot, path: Path, locked: dict[str, float], source: st
 def mimic_locks(urdf: Path, locked: dict[str, float]) -> dict[str, float]:
     """`locked` with every moving joint that mimics a locked joint locked too, at multiplier x value +
     offset (URDF <mimic>: a gripper's second finger follows the first)."""
-    root = ET.fromstring(read_text(urdf, RobotModelError, "URDF"))
+    root = parse_urdf(urdf)
     out = dict(locked)
     for joint in root.findall("joint"):
         mimic, name = joint.find("mimic"), joint.get("name", "")

@@ -42,7 +42,8 @@ class SphereModel:
         return sum(len(r) for _, r in self.links.values())
 
 
-def _numbers(text: str | None, count: int, where: str) -> np.ndarray:
+def urdf_numbers(where: str, text: str | None, count: int) -> np.ndarray:
+    """The `count` finite numbers of a URDF attribute, or a `RobotModelError` naming it."""
     try:
         values = np.array([float(v) for v in str(text).split()])
     except ValueError:
@@ -71,15 +72,21 @@ def _checked(link: str, centres: list, radii: list, where: str) -> tuple[np.ndar
     return np.ascontiguousarray(c), np.ascontiguousarray(r)
 
 
-def read_spherized_urdf(path: Path) -> tuple[SphereModel, ET.Element]:
-    """The spheres of a URDF whose collision elements are all spheres, and its parsed root element."""
-    text = read_text(path, RobotModelError, "spherized URDF")
+def parse_urdf(path: Path, what: str = "URDF") -> ET.Element:
+    """The <robot> element of a URDF file, or a `RobotModelError` naming the file and what is wrong."""
+    text = read_text(path, RobotModelError, what)
     try:
         root = ET.fromstring(text)
     except ET.ParseError as exc:
         raise RobotModelError(f"{path}: not valid URDF XML ({exc})") from None
     if root.tag != "robot":
         raise RobotModelError(f"{path}: not valid URDF (the top element is <{short(root.tag, 40)}>, not <robot>)")
+    return root
+
+
+def read_spherized_urdf(path: Path) -> tuple[SphereModel, ET.Element]:
+    """The spheres of a URDF whose collision elements are all spheres, and its parsed root element."""
+    root = parse_urdf(path, "spherized URDF")
     links: dict[str, tuple[np.ndarray, np.ndarray]] = {}
     for link in root.findall("link"):
         name = link.get("name", "")
@@ -92,11 +99,10 @@ def read_spherized_urdf(path: Path) -> tuple[SphereModel, ET.Element]:
                 raise RobotModelError(f"{where}: expected a <sphere> (a spherized URDF has only spheres), got "
                                       f"<{short(getattr(shape, 'tag', 'nothing'), 40)}>")
             origin = collision.find("origin")
-            xyz = _numbers(origin.get("xyz", "0 0 0") if origin is not None else "0 0 0", 3, f"{where}: <origin xyz>")
-            rpy = _numbers(origin.get("rpy", "0 0 0") if origin is not None else "0 0 0", 3, f"{where}: <origin rpy>")
-            del rpy  # a sphere's orientation does not matter
+            xyz = urdf_numbers(f"{where}: <origin xyz>", origin.get("xyz", "0 0 0") if origin is not None else "0 0 0", 3)
+            # (a sphere's orientation does not matter; its <origin rpy> is not read)
             centres.append(xyz)
-            radii.append(_numbers(shape.get("radius"), 1, f"{where}: <sphere radius>")[0])
+            radii.append(urdf_numbers(f"{where}: <sphere radius>", shape.get("radius"), 1)[0])
         if radii:
             links[name] = _checked(name, centres, radii, str(path))
     model = SphereModel(links, str(path))
@@ -201,13 +207,13 @@ def urdf_link_poses(root: ET.Element, joint_values: dict[str, float], source: st
             origin = joint.find("origin")
             T = np.eye(4)
             if origin is not None:
-                T[:3, 3] = _numbers(origin.get("xyz", "0 0 0"), 3, f"{where}: <origin xyz>")
-                T[:3, :3] = _rpy_matrix(*_numbers(origin.get("rpy", "0 0 0"), 3, f"{where}: <origin rpy>"))
+                T[:3, 3] = urdf_numbers(f"{where}: <origin xyz>", origin.get("xyz", "0 0 0"), 3)
+                T[:3, :3] = _rpy_matrix(*urdf_numbers(f"{where}: <origin rpy>", origin.get("rpy", "0 0 0"), 3))
             value = joint_values.get(joint.get("name", ""), 0.0)
             if joint.get("type") in ("revolute", "continuous", "prismatic") and value:
                 axis_element = joint.find("axis")
-                axis = _numbers(axis_element.get("xyz", "1 0 0") if axis_element is not None else "1 0 0", 3,
-                                f"{where}: <axis xyz>")
+                axis = urdf_numbers(f"{where}: <axis xyz>",
+                                    axis_element.get("xyz", "1 0 0") if axis_element is not None else "1 0 0", 3)
                 axis = axis / max(np.linalg.norm(axis), 1e-12)
                 M = np.eye(4)
                 if joint.get("type") == "prismatic":

@@ -73,8 +73,8 @@ def sphere_world(world):
 
 
 @njit(cache=True, inline="always")
-def _block_fk(Qb, lanes, parents, placements, kinds, axes, qidx, base, T):
-    """Joint frames of the block's first `lanes` states Qb (LANES, dof) into T (J, 12, LANES): entry
+def _block_fk(Qb, parents, placements, kinds, axes, qidx, base, T):
+    """Joint frames of the block of states Qb (LANES, dof) into T (J, 12, LANES): entry
     4 * row + column of each (3, 4) frame [R | t]."""
     for e in range(12):
         v = base[0, e // 4, e % 4]
@@ -372,7 +372,7 @@ def block_validity(Qb, lanes, out, world, work):
                 if not alive[ln]:
                     for i in range(dof):
                         Qb[ln, i] = lower[i]
-        _block_fk(Qb, lanes, parents, placements, kinds, axes, qidx, base, T)
+        _block_fk(Qb, parents, placements, kinds, axes, qidx, base, T)
         for g in range(n_groups):
             j = g_joint[g]
             for ln in range(LANES):
@@ -469,19 +469,11 @@ def motion_valid_block(a, b, step, skip_end, world, work, counts):
     if m <= 0:
         return True
     stride = (m + LANES - 1) // LANES
-    dof = a.shape[0]
     if not work[11][0]:  # not a sphere world: the same order, one state at a time, in one call
-        Qm = np.empty((m, dof))
+        Qm = np.empty((m, a.shape[0]))
         row = 0
         for k in range(stride):
-            for ln in range(LANES):
-                p = ln * stride + k
-                if p >= m:
-                    break
-                t = (m - p) / n
-                for i in range(dof):
-                    Qm[row, i] = a[i] + t * (b[i] - a[i])
-                row += 1
+            row += _stripe_states(a, b, n, m, stride, k, Qm, row)
         verdicts = np.empty(m, dtype=np.bool_)
         evaluated = K.validity_into(Qm, True, verdicts, world, work[12])
         counts[0] += evaluated
@@ -489,19 +481,27 @@ def motion_valid_block(a, b, step, skip_end, world, work, counts):
     Qb = work[2]
     verdict = np.empty(LANES, dtype=np.bool_)
     for k in range(stride):
-        lanes = 0
-        for ln in range(LANES):
-            p = ln * stride + k
-            if p >= m:
-                break
-            t = (m - p) / n
-            for i in range(dof):
-                Qb[lanes, i] = a[i] + t * (b[i] - a[i])
-            lanes += 1
+        lanes = _stripe_states(a, b, n, m, stride, k, Qb, 0)
         counts[0] += lanes
         if not block_validity(Qb, lanes, verdict, world, work):
             return False
     return True
+
+
+@njit(cache=True, inline="always")
+def _stripe_states(a, b, n, m, stride, k, out, row):
+    """Block k of the motion a -> b (states i / n, i = m, m - 1, ..., 1, dealt into `LANES` stripes of
+    `stride`): the k-th state of every stripe into out[row:]; returns how many (fewer in the last)."""
+    lanes = 0
+    for ln in range(LANES):
+        p = ln * stride + k
+        if p >= m:
+            break
+        t = (m - p) / n
+        for i in range(a.shape[0]):
+            out[row + lanes, i] = a[i] + t * (b[i] - a[i])
+        lanes += 1
+    return lanes
 
 
 @njit(cache=True)
