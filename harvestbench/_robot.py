@@ -666,17 +666,17 @@ def _build(urdf: Path, config: Fields | None, locked: dict[str, float], allowed:
 def _sphere_model(robot: Robot, path: Path, locked: dict[str, float], source: str) -> SphereModel:
     """The robot's sphere model from `path`, its links checked against the robot's (and, for a
     spherized URDF, its kinematics too)."""
-    if path.suffix.lower() == ".urdf":
-        model, root = read_spherized_urdf(path)
-        values = {**locked, **dict(zip(robot.joint_names, robot.home.tolist()))}
-        reference = urdf_link_poses(root, values, str(path))
-    else:
-        model, reference = read_sphere_model(path), None
-    poses = robot.link_poses(robot.home)
-    if reference is not None:
-        base_inverse = np.linalg.inv(robot.base_pose)
-        poses = {name: base_inverse @ T for name, T in poses.items()}
-    check_sphere_links(model, poses, reference, source)
+    if path.suffix.lower() != ".urdf":
+        model = read_sphere_model(path)
+        check_sphere_links(model, robot.link_poses(robot.home), None, source)
+        return model
+    model, root = read_spherized_urdf(path)
+    base_inverse = np.linalg.inv(robot.base_pose)
+    # its kinematics against the robot's at home and at a second posture where every joint moves
+    for q in (robot.home, robot.lower + 0.37 * (robot.upper - robot.lower)):
+        reference = urdf_link_poses(root, {**locked, **dict(zip(robot.joint_names, q.tolist()))}, str(path))
+        poses = {name: base_inverse @ T for name, T in robot.link_poses(q).items()}
+        check_sphere_links(model, poses, reference, source)
     return model
 
 
@@ -685,12 +685,16 @@ def mimic_locks(urdf: Path, locked: dict[str, float]) -> dict[str, float]:
     offset (URDF <mimic>: a gripper's second finger follows the first)."""
     root = parse_urdf(urdf)
     out = dict(locked)
-    for joint in root.findall("joint"):
-        mimic, name = joint.find("mimic"), joint.get("name", "")
-        if mimic is None or joint.get("type") == "fixed" or name in out or mimic.get("joint") not in out:
-            continue
-        where = f"{urdf}: joint '{short(name, 80)}' <mimic>"
-        multiplier = _urdf_numbers(f"{where} multiplier", mimic.get("multiplier", "1"), 1)[0]
-        offset = _urdf_numbers(f"{where} offset", mimic.get("offset", "0"), 1)[0]
-        out[name] = float(multiplier * out[mimic.get("joint")] + offset)
+    changed = True
+    while changed:  # a chain of mimics, in any order in the file
+        changed = False
+        for joint in root.findall("joint"):
+            mimic, name = joint.find("mimic"), joint.get("name", "")
+            if mimic is None or joint.get("type") == "fixed" or name in out or mimic.get("joint") not in out:
+                continue
+            where = f"{urdf}: joint '{short(name, 80)}' <mimic>"
+            multiplier = _urdf_numbers(f"{where} multiplier", mimic.get("multiplier", "1"), 1)[0]
+            offset = _urdf_numbers(f"{where} offset", mimic.get("offset", "0"), 1)[0]
+            out[name] = float(multiplier * out[mimic.get("joint")] + offset)
+            changed = True
     return out

@@ -4,7 +4,7 @@ Two formats the field uses, read into one `SphereModel` (centres in each link's 
 
 - a *spherized URDF* (VAMP's and MotionBenchMaker's convention): the robot's URDF with every collision
   element a `<sphere>` (`panda_spherized.urdf`); its kinematics must be the robot's own (checked:
-  every link it names stands where the robot's link stands, at the home configuration);
+  every link it names stands where the robot's link stands, at home and at a second posture);
 - cuRobo's robot YAML: `collision_spheres: {link: [{center: [x, y, z], radius: r}, ...]}`, at the top
   level or under `robot_cfg.kinematics` (cuRobo marks unused spheres with a negative radius: skipped).
 
@@ -170,7 +170,7 @@ def check_sphere_links(model: SphereModel, link_poses: dict[str, np.ndarray], re
                        config: str) -> None:
     """Refuse spheres on a link the robot does not have, and (where the spheres come with kinematics
     of their own, `reference`: link poses of the spherized URDF at the robot's home) links that stand
-    elsewhere than the robot's own."""
+    elsewhere than the robot's own (at the posture both were given)."""
     for link in model.links:
         if link not in link_poses:
             raise RobotModelError(f"{config}: field 'collision_spheres': {model.source} has spheres on link "
@@ -182,8 +182,8 @@ def check_sphere_links(model: SphereModel, link_poses: dict[str, np.ndarray], re
             gap = float(np.max(np.abs(reference[link] - link_poses[link])))
             if gap > SAME_PLACE_M:
                 raise RobotModelError(f"{config}: field 'collision_spheres': {model.source}: link '{short(link, 80)}' "
-                                      f"stands {gap:.3g} (m or rotation entry) away from the robot's own at home: "
-                                      "the spheres were made for other kinematics")
+                                      f"stands {gap:.3g} (m or rotation entry) away from the robot's own: the "
+                                      "spheres were made for other kinematics")
 
 
 def urdf_link_poses(root: ET.Element, joint_values: dict[str, float], source: str) -> dict[str, np.ndarray]:

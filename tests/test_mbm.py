@@ -61,6 +61,7 @@ def test_the_block_kernel_gives_the_one_at_a_time_verdict_on_100000_states_per_s
             assert np.array_equal(one, c), f"{scene}: the C kernel differs on {np.count_nonzero(one != c)} states"
 
 
+@pytest.mark.skipif(not R.AVAILABLE, reason="the C block kernel is not built")
 def test_the_c_kernel_finds_the_first_invalid_segment_of_a_path_as_the_numba_kernel(first_problems):
     scenario = first_problems["table_pick_panda"]
     world = scenario.context(backend="fast").validation._fast
@@ -89,6 +90,7 @@ def test_the_c_world_layout_round_trips(first_problems):
                      "pairs": len(arrays["pairs"])}
 
 
+@pytest.mark.skipif(not R.AVAILABLE, reason="the C block kernel is not built")
 def test_the_c_and_numba_kernels_grow_the_same_trees(first_problems):
     """The planner calls the C kernel where it serves the world and the numba block kernel elsewhere:
     the same verdicts, so the same seed gives the same path either way."""
@@ -205,14 +207,32 @@ def test_a_timed_out_portfolio_stops_every_thread():
 
 
 # --------------------------------------------------------------------------- sphere models and mimic joints
-def _arm(tmp_path: Path, extra_joint: str = "") -> Path:
+def _arm(tmp_path: Path, extra_joint: str = "", limit: float = 2.0) -> Path:
     (tmp_path / "arm.urdf").write_text(f"""<robot name="arm">
   <link name="base"/><link name="l1"><collision><geometry><box size="0.1 0.1 0.5"/></geometry>
   <origin xyz="0 0 0.25"/></collision></link>
   <joint name="j1" type="revolute"><parent link="base"/><child link="l1"/><axis xyz="0 0 1"/>
-  <limit lower="-2" upper="2" velocity="1" effort="1"/></joint>{extra_joint}
+  <limit lower="{-limit}" upper="{limit}" velocity="1" effort="1"/></joint>{extra_joint}
 </robot>""")
     return tmp_path / "arm.urdf"
+
+
+@pytest.mark.skipif(not R.AVAILABLE, reason="the C block kernel is not built")
+def test_the_c_kernel_agrees_over_the_whole_range_of_a_joint(tmp_path):
+    """Joint limits go to +-100 rad: the C kernel's sine and cosine hold over all of it (angles of 6 pi
+    and more once escaped a polynomial valid for |x| <= 4)."""
+    _arm(tmp_path, limit=30.0)
+    (tmp_path / "spheres.yml").write_text("collision_spheres:\n  l1:\n    - {center: [0.4, 0, 0.1], radius: 0.05}\n")
+    (tmp_path / "config.yaml").write_text("urdf: arm.urdf\ncollision_spheres: spheres.yml\n")
+    robot = hb.load_robot(tmp_path / "config.yaml")
+    ball = np.eye(4)
+    ball[:3, 3] = [0.4, 0.0, 0.1]  # where the sphere is at q = 0 (mod 2 pi)
+    checker = CollisionChecker(robot, hb.Scene([hb.Obstacle("ball", "other", hb.Sphere(0.02), ball)]), backend="fast")
+    Q = np.concatenate([np.linspace(-30, 30, 20_001), [6 * np.pi, -6 * np.pi, 20.0, 8 * np.pi + 0.05]])[:, None]
+    one = np.zeros(len(Q), dtype=np.bool_)
+    K.check_states(np.ascontiguousarray(Q), False, one, *checker.compiled_world)
+    assert np.array_equal(one, checker._fast.rake.states(Q))
+    assert not one[-4] and not one[-3] and one[-2] and not one[-1]  # 6 pi: touching; 20 rad: 1.15 rad round
 
 
 def test_a_curobo_sphere_model_is_the_fast_backends_geometry(tmp_path):

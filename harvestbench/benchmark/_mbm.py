@@ -59,9 +59,9 @@ class BlockSpeed:
     one_at_a_time_us: float
     block_us: float
     disagreements: int
-    #: the C block kernel where the world is a sphere model's (else NaN, and no disagreement)
+    #: the C block kernel where the world is a sphere model's (else NaN and None: not run)
     c_block_us: float = float("nan")
-    c_disagreements: int = 0
+    c_disagreements: int | None = None
 
 
 def block_speed(name: str, checker, samples: int = 100_000, seed: int = 0, repeats: int = 3) -> BlockSpeed:
@@ -89,10 +89,11 @@ def block_speed(name: str, checker, samples: int = 100_000, seed: int = 0, repea
         t_one.append(t1 - t0)
         t_block.append(t2 - t1)
         t_c.append(time.process_time() - t2)
-    c_us = 1e6 * float(np.median(t_c)) / samples if c_world is not None and c_world.available else float("nan")
+    ran_c = c_world is not None and c_world.available
     return BlockSpeed(name, len(checker.scene), samples, float(one.mean()), 1e6 * float(np.median(t_one)) / samples,
-                      1e6 * float(np.median(t_block)) / samples, int(np.count_nonzero(one != block)), c_us,
-                      int(np.count_nonzero(one != c_verdict)))
+                      1e6 * float(np.median(t_block)) / samples, int(np.count_nonzero(one != block)),
+                      1e6 * float(np.median(t_c)) / samples if ran_c else float("nan"),
+                      int(np.count_nonzero(one != c_verdict)) if ran_c else None)
 
 
 def mbm_block_speeds(samples: int = 100_000, seed: int = 0, repeats: int = 3) -> list[BlockSpeed]:
@@ -160,7 +161,7 @@ class EndpointCounts:
     """Per scene: problems imported, and starts and goals valid on the exact geometry (no padding) of
     the meshes (python-fcl) and of the sphere model (fast backend); `sphere_only` names every start or
     goal the meshes reject while the spheres accept it, with the meshes' contact (never dropped), and
-    `mesh_only` the reverse (the spheres are conservative, so these are expected)."""
+    `mesh_only` the reverse, with the sphere that touches."""
 
     scene: str
     problems: int

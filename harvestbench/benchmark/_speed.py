@@ -119,6 +119,7 @@ def format_blocks(rows: list[BlockSpeed]) -> str:
         c = "-" if np.isnan(r.c_block_us) else f"{r.c_block_us:.3f}"
         ratio = "-" if np.isnan(r.c_block_us) else f"{r.one_at_a_time_us / r.c_block_us:.2f}x"
         lines.append(f"| {r.scene} | {r.obstacles} | {100 * r.valid_fraction:.1f} % | {r.one_at_a_time_us:.3f} | "
-                     f"{r.block_us:.3f} | {c} | {ratio} | {r.disagreements}, {r.c_disagreements} of {r.states:,} |")
+                     f"{r.block_us:.3f} | {c} | {ratio} | {r.disagreements}, "
+                     f"{'-' if r.c_disagreements is None else r.c_disagreements} of {r.states:,} |")
     return "\n".join(lines) + ("\n\n(CPU time, medians of 3 passes over the same seeded uniform states, one thread; "
                                "'-': not a sphere-model robot, which the C kernel does not serve)")

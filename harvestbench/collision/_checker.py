@@ -142,7 +142,8 @@ class CollisionChecker:
     @property
     def compiled_sphere_world(self) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
         """(F, I, work) of the C block kernel (`collision._rake`) where the fast backend's world is a
-        sphere model's (`_block.sphere_world`), else None; each thread needs its own copy of work."""
+        sphere model's (`_block.sphere_world`), else None; work is a template: each call or thread
+        takes its own copy (`np.empty_like(work)`)."""
         if self._fast is None or self._fast.rake is None:
             return None
         rake = self._fast.rake

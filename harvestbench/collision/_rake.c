@@ -21,7 +21,14 @@
 #include <stdint.h>
 #include <string.h>
 
+#ifdef __FAST_MATH__
+#error "_rake.c must not be built with -ffast-math: the joint-limit test relies on NaN comparisons"
+#endif
+
 #define LANES 8
+/* bump with every change of the layout (enum field, enum size) or of the functions' signatures;
+ * `_rake.LAYOUT_VERSION` must match, else the library is not used */
+#define LAYOUT_VERSION 1
 
 enum field {
     /* float fields (offsets into F) */
@@ -62,11 +69,16 @@ static void unpack(const double *F, const int64_t *I, World *w) {
     w->pairs = I + I[I_PAIRS];
 }
 
-/* sin and cos of x[l] for |x| <= 4 (the joints' ranges): Taylor series of degree 21 and 22 at x / 2,
- * then the double-angle formulas (the error of the series at |x / 2| <= 2 is below 1e-16). */
+/* sin and cos of x[l]: x reduced to [-pi, pi] by the nearest multiple of 2 pi (in two parts, Cody and
+ * Waite: about 1e-16 rad of error per turn removed; joint limits are within +-100 rad), then Taylor
+ * series of degree 21 and 22 at x / 2 (|x / 2| <= pi / 2: the series' error is below 1e-16) and the
+ * double-angle formulas. */
 static inline __attribute__((always_inline)) void sincos_lanes(const double *x, double *s, double *c) {
+    const double inv_two_pi = 0.15915494309189535, two_pi_hi = 6.283185307179586, two_pi_lo = 2.4492935982947064e-16;
     for (int l = 0; l < LANES; l++) {
-        double h = 0.5 * x[l], h2 = h * h;
+        double k = floor(x[l] * inv_two_pi + 0.5);
+        double r = (x[l] - k * two_pi_hi) - k * two_pi_lo;
+        double h = 0.5 * r, h2 = h * h;
         double ps = 1.0 / 51090942171709440000.0;          /* 1/21! */
         ps = ps * (-h2) + 1.0 / 121645100408832000.0;       /* 1/19! */
         ps = ps * (-h2) + 1.0 / 355687428096000.0;          /* 1/17! */
@@ -295,8 +307,19 @@ static inline __attribute__((always_inline)) int64_t block_validity(const World 
             const double *X = GC + g * 3 * LANES;
             const double rg = w.g_radius[g];
             for (int l = 0; l < LANES; l++) radius[l] = rg;
+            /* the box of the group's sphere over the live lanes: a static outside it meets no lane */
+            double box_lo[3] = {INFINITY, INFINITY, INFINITY}, box_hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+            for (int i = 0; i < 3; i++)
+                for (int l = 0; l < LANES; l++) {
+                    double v = X[i * LANES + l];
+                    box_lo[i] = alive[l] && v < box_lo[i] ? v : box_lo[i];
+                    box_hi[i] = alive[l] && v > box_hi[i] ? v : box_hi[i];
+                }
             for (int64_t s = 0; s < w.S; s++) {
                 const double *lo = w.s_lo + 3 * s, *hi = w.s_hi + 3 * s;
+                if (box_lo[0] - rg > hi[0] || box_hi[0] + rg < lo[0] || box_lo[1] - rg > hi[1] ||
+                    box_hi[1] + rg < lo[1] || box_lo[2] - rg > hi[2] || box_hi[2] + rg < lo[2])
+                    continue;
                 for (int l = 0; l < LANES; l++) {
                     double x = X[l], y = X[LANES + l], z = X[2 * LANES + l];
                     near[l] = alive[l] & (int64_t)((x - rg <= hi[0]) & (x + rg >= lo[0]) & (y - rg <= hi[1])
@@ -427,3 +450,6 @@ int64_t hb_motion(const double *F, const int64_t *I, const double *a, const doub
     if (n < 1) n = 1;
     return hb_motion_steps(F, I, a, b, n, skip_end, counts, work);
 }
+
+/* the layout this library reads (`_rake.LAYOUT_VERSION`) */
+int64_t hb_layout_version(void) { return LAYOUT_VERSION; }

@@ -31,6 +31,8 @@ SPHERE_WORLD = (
     ("parents", "I"), ("kinds", "I"), ("qidx", "I"), ("g_joint", "I"), ("group_start", "I"), ("m_joint", "I"),
     ("s_kind", "I"), ("pairs", "I"),
 )
+#: `LAYOUT_VERSION` of `_rake.c`: a library built from another layout is not used
+LAYOUT_VERSION = 1
 #: the sizes after the offsets, in the order of `enum size` in `_rake.c`
 SIZES = ("dof", "joints", "groups", "spheres", "statics", "pairs")
 #: the most joints of a configuration the C kernel holds on its stack
@@ -124,8 +126,15 @@ def _bind() -> ctypes.CDLL | None:
     if path is not None:
         try:
             library = ctypes.CDLL(str(path))
-            binding.load_library_permanently(str(path))
-        except OSError as exc:
+            library.hb_layout_version.restype = ctypes.c_int64
+            found = int(library.hb_layout_version())
+            if found != LAYOUT_VERSION:
+                log.warning("the C block kernel %s was built for layout %d, this code reads layout %d (rebuild it: "
+                            "pip install -e .): the numba block kernel is used", path, found, LAYOUT_VERSION)
+                library = None
+            else:
+                binding.load_library_permanently(str(path))
+        except (OSError, AttributeError) as exc:
             log.warning("the C block kernel %s cannot be loaded (%s): the numba block kernel is used", path, exc)
             library = None
     if library is None:
@@ -169,7 +178,8 @@ def states_c(F, I, Q, out, work):
 
 
 class SphereWorldC:
-    """The C kernel's packed world of one fast world, with its work array."""
+    """The C kernel's packed world of one fast world; `work` is the size of work array a call needs
+    (each call or thread takes its own: `np.empty_like(work)`)."""
 
     def __init__(self, arrays: dict):
         self.F, self.I = pack_sphere_world(sphere_world_fields(arrays))
@@ -182,7 +192,7 @@ class SphereWorldC:
         """Validity (N,) bool of Q (N, dof)."""
         Q = np.ascontiguousarray(Q, dtype=float)
         out = np.zeros(len(Q), dtype=np.uint8)
-        states_c(self.F, self.I, Q, out, self.work)
+        states_c(self.F, self.I, Q, out, np.empty_like(self.work))
         return out.astype(bool)
 
     def path(self, path: np.ndarray, steps: np.ndarray) -> tuple[int, int]:
@@ -196,9 +206,10 @@ class SphereWorldC:
         motion = LIBRARY.hb_motion_steps
         motion.argtypes = [vp, vp, vp, vp, ctypes.c_int64, ctypes.c_int64, vp, vp]
         motion.restype = ctypes.c_int64
-        F, I, work, c = self.F.ctypes.data, self.I.ctypes.data, self.work.ctypes.data, counts.ctypes.data
+        work = np.empty_like(self.work)  # each call its own: a context may be used from several threads
+        F, I, w, c = self.F.ctypes.data, self.I.ctypes.data, work.ctypes.data, counts.ctypes.data
         for k in range(len(path) - 1):
-            if motion(F, I, path[k].ctypes.data, path[k + 1].ctypes.data, int(steps[k]), 0, c, work) != 1:
+            if motion(F, I, path[k].ctypes.data, path[k + 1].ctypes.data, int(steps[k]), 0, c, w) != 1:
                 return k, 1 + int(counts[0])
         return -1, 1 + int(counts[0])
 
@@ -206,5 +217,5 @@ class SphereWorldC:
         """(valid, states evaluated) of the motion a -> b at joint steps `step`."""
         counts = np.zeros(2, dtype=np.int64)
         valid = motion_c(self.F, self.I, np.ascontiguousarray(a, dtype=float), np.ascontiguousarray(b, dtype=float),
-                         np.ascontiguousarray(step, dtype=float), int(skip_end), counts, self.work)
+                         np.ascontiguousarray(step, dtype=float), int(skip_end), counts, np.empty_like(self.work))
         return bool(valid == 1), int(counts[0])

@@ -144,20 +144,26 @@ class BasePlanner:
         else:
             outcome = self._solve_checked(start, goal, t0 + time_limit_s, seed)
             solved_at = time.perf_counter()
-            discarded = []
-            while (self.retries_invalid_paths and outcome.status is PlanStatus.SOLVED and outcome.path is not None
-                   and len(np.shape(outcome.path)) == 2 and time.perf_counter() < t0 + time_limit_s):
-                check = ctx.validate_path(outcome.path, start, goal)
+            discarded, iterations = [], 0
+            while self.retries_invalid_paths:
+                outcome, path = self._checked_outcome(outcome)
+                if outcome.status is not PlanStatus.SOLVED or not len(path):
+                    break
+                check = ctx.validate_path(path, start, goal)
                 if check.valid:
                     validated = (outcome.path, check)
                     break
                 discarded.append(check.problem)
+                if time.perf_counter() >= t0 + time_limit_s:
+                    break  # no time for another run: the invalid path is the outcome
                 log.debug("planner %s: a path failed the fine re-validation (%s); planning again", self.name,
                           check.problem)
+                iterations += outcome.iterations
                 outcome = self._solve_checked(start, goal, t0 + time_limit_s,
                                               (seed + 1000003 * len(discarded)) % 2**63)
                 solved_at = time.perf_counter()
-            if discarded:
+            if discarded and isinstance(outcome, SolveOutcome):
+                outcome.iterations += iterations  # every run's, as states_checked counts every run's states
                 outcome.details["discarded_paths"] = len(discarded)
                 outcome.message += (f" (after {len(discarded)} path(s) that failed the fine re-validation, "
                                     f"discarded: {discarded[0]})")

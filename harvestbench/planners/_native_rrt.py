@@ -187,7 +187,7 @@ def check_motion(a, b, step, F, I, RF, RI, rwork):
     """(valid, states evaluated) of the motion a -> b, as the compiled planners check it (`_motion_valid`)."""
     world = K.unpack_world(F, I)
     counts = np.zeros(2, dtype=np.int64)
-    valid = _motion_valid(a, b, step, world, B.block_work(world), counts, RF, RI, rwork)
+    valid = _motion_valid(a, b, step, world, B.block_work(world), counts, RF, RI, np.empty_like(rwork))
     return valid, counts[0]
 
 
@@ -198,6 +198,7 @@ def shortcut_vertices(path, step, attempts, rng, counts, F, I, RF, RI, rwork):
     Returns (the shortened path as an (M, dof) copy); counts (3,) gets the states and motions."""
     world = K.unpack_world(F, I)
     work = B.block_work(world)
+    rwork = np.empty_like(rwork)  # this call's own (rwork is the template)
     out = path.copy()
     m = out.shape[0]
     for _ in range(attempts):
@@ -278,7 +279,7 @@ class NativeRRTConnect(BasePlanner):
         stop = np.zeros(1, dtype=np.int64) if stop is None else stop
         return int(rrt_connect_grow(trees.nodes, trees.parents, trees.sizes, trees.turn, trees.rng, self._lower,
                                     self._upper, self.range, self._step, iterations, counts, trees.link, stop, F, I,
-                                    RF, RI, shared if rwork is None else rwork))
+                                    RF, RI, np.empty_like(shared) if rwork is None else rwork))
 
     def _direct(self, start: np.ndarray, goal: np.ndarray) -> SolveOutcome | None:
         """The path [start, goal] where the straight motion is valid, at the planning resolution (counted
@@ -396,10 +397,16 @@ class PortfolioRRTConnect(NativeRRTConnect):
                     stop[0] = 1
 
         threads = [threading.Thread(target=race, args=(k,), name=f"{self.name}-{k}", daemon=True) for k in range(n)]
-        for t in threads:
-            t.start()
-        for t in threads:
-            t.join()
+        try:
+            for t in threads:
+                t.start()
+            for t in threads:
+                t.join()
+        finally:  # an interrupted join (Ctrl-C) still stops and joins every thread
+            stop[0] = 1
+            for t in threads:
+                if t.is_alive():
+                    t.join()
         failures = [r for r in results if not isinstance(r, tuple)]
         if len(failures) == n:
             raise failures[0]

@@ -24,4 +24,4 @@ allowed_collisions: []
 assumptions:
   fingers: "fingers fixed at 0.065 m from the hand's centre (fixed joints in the URDF, as the problems were made)"
   acceleration: "Franka's published acceleration limits (the URDF has none)"
-  spheres: "fast backend: the spherized URDF's 59 spheres, the field's (VAMP's) conservative estimate of the meshes; check-moveit measures where they disagree with the meshes"
+  spheres: "fast backend: the spherized URDF's 59 spheres, the field's (VAMP's) stand-in for the meshes; not a bound on them (they miss about 5 % of the meshes' contacts on uniform states, mostly panda_link5 against link7 and the hand); check-moveit measures where they disagree"
