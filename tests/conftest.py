@@ -1,6 +1,7 @@
 """Shared fixtures: the shipped robots are loaded once per test session. Fitted sphere models are
 cached in a folder of the test session, not in the user's cache."""
 
+import atexit
 import os
 import shutil
 import tempfile
@@ -11,6 +12,8 @@ import pytest
 _CACHE = None if "HARVESTBENCH_CACHE" in os.environ else tempfile.mkdtemp(prefix="harvestbench-test-cache-")
 if _CACHE:
     os.environ["HARVESTBENCH_CACHE"] = _CACHE
+    # removed when the process ends, however it ends (an import error below skips pytest_sessionfinish)
+    atexit.register(shutil.rmtree, _CACHE, True)
 
 
 def pytest_sessionfinish(session, exitstatus):
