@@ -22,8 +22,8 @@ from ._geometry import Box, Capsule, Cylinder, Mesh, Shape, Sphere, checked_pose
 from ._limits import (MAX_ACCELERATION, MAX_DOF, MAX_GEOMETRIES, MAX_NAME_CHARS, MAX_PRISMATIC_LIMIT_M,
                       MAX_REVOLUTE_LIMIT_RAD, MAX_SIZE_M, MAX_VELOCITY, MIN_ACCELERATION, MIN_SIZE_M, MIN_VELOCITY)
 from ._resources import cmeel_share_dirs, resolve_package_url, robots_dir
-from ._robot_spheres import (SphereModel, check_sphere_links, parse_urdf, read_sphere_model, read_spherized_urdf,
-                             urdf_link_poses, urdf_numbers as _urdf_numbers)
+from ._robot_spheres import (SphereModel, check_sphere_links, parse_urdf, read_sphere_model, urdf_link_poses,
+                             urdf_numbers as _urdf_numbers)
 
 log = logging.getLogger(__name__)
 
@@ -117,7 +117,7 @@ class Robot:
         self._geom_placement = np.array([g.placement.homogeneous for g in geom_model.geometryObjects])
         #: pairs of links allowed to touch (the SRDF's disabled pairs and the config's allowed_collisions)
         self.allowed_link_pairs: frozenset[frozenset[str]] = frozenset(allowed_links)
-        self.self_collision_pairs = self._self_collision_pairs(allowed_links)
+        self.self_collision_pairs = self._self_collision_pairs()
         self.link_names = tuple(f.name for f in model.frames if f.type == pin.FrameType.BODY)
         #: where `visual_geometries` reads from: the URDF and the locked joint values (set by the loader)
         self._visual_source: tuple[Path, dict[str, float]] | None = None
@@ -143,18 +143,19 @@ class Robot:
         if not self.within_limits(self.home):
             raise RobotModelError(f"{self.source}: field 'home': {self.home.tolist()} is outside the joint limits")
 
-    def _self_collision_pairs(self, allowed_links: set[frozenset[str]]) -> np.ndarray:
-        parents = [int(p) for p in self._model.parents]
-        pairs = []
-        for i in range(len(self.geometries)):
-            for j in range(i + 1, len(self.geometries)):
-                ji, jj = int(self._geom_joint[i]), int(self._geom_joint[j])
-                if ji == jj or parents[ji] == jj or parents[jj] == ji:
-                    continue  # same body or adjacent bodies
-                if frozenset((self.geometries[i].link, self.geometries[j].link)) in allowed_links:
-                    continue
-                pairs.append((i, j))
+    def _self_collision_pairs(self) -> np.ndarray:
+        pairs = [(i, j) for i in range(len(self.geometries)) for j in range(i + 1, len(self.geometries))
+                 if self.pair_is_checked(int(self._geom_joint[i]), self.geometries[i].link,
+                                         int(self._geom_joint[j]), self.geometries[j].link)]
         return np.array(pairs, dtype=int).reshape(-1, 2)
+
+    def pair_is_checked(self, joint_a: int, link_a: str, joint_b: int, link_b: str) -> bool:
+        """Whether shapes of link_a (on pinocchio joint joint_a) and link_b are checked against each other:
+        not on the same body or adjacent bodies, and not an `allowed_link_pairs` pair."""
+        parents = self._model.parents
+        if joint_a == joint_b or parents[joint_a] == joint_b or parents[joint_b] == joint_a:
+            return False  # same body or adjacent bodies
+        return frozenset((link_a, link_b)) not in self.allowed_link_pairs
 
     # ----------------------------------------------------------------- kinematics
     def within_limits(self, q: np.ndarray, tol: float = JOINT_LIMIT_TOLERANCE) -> bool:
@@ -666,15 +667,14 @@ def _build(urdf: Path, config: Fields | None, locked: dict[str, float], allowed:
 def _sphere_model(robot: Robot, path: Path, locked: dict[str, float], source: str) -> SphereModel:
     """The robot's sphere model from `path`, its links checked against the robot's (and, for a
     spherized URDF, its kinematics too)."""
+    model = read_sphere_model(path)
     if path.suffix.lower() != ".urdf":
-        model = read_sphere_model(path)
         check_sphere_links(model, robot.link_poses(robot.home), None, source)
         return model
-    model, root = read_spherized_urdf(path)
     base_inverse = np.linalg.inv(robot.base_pose)
     # its kinematics against the robot's at home and at a second posture where every joint moves
     for q in (robot.home, robot.lower + 0.37 * (robot.upper - robot.lower)):
-        reference = urdf_link_poses(root, {**locked, **dict(zip(robot.joint_names, q.tolist()))}, str(path))
+        reference = urdf_link_poses(path, {**locked, **dict(zip(robot.joint_names, q.tolist()))})
         poses = {name: base_inverse @ T for name, T in robot.link_poses(q).items()}
         check_sphere_links(model, poses, reference, source)
     return model

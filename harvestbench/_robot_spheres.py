@@ -14,7 +14,6 @@ fitted to their meshes (`collision._spheres.fit_spheres`, `sphere_fit`).
 
 from __future__ import annotations
 
-import math
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
@@ -53,13 +52,6 @@ def urdf_numbers(where: str, text: str | None, count: int) -> np.ndarray:
     return values
 
 
-def _rpy_matrix(r: float, p: float, y: float) -> np.ndarray:
-    cr, sr, cp, sp, cy, sy = math.cos(r), math.sin(r), math.cos(p), math.sin(p), math.cos(y), math.sin(y)
-    return np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
-                     [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
-                     [-sp, cp * sr, cp * cr]])
-
-
 def _checked(link: str, centres: list, radii: list, where: str) -> tuple[np.ndarray, np.ndarray]:
     c, r = np.array(centres, dtype=float).reshape(-1, 3), np.array(radii, dtype=float)
     for k in range(len(r)):
@@ -84,8 +76,8 @@ def parse_urdf(path: Path, what: str = "URDF") -> ET.Element:
     return root
 
 
-def read_spherized_urdf(path: Path) -> tuple[SphereModel, ET.Element]:
-    """The spheres of a URDF whose collision elements are all spheres, and its parsed root element."""
+def read_spherized_urdf(path: Path) -> SphereModel:
+    """The spheres of a URDF whose collision elements are all spheres."""
     root = parse_urdf(path, "spherized URDF")
     links: dict[str, tuple[np.ndarray, np.ndarray]] = {}
     for link in root.findall("link"):
@@ -107,7 +99,7 @@ def read_spherized_urdf(path: Path) -> tuple[SphereModel, ET.Element]:
             links[name] = _checked(name, centres, radii, str(path))
     model = SphereModel(links, str(path))
     _check_count(model)
-    return model, root
+    return model
 
 
 def read_curobo_spheres(path: Path) -> SphereModel:
@@ -159,7 +151,7 @@ def _check_count(model: SphereModel) -> None:
 def read_sphere_model(path: Path) -> SphereModel:
     """A sphere model from a spherized URDF (.urdf) or a cuRobo robot YAML (.yml / .yaml)."""
     if path.suffix.lower() == ".urdf":
-        return read_spherized_urdf(path)[0]
+        return read_spherized_urdf(path)
     if path.suffix.lower() in (".yml", ".yaml"):
         return read_curobo_spheres(path)
     raise RobotModelError(f"{path}: collision spheres: expected a spherized URDF (.urdf) or cuRobo's robot YAML "
@@ -186,43 +178,22 @@ def check_sphere_links(model: SphereModel, link_poses: dict[str, np.ndarray], re
                                       "spheres were made for other kinematics")
 
 
-def urdf_link_poses(root: ET.Element, joint_values: dict[str, float], source: str) -> dict[str, np.ndarray]:
-    """World poses (4, 4) of every link of a parsed URDF at `joint_values` (rad / m by joint name; 0 where
-    absent), its root at the identity: for comparing a spherized URDF's kinematics with the robot's."""
-    children: dict[str, list[ET.Element]] = {}
-    child_links = set()
-    for joint in root.findall("joint"):
-        parent, child = joint.find("parent"), joint.find("child")
-        if parent is None or child is None:
-            raise RobotModelError(f"{source}: joint '{short(joint.get('name', '?'), 80)}' needs a parent and a child")
-        children.setdefault(parent.get("link", ""), []).append(joint)
-        child_links.add(child.get("link", ""))
-    roots = [link.get("name", "") for link in root.findall("link") if link.get("name", "") not in child_links]
-    poses: dict[str, np.ndarray] = {r: np.eye(4) for r in roots}
-    stack = list(roots)
-    while stack:
-        parent = stack.pop()
-        for joint in children.get(parent, []):
-            where = f"{source}: joint '{short(joint.get('name', '?'), 80)}'"
-            origin = joint.find("origin")
-            T = np.eye(4)
-            if origin is not None:
-                T[:3, 3] = urdf_numbers(f"{where}: <origin xyz>", origin.get("xyz", "0 0 0"), 3)
-                T[:3, :3] = _rpy_matrix(*urdf_numbers(f"{where}: <origin rpy>", origin.get("rpy", "0 0 0"), 3))
-            value = joint_values.get(joint.get("name", ""), 0.0)
-            if joint.get("type") in ("revolute", "continuous", "prismatic") and value:
-                axis_element = joint.find("axis")
-                axis = urdf_numbers(f"{where}: <axis xyz>",
-                                    axis_element.get("xyz", "1 0 0") if axis_element is not None else "1 0 0", 3)
-                axis = axis / max(np.linalg.norm(axis), 1e-12)
-                M = np.eye(4)
-                if joint.get("type") == "prismatic":
-                    M[:3, 3] = value * axis
-                else:
-                    k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
-                    M[:3, :3] = np.eye(3) + math.sin(value) * k + (1 - math.cos(value)) * k @ k
-                T = T @ M
-            child = joint.find("child").get("link", "")
-            poses[child] = poses[parent] @ T
-            stack.append(child)
-    return poses
+def urdf_link_poses(path: Path, joint_values: dict[str, float]) -> dict[str, np.ndarray]:
+    """World poses (4, 4) of every link of a URDF file at `joint_values` (rad / m by joint name; 0 where
+    absent), its root at the identity (pinocchio's kinematics, as the robot's): for comparing a
+    spherized URDF's kinematics with the robot's."""
+    import pinocchio as pin
+
+    try:
+        model = pin.buildModelFromUrdf(str(path))
+    except Exception as exc:  # pinocchio raises plain RuntimeError/ValueError with its own text
+        raise RobotModelError(f"{path}: cannot build the model ({exc})") from None
+    q = pin.neutral(model)
+    for j in range(1, model.njoints):
+        if model.nqs[j] == 1:
+            q[model.idx_qs[j]] = joint_values.get(model.names[j], 0.0)
+    data = model.createData()
+    pin.forwardKinematics(model, data, q)
+    pin.updateFramePlacements(model, data)
+    return {f.name: np.array(data.oMf[i].homogeneous) for i, f in enumerate(model.frames)
+            if f.type == pin.FrameType.BODY}

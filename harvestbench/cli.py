@@ -145,7 +145,7 @@ def cmd_mbm(args: argparse.Namespace) -> int:
     progress = _progress_printer("problems")
     rows = warm_planning(planners, args.per_scene, args.time_limit, args.seed, progress)
     print(f"load {os.getloadavg()[0]:.1f} at the end")
-    print("| planner | solved | median planning [ms] | p95 [ms] | median CPU [ms] | failures |")
+    print("| planner | solved | median planning [ms] | p95 [ms] | median CPU, plan + re-validation [ms] | failures |")
     print("|---|---|---|---|---|---|")
     for r in summarise(rows):
         failures = ", ".join(f"{k} {v}" for k, v in sorted(r["failures"].items())) or "-"

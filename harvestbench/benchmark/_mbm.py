@@ -71,11 +71,12 @@ def block_speed(name: str, checker, samples: int = 100_000, seed: int = 0, repea
 
     F, I = checker.compiled_world
     robot = checker.robot
-    Q = np.ascontiguousarray(np.random.default_rng(seed).uniform(robot.lower, robot.upper, size=(samples, robot.dof)))
+    Q = np.ascontiguousarray(robot.random_configurations(samples, np.random.default_rng(seed)))
     one, block = np.zeros(samples, dtype=np.bool_), np.zeros(samples, dtype=np.bool_)
     K.check_states(Q[:8], False, one[:8], F, I)  # compiled or loaded before any timing
     B.check_states_block(Q[:8], block[:8], F, I)
     c_world = checker._fast.rake if checker._fast is not None else None
+    ran_c = c_world is not None and c_world.available
     t_one, t_block, t_c = [], [], []
     c_verdict = one
     for _ in range(repeats):
@@ -84,12 +85,11 @@ def block_speed(name: str, checker, samples: int = 100_000, seed: int = 0, repea
         t1 = time.process_time()
         B.check_states_block(Q, block, F, I)
         t2 = time.process_time()
-        if c_world is not None and c_world.available:
+        if ran_c:
             c_verdict = c_world.states(Q)
         t_one.append(t1 - t0)
         t_block.append(t2 - t1)
         t_c.append(time.process_time() - t2)
-    ran_c = c_world is not None and c_world.available
     return BlockSpeed(name, len(checker.scene), samples, float(one.mean()), 1e6 * float(np.median(t_one)) / samples,
                       1e6 * float(np.median(t_block)) / samples, int(np.count_nonzero(one != block)),
                       1e6 * float(np.median(t_c)) / samples if ran_c else float("nan"),

@@ -243,7 +243,7 @@ def _moveit_family(ff: Fields, where: Fields) -> tuple[list[str], dict[str, Any]
     folder_text = ff.string("dir", max_chars=4096)
     robot = ff.string("robot", default="panda", max_chars=4096)
     padding = ff.number("padding_m", default=0.0, low=0.0, high=MAX_PADDING_M, unit="m")
-    count = ff.integer("count", default=0, low=0, high=100_000) if ff.has("count") else None
+    count = ff.integer("count", default=1, low=1, high=100_000) if ff.has("count") else None
     ff.finish()
     folder = Path(folder_text)
     if not folder.is_absolute() and Path(where.source).is_file():

@@ -16,9 +16,10 @@ verdict, state for state (tested on 100,000 states per scene); only the order of
 3. the checked pairs of groups: their bounding spheres for every lane at once, then their shapes;
 4. a lane stops at its first contact and the block as soon as every lane has one.
 
-That is the path of sphere-model robots (`sphere_world`); for primitive robots and mesh links with
-convex hulls, whose one-at-a-time kernel is faster (tight boxes before exact tests), a block's states
-go through `_kernels.validity_into` one at a time, in the same block order.
+That is the path of sphere-model robots (`sphere_world`); it serves any world, but for primitive robots
+and mesh links with convex hulls, whose one-at-a-time kernel is faster (tight boxes before exact
+tests), `states_validity` and `motion_valid_block` send the states through `_kernels.validity_into`
+one at a time, in the same block order.
 
 All in float64 (no margins needed, no fastmath: the exact tests keep their order of operations).
 A motion is checked in VAMP's order: its states are dealt into `LANES` stripes of the segment, and
@@ -347,12 +348,6 @@ def block_validity(Qb, lanes, out, world, work):
      m_pure, s_kind, s_dims, s_pose, s_lo, s_hi, grid, grid_dims, cell_start, cell_items, pairs, group_start,
      g_joint, g_center, g_radius, g_hull, h_vertices) = world
     T, C, _, alive = work[0], work[1], work[2], work[3]
-    if not work[11][0]:  # not a sphere world: one state at a time
-        every = True
-        for ln in range(lanes):
-            K.validity_into(Qb[ln:ln + 1], True, out[ln:ln + 1], world, work[12])
-            every = every and out[ln]
-        return every
     dof, n_groups = Qb.shape[1], group_start.shape[0] - 1
     gx, gy, gz, per_cell = grid[0], grid[1], grid[2], 1.0 / grid[3]
     nx, ny, nz = grid_dims[0], grid_dims[1], grid_dims[2]

@@ -444,14 +444,14 @@ class CollisionChecker:
         from ._block import sphere_touches
 
         arrays = self._fast.arrays
+        statics = [(o.name, int(kind), tuple(float(v) for v in P.ravel()), tuple(float(v) for v in D))
+                   for o, kind, P, D in zip(self.scene, arrays["s_kind"], arrays["s_pose"], arrays["s_dims"])]
         poses = self.robot.link_poses(q)
         for link, (centres, radii) in self.robot.sphere_model.links.items():
             for c, r in zip((poses[link][:3, :3] @ centres.T + poses[link][:3, 3:4]).T, radii):
-                for k, obstacle in enumerate(self.scene):
-                    P = tuple(float(v) for v in arrays["s_pose"][k].ravel())
-                    D = tuple(float(v) for v in arrays["s_dims"][k])
-                    if sphere_touches(float(c[0]), float(c[1]), float(c[2]), float(r), int(arrays["s_kind"][k]), P, D):
-                        return f"obstacle '{obstacle.name}' with a sphere of {link} (radius {1000 * r:.0f} mm)"
+                for name, kind, P, D in statics:
+                    if sphere_touches(float(c[0]), float(c[1]), float(c[2]), float(r), kind, P, D):
+                        return f"obstacle '{name}' with a sphere of {link} (radius {1000 * r:.0f} mm)"
         return "itself (two links' spheres touch)"
 
     def explain_invalid(self, q: np.ndarray) -> str:

@@ -238,11 +238,8 @@ def sphere_model_parts(robot: Robot, attached: AttachedObject | None, tree: dict
             local.append(P)
         starts.append(len(kinds))
         links.append((link, j))
-    parents = tree["parents"]
-    allowed = robot.allowed_link_pairs
     pairs = [(a, b) for a in range(len(links)) for b in range(a + 1, len(links))
-             if links[a][1] != links[b][1] and parents[links[a][1]] != links[b][1] and parents[links[b][1]] != links[a][1]
-             and frozenset((links[a][0], links[b][0])) not in allowed]
+             if robot.pair_is_checked(links[a][1], links[a][0], links[b][1], links[b][0])]
     if attached is not None:
         kind, d = kernel_shape(attached.shape)
         kinds.append(kind)

@@ -44,7 +44,7 @@ def sphere_world_fields(arrays: dict) -> dict[str, np.ndarray]:
     J = len(arrays["parents"])
     return {
         "lower": arrays["lower"], "upper": arrays["upper"], "placements": arrays["placements"], "axes": arrays["axes"],
-        "base": arrays["base"], "q_scale": arrays.get("q_scale", np.ones(J)), "q_offset": arrays.get("q_offset", np.zeros(J)),
+        "base": arrays["base"], "q_scale": np.ones(J), "q_offset": np.zeros(J),  # (no coupled mimic joints yet)
         "g_center": arrays["g_center"], "g_radius": arrays["g_radius"], "m_center": arrays["m_local"][:, :, 3],
         "m_radius": arrays["m_dims"][:, 0], "s_dims": arrays["s_dims"], "s_pose": arrays["s_pose"], "s_lo": arrays["s_lo"],
         "s_hi": arrays["s_hi"], "parents": arrays["parents"], "kinds": arrays["kinds"], "qidx": arrays["qidx"],
@@ -145,6 +145,9 @@ def _bind() -> ctypes.CDLL | None:
         return None
     for name in ("hb_motion", "hb_states", "hb_work_size"):
         binding.add_symbol(name, ctypes.cast(getattr(library, name), ctypes.c_void_p).value)
+    vp = ctypes.c_void_p  # the one entry point Python calls itself (`SphereWorldC.path`)
+    library.hb_motion_steps.argtypes = [vp, vp, vp, vp, ctypes.c_int64, ctypes.c_int64, vp, vp]
+    library.hb_motion_steps.restype = ctypes.c_int64
     return library
 
 
@@ -202,10 +205,7 @@ class SphereWorldC:
         if not self.states(path[:1])[0]:
             return -2, 1
         counts = np.zeros(2, dtype=np.int64)
-        vp = ctypes.c_void_p
         motion = LIBRARY.hb_motion_steps
-        motion.argtypes = [vp, vp, vp, vp, ctypes.c_int64, ctypes.c_int64, vp, vp]
-        motion.restype = ctypes.c_int64
         work = np.empty_like(self.work)  # each call its own: a context may be used from several threads
         F, I, w, c = self.F.ctypes.data, self.I.ctypes.data, work.ctypes.data, counts.ctypes.data
         for k in range(len(path) - 1):

@@ -16,7 +16,7 @@ from typing import Any, ClassVar, Protocol, runtime_checkable
 import numpy as np
 
 from ..collision import CollisionChecker
-from .._context import ContextError, PlanningContext, check_seed
+from .._context import ContextError, PathCheck, PlanningContext, check_seed
 from .._errors import InputError
 from .._fields import short
 from .._limits import MAX_TIME_LIMIT_S
@@ -69,6 +69,9 @@ class SolveOutcome:
     iterations: int = 0
     message: str = ""
     details: dict[str, Any] = field(default_factory=dict)
+    #: the fine re-validation of `path` (`PlanningContext.validate_path` with the start and goal) where
+    #: it was done already, by the planner or the retry loop; `plan` then does not repeat it
+    check: PathCheck | None = None
 
 
 class BasePlanner:
@@ -134,7 +137,6 @@ class BasePlanner:
         ctx.validation  # the re-validation checker is built once per context, outside the timings
         states_before = checker.states_checked
         random_before = random_source_state()
-        validated = None  # (path, its PathCheck) where the retry loop below re-validated it already
         solved_at = None  # when the last path came back
         t0 = time.perf_counter()
         if not checker.is_valid(start):
@@ -149,15 +151,15 @@ class BasePlanner:
                 outcome, path = self._checked_outcome(outcome)
                 if outcome.status is not PlanStatus.SOLVED or not len(path):
                     break
-                check = ctx.validate_path(path, start, goal)
-                if check.valid:
-                    validated = (outcome.path, check)
+                if outcome.check is None:
+                    outcome.check = ctx.validate_path(path, start, goal)
+                if outcome.check.valid:
                     break
-                discarded.append(check.problem)
+                discarded.append(outcome.check.problem)
                 if time.perf_counter() >= t0 + time_limit_s:
                     break  # no time for another run: the invalid path is the outcome
                 log.debug("planner %s: a path failed the fine re-validation (%s); planning again", self.name,
-                          check.problem)
+                          outcome.check.problem)
                 iterations += outcome.iterations
                 outcome = self._solve_checked(start, goal, t0 + time_limit_s,
                                               (seed + 1000003 * len(discarded)) % 2**63)
@@ -178,8 +180,7 @@ class BasePlanner:
         status, message, revalidated = outcome.status, outcome.message, None
         details = dict(outcome.details)
         if len(path):
-            check = (validated[1] if validated is not None and validated[0] is outcome.path
-                     else ctx.validate_path(path, start, goal))
+            check = outcome.check if outcome.check is not None else ctx.validate_path(path, start, goal)
             revalidated = check.valid
             details.update(revalidation_time_s=check.time_s, revalidation_states_checked=check.states_checked)
             if status is PlanStatus.SOLVED and not check.valid:

@@ -287,9 +287,13 @@ class NativeRRTConnect(BasePlanner):
         t0 = time.perf_counter()
         direct, evaluated = check_motion(start, goal, self._step, *self.checker.compiled_world, *c_world(self.checker))
         self.checker.count_checks(int(evaluated), 1, time.perf_counter() - t0)
-        if not direct or not self.context.validate_path(np.array([start, goal])).valid:
+        if not direct:
+            return None
+        path = np.array([start, goal])
+        check = self.context.validate_path(path, start, goal)
+        if not check.valid:
             return None  # a straight motion that grazes between its checked states is no shortcut to take
-        return SolveOutcome(PlanStatus.SOLVED, path=np.array([start, goal]), iterations=0,
+        return SolveOutcome(PlanStatus.SOLVED, path=path, iterations=0, check=check,
                             details={"range": self.range, "tree_sizes": [1, 1], "batches": 0, "direct": True},
                             message="solved by the straight motion start -> goal")
 
