@@ -6,5 +6,5 @@ Optional: an install without a C compiler still works, and the numba block kerne
 from setuptools import Extension, setup
 
 setup(ext_modules=[Extension("harvestbench.collision._rake_c", sources=["harvestbench/collision/_rake.c"],
-                             extra_compile_args=["-O3", "-std=c99", "-ffp-contract=off", "-fno-math-errno"],
+                             extra_compile_args=["-O3", "-std=c99", "-ffp-contract=off", "-fno-math-errno", "-Wno-psabi"],
                              libraries=["m"], optional=True)])

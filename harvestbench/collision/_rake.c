@@ -69,324 +69,295 @@ static void unpack(const double *F, const int64_t *I, World *w) {
     w->pairs = I + I[I_PAIRS];
 }
 
-/* sin and cos of x[l]: x reduced to [-pi, pi] by the nearest multiple of 2 pi (in two parts, Cody and
- * Waite: about 1e-16 rad of error per turn removed; joint limits are within +-100 rad), then Taylor
- * series of degree 21 and 22 at x / 2 (|x / 2| <= pi / 2: the series' error is below 1e-16) and the
- * double-angle formulas. */
-static inline __attribute__((always_inline)) void sincos_lanes(const double *x, double *s, double *c) {
-    const double inv_two_pi = 0.15915494309189535, two_pi_hi = 6.283185307179586, two_pi_lo = 2.4492935982947064e-16;
-    for (int l = 0; l < LANES; l++) {
-        double k = floor(x[l] * inv_two_pi + 0.5);
-        double r = (x[l] - k * two_pi_hi) - k * two_pi_lo;
-        double h = 0.5 * r, h2 = h * h;
-        double ps = 1.0 / 51090942171709440000.0;          /* 1/21! */
-        ps = ps * (-h2) + 1.0 / 121645100408832000.0;       /* 1/19! */
-        ps = ps * (-h2) + 1.0 / 355687428096000.0;          /* 1/17! */
-        ps = ps * (-h2) + 1.0 / 1307674368000.0;            /* 1/15! */
-        ps = ps * (-h2) + 1.0 / 6227020800.0;               /* 1/13! */
-        ps = ps * (-h2) + 1.0 / 39916800.0;                 /* 1/11! */
-        ps = ps * (-h2) + 1.0 / 362880.0;                   /* 1/9! */
-        ps = ps * (-h2) + 1.0 / 5040.0;                     /* 1/7! */
-        ps = ps * (-h2) + 1.0 / 120.0;                      /* 1/5! */
-        ps = ps * (-h2) + 1.0 / 6.0;                        /* 1/3! */
-        double sh = h - h * h2 * ps;
-        double pc = 1.0 / 1124000727777607680000.0;         /* 1/22! */
-        pc = pc * (-h2) + 1.0 / 2432902008176640000.0;      /* 1/20! */
-        pc = pc * (-h2) + 1.0 / 6402373705728000.0;         /* 1/18! */
-        pc = pc * (-h2) + 1.0 / 20922789888000.0;           /* 1/16! */
-        pc = pc * (-h2) + 1.0 / 87178291200.0;              /* 1/14! */
-        pc = pc * (-h2) + 1.0 / 479001600.0;                /* 1/12! */
-        pc = pc * (-h2) + 1.0 / 3628800.0;                  /* 1/10! */
-        pc = pc * (-h2) + 1.0 / 40320.0;                    /* 1/8! */
-        pc = pc * (-h2) + 1.0 / 720.0;                      /* 1/6! */
-        pc = pc * (-h2) + 1.0 / 24.0;                       /* 1/4! */
-        pc = pc * (-h2) + 0.5;                              /* 1/2! */
-        double ch = 1.0 - h2 * pc;
-        s[l] = 2.0 * sh * ch;
-        c[l] = (ch - sh) * (ch + sh);
-    }
-}
+/* LANES doubles (or 64-bit lane masks: -1 true, 0 false) in one value: GCC's vector extension, which
+ * every target clone turns into its own vector instructions (8 lanes: one AVX-512 register, two AVX2
+ * ones, four SSE2 ones). The arithmetic is lane-wise IEEE arithmetic, as the scalar code's. */
+typedef double vd __attribute__((vector_size(LANES * sizeof(double))));
+typedef int64_t vl __attribute__((vector_size(LANES * sizeof(int64_t))));
 
-/* T[j][e][l]: entry e = 4 * row + column of joint j's world frame [R | t], lane l. */
-#define TF(j, e) (T + ((j) * 12 + (e)) * LANES)
+#define INLINE static inline __attribute__((always_inline))
 
-static inline __attribute__((always_inline)) void block_fk(const World *w, const double *Q, double *T) {
-    for (int e = 0; e < 12; e++)
-        for (int l = 0; l < LANES; l++) TF(0, e)[l] = w->base[e];
-    double value[LANES], s[LANES], c[LANES];
-    for (int64_t j = 1; j < w->J; j++) {
-        const double *restrict B = w->placements + 12 * j;
-        const double *restrict A = TF(w->parents[j], 0);   /* the parent's frame: never joint j's own */
-        double *restrict C = TF(j, 0);
-        for (int i = 0; i < 3; i++) {
-            const double *a0 = A + (4 * i) * LANES, *a1 = A + (4 * i + 1) * LANES, *a2 = A + (4 * i + 2) * LANES,
-                         *a3 = A + (4 * i + 3) * LANES;
-            double *c0 = C + (4 * i) * LANES, *c1 = C + (4 * i + 1) * LANES, *c2 = C + (4 * i + 2) * LANES,
-                   *c3 = C + (4 * i + 3) * LANES;
-            for (int l = 0; l < LANES; l++) {
-                double x0 = a0[l], x1 = a1[l], x2 = a2[l], x3 = a3[l];
-                c0[l] = x0 * B[0] + x1 * B[4] + x2 * B[8];
-                c1[l] = x0 * B[1] + x1 * B[5] + x2 * B[9];
-                c2[l] = x0 * B[2] + x1 * B[6] + x2 * B[10];
-                c3[l] = x0 * B[3] + x1 * B[7] + x2 * B[11] + x3;
-            }
-        }
-        const int64_t q = w->qidx[j];
-        const double scale = w->q_scale[j], offset = w->q_offset[j];
-        for (int l = 0; l < LANES; l++) value[l] = offset + scale * Q[l * w->dof + q];
-        const double ax = w->axes[3 * j], ay = w->axes[3 * j + 1], az = w->axes[3 * j + 2];
-        if (w->kinds[j] == PRISMATIC) {
-            for (int i = 0; i < 3; i++) {
-                double *c0 = C + (4 * i) * LANES, *c1 = C + (4 * i + 1) * LANES, *c2 = C + (4 * i + 2) * LANES,
-                       *c3 = C + (4 * i + 3) * LANES;
-                for (int l = 0; l < LANES; l++) c3[l] += value[l] * (c0[l] * ax + c1[l] * ay + c2[l] * az);
-            }
-            continue;
-        }
-        sincos_lanes(value, s, c);
-        /* the frame's columns turn: R <- R * Rot(axis, value) */
-        if (ax == 0.0 && ay == 0.0) {
-            const double sign = az > 0.0 ? 1.0 : -1.0;
-            for (int i = 0; i < 3; i++) {
-                double *x = C + (4 * i) * LANES, *y = C + (4 * i + 1) * LANES;
-                for (int l = 0; l < LANES; l++) {
-                    double u = x[l], v = y[l], sn = sign * s[l];
-                    x[l] = c[l] * u + sn * v;
-                    y[l] = c[l] * v - sn * u;
-                }
-            }
-        } else if (ay == 0.0 && az == 0.0) {
-            const double sign = ax > 0.0 ? 1.0 : -1.0;
-            for (int i = 0; i < 3; i++) {
-                double *y = C + (4 * i + 1) * LANES, *z = C + (4 * i + 2) * LANES;
-                for (int l = 0; l < LANES; l++) {
-                    double u = y[l], v = z[l], sn = sign * s[l];
-                    y[l] = c[l] * u + sn * v;
-                    z[l] = c[l] * v - sn * u;
-                }
-            }
-        } else if (ax == 0.0 && az == 0.0) {
-            const double sign = ay > 0.0 ? 1.0 : -1.0;
-            for (int i = 0; i < 3; i++) {
-                double *z = C + (4 * i + 2) * LANES, *x = C + (4 * i) * LANES;
-                for (int l = 0; l < LANES; l++) {
-                    double u = z[l], v = x[l], sn = sign * s[l];
-                    z[l] = c[l] * u + sn * v;
-                    x[l] = c[l] * v - sn * u;
-                }
-            }
-        } else {
-            for (int l = 0; l < LANES; l++) {
-                double cc = c[l], ss = s[l], t = 1.0 - cc;
-                double r00 = t * ax * ax + cc, r01 = t * ax * ay - ss * az, r02 = t * ax * az + ss * ay;
-                double r10 = t * ax * ay + ss * az, r11 = t * ay * ay + cc, r12 = t * ay * az - ss * ax;
-                double r20 = t * ax * az - ss * ay, r21 = t * ay * az + ss * ax, r22 = t * az * az + cc;
-                for (int i = 0; i < 3; i++) {
-                    double *x = C + (4 * i) * LANES, *y = C + (4 * i + 1) * LANES, *z = C + (4 * i + 2) * LANES;
-                    double p0 = x[l], p1 = y[l], p2 = z[l];
-                    x[l] = p0 * r00 + p1 * r10 + p2 * r20;
-                    y[l] = p0 * r01 + p1 * r11 + p2 * r21;
-                    z[l] = p0 * r02 + p1 * r12 + p2 * r22;
-                }
-            }
-        }
-    }
-}
-
-/* the point p (local, in joint j's frame) in the world, every lane, into out[3][LANES] */
-static inline __attribute__((always_inline)) void place_point(const double *restrict T, int64_t j,
-                                                              const double *restrict p, double *restrict out) {
-    const double *restrict R = TF(j, 0);
-    const double p0 = p[0], p1 = p[1], p2 = p[2];
-    for (int i = 0; i < 3; i++) {
-        double *restrict o = out + i * LANES;
-        for (int l = 0; l < LANES; l++)
-            o[l] = R[(4 * i) * LANES + l] * p0 + R[(4 * i + 1) * LANES + l] * p1 + R[(4 * i + 2) * LANES + l] * p2
-                   + R[(4 * i + 3) * LANES + l];
-    }
-}
-
-static inline __attribute__((always_inline)) double pos(double v) { return v > 0.0 ? v : 0.0; }
-
-static inline __attribute__((always_inline)) void spheres_touch_static(const World *w, int64_t s, const double *restrict X, const double *restrict r,
-                                        const int64_t *live, int64_t *hit) {
-    const double *P = w->s_pose + 12 * s, *D = w->s_dims + 3 * s;
-    const int64_t kind = w->s_kind[s];
-    double d2[LANES], lim[LANES], x[LANES], y[LANES], z[LANES];
-    for (int l = 0; l < LANES; l++) {
-        double dx = X[l] - P[3], dy = X[LANES + l] - P[7], dz = X[2 * LANES + l] - P[11];
-        x[l] = dx * P[0] + dy * P[4] + dz * P[8];
-        y[l] = dx * P[1] + dy * P[5] + dz * P[9];
-        z[l] = dx * P[2] + dy * P[6] + dz * P[10];
-    }
-    if (kind == BOX) {
-        for (int l = 0; l < LANES; l++) {
-            double ex = pos(fabs(x[l]) - D[0]), ey = pos(fabs(y[l]) - D[1]), ez = pos(fabs(z[l]) - D[2]);
-            d2[l] = ex * ex + ey * ey + ez * ez;
-            lim[l] = r[l] * r[l];
-        }
-    } else if (kind == SPHERE) {
-        for (int l = 0; l < LANES; l++) {
-            d2[l] = x[l] * x[l] + y[l] * y[l] + z[l] * z[l];
-            lim[l] = (r[l] + D[0]) * (r[l] + D[0]);
-        }
-    } else if (kind == CAPSULE) {
-        for (int l = 0; l < LANES; l++) {
-            double ez = pos(fabs(z[l]) - D[1]);
-            d2[l] = x[l] * x[l] + y[l] * y[l] + ez * ez;
-            lim[l] = (r[l] + D[0]) * (r[l] + D[0]);
-        }
-    } else {
-        for (int l = 0; l < LANES; l++) {
-            double er = pos(sqrt(x[l] * x[l] + y[l] * y[l]) - D[0]), ez = pos(fabs(z[l]) - D[1]);
-            d2[l] = er * er + ez * ez;
-            lim[l] = r[l] * r[l];
-        }
-    }
-    for (int l = 0; l < LANES; l++) hit[l] = live[l] & (int64_t)(d2[l] <= lim[l]);
-}
-
-static inline __attribute__((always_inline)) int any_lane(const int64_t *m) {
+INLINE vd vabs(vd x) { return (vd)((vl)x & INT64_C(0x7fffffffffffffff)); }
+/* max(x, 0) lane by lane (+0 where x <= 0, as the scalar `x > 0 ? x : 0`) */
+INLINE vd vpos(vd x) { return (vd)((vl)x & (x > 0.0)); }
+INLINE vd vselect(vl m, vd a, vd b) { return (vd)(((vl)a & m) | ((vl)b & ~m)); }
+INLINE int vany(vl m) {
     int64_t any = 0;
     for (int l = 0; l < LANES; l++) any |= m[l];
     return any != 0;
 }
 
+/* sin and cos of every lane of x: x reduced to [-pi, pi] by the nearest multiple of 2 pi (rounded by
+ * adding and removing 1.5 * 2^52; subtracted in two parts, Cody and Waite: about 1e-16 rad of error per
+ * turn removed; joint limits are within +-100 rad), then Taylor series of degree 21 and 22 at x / 2
+ * (|x / 2| <= pi / 2: the series' error is below 1e-16) and the double-angle formulas. */
+INLINE void sincos_lanes(vd x, vd *s, vd *c) {
+    const double inv_two_pi = 0.15915494309189535, two_pi_hi = 6.283185307179586, two_pi_lo = 2.4492935982947064e-16;
+    const double round = 6755399441055744.0;  /* 1.5 * 2^52 */
+    vd k = (x * inv_two_pi + round) - round;
+    vd r = (x - k * two_pi_hi) - k * two_pi_lo;
+    vd h = 0.5 * r, h2 = h * h, m = -h2;
+    vd ps = m * (1.0 / 51090942171709440000.0) + 1.0 / 121645100408832000.0;   /* 1/21!, 1/19! */
+    ps = ps * m + 1.0 / 355687428096000.0;                                      /* 1/17! */
+    ps = ps * m + 1.0 / 1307674368000.0;                                        /* 1/15! */
+    ps = ps * m + 1.0 / 6227020800.0;                                           /* 1/13! */
+    ps = ps * m + 1.0 / 39916800.0;                                             /* 1/11! */
+    ps = ps * m + 1.0 / 362880.0;                                               /* 1/9! */
+    ps = ps * m + 1.0 / 5040.0;                                                 /* 1/7! */
+    ps = ps * m + 1.0 / 120.0;                                                  /* 1/5! */
+    ps = ps * m + 1.0 / 6.0;                                                    /* 1/3! */
+    vd sh = h - h * h2 * ps;
+    vd pc = m * (1.0 / 1124000727777607680000.0) + 1.0 / 2432902008176640000.0; /* 1/22!, 1/20! */
+    pc = pc * m + 1.0 / 6402373705728000.0;                                     /* 1/18! */
+    pc = pc * m + 1.0 / 20922789888000.0;                                       /* 1/16! */
+    pc = pc * m + 1.0 / 87178291200.0;                                          /* 1/14! */
+    pc = pc * m + 1.0 / 479001600.0;                                            /* 1/12! */
+    pc = pc * m + 1.0 / 3628800.0;                                              /* 1/10! */
+    pc = pc * m + 1.0 / 40320.0;                                                /* 1/8! */
+    pc = pc * m + 1.0 / 720.0;                                                  /* 1/6! */
+    pc = pc * m + 1.0 / 24.0;                                                   /* 1/4! */
+    pc = pc * m + 0.5;                                                          /* 1/2! */
+    vd ch = 1.0 - h2 * pc;
+    *s = 2.0 * sh * ch;
+    *c = (ch - sh) * (ch + sh);
+}
+
+/* T[12 j + e]: entry e = 4 * row + column of joint j's world frame [R | t], every lane. */
+
+/* Forward kinematics of the block Qv (Qv[i]: joint value i of every lane) into T. A placement's entries
+ * 0, 1 and -1 (URDF rotations by multiples of 90 degrees) skip their product: adding x * 0 or
+ * multiplying by 1 changes no value (the sign of a zero aside, which no later test reads), so the sums
+ * are the numba kernels', term for term, in their order. */
+INLINE void block_fk(const World *w, const vd *restrict Qv, vd *restrict T) {
+    for (int e = 0; e < 12; e++) T[e] = (vd){0} + w->base[e];
+    for (int64_t j = 1; j < w->J; j++) {
+        const double *restrict B = w->placements + 12 * j;
+        const vd *restrict A = T + 12 * w->parents[j];   /* the parent's frame: never joint j's own */
+        vd *restrict C = T + 12 * j;
+        for (int i = 0; i < 3; i++)
+            for (int col = 0; col < 4; col++) {
+                vd acc = {0};
+                for (int k = 0; k < 3; k++) {
+                    const double b = B[4 * k + col];
+                    if (b == 0.0) continue;
+                    if (b == 1.0) acc += A[4 * i + k];
+                    else if (b == -1.0) acc -= A[4 * i + k];
+                    else acc += A[4 * i + k] * b;
+                }
+                if (col == 3) acc += A[4 * i + 3];
+                C[4 * i + col] = acc;
+            }
+        const vd value = w->q_offset[j] + w->q_scale[j] * Qv[w->qidx[j]];
+        const double ax = w->axes[3 * j], ay = w->axes[3 * j + 1], az = w->axes[3 * j + 2];
+        if (w->kinds[j] == PRISMATIC) {
+            for (int i = 0; i < 3; i++)
+                C[4 * i + 3] += value * (C[4 * i] * ax + C[4 * i + 1] * ay + C[4 * i + 2] * az);
+            continue;
+        }
+        vd s, c;
+        sincos_lanes(value, &s, &c);
+        /* the frame's columns turn: R <- R * Rot(axis, value) */
+        int u_col = -1, v_col = -1;
+        double sign = 1.0;
+        if (ax == 0.0 && ay == 0.0) { u_col = 0; v_col = 1; sign = az > 0.0 ? 1.0 : -1.0; }
+        else if (ay == 0.0 && az == 0.0) { u_col = 1; v_col = 2; sign = ax > 0.0 ? 1.0 : -1.0; }
+        else if (ax == 0.0 && az == 0.0) { u_col = 2; v_col = 0; sign = ay > 0.0 ? 1.0 : -1.0; }
+        if (u_col >= 0) {
+            const vd sn = sign * s;
+            for (int i = 0; i < 3; i++) {
+                const vd u = C[4 * i + u_col], v = C[4 * i + v_col];
+                C[4 * i + u_col] = c * u + sn * v;
+                C[4 * i + v_col] = c * v - sn * u;
+            }
+        } else {
+            const vd t = 1.0 - c;
+            const vd r00 = t * ax * ax + c, r01 = t * ax * ay - s * az, r02 = t * ax * az + s * ay;
+            const vd r10 = t * ax * ay + s * az, r11 = t * ay * ay + c, r12 = t * ay * az - s * ax;
+            const vd r20 = t * ax * az - s * ay, r21 = t * ay * az + s * ax, r22 = t * az * az + c;
+            for (int i = 0; i < 3; i++) {
+                const vd p0 = C[4 * i], p1 = C[4 * i + 1], p2 = C[4 * i + 2];
+                C[4 * i] = p0 * r00 + p1 * r10 + p2 * r20;
+                C[4 * i + 1] = p0 * r01 + p1 * r11 + p2 * r21;
+                C[4 * i + 2] = p0 * r02 + p1 * r12 + p2 * r22;
+            }
+        }
+    }
+}
+
+/* the point p (local, in joint j's frame) in the world, every lane, into out[3] */
+INLINE void place_point(const vd *restrict T, int64_t j, const double *restrict p, vd *restrict out) {
+    const vd *restrict R = T + 12 * j;
+    for (int i = 0; i < 3; i++) out[i] = R[4 * i] * p[0] + R[4 * i + 1] * p[1] + R[4 * i + 2] * p[2] + R[4 * i + 3];
+}
+
+/* the lanes of `live` where the sphere (X, r) touches static s */
+INLINE vl sphere_touches_static(const World *w, int64_t s, const vd *restrict X, double r, vl live) {
+    const double *P = w->s_pose + 12 * s, *D = w->s_dims + 3 * s;
+    const int64_t kind = w->s_kind[s];
+    const vd dx = X[0] - P[3], dy = X[1] - P[7], dz = X[2] - P[11];
+    const vd x = dx * P[0] + dy * P[4] + dz * P[8];
+    const vd y = dx * P[1] + dy * P[5] + dz * P[9];
+    const vd z = dx * P[2] + dy * P[6] + dz * P[10];
+    vd d2;
+    double lim;
+    if (kind == BOX) {
+        const vd ex = vpos(vabs(x) - D[0]), ey = vpos(vabs(y) - D[1]), ez = vpos(vabs(z) - D[2]);
+        d2 = ex * ex + ey * ey + ez * ez;
+        lim = r * r;
+    } else if (kind == SPHERE) {
+        d2 = x * x + y * y + z * z;
+        lim = (r + D[0]) * (r + D[0]);
+    } else if (kind == CAPSULE) {
+        const vd ez = vpos(vabs(z) - D[1]);
+        d2 = x * x + y * y + ez * ez;
+        lim = (r + D[0]) * (r + D[0]);
+    } else {
+        const vd q = x * x + y * y;
+        vd root;
+        for (int l = 0; l < LANES; l++) root[l] = sqrt(q[l]);
+        const vd er = vpos(root - D[0]), ez = vpos(vabs(z) - D[1]);
+        d2 = er * er + ez * ez;
+        lim = r * r;
+    }
+    return live & (d2 <= lim);
+}
+
 /* the spheres of group g placed in every lane (once per block) */
-static inline void place_group(const World *w, const double *T, double *SC, unsigned char *placed, int64_t g) {
+INLINE void place_group(const World *w, const vd *T, vd *SC, unsigned char *placed, int64_t g) {
     if (placed[g]) return;
     for (int64_t m = w->group_start[g]; m < w->group_start[g + 1]; m++)
-        place_point(T, w->m_joint[m], w->m_center + 3 * m, SC + m * 3 * LANES);
+        place_point(T, w->m_joint[m], w->m_center + 3 * m, SC + 3 * m);
     placed[g] = 1;
 }
 
-/* the lanes (of `live`) where sphere (X, r) and sphere (Y, q) overlap, into out; whether any */
-static inline __attribute__((always_inline)) int spheres_meet(const double *restrict X, double r, const double *restrict Y, double q,
-                               const int64_t *live, int64_t *out) {
-    const double rr = (r + q) * (r + q);
-    int64_t any = 0;
-    for (int l = 0; l < LANES; l++) {
-        double dx = X[l] - Y[l], dy = X[LANES + l] - Y[LANES + l], dz = X[2 * LANES + l] - Y[2 * LANES + l];
-        int64_t m = live[l] & (int64_t)(dx * dx + dy * dy + dz * dz <= rr);
-        out[l] = m;
-        any |= m;
-    }
-    return any != 0;
+/* the lanes of `live` where sphere (X, r) and sphere (Y, q) overlap */
+INLINE vl spheres_meet(const vd *restrict X, double r, const vd *restrict Y, double q, vl live) {
+    const vd dx = X[0] - Y[0], dy = X[1] - Y[1], dz = X[2] - Y[2];
+    return live & (dx * dx + dy * dy + dz * dz <= (r + q) * (r + q));
 }
 
-/* Validity of the block's `lanes` states Q (LANES x dof, row-major; rows past `lanes` are ignored)
- * into out; returns 1 when every one of them is valid. work: at least hb_work_size doubles. */
-static inline __attribute__((always_inline)) int64_t block_validity(const World *wp, const double *Q, int64_t lanes, unsigned char *out, double *work) {
+/* the work array's vectors, aligned to their size */
+INLINE vd *aligned_work(double *work) {
+    return (vd *)(((uintptr_t)work + sizeof(vd) - 1) & ~(uintptr_t)(sizeof(vd) - 1));
+}
+
+/* Validity of the block Qv (Qv[i]: joint i of every lane; lanes past `lanes` are ignored) into `alive`
+ * (-1 valid, 0 not); returns 1 when every one of the `lanes` states is valid. With `first_contact`,
+ * returns 0 at the first contact found in any lane, `alive` then incomplete (a motion's verdict needs
+ * no more). work: at least hb_work_size doubles. */
+INLINE int64_t block_validity(const World *wp, vd *restrict Qv, int64_t lanes, vl *alive_out, double *work,
+                              int first_contact) {
     const World w = *wp;
-    double *T = work;                                  /* J x 12 x LANES */
-    double *GC = T + w.J * 12 * LANES;                 /* G x 3 x LANES: each group's bounding-sphere centre */
-    double *SC = GC + w.G * 3 * LANES;                 /* M x 3 x LANES: each sphere's centre (placed on demand) */
-    unsigned char *placed = (unsigned char *)(SC + w.M * 3 * LANES);   /* G */
-    int64_t *list_a = (int64_t *)(placed + ((w.G + 7) / 8) * 8);      /* the largest group */
+    vd *T = aligned_work(work);                        /* J x 12: each joint's frame */
+    vd *GC = T + w.J * 12;                             /* G x 3: each group's bounding-sphere centre */
+    vd *SC = GC + w.G * 3;                             /* M x 3: each sphere's centre (placed on demand) */
+    unsigned char *placed = (unsigned char *)(SC + w.M * 3);        /* G */
+    int64_t *list_a = (int64_t *)(placed + ((w.G + 7) / 8) * 8);   /* the largest group */
     int64_t *list_b = list_a + w.M;
-    double Qs[LANES * 64];
-    int64_t alive[LANES], near[LANES], hit[LANES], meet[LANES];
-    for (int l = 0; l < LANES; l++) {
-        int ok = l < lanes;
-        for (int64_t i = 0; ok && i < w.dof; i++) {
-            double v = Q[l * w.dof + i];
-            if (!(w.lower[i] <= v && v <= w.upper[i])) ok = 0;  /* NaN is outside too */
-        }
-        alive[l] = ok;
-        for (int64_t i = 0; i < w.dof; i++) Qs[l * w.dof + i] = ok ? Q[l * w.dof + i] : w.lower[i];
-    }
-    if (any_lane(alive)) {
-        block_fk(&w, Qs, T);
+    vl used, alive;
+    for (int l = 0; l < LANES; l++) used[l] = l < lanes ? -1 : 0;
+    alive = used;
+    for (int64_t i = 0; i < w.dof; i++) alive &= (Qv[i] >= w.lower[i]) & (Qv[i] <= w.upper[i]);  /* NaN: outside */
+    if (vany(alive)) {
+        /* lanes out of their limits (or unused) get valid values so that their arithmetic is harmless */
+        for (int64_t i = 0; i < w.dof; i++) Qv[i] = vselect(alive, Qv[i], (vd){0} + w.lower[i]);
+        block_fk(&w, Qv, T);
         for (int64_t g = 0; g < w.G; g++) {
-            place_point(T, w.g_joint[g], w.g_center + 3 * g, GC + g * 3 * LANES);
+            place_point(T, w.g_joint[g], w.g_center + 3 * g, GC + 3 * g);
             placed[g] = 0;
         }
-        double radius[LANES];
         /* each group against each static: bounding sphere (box, then exact), then its spheres */
         for (int64_t g = 0; g < w.G; g++) {
-            const double *X = GC + g * 3 * LANES;
+            const vd *X = GC + 3 * g;
             const double rg = w.g_radius[g];
-            for (int l = 0; l < LANES; l++) radius[l] = rg;
             /* the box of the group's sphere over the live lanes: a static outside it meets no lane */
-            double box_lo[3] = {INFINITY, INFINITY, INFINITY}, box_hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-            for (int i = 0; i < 3; i++)
-                for (int l = 0; l < LANES; l++) {
-                    double v = X[i * LANES + l];
-                    box_lo[i] = alive[l] && v < box_lo[i] ? v : box_lo[i];
-                    box_hi[i] = alive[l] && v > box_hi[i] ? v : box_hi[i];
+            double box_lo[3], box_hi[3];
+            for (int i = 0; i < 3; i++) {
+                const vd lo = vselect(alive, X[i], (vd){0} + INFINITY), hi = vselect(alive, X[i], (vd){0} - INFINITY);
+                box_lo[i] = lo[0];
+                box_hi[i] = hi[0];
+                for (int l = 1; l < LANES; l++) {
+                    box_lo[i] = lo[l] < box_lo[i] ? lo[l] : box_lo[i];
+                    box_hi[i] = hi[l] > box_hi[i] ? hi[l] : box_hi[i];
                 }
+            }
             for (int64_t s = 0; s < w.S; s++) {
                 const double *lo = w.s_lo + 3 * s, *hi = w.s_hi + 3 * s;
                 if (box_lo[0] - rg > hi[0] || box_hi[0] + rg < lo[0] || box_lo[1] - rg > hi[1] ||
                     box_hi[1] + rg < lo[1] || box_lo[2] - rg > hi[2] || box_hi[2] + rg < lo[2])
                     continue;
-                for (int l = 0; l < LANES; l++) {
-                    double x = X[l], y = X[LANES + l], z = X[2 * LANES + l];
-                    near[l] = alive[l] & (int64_t)((x - rg <= hi[0]) & (x + rg >= lo[0]) & (y - rg <= hi[1])
-                                                   & (y + rg >= lo[1]) & (z - rg <= hi[2]) & (z + rg >= lo[2]));
-                }
-                if (!any_lane(near)) continue;
-                spheres_touch_static(&w, s, X, radius, near, near);
-                if (!any_lane(near)) continue;
+                vl near = alive & (X[0] - rg <= hi[0]) & (X[0] + rg >= lo[0]) & (X[1] - rg <= hi[1])
+                          & (X[1] + rg >= lo[1]) & (X[2] - rg <= hi[2]) & (X[2] + rg >= lo[2]);
+                if (!vany(near)) continue;
+                near = sphere_touches_static(&w, s, X, rg, near);
+                if (!vany(near)) continue;
                 place_group(&w, T, SC, placed, g);
                 for (int64_t m = w.group_start[g]; m < w.group_start[g + 1]; m++) {
-                    double rm[LANES];
-                    for (int l = 0; l < LANES; l++) rm[l] = w.m_radius[m];
-                    spheres_touch_static(&w, s, SC + m * 3 * LANES, rm, near, hit);
-                    for (int l = 0; l < LANES; l++) {
-                        alive[l] &= !hit[l];
-                        near[l] &= !hit[l];
-                    }
+                    const vl hit = sphere_touches_static(&w, s, SC + 3 * m, w.m_radius[m], near);
+                    if (first_contact && vany(hit)) return 0;
+                    alive &= ~hit;
+                    near &= ~hit;
                 }
             }
-            if (!any_lane(alive)) break;
+            if (!vany(alive)) break;
         }
         /* the checked pairs of groups: bounding spheres, then the spheres of each near the other's */
-        for (int64_t k = 0; k < w.P && any_lane(alive); k++) {
+        for (int64_t k = 0; k < w.P && vany(alive); k++) {
             const int64_t ga = w.pairs[2 * k], gb = w.pairs[2 * k + 1];
-            const double *A = GC + ga * 3 * LANES, *B = GC + gb * 3 * LANES;
-            if (!spheres_meet(A, w.g_radius[ga], B, w.g_radius[gb], alive, meet)) continue;
+            const vd *A = GC + 3 * ga, *B = GC + 3 * gb;
+            vl meet = spheres_meet(A, w.g_radius[ga], B, w.g_radius[gb], alive);
+            if (!vany(meet)) continue;
             place_group(&w, T, SC, placed, ga);
             place_group(&w, T, SC, placed, gb);
             int64_t na = 0, nb = 0;
             for (int64_t a = w.group_start[ga]; a < w.group_start[ga + 1]; a++)
-                if (spheres_meet(SC + a * 3 * LANES, w.m_radius[a], B, w.g_radius[gb], meet, near)) list_a[na++] = a;
+                if (vany(spheres_meet(SC + 3 * a, w.m_radius[a], B, w.g_radius[gb], meet))) list_a[na++] = a;
             if (na == 0) continue;
             for (int64_t b = w.group_start[gb]; b < w.group_start[gb + 1]; b++)
-                if (spheres_meet(SC + b * 3 * LANES, w.m_radius[b], A, w.g_radius[ga], meet, near)) list_b[nb++] = b;
+                if (vany(spheres_meet(SC + 3 * b, w.m_radius[b], A, w.g_radius[ga], meet))) list_b[nb++] = b;
             for (int64_t ka = 0; ka < na; ka++) {
                 const int64_t a = list_a[ka];
                 for (int64_t kb = 0; kb < nb; kb++) {
                     const int64_t b = list_b[kb];
-                    if (!spheres_meet(SC + a * 3 * LANES, w.m_radius[a], SC + b * 3 * LANES, w.m_radius[b], meet, hit))
-                        continue;
-                    for (int l = 0; l < LANES; l++) {
-                        alive[l] &= !hit[l];
-                        meet[l] &= !hit[l];
-                    }
+                    const vl hit = spheres_meet(SC + 3 * a, w.m_radius[a], SC + 3 * b, w.m_radius[b], meet);
+                    if (first_contact && vany(hit)) return 0;
+                    alive &= ~hit;
+                    meet &= ~hit;
                 }
             }
         }
     }
-    int every = 1;
-    for (int l = 0; l < lanes; l++) {
-        out[l] = (unsigned char)alive[l];
-        every &= alive[l];
-    }
+    *alive_out = alive;
+    int64_t every = 1;
+    for (int l = 0; l < lanes; l++) every &= alive[l] != 0;
     return every;
 }
 
+/* the block's `lanes` states Q (lanes x dof, row-major) as joint vectors into Qv (unused lanes: lane 0's) */
+INLINE void block_columns(const double *Q, int64_t lanes, int64_t dof, vd *Qv) {
+    for (int64_t i = 0; i < dof; i++)
+        for (int l = 0; l < LANES; l++) Qv[i][l] = Q[(l < lanes ? l : 0) * dof + i];
+}
+
+/* Validity of the block's `lanes` states Q (LANES x dof, row-major; rows past `lanes` are ignored)
+ * into out; returns 1 when every one of them is valid. work: at least hb_work_size doubles. */
 VECTOR_CLONES
 int64_t hb_block_validity(const double *F, const int64_t *I, const double *Q, int64_t lanes, unsigned char *out,
                           double *work) {
     World w;
     unpack(F, I, &w);
-    return block_validity(&w, Q, lanes, out, work);
+    vd Qv[64];
+    vl alive;
+    block_columns(Q, lanes, w.dof, Qv);
+    int64_t every = block_validity(&w, Qv, lanes, &alive, work, 0);
+    for (int l = 0; l < lanes; l++) out[l] = alive[l] != 0;
+    return every;
 }
 
 /* doubles of work array hb_block_validity needs */
 int64_t hb_work_size(const int64_t *I) {
-    return I[S_JOINTS] * 12 * LANES + I[S_GROUPS] * 3 * LANES + I[S_SPHERES] * 3 * LANES + (I[S_GROUPS] + 7) / 8 + 1
+    const int64_t vec = sizeof(vd) / sizeof(double);
+    return vec + (I[S_JOINTS] * 12 + I[S_GROUPS] * 3 + I[S_SPHERES] * 3) * vec + (I[S_GROUPS] + 7) / 8 + 1
            + 2 * I[S_SPHERES] + 1;
 }
 
@@ -397,18 +368,24 @@ int64_t hb_states(const double *F, const int64_t *I, const double *Q, int64_t n,
     unpack(F, I, &w);
     const int64_t dof = w.dof;
     int64_t valid = 0;
+    vd Qv[64];
+    vl alive;
     for (int64_t b = 0; b < n; b += LANES) {
         int64_t lanes = n - b < LANES ? n - b : LANES;
-        block_validity(&w, Q + b * dof, lanes, out + b, work);
-        for (int64_t l = 0; l < lanes; l++) valid += out[b + l];
+        block_columns(Q + b * dof, lanes, dof, Qv);
+        block_validity(&w, Qv, lanes, &alive, work, 0);
+        for (int64_t l = 0; l < lanes; l++) {
+            out[b + l] = alive[l] != 0;
+            valid += out[b + l];
+        }
     }
     return valid;
 }
 
 /* Whether the n-step motion a -> b is valid: its states i / n for i = 1..n (without n when skip_end)
  * dealt into LANES stripes from the end backward, block k checking the k-th state of every stripe, to
- * the first block with a contact (the order of `_block.motion_valid_block`). counts[0] += states
- * evaluated, counts[1] += 1. */
+ * the first block with a contact (the order of `_block.motion_valid_block`; within a block, to its
+ * first contact). counts[0] += states evaluated (whole blocks), counts[1] += 1. */
 VECTOR_CLONES
 int64_t hb_motion_steps(const double *F, const int64_t *I, const double *a, const double *b, int64_t n,
                         int64_t skip_end, int64_t *counts, double *work) {
@@ -419,19 +396,20 @@ int64_t hb_motion_steps(const double *F, const int64_t *I, const double *a, cons
     counts[1] += 1;
     if (m <= 0) return 1;
     const int64_t stride = (m + LANES - 1) / LANES;
-    double Qb[LANES * 64];
-    unsigned char verdict[LANES];
+    vd Qv[64];
+    vl alive;
     for (int64_t k = 0; k < stride; k++) {
         int64_t lanes = 0;
+        vd t;
         for (int64_t l = 0; l < LANES; l++) {
             int64_t p = l * stride + k;
-            if (p >= m) break;
-            double t = (double)(m - p) / (double)n;
-            for (int64_t i = 0; i < dof; i++) Qb[lanes * dof + i] = a[i] + t * (b[i] - a[i]);
-            lanes++;
+            if (p < m) lanes++;
+            else p = k;  /* an unused lane: lane 0's state */
+            t[l] = (double)(m - p) / (double)n;
         }
+        for (int64_t i = 0; i < dof; i++) Qv[i] = a[i] + t * (b[i] - a[i]);
         counts[0] += lanes;
-        if (!block_validity(&w, Qb, lanes, verdict, work)) return 0;
+        if (!block_validity(&w, Qv, lanes, &alive, work, 1)) return 0;
     }
     return 1;
 }

@@ -83,17 +83,36 @@ def uniform01(rng):
 
 
 @njit(cache=True)
-def _nearest(nodes, size, q):
-    """Index of the node among nodes[:size] (size, dof) closest to q (dof,) (the first of equals)."""
+def _nearest(cols, size, q, dist):
+    """Index of the node among the first `size` of cols (dof, cap) (the nodes' coordinates joint by
+    joint) closest to q (dof,) (the first of equals); dist (cap,) is scratch. Joint by joint over all
+    nodes, so that the loop over the nodes is a vector loop; each node's sum is the plain one (joints
+    in order)."""
+    c = cols[0]
+    for k in range(size):
+        e = c[k] - q[0]
+        dist[k] = e * e
+    for i in range(1, q.shape[0]):
+        c, qi = cols[i], q[i]
+        for k in range(size):
+            e = c[k] - qi
+            dist[k] += e * e
     best, best_d = 0, np.inf
     for k in range(size):
-        d = 0.0
-        for i in range(q.shape[0]):
-            e = nodes[k, i] - q[i]
-            d += e * e
-        if d < best_d:
-            best, best_d = k, d
+        if dist[k] < best_d:
+            best, best_d = k, dist[k]
     return best
+
+
+@njit(cache=True, inline="always")
+def _add_node(nodes, cols, parents, sizes, tree, q, parent):
+    """Append q (dof,) to `tree` (nodes (2, cap, dof) and their copy by joint, cols (2, dof, cap))."""
+    k = sizes[tree]
+    for i in range(q.shape[0]):
+        nodes[tree, k, i] = q[i]
+        cols[tree, i, k] = q[i]
+    parents[tree, k] = parent
+    sizes[tree] = k + 1
 
 
 @njit(cache=True)
@@ -113,11 +132,12 @@ def _steer(a, b, range_, out):
 
 
 @njit(cache=True, nogil=True)
-def rrt_connect_grow(nodes, parents, sizes, turn, rng, lower, upper, range_, step, iterations, counts, link, stop, F, I,
+def rrt_connect_grow(nodes, cols, parents, sizes, turn, rng, lower, upper, range_, step, iterations, counts, link, stop, F, I,
                      RF, RI, rwork):
     """Run up to `iterations` RRT-Connect iterations on the trees held in the arrays.
 
-    nodes (2, cap, dof), parents (2, cap), sizes (2,): tree 0 from the start, tree 1 from the goal;
+    nodes (2, cap, dof), parents (2, cap), sizes (2,): tree 0 from the start, tree 1 from the goal
+    (cols (2, dof, cap): the nodes by joint, for the nearest-neighbour scan);
     turn (1,): the tree that extends next; rng (1,) uint64: the generator state; lower, upper,
     step (dof,): sampling box and the checker's joint steps; counts (3,): states evaluated, motions
     checked, iterations (added to); link (2,): the joined nodes of trees 0 and 1 when solved; stop
@@ -132,6 +152,7 @@ def rrt_connect_grow(nodes, parents, sizes, turn, rng, lower, upper, range_, ste
     sample = np.empty(dof)
     new = np.empty(dof)
     towards = np.empty(dof)
+    dist = np.empty(cap)
     # an iteration adds at most one node to the extending tree and one per range step of the connect
     extent = 0.0
     for i in range(dof):
@@ -148,23 +169,19 @@ def rrt_connect_grow(nodes, parents, sizes, turn, rng, lower, upper, range_, ste
         counts[2] += 1
         for i in range(dof):
             sample[i] = lower[i] + uniform01(rng) * (upper[i] - lower[i])
-        near = _nearest(nodes[a], sizes[a], sample)
+        near = _nearest(cols[a], sizes[a], sample, dist)
         _steer(nodes[a, near], sample, range_, new)
         if not _motion_valid(nodes[a, near], new, step, world, work, counts, RF, RI, rwork):
             continue
         added = sizes[a]
-        nodes[a, added] = new
-        parents[a, added] = near
-        sizes[a] += 1
+        _add_node(nodes, cols, parents, sizes, a, new, near)
         # connect tree b toward the new node, a step of range_ at a time
         while sizes[b] < cap:
-            near_b = _nearest(nodes[b], sizes[b], new)
+            near_b = _nearest(cols[b], sizes[b], new, dist)
             reached = _steer(nodes[b, near_b], new, range_, towards)
             if not _motion_valid(nodes[b, near_b], towards, step, world, work, counts, RF, RI, rwork):
                 break
-            nodes[b, sizes[b]] = towards
-            parents[b, sizes[b]] = near_b
-            sizes[b] += 1
+            _add_node(nodes, cols, parents, sizes, b, towards, near_b)
             if reached:
                 link[a], link[b] = added, sizes[b] - 1
                 return SOLVED
@@ -222,8 +239,10 @@ class _Trees:
 
     def __init__(self, start: np.ndarray, goal: np.ndarray, seed: int, capacity: int):
         self.nodes = np.zeros((2, capacity, len(start)))
+        self.cols = np.zeros((2, len(start), capacity))  # the nodes by joint (the nearest-neighbour scan's)
         self.parents = np.full((2, capacity), -1, dtype=np.int64)
         self.nodes[0, 0], self.nodes[1, 0] = start, goal
+        self.cols[0, :, 0], self.cols[1, :, 0] = start, goal
         self.sizes = np.ones(2, dtype=np.int64)
         self.turn = np.zeros(1, dtype=np.int64)
         self.rng = np.array([seed], dtype=np.uint64)
@@ -233,9 +252,10 @@ class _Trees:
         """Twice the capacity, the trees kept."""
         cap = self.nodes.shape[1]
         nodes = np.zeros((2, 2 * cap, self.nodes.shape[2]))
+        cols = np.zeros((2, self.nodes.shape[2], 2 * cap))
         parents = np.full((2, 2 * cap), -1, dtype=np.int64)
-        nodes[:, :cap], parents[:, :cap] = self.nodes, self.parents
-        self.nodes, self.parents = nodes, parents
+        nodes[:, :cap], cols[:, :, :cap], parents[:, :cap] = self.nodes, self.cols, self.parents
+        self.nodes, self.cols, self.parents = nodes, cols, parents
 
     def branch(self, tree: int, node: int) -> list[np.ndarray]:
         """The states from the root of `tree` to `node`."""
@@ -277,7 +297,7 @@ class NativeRRTConnect(BasePlanner):
         F, I = self.checker.compiled_world
         RF, RI, shared = c_world(self.checker)
         stop = np.zeros(1, dtype=np.int64) if stop is None else stop
-        return int(rrt_connect_grow(trees.nodes, trees.parents, trees.sizes, trees.turn, trees.rng, self._lower,
+        return int(rrt_connect_grow(trees.nodes, trees.cols, trees.parents, trees.sizes, trees.turn, trees.rng, self._lower,
                                     self._upper, self.range, self._step, iterations, counts, trees.link, stop, F, I,
                                     RF, RI, np.empty_like(shared) if rwork is None else rwork))
 
