@@ -25,6 +25,18 @@ def first_problems():
     return {scene: problems[0].scenario for scene, problems in load_mbm(3).items()}
 
 
+def c_variants():
+    """The C kernel's variants this machine runs (their lanes: 8 AVX-512, 4 AVX2, 2 any), each in turn in
+    use while the loop body runs; the widest again afterwards."""
+    runs = sorted({R.use_vector_lanes(lanes) for lanes in (8, 4, 2)}, reverse=True)
+    try:
+        for lanes in runs:
+            assert R.use_vector_lanes(lanes) == lanes == R.vector_lanes()
+            yield lanes
+    finally:
+        R.use_vector_lanes(0)
+
+
 def test_the_shipped_set_loads_and_its_endpoints_are_counted_per_backend(capsys):
     assert tuple(mbm_scenes()) == SCENES
     counts = endpoint_counts()
@@ -56,9 +68,10 @@ def test_the_block_kernel_gives_the_one_at_a_time_verdict_on_100000_states_per_s
         assert 0.3 < one.mean() < 0.95  # both verdicts occur often
         rake = scenario.context(backend="fast").planning._fast.rake
         assert rake is not None  # a sphere model: the C kernel's world
-        if R.AVAILABLE:
+        for lanes in c_variants() if R.AVAILABLE else ():
             c = rake.states(Q)
-            assert np.array_equal(one, c), f"{scene}: the C kernel differs on {np.count_nonzero(one != c)} states"
+            assert np.array_equal(one, c), (f"{scene}: the C kernel ({lanes} lanes) differs on "
+                                            f"{np.count_nonzero(one != c)} states")
 
 
 @pytest.mark.skipif(not R.AVAILABLE, reason="the C block kernel is not built")
@@ -71,10 +84,10 @@ def test_the_c_kernel_finds_the_first_invalid_segment_of_a_path_as_the_numba_ker
         path = np.vstack([scenario.start, scenario.start + rng.normal(0, 0.5, size=(3, 7))])
         path = np.clip(path, scenario.robot.lower, scenario.robot.upper)
         steps = np.array([12, 30, 7])
-        c = world.rake.path(path, steps)
         numba = K.check_path(np.ascontiguousarray(path), steps, *world.world)
-        assert c[0] == numba[0]
-        answers.append(c[0])
+        for lanes in c_variants():
+            assert world.rake.path(path, steps)[0] == numba[0], f"{lanes} lanes"
+        answers.append(numba[0])
     assert len(set(answers)) >= 3  # valid paths, and paths invalid on different segments
 
 

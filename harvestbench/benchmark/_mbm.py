@@ -62,12 +62,33 @@ class BlockSpeed:
     #: the C block kernel where the world is a sphere model's (else NaN and None: not run)
     c_block_us: float = float("nan")
     c_disagreements: int | None = None
+    #: the C kernel's motion check (a block's verdict to its first contact, as a planner asks and as VAMP
+    #: answers) on seeded motions of `MOTION_LENGTH` from the same states, per state evaluated [us], and
+    #: the share of those motions that are valid
+    c_motion_us: float = float("nan")
+    motion_valid_fraction: float = float("nan")
+    #: the lanes of one vector in the C kernel's variant (8 AVX-512, 4 AVX2, 2 other; 0: not run)
+    c_lanes: int = 0
+
+
+#: joint-space length of the motions `block_speed` times (rrt_connect_native's default range)
+MOTION_LENGTH = 1.0
+
+
+def seeded_motions(robot: Robot, starts: np.ndarray, seed: int, length: float = MOTION_LENGTH) -> np.ndarray:
+    """Ends (N, dof) of motions from starts (N, dof): `length` along a seeded uniform direction, then
+    clipped to the joint limits."""
+    rng = np.random.default_rng([seed, 1])
+    direction = rng.normal(size=starts.shape)
+    direction /= np.linalg.norm(direction, axis=1, keepdims=True)
+    return np.ascontiguousarray(np.clip(starts + length * direction, robot.lower, robot.upper))
 
 
 def block_speed(name: str, checker, samples: int = 100_000, seed: int = 0, repeats: int = 3) -> BlockSpeed:
     """`BlockSpeed` of a fast-backend checker: medians of `repeats` passes, CPU time (process time)."""
     from ..collision import _block as B
     from ..collision import _kernels as K
+    from ..collision import _rake as R
 
     F, I = checker.compiled_world
     robot = checker.robot
@@ -90,10 +111,23 @@ def block_speed(name: str, checker, samples: int = 100_000, seed: int = 0, repea
         t_one.append(t1 - t0)
         t_block.append(t2 - t1)
         t_c.append(time.process_time() - t2)
+    motion_us, motion_valid = float("nan"), float("nan")
+    if ran_c:
+        ends, step = seeded_motions(robot, Q, seed), np.ascontiguousarray(checker.joint_steps, dtype=float)
+        work = np.empty_like(c_world.work)
+        R.motions_c(c_world.F, c_world.I, Q[:2], ends[:2], step, np.zeros(2, dtype=np.int64), work)  # compiled first
+        t_motion = []
+        for _ in range(repeats):
+            counts = np.zeros(2, dtype=np.int64)
+            t0 = time.process_time()
+            valid = R.motions_c(c_world.F, c_world.I, Q, ends, step, counts, work)
+            t_motion.append((time.process_time() - t0) / max(1, int(counts[0])))
+        motion_us, motion_valid = 1e6 * float(np.median(t_motion)), valid / samples
     return BlockSpeed(name, len(checker.scene), samples, float(one.mean()), 1e6 * float(np.median(t_one)) / samples,
                       1e6 * float(np.median(t_block)) / samples, int(np.count_nonzero(one != block)),
                       1e6 * float(np.median(t_c)) / samples if ran_c else float("nan"),
-                      int(np.count_nonzero(one != c_verdict)) if ran_c else None)
+                      int(np.count_nonzero(one != c_verdict)) if ran_c else None, motion_us, motion_valid,
+                      R.vector_lanes() if ran_c else 0)
 
 
 def mbm_block_speeds(samples: int = 100_000, seed: int = 0, repeats: int = 3) -> list[BlockSpeed]:

@@ -16,7 +16,7 @@ from typing import Any
 import numpy as np
 
 from ..collision._kernels_v1 import FirstKernelWorld
-from ._mbm import BlockSpeed, block_speed, mbm_block_speeds
+from ._mbm import MOTION_LENGTH, BlockSpeed, block_speed, mbm_block_speeds
 from ..collision._throughput import measure_throughput
 from ..planners import make_planner
 from .._scenario import load_scenario
@@ -112,14 +112,20 @@ def block_speeds(samples: int = 100_000, repeats: int = 3) -> list[BlockSpeed]:
 
 def format_blocks(rows: list[BlockSpeed]) -> str:
     """The block table as Markdown: CPU us per state of the three kernels and the verdicts that differ
-    from the one-at-a-time kernel's."""
+    from the one-at-a-time kernel's, then the C kernel's motion checks."""
     lines = ["| scene | obstacles | valid | one at a time [us/state] | numba blocks of 8 | C blocks of 8 | one / C "
-             "| verdicts differing (numba, C) |", "|---|---|---|---|---|---|---|---|"]
+             "| verdicts differing (numba, C) | C motions [us/state] (valid) |", "|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         c = "-" if np.isnan(r.c_block_us) else f"{r.c_block_us:.3f}"
         ratio = "-" if np.isnan(r.c_block_us) else f"{r.one_at_a_time_us / r.c_block_us:.2f}x"
+        motion = "-" if np.isnan(r.c_motion_us) else f"{r.c_motion_us:.3f} ({100 * r.motion_valid_fraction:.0f} %)"
         lines.append(f"| {r.scene} | {r.obstacles} | {100 * r.valid_fraction:.1f} % | {r.one_at_a_time_us:.3f} | "
                      f"{r.block_us:.3f} | {c} | {ratio} | {r.disagreements}, "
-                     f"{'-' if r.c_disagreements is None else r.c_disagreements} of {r.states:,} |")
+                     f"{'-' if r.c_disagreements is None else r.c_disagreements} of {r.states:,} | {motion} |")
+    lanes = sorted({r.c_lanes for r in rows if r.c_lanes})
+    variant = f"the C kernel's {'/'.join(map(str, lanes))}-lane variant" if lanes else "no C kernel"
     return "\n".join(lines) + ("\n\n(CPU time, medians of 3 passes over the same seeded uniform states, one thread; "
-                               "'-': not a sphere-model robot, which the C kernel does not serve)")
+                               f"{variant}; 'C motions': motions of {MOTION_LENGTH:g} rad from each state in a seeded "
+                               "direction, checked as the planners check them (a block to its first contact, as VAMP "
+                               "answers a block), per state evaluated; '-': not a sphere-model robot, which the C "
+                               "kernel does not serve)")

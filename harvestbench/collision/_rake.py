@@ -32,7 +32,7 @@ SPHERE_WORLD = (
     ("s_kind", "I"), ("pairs", "I"),
 )
 #: `LAYOUT_VERSION` of `_rake.c`: a library built from another layout is not used
-LAYOUT_VERSION = 1
+LAYOUT_VERSION = 2
 #: the sizes after the offsets, in the order of `enum size` in `_rake.c`
 SIZES = ("dof", "joints", "groups", "spheres", "statics", "pairs")
 #: the most joints of a configuration the C kernel holds on its stack
@@ -145,15 +145,34 @@ def _bind() -> ctypes.CDLL | None:
         return None
     for name in ("hb_motion", "hb_states", "hb_work_size"):
         binding.add_symbol(name, ctypes.cast(getattr(library, name), ctypes.c_void_p).value)
-    vp = ctypes.c_void_p  # the one entry point Python calls itself (`SphereWorldC.path`)
+    vp = ctypes.c_void_p  # the entry points Python calls itself (`SphereWorldC.path`, the variant's choice)
     library.hb_motion_steps.argtypes = [vp, vp, vp, vp, ctypes.c_int64, ctypes.c_int64, vp, vp]
     library.hb_motion_steps.restype = ctypes.c_int64
+    library.hb_use_lanes.argtypes = [ctypes.c_int64]
+    library.hb_use_lanes.restype = ctypes.c_int64
+    library.hb_vector_lanes.restype = ctypes.c_int64
     return library
 
 
 LIBRARY = _bind()
 #: whether the C kernel is in use
 AVAILABLE = LIBRARY is not None
+
+
+
+def vector_lanes() -> int:
+    """The lanes of one vector in the C kernel's variant in use (8: AVX-512, 4: AVX2, 2: any other
+    machine; 0 without the library). Every variant gives the same verdicts."""
+    return int(LIBRARY.hb_vector_lanes()) if LIBRARY is not None else 0
+
+
+def use_vector_lanes(lanes: int) -> int:
+    """Use the C kernel's variant of `lanes` lanes (8, 4 or 2) where this machine runs it, else the
+    widest it runs (0: the widest, as when the library loads); returns the lanes now in use (0 without
+    the library). For tests and measurements that compare the variants: not while another thread
+    checks states."""
+    return int(LIBRARY.hb_use_lanes(int(lanes))) if LIBRARY is not None else 0
+
 
 hb_motion = types.ExternalFunction("hb_motion", _MOTION_SIG)
 hb_states = types.ExternalFunction("hb_states", _STATES_SIG)
@@ -178,6 +197,19 @@ def states_c(F, I, Q, out, work):
     """`_rake.c`'s hb_states: validity of Q (N, dof) into out (N,) uint8; the count of valid states, -1
     without the library."""
     return hb_states(F.ctypes.data, I.ctypes.data, Q.ctypes.data, Q.shape[0], out.ctypes.data, work.ctypes.data)
+
+
+@njit(cache=True)
+def motions_c(F, I, A, B, step, counts, work):
+    """`motion_c` for each motion A[k] -> B[k] (A, B (N, dof)) in one compiled loop: how many are valid
+    (counts (2+,) int64 added to; -1 without the library)."""
+    valid = 0
+    for k in range(A.shape[0]):
+        v = motion_c(F, I, A[k], B[k], step, 0, counts, work)
+        if v < 0:
+            return -1
+        valid += v
+    return valid
 
 
 class SphereWorldC:

@@ -37,7 +37,7 @@ from ._result import PlanStatus
 drop_stale_cache(__file__, K.__file__, B.__file__, R.__file__)  # this module's kernels are compiled with _kernels' code
 
 #: tree capacity of a first batch (doubled whenever a tree fills)
-INITIAL_NODES = 1024
+INITIAL_NODES = 256
 #: iterations of a first batch (later batches are sized from the measured time per iteration)
 FIRST_BATCH = 32
 

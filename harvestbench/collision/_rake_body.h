@@ -1,0 +1,306 @@
+/* One variant of the C block kernel, included by `_rake.c` once per instruction set with
+ *   VW      the lanes of one vector (8 for AVX-512, 4 for AVX2, 2 for SSE2 and the rest),
+ *   K(name) the variant's name of each function (`name_VW`).
+ * A block of LANES states is checked as LANES / VW vectors of lanes, one after the other: each
+ * lane's verdict is its own, so the verdicts (and a motion's) do not depend on VW. A vector is GCC's
+ * vector extension of exactly the hardware's width: wider ones are split by the compiler, and their
+ * comparisons then fall back to scalar code (measured: 5x slower on AVX2). */
+
+typedef double K(vd) __attribute__((vector_size(VW * sizeof(double))));
+typedef int64_t K(vl) __attribute__((vector_size(VW * sizeof(int64_t))));
+#define vd K(vd)
+#define vl K(vl)
+
+INLINE vd K(vabs)(vd x) { return (vd)((vl)x & INT64_C(0x7fffffffffffffff)); }
+/* max(x, 0) lane by lane (+0 where x <= 0, as the scalar `x > 0 ? x : 0`) */
+INLINE vd K(vpos)(vd x) { return (vd)((vl)x & (x > 0.0)); }
+INLINE vd K(vselect)(vl m, vd a, vd b) { return (vd)(((vl)a & m) | ((vl)b & ~m)); }
+INLINE int K(vany)(vl m) {
+    int64_t any = 0;
+    for (int l = 0; l < VW; l++) any |= m[l];
+    return any != 0;
+}
+INLINE double K(vmin)(vd x) {
+    double v = x[0];
+    for (int l = 1; l < VW; l++) v = x[l] < v ? x[l] : v;
+    return v;
+}
+INLINE double K(vmax)(vd x) {
+    double v = x[0];
+    for (int l = 1; l < VW; l++) v = x[l] > v ? x[l] : v;
+    return v;
+}
+
+/* sin and cos of every lane of x: x reduced to [-pi, pi] by the nearest multiple of 2 pi (rounded by
+ * adding and removing 1.5 * 2^52; subtracted in two parts, Cody and Waite: about 1e-16 rad of error per
+ * turn removed; joint limits are within +-100 rad), then Taylor series of degree 21 and 22 at x / 2
+ * (|x / 2| <= pi / 2: the series' error is below 1e-16) and the double-angle formulas. */
+INLINE void K(sincos_lanes)(vd x, vd *s, vd *c) {
+    const double inv_two_pi = 0.15915494309189535, two_pi_hi = 6.283185307179586, two_pi_lo = 2.4492935982947064e-16;
+    const double round = 6755399441055744.0;  /* 1.5 * 2^52 */
+    vd k = (x * inv_two_pi + round) - round;
+    vd r = (x - k * two_pi_hi) - k * two_pi_lo;
+    vd h = 0.5 * r, h2 = h * h, m = -h2;
+    vd ps = m * (1.0 / 51090942171709440000.0) + 1.0 / 121645100408832000.0;   /* 1/21!, 1/19! */
+    ps = ps * m + 1.0 / 355687428096000.0;                                      /* 1/17! */
+    ps = ps * m + 1.0 / 1307674368000.0;                                        /* 1/15! */
+    ps = ps * m + 1.0 / 6227020800.0;                                           /* 1/13! */
+    ps = ps * m + 1.0 / 39916800.0;                                             /* 1/11! */
+    ps = ps * m + 1.0 / 362880.0;                                               /* 1/9! */
+    ps = ps * m + 1.0 / 5040.0;                                                 /* 1/7! */
+    ps = ps * m + 1.0 / 120.0;                                                  /* 1/5! */
+    ps = ps * m + 1.0 / 6.0;                                                    /* 1/3! */
+    vd sh = h - h * h2 * ps;
+    vd pc = m * (1.0 / 1124000727777607680000.0) + 1.0 / 2432902008176640000.0; /* 1/22!, 1/20! */
+    pc = pc * m + 1.0 / 6402373705728000.0;                                     /* 1/18! */
+    pc = pc * m + 1.0 / 20922789888000.0;                                       /* 1/16! */
+    pc = pc * m + 1.0 / 87178291200.0;                                          /* 1/14! */
+    pc = pc * m + 1.0 / 479001600.0;                                            /* 1/12! */
+    pc = pc * m + 1.0 / 3628800.0;                                              /* 1/10! */
+    pc = pc * m + 1.0 / 40320.0;                                                /* 1/8! */
+    pc = pc * m + 1.0 / 720.0;                                                  /* 1/6! */
+    pc = pc * m + 1.0 / 24.0;                                                   /* 1/4! */
+    pc = pc * m + 0.5;                                                          /* 1/2! */
+    vd ch = 1.0 - h2 * pc;
+    *s = 2.0 * sh * ch;
+    *c = (ch - sh) * (ch + sh);
+}
+
+/* T[12 j + e]: entry e = 4 * row + column of joint j's world frame [R | t], every lane. */
+
+/* Forward kinematics of the lanes Qv (Qv[i]: joint value i of every lane) into T. A placement's entries
+ * 0, 1 and -1 (URDF rotations by multiples of 90 degrees) skip their product: adding x * 0 or
+ * multiplying by 1 changes no value (the sign of a zero aside, which no later test reads), so the sums
+ * are the numba kernels', term for term, in their order. */
+INLINE void K(block_fk)(const World *w, const vd *restrict Qv, vd *restrict T) {
+    for (int e = 0; e < 12; e++) T[e] = (vd){0} + w->base[e];
+    for (int64_t j = 1; j < w->J; j++) {
+        const double *restrict B = w->placements + 12 * j;
+        const vd *restrict A = T + 12 * w->parents[j];   /* the parent's frame: never joint j's own */
+        vd *restrict C = T + 12 * j;
+        for (int i = 0; i < 3; i++)
+            for (int col = 0; col < 4; col++) {
+                vd acc = {0};
+                for (int k = 0; k < 3; k++) {
+                    const double b = B[4 * k + col];
+                    if (b == 0.0) continue;
+                    if (b == 1.0) acc += A[4 * i + k];
+                    else if (b == -1.0) acc -= A[4 * i + k];
+                    else acc += A[4 * i + k] * b;
+                }
+                if (col == 3) acc += A[4 * i + 3];
+                C[4 * i + col] = acc;
+            }
+        const vd value = w->q_offset[j] + w->q_scale[j] * Qv[w->qidx[j]];
+        const double ax = w->axes[3 * j], ay = w->axes[3 * j + 1], az = w->axes[3 * j + 2];
+        if (w->kinds[j] == PRISMATIC) {
+            for (int i = 0; i < 3; i++)
+                C[4 * i + 3] += value * (C[4 * i] * ax + C[4 * i + 1] * ay + C[4 * i + 2] * az);
+            continue;
+        }
+        vd s, c;
+        K(sincos_lanes)(value, &s, &c);
+        /* the frame's columns turn: R <- R * Rot(axis, value) */
+        int u_col = -1, v_col = -1;
+        double sign = 1.0;
+        if (ax == 0.0 && ay == 0.0) { u_col = 0; v_col = 1; sign = az > 0.0 ? 1.0 : -1.0; }
+        else if (ay == 0.0 && az == 0.0) { u_col = 1; v_col = 2; sign = ax > 0.0 ? 1.0 : -1.0; }
+        else if (ax == 0.0 && az == 0.0) { u_col = 2; v_col = 0; sign = ay > 0.0 ? 1.0 : -1.0; }
+        if (u_col >= 0) {
+            const vd sn = sign * s;
+            for (int i = 0; i < 3; i++) {
+                const vd u = C[4 * i + u_col], v = C[4 * i + v_col];
+                C[4 * i + u_col] = c * u + sn * v;
+                C[4 * i + v_col] = c * v - sn * u;
+            }
+        } else {
+            const vd t = 1.0 - c;
+            const vd r00 = t * ax * ax + c, r01 = t * ax * ay - s * az, r02 = t * ax * az + s * ay;
+            const vd r10 = t * ax * ay + s * az, r11 = t * ay * ay + c, r12 = t * ay * az - s * ax;
+            const vd r20 = t * ax * az - s * ay, r21 = t * ay * az + s * ax, r22 = t * az * az + c;
+            for (int i = 0; i < 3; i++) {
+                const vd p0 = C[4 * i], p1 = C[4 * i + 1], p2 = C[4 * i + 2];
+                C[4 * i] = p0 * r00 + p1 * r10 + p2 * r20;
+                C[4 * i + 1] = p0 * r01 + p1 * r11 + p2 * r21;
+                C[4 * i + 2] = p0 * r02 + p1 * r12 + p2 * r22;
+            }
+        }
+    }
+}
+
+/* the point p (local, in joint j's frame) in the world, every lane, into out[3] */
+INLINE void K(place_point)(const vd *restrict T, int64_t j, const double *restrict p, vd *restrict out) {
+    const vd *restrict R = T + 12 * j;
+    for (int i = 0; i < 3; i++) out[i] = R[4 * i] * p[0] + R[4 * i + 1] * p[1] + R[4 * i + 2] * p[2] + R[4 * i + 3];
+}
+
+/* the lanes of `live` where the sphere (X, r) touches static s */
+INLINE vl K(sphere_touches_static)(const World *w, int64_t s, const vd *restrict X, double r, vl live) {
+    const double *P = w->s_pose + 12 * s, *D = w->s_dims + 3 * s;
+    const int64_t kind = w->s_kind[s];
+    const vd dx = X[0] - P[3], dy = X[1] - P[7], dz = X[2] - P[11];
+    const vd x = dx * P[0] + dy * P[4] + dz * P[8];
+    const vd y = dx * P[1] + dy * P[5] + dz * P[9];
+    const vd z = dx * P[2] + dy * P[6] + dz * P[10];
+    vd d2;
+    double lim;
+    if (kind == BOX) {
+        const vd ex = K(vpos)(K(vabs)(x) - D[0]), ey = K(vpos)(K(vabs)(y) - D[1]), ez = K(vpos)(K(vabs)(z) - D[2]);
+        d2 = ex * ex + ey * ey + ez * ez;
+        lim = r * r;
+    } else if (kind == SPHERE) {
+        d2 = x * x + y * y + z * z;
+        lim = (r + D[0]) * (r + D[0]);
+    } else if (kind == CAPSULE) {
+        const vd ez = K(vpos)(K(vabs)(z) - D[1]);
+        d2 = x * x + y * y + ez * ez;
+        lim = (r + D[0]) * (r + D[0]);
+    } else {
+        const vd q = x * x + y * y;
+        vd root;
+        for (int l = 0; l < VW; l++) root[l] = sqrt(q[l]);
+        const vd er = K(vpos)(root - D[0]), ez = K(vpos)(K(vabs)(z) - D[1]);
+        d2 = er * er + ez * ez;
+        lim = r * r;
+    }
+    return live & (d2 <= lim);
+}
+
+/* the spheres of group g placed in every lane (once per vector of lanes) */
+INLINE void K(place_group)(const World *w, const vd *T, vd *SC, unsigned char *placed, int64_t g) {
+    if (placed[g]) return;
+    for (int64_t m = w->group_start[g]; m < w->group_start[g + 1]; m++)
+        K(place_point)(T, w->m_joint[m], w->m_center + 3 * m, SC + 3 * m);
+    placed[g] = 1;
+}
+
+/* the lanes of `live` where sphere (X, r) and sphere (Y, q) overlap */
+INLINE vl K(spheres_meet)(const vd *restrict X, double r, const vd *restrict Y, double q, vl live) {
+    const vd dx = X[0] - Y[0], dy = X[1] - Y[1], dz = X[2] - Y[2];
+    return live & (dx * dx + dy * dy + dz * dz <= (r + q) * (r + q));
+}
+
+/* Validity of VW states Qv (Qv[i]: joint i of every lane; lanes past `lanes` are ignored) into `alive`
+ * (-1 valid, 0 not); returns 1 when every one of the `lanes` states is valid. With `first_contact`,
+ * returns 0 at the first contact found in any lane, `alive` then incomplete (a motion's verdict needs
+ * no more). work: at least hb_work_size doubles. */
+INLINE int64_t K(lanes_validity)(const World *wp, vd *restrict Qv, int64_t lanes, vl *alive_out, double *work,
+                                 int first_contact) {
+    const World w = *wp;
+    vd *T = (vd *)aligned_work(work);                  /* J x 12: each joint's frame */
+    vd *GC = T + w.J * 12;                             /* G x 3: each group's bounding-sphere centre */
+    vd *SC = GC + w.G * 3;                             /* M x 3: each sphere's centre (placed on demand) */
+    unsigned char *placed = (unsigned char *)(SC + w.M * 3);        /* G */
+    int64_t *list_a = (int64_t *)(placed + ((w.G + 7) / 8) * 8);   /* the largest group */
+    int64_t *list_b = list_a + w.M;
+    vl alive;
+    for (int l = 0; l < VW; l++) alive[l] = l < lanes ? -1 : 0;
+    for (int64_t i = 0; i < w.dof; i++) alive &= (Qv[i] >= w.lower[i]) & (Qv[i] <= w.upper[i]);  /* NaN: outside */
+    if (K(vany)(alive)) {
+        /* lanes out of their limits (or unused) get valid values so that their arithmetic is harmless */
+        for (int64_t i = 0; i < w.dof; i++) Qv[i] = K(vselect)(alive, Qv[i], (vd){0} + w.lower[i]);
+        K(block_fk)(&w, Qv, T);
+        for (int64_t g = 0; g < w.G; g++) {
+            K(place_point)(T, w.g_joint[g], w.g_center + 3 * g, GC + 3 * g);
+            placed[g] = 0;
+        }
+        /* each group against each static: bounding sphere (box, then exact), then its spheres */
+        for (int64_t g = 0; g < w.G; g++) {
+            const vd *X = GC + 3 * g;
+            const double rg = w.g_radius[g];
+            /* the box of the group's sphere over the live lanes: a static outside it meets no lane */
+            double box_lo[3], box_hi[3];
+            for (int i = 0; i < 3; i++) {
+                box_lo[i] = K(vmin)(K(vselect)(alive, X[i], (vd){0} + INFINITY));
+                box_hi[i] = K(vmax)(K(vselect)(alive, X[i], (vd){0} - INFINITY));
+            }
+            for (int64_t s = 0; s < w.S; s++) {
+                const double *lo = w.s_lo + 3 * s, *hi = w.s_hi + 3 * s;
+                if (box_lo[0] - rg > hi[0] || box_hi[0] + rg < lo[0] || box_lo[1] - rg > hi[1] ||
+                    box_hi[1] + rg < lo[1] || box_lo[2] - rg > hi[2] || box_hi[2] + rg < lo[2])
+                    continue;
+                vl near = alive & (X[0] - rg <= hi[0]) & (X[0] + rg >= lo[0]) & (X[1] - rg <= hi[1])
+                          & (X[1] + rg >= lo[1]) & (X[2] - rg <= hi[2]) & (X[2] + rg >= lo[2]);
+                if (!K(vany)(near)) continue;
+                near = K(sphere_touches_static)(&w, s, X, rg, near);
+                if (!K(vany)(near)) continue;
+                K(place_group)(&w, T, SC, placed, g);
+                for (int64_t m = w.group_start[g]; m < w.group_start[g + 1]; m++) {
+                    const vl hit = K(sphere_touches_static)(&w, s, SC + 3 * m, w.m_radius[m], near);
+                    if (first_contact && K(vany)(hit)) return 0;
+                    alive &= ~hit;
+                    near &= ~hit;
+                }
+            }
+            if (!K(vany)(alive)) break;
+        }
+        /* the checked pairs of groups: bounding spheres, then the spheres of each near the other's */
+        for (int64_t k = 0; k < w.P && K(vany)(alive); k++) {
+            const int64_t ga = w.pairs[2 * k], gb = w.pairs[2 * k + 1];
+            const vd *A = GC + 3 * ga, *B = GC + 3 * gb;
+            vl meet = K(spheres_meet)(A, w.g_radius[ga], B, w.g_radius[gb], alive);
+            if (!K(vany)(meet)) continue;
+            K(place_group)(&w, T, SC, placed, ga);
+            K(place_group)(&w, T, SC, placed, gb);
+            int64_t na = 0, nb = 0;
+            for (int64_t a = w.group_start[ga]; a < w.group_start[ga + 1]; a++)
+                if (K(vany)(K(spheres_meet)(SC + 3 * a, w.m_radius[a], B, w.g_radius[gb], meet))) list_a[na++] = a;
+            if (na == 0) continue;
+            for (int64_t b = w.group_start[gb]; b < w.group_start[gb + 1]; b++)
+                if (K(vany)(K(spheres_meet)(SC + 3 * b, w.m_radius[b], A, w.g_radius[ga], meet))) list_b[nb++] = b;
+            for (int64_t ka = 0; ka < na; ka++) {
+                const int64_t a = list_a[ka];
+                for (int64_t kb = 0; kb < nb; kb++) {
+                    const int64_t b = list_b[kb];
+                    const vl hit = K(spheres_meet)(SC + 3 * a, w.m_radius[a], SC + 3 * b, w.m_radius[b], meet);
+                    if (first_contact && K(vany)(hit)) return 0;
+                    alive &= ~hit;
+                    meet &= ~hit;
+                }
+            }
+        }
+    }
+    *alive_out = alive;
+    int64_t every = 1;
+    for (int l = 0; l < lanes; l++) every &= alive[l] != 0;
+    return every;
+}
+
+/* the validity of the n states Q (n x dof, row-major) into out (1 valid, 0 not), VW at a time; the
+ * count of valid ones */
+static int64_t K(states)(const World *w, const double *Q, int64_t n, unsigned char *out, double *work) {
+    const int64_t dof = w->dof;
+    int64_t valid = 0;
+    vd Qv[MAX_DOF];
+    vl alive;
+    for (int64_t b = 0; b < n; b += VW) {
+        const int64_t lanes = n - b < VW ? n - b : VW;
+        for (int64_t i = 0; i < dof; i++)
+            for (int l = 0; l < VW; l++) Qv[i][l] = Q[(b + (l < lanes ? l : 0)) * dof + i];
+        K(lanes_validity)(w, Qv, lanes, &alive, work, 0);
+        for (int64_t l = 0; l < lanes; l++) {
+            out[b + l] = alive[l] != 0;
+            valid += out[b + l];
+        }
+    }
+    return valid;
+}
+
+/* whether the `lanes` (<= LANES) states a + t[l] (b - a) are all valid, VW at a time, to the first
+ * contact */
+static int64_t K(interpolated_valid)(const World *w, const double *a, const double *b, const double *t,
+                                     int64_t lanes, double *work) {
+    vd Qv[MAX_DOF];
+    vl alive;
+    for (int64_t first = 0; first < lanes; first += VW) {
+        const int64_t used = lanes - first < VW ? lanes - first : VW;
+        vd tv;
+        for (int l = 0; l < VW; l++) tv[l] = t[first + (l < used ? l : 0)];
+        for (int64_t i = 0; i < w->dof; i++) Qv[i] = a[i] + tv * (b[i] - a[i]);
+        if (!K(lanes_validity)(w, Qv, used, &alive, work, 1)) return 0;
+    }
+    return 1;
+}
+
+#undef vd
+#undef vl
