@@ -159,6 +159,7 @@ def warm_planning(planners: list[str], per_scene: int | None = None, time_limit_
                 continue
             s = problem.scenario
             context = s.context(backend="fast")
+            context.validation  # built once per context before any clock runs (else the first planner's CPU time has it)
             for name in planners:
                 planner = make_planner(name, context)
                 c0 = time.process_time()

@@ -46,18 +46,45 @@ SOLVED, RAN_OUT, TREE_FULL = 1, 0, 2
 
 @dataclass(frozen=True)
 class NativeRRTConnectOptions:
-    """Compiled RRT-Connect. range : longest motion added to a tree, joint-space units (default 1.0,
-    VAMP's: on MotionBenchMaker's 700 Panda problems it halved the 95th percentile of planning time
-    against OMPL's 20 % of the joint space's extent; None: that OMPL default); max_iterations : stop
-    with timeout after this many samples (None: the time limit only)."""
+    """Compiled RRT-Connect. The defaults are VAMP's, settled on MotionBenchMaker's 700 Panda problems
+    (README, Results). range : longest motion added to a tree, joint-space units (default 1.0; None:
+    OMPL's 20 % of the joint space's extent, which doubled the 95th percentile of planning time there);
+    max_iterations : stop with timeout after this many samples (None: the time limit only); sampler :
+    'uniform' or 'halton' (a randomised Halton sequence; no faster on that set); dynamic_domain_radius :
+    a node whose extension fails accepts only samples within this distance from then on, shrinking by
+    `dynamic_domain_alpha` at each further failure down to `dynamic_domain_min_radius` and growing by it
+    at each success (Yershova et al. 2005; default 4.0, None: off); balance : a tree less than half the
+    other's size keeps extending (`tree_ratio` 1.0) instead of strict turns (median 0.52 -> 0.35 ms and
+    95th percentile 11.4 -> 3.7 ms on that set, with the dynamic domain; False: OMPL's turns)."""
 
     range: float | None = 1.0
     max_iterations: int | None = None
+    sampler: str = "uniform"
+    dynamic_domain_radius: float | None = 4.0
+    dynamic_domain_alpha: float = 1e-4
+    dynamic_domain_min_radius: float = 1.0
+    balance: bool = True
+    tree_ratio: float = 1.0
 
     def __post_init__(self) -> None:
-        if self.range is not None and not (isinstance(self.range, (int, float)) and not isinstance(self.range, bool)
-                                           and math.isfinite(self.range) and self.range > 0):
-            raise ValueError(f"range must be a positive number, got {self.range!r}")
+        def positive(name: str, value, none_ok: bool = False) -> None:
+            if value is None and none_ok:
+                return
+            if not (isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+                    and value > 0):
+                raise ValueError(f"{name} must be a positive number{' or None' if none_ok else ''}, got {value!r}")
+
+        positive("range", self.range, none_ok=True)
+        positive("dynamic_domain_radius", self.dynamic_domain_radius, none_ok=True)
+        positive("dynamic_domain_min_radius", self.dynamic_domain_min_radius)
+        positive("tree_ratio", self.tree_ratio)
+        if not (isinstance(self.dynamic_domain_alpha, (int, float)) and not isinstance(self.dynamic_domain_alpha, bool)
+                and 0 <= self.dynamic_domain_alpha < 1):
+            raise ValueError(f"dynamic_domain_alpha must be a number in [0, 1), got {self.dynamic_domain_alpha!r}")
+        if not isinstance(self.balance, bool):
+            raise ValueError(f"balance must be true or false, got {self.balance!r}")
+        if self.sampler not in ("uniform", "halton"):
+            raise ValueError(f"sampler must be 'uniform' or 'halton', got {self.sampler!r}")
         if self.max_iterations is not None and not (isinstance(self.max_iterations, int)
                                                     and not isinstance(self.max_iterations, bool)
                                                     and 0 < self.max_iterations <= 10**9):
@@ -80,6 +107,30 @@ def _next_u64(rng):
 def uniform01(rng):
     """A double uniform in [0, 1) from the generator state rng (1,) uint64 (53 random bits)."""
     return float(_next_u64(rng) >> np.uint64(11)) * (1.0 / 9007199254740992.0)
+
+
+def halton_bases(dof: int) -> np.ndarray:
+    """The first `dof` primes (dof,) float64: the Halton sequence's base of each joint."""
+    primes: list[int] = []
+    candidate = 2
+    while len(primes) < dof:
+        if all(candidate % p for p in primes if p * p <= candidate):
+            primes.append(candidate)
+        candidate += 1
+    return np.array(primes, dtype=float)
+
+
+@njit(cache=True)
+def halton01(index, base, shift):
+    """The radical inverse of index >= 1 in `base`, shifted by `shift` in [0, 1) modulo 1 (a randomised
+    Halton coordinate, Cranley-Patterson rotation)."""
+    f, r, i, b = 1.0, 0.0, index, int(base)
+    while i > 0:
+        f /= base
+        r += f * (i % b)
+        i //= b
+    r += shift
+    return r - 1.0 if r >= 1.0 else r
 
 
 @njit(cache=True)
@@ -105,13 +156,15 @@ def _nearest(cols, size, q, dist):
 
 
 @njit(cache=True, inline="always")
-def _add_node(nodes, cols, parents, sizes, tree, q, parent):
-    """Append q (dof,) to `tree` (nodes (2, cap, dof) and their copy by joint, cols (2, dof, cap))."""
+def _add_node(nodes, cols, parents, radii, sizes, tree, q, parent):
+    """Append q (dof,) to `tree` (nodes (2, cap, dof) and their copy by joint, cols (2, dof, cap)), its
+    dynamic-domain radius unbounded."""
     k = sizes[tree]
     for i in range(q.shape[0]):
         nodes[tree, k, i] = q[i]
         cols[tree, i, k] = q[i]
     parents[tree, k] = parent
+    radii[tree, k] = np.inf
     sizes[tree] = k + 1
 
 
@@ -132,13 +185,18 @@ def _steer(a, b, range_, out):
 
 
 @njit(cache=True, nogil=True)
-def rrt_connect_grow(nodes, cols, parents, sizes, turn, rng, lower, upper, range_, step, iterations, counts, link, stop, F, I,
-                     RF, RI, rwork):
+def rrt_connect_grow(nodes, cols, parents, radii, sizes, turn, rng, halton, growth, lower, upper, range_, step, iterations,
+                     counts, link, stop, F, I, RF, RI, rwork):
     """Run up to `iterations` RRT-Connect iterations on the trees held in the arrays.
 
     nodes (2, cap, dof), parents (2, cap), sizes (2,): tree 0 from the start, tree 1 from the goal
-    (cols (2, dof, cap): the nodes by joint, for the nearest-neighbour scan);
-    turn (1,): the tree that extends next; rng (1,) uint64: the generator state; lower, upper,
+    (cols (2, dof, cap): the nodes by joint, for the nearest-neighbour scan; radii (2, cap): their
+    dynamic-domain radii); turn (1,): the tree that extends next unless the trees are unbalanced; rng
+    (1,) uint64: the generator state; halton (2, dof): the shifts and bases of a randomised Halton
+    sequence, the k-th iteration sampling its k-th point ((0, dof): uniform samples from rng instead);
+    growth (4,): the dynamic domain's radius (inf: off), growth factor alpha and least radius, and the
+    tree ratio below which the trees take turns (0: always; else a tree that is less than half the
+    other's size keeps extending, as VAMP balances them); lower, upper,
     step (dof,): sampling box and the checker's joint steps; counts (3,): states evaluated, motions
     checked, iterations (added to); link (2,): the joined nodes of trees 0 and 1 when solved; stop
     (1,): another thread sets stop[0] to end the call at its next iteration (RAN_OUT). Runs without
@@ -164,24 +222,38 @@ def rrt_connect_grow(nodes, cols, parents, sizes, turn, rng, lower, upper, range
         if sizes[0] + room > cap or sizes[1] + room > cap:
             return TREE_FULL  # before the iteration starts, so the trees never depend on the capacity
         a = turn[0]
+        last = 1 - a
+        if growth[3] > 0.0 and not (abs(sizes[last] - sizes[a]) / sizes[last] < growth[3]):
+            a = last  # the tree extended last is still the smaller: it extends again
         b = 1 - a
         turn[0] = b
         counts[2] += 1
-        for i in range(dof):
-            sample[i] = lower[i] + uniform01(rng) * (upper[i] - lower[i])
+        if halton.shape[0] > 0:
+            for i in range(dof):
+                sample[i] = lower[i] + halton01(counts[2], halton[1, i], halton[0, i]) * (upper[i] - lower[i])
+        else:
+            for i in range(dof):
+                sample[i] = lower[i] + uniform01(rng) * (upper[i] - lower[i])
         near = _nearest(cols[a], sizes[a], sample, dist)
+        radius = radii[a, near]
+        if radius < math.sqrt(dist[near]):
+            continue  # outside the nearest node's dynamic domain
         _steer(nodes[a, near], sample, range_, new)
         if not _motion_valid(nodes[a, near], new, step, world, work, counts, RF, RI, rwork):
+            if growth[0] < np.inf:  # the node's domain shrinks to the radius, then by alpha to the least radius
+                radii[a, near] = growth[0] if radius == np.inf else max(radius * (1.0 - growth[1]), growth[2])
             continue
+        if radius < np.inf:
+            radii[a, near] = radius * (1.0 + growth[1])
         added = sizes[a]
-        _add_node(nodes, cols, parents, sizes, a, new, near)
+        _add_node(nodes, cols, parents, radii, sizes, a, new, near)
         # connect tree b toward the new node, a step of range_ at a time
         while sizes[b] < cap:
             near_b = _nearest(cols[b], sizes[b], new, dist)
             reached = _steer(nodes[b, near_b], new, range_, towards)
             if not _motion_valid(nodes[b, near_b], towards, step, world, work, counts, RF, RI, rwork):
                 break
-            _add_node(nodes, cols, parents, sizes, b, towards, near_b)
+            _add_node(nodes, cols, parents, radii, sizes, b, towards, near_b)
             if reached:
                 link[a], link[b] = added, sizes[b] - 1
                 return SOLVED
@@ -237,15 +309,20 @@ def shortcut_vertices(path, step, attempts, rng, counts, F, I, RF, RI, rwork):
 class _Trees:
     """The two trees' arrays (tree 0 from the start, tree 1 from the goal) and the generator state."""
 
-    def __init__(self, start: np.ndarray, goal: np.ndarray, seed: int, capacity: int):
+    def __init__(self, start: np.ndarray, goal: np.ndarray, seed: int, capacity: int, halton: bool = False):
         self.nodes = np.zeros((2, capacity, len(start)))
         self.cols = np.zeros((2, len(start), capacity))  # the nodes by joint (the nearest-neighbour scan's)
+        self.radii = np.full((2, capacity), np.inf)  # the dynamic-domain radii
         self.parents = np.full((2, capacity), -1, dtype=np.int64)
         self.nodes[0, 0], self.nodes[1, 0] = start, goal
         self.cols[0, :, 0], self.cols[1, :, 0] = start, goal
         self.sizes = np.ones(2, dtype=np.int64)
         self.turn = np.zeros(1, dtype=np.int64)
         self.rng = np.array([seed], dtype=np.uint64)
+        dof = len(start)
+        #: the Halton sequence's shifts (drawn first from the seed's generator) and bases, or (0, dof): uniform
+        self.halton = (np.array([[uniform01(self.rng) for _ in range(dof)], halton_bases(dof)]) if halton
+                       else np.zeros((0, dof)))
         self.link = np.full(2, -1, dtype=np.int64)
 
     def double(self) -> None:
@@ -253,9 +330,10 @@ class _Trees:
         cap = self.nodes.shape[1]
         nodes = np.zeros((2, 2 * cap, self.nodes.shape[2]))
         cols = np.zeros((2, self.nodes.shape[2], 2 * cap))
+        radii = np.full((2, 2 * cap), np.inf)
         parents = np.full((2, 2 * cap), -1, dtype=np.int64)
-        nodes[:, :cap], cols[:, :, :cap], parents[:, :cap] = self.nodes, self.cols, self.parents
-        self.nodes, self.cols, self.parents = nodes, cols, parents
+        nodes[:, :cap], cols[:, :, :cap], radii[:, :cap], parents[:, :cap] = self.nodes, self.cols, self.radii, self.parents
+        self.nodes, self.cols, self.radii, self.parents = nodes, cols, radii, parents
 
     def branch(self, tree: int, node: int) -> list[np.ndarray]:
         """The states from the root of `tree` to `node`."""
@@ -288,6 +366,9 @@ class NativeRRTConnect(BasePlanner):
         extent = float(np.linalg.norm(self._upper - self._lower))
         self.range = float(self.options.range) if self.options.range is not None else 0.2 * extent
         self._step = np.ascontiguousarray(self.checker.joint_steps, dtype=float)
+        o = self.options
+        self._growth = np.array([o.dynamic_domain_radius if o.dynamic_domain_radius is not None else np.inf,
+                                 o.dynamic_domain_alpha, o.dynamic_domain_min_radius, o.tree_ratio if o.balance else 0.0])
         home = np.asarray(self.robot.home, dtype=float)  # compile or load the kernel now, not in a plan
         self._run(_Trees(home, home, 0, 2), 1, np.zeros(3, dtype=np.int64))
         check_motion(home, home, self._step, *self.checker.compiled_world, *c_world(self.checker))
@@ -297,7 +378,8 @@ class NativeRRTConnect(BasePlanner):
         F, I = self.checker.compiled_world
         RF, RI, shared = c_world(self.checker)
         stop = np.zeros(1, dtype=np.int64) if stop is None else stop
-        return int(rrt_connect_grow(trees.nodes, trees.cols, trees.parents, trees.sizes, trees.turn, trees.rng, self._lower,
+        return int(rrt_connect_grow(trees.nodes, trees.cols, trees.parents, trees.radii, trees.sizes, trees.turn, trees.rng,
+                                    trees.halton, self._growth, self._lower,
                                     self._upper, self.range, self._step, iterations, counts, trees.link, stop, F, I,
                                     RF, RI, np.empty_like(shared) if rwork is None else rwork))
 
@@ -321,7 +403,7 @@ class NativeRRTConnect(BasePlanner):
               stop: np.ndarray) -> tuple[int, _Trees, np.ndarray, int, float]:
         """Grow the two trees in batches until solved, the deadline, the iteration limit or `stop`:
         (code, trees, counts (states, motions, iterations), batches, kernel seconds)."""
-        trees = _Trees(start, goal, seed, INITIAL_NODES)
+        trees = _Trees(start, goal, seed, INITIAL_NODES, self.options.sampler == "halton")
         counts = np.zeros(3, dtype=np.int64)  # states evaluated, motions checked, iterations
         rwork = np.zeros_like(c_world(self.checker)[2])  # this thread's own
         limit = self.options.max_iterations
