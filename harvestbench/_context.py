@@ -27,6 +27,7 @@ from typing import Any
 import numpy as np
 
 from ._errors import InputError
+from ._fields import real_array
 from ._limits import MAX_PADDING_M, MAX_REFINEMENT, MAX_SEED, MIN_SPEED_SCALE
 from ._robot import Robot
 from ._scene import AttachedObject, Scene
@@ -171,12 +172,14 @@ class PlanningContext:
         t0 = time.perf_counter()
         fine = self.validation
         before = fine.states_checked
-        try:
-            path = np.asarray(path, dtype=float)
-        except (TypeError, ValueError, OverflowError):
-            path = np.empty((0, 0))
         problem = ""
-        if path.ndim != 2 or path.shape[1] != self.dof or len(path) == 0:
+        try:
+            path = real_array(path, "the path", InputError)
+        except InputError as exc:
+            path, problem = np.empty((0, 0)), str(exc)
+        if problem:
+            pass
+        elif path.ndim != 2 or path.shape[1] != self.dof or len(path) == 0:
             problem = f"expected a path of shape (N, {self.dof}), got {path.shape}"
         elif not np.all(np.isfinite(path)):
             problem = "the path holds NaN or infinite values"

@@ -155,6 +155,30 @@ def describe(value: Any) -> str:
     return f"{type(value).__name__} {short(value if not isinstance(value, str) else repr(value[:70]))}"
 
 
+def real_array(value: Any, what: str, error: type[HarvestBenchError]) -> np.ndarray:
+    """`value` (a number, nested lists or tuples of numbers, or an int or float array) as a float64
+    array, or `error` naming `what`: strings (also numeric ones), booleans, complex numbers and other
+    objects that numpy would convert are refused, not coerced."""
+    if isinstance(value, np.ndarray):
+        if value.dtype.kind not in "iuf":
+            raise error(f"{what} must be real numbers, got an array of {value.dtype}")
+        return value.astype(float)
+    pending = [value]
+    while pending:
+        item = pending.pop()
+        if isinstance(item, (list, tuple)):
+            pending.extend(reversed(item))  # popped in order: the first offending value is named
+        elif isinstance(item, np.ndarray):
+            if item.dtype.kind not in "iuf":
+                raise error(f"{what} must be real numbers, got an array of {item.dtype}")
+        elif isinstance(item, (bool, np.bool_)) or not isinstance(item, (int, float, np.integer, np.floating)):
+            raise error(f"{what} must be real numbers, got {describe(item)}")
+    try:
+        return np.asarray(value, dtype=float)
+    except (TypeError, ValueError, OverflowError):  # ragged nesting
+        raise error(f"{what} must be a regular array of numbers (rows of one length)") from None
+
+
 class Fields:
     """One YAML mapping being read field by field.
 

@@ -45,6 +45,25 @@ PRIMITIVES = {1: "box", 2: "sphere", 3: "cylinder", 4: "cone"}
 WORLD_FRAMES = ("", "world", "/world", "map")
 VIRTUAL_JOINT = "virtual_joint"
 KIND_DB = "harvestbench"
+#: the fields of a moveit_msgs/CollisionObject (any other is refused: a misspelt `primitives` would drop
+#: an obstacle); meshes, planes and subframes are refused or ignored as the reader says
+OBJECT_FIELDS = frozenset({"id", "header", "type", "pose", "primitives", "primitive_poses", "meshes", "mesh_poses",
+                           "planes", "plane_poses", "subframe_names", "subframe_poses", "operation"})
+#: the fields of a moveit_msgs/PlanningScene, of its world, and of a MotionPlanRequest
+SCENE_FIELDS = frozenset({"name", "robot_state", "robot_model_name", "fixed_frame_transforms", "allowed_collision_matrix",
+                          "link_padding", "link_scale", "object_colors", "world", "is_diff"})
+WORLD_FIELDS = frozenset({"collision_objects", "octomap"})
+REQUEST_FIELDS = frozenset({"workspace_parameters", "start_state", "goal_constraints", "path_constraints",
+                            "trajectory_constraints", "reference_trajectories", "pipeline_id", "planner_id", "group_name",
+                            "num_planning_attempts", "allowed_planning_time", "max_velocity_scaling_factor",
+                            "max_acceleration_scaling_factor", "cartesian_speed_limited_link", "max_cartesian_speed"})
+
+
+def _known_fields(f: Fields, data: Any, known: frozenset, what: str) -> None:
+    """Refuse a field of `data` that is not one of the message's (a misspelt key would drop its content)."""
+    unknown = sorted(str(k) for k in data if k not in known) if isinstance(data, dict) else []
+    if unknown:
+        f.fail(f.path(unknown[0]), f"not a field of a MoveIt {what} (misspelt?); its fields are {', '.join(sorted(known))}")
 #: joint goals are exported with this tolerance either side [rad / m]
 GOAL_TOLERANCE = 1e-6
 
@@ -146,8 +165,8 @@ def _primitive(pf: Fields, notes: list[str], what: str) -> Shape:
         pf.fail(pf.path("type"), f"expected a primitive type 1-4 or box / sphere / cylinder / cone, got {short(raw)!r}")
     dims = pf.vector("dimensions", low=MIN_SIZE_M, high=MAX_SIZE_M, unit="m")
     need = {"box": 3, "sphere": 1, "cylinder": 2, "cone": 2}[kind]
-    if len(dims) < need:
-        pf.fail(pf.path("dimensions"), f"a {kind} needs {need} dimensions, got {len(dims)}")
+    if len(dims) != need:
+        pf.fail(pf.path("dimensions"), f"a {kind} has {need} dimensions, got {len(dims)}")
     pf.finish()
     if kind == "box":
         return Box(tuple(float(v) for v in dims[:3]))
@@ -176,7 +195,9 @@ def read_planning_scene(path: str | Path, robot: Robot) -> tuple[list[Obstacle],
     a MoveIt PlanningScene YAML; objects in the robot's root frame stand at that base pose (the
     robot's own where the scene gives none). Refusals raise `MoveItImportError` naming the file and field."""
     path = Path(path)
-    f = Fields(load_yaml_mapping(path, MoveItImportError), path, "", MoveItImportError)
+    data = load_yaml_mapping(path, MoveItImportError)
+    f = Fields(data, path, "", MoveItImportError)
+    _known_fields(f, data, SCENE_FIELDS, "PlanningScene")
     notes: list[str] = []
     base = None
     if f.has("robot_state"):
@@ -194,6 +215,8 @@ def read_planning_scene(path: str | Path, robot: Robot) -> tuple[list[Obstacle],
     root_frames = WORLD_FRAMES + (robot.link_names[0],)
     obstacles: list[Obstacle] = []
     world = f.mapping("world") if f.has("world") else None
+    if world is not None:
+        _known_fields(world, data["world"], WORLD_FIELDS, "PlanningSceneWorld")
     if world is not None and world.has("octomap"):
         octomap = world.raw("octomap")
         inner = octomap.get("octomap", {}) if isinstance(octomap, dict) else {}
@@ -202,7 +225,10 @@ def read_planning_scene(path: str | Path, robot: Robot) -> tuple[list[Obstacle],
                                               "missing")
     for i, item in enumerate(world.items("collision_objects", default=[], max_items=MAX_OBSTACLES) if world else []):
         of = Fields(item, path, f"world.collision_objects[{i}]", MoveItImportError)
+        _known_fields(of, item, OBJECT_FIELDS, "CollisionObject")
         name = of.string("id")
+        if of.items("subframe_names", default=[]):
+            notes.append(f"world.collision_objects[{i}] '{name}': subframes ignored (named frames, no geometry)")
         frame = ""
         if of.has("header"):
             frame = str(of.mapping("header").raw("frame_id", ""))
@@ -234,6 +260,8 @@ def read_planning_scene(path: str | Path, robot: Robot) -> tuple[list[Obstacle],
         for j, p in enumerate(prim_poses):
             holder = Fields({"pose": p}, path, of.path(f"primitive_poses[{j}]"), MoveItImportError)
             poses.append(origin @ _pose(holder, "pose"))
+        if not shapes:
+            notes.append(f"world.collision_objects[{i}] '{name}': no primitives, nothing imported")
         shapes, poses = _merge_capsule(shapes, poses)
         for j, (shape, T) in enumerate(zip(shapes, poses)):
             obstacle_name = name if len(shapes) == 1 else f"{name}/{j}"
@@ -263,7 +291,13 @@ def read_request(path: str | Path, robot: Robot) -> tuple[np.ndarray, np.ndarray
     MotionPlanRequest YAML with a joint goal (locked joints, such as the Panda's fingers, keep the
     start state's value for the whole problem)."""
     path = Path(path)
-    f = Fields(load_yaml_mapping(path, MoveItImportError), path, "", MoveItImportError)
+    data = load_yaml_mapping(path, MoveItImportError)
+    f = Fields(data, path, "", MoveItImportError)
+    _known_fields(f, data, REQUEST_FIELDS, "MotionPlanRequest")
+    for constrained in ("path_constraints", "trajectory_constraints"):
+        value = data.get(constrained)
+        if isinstance(value, dict) and any(value.get(k) for k in value if k != "name"):
+            f.fail(constrained, "constraints along the path are not imported (the problem would be another)")
     notes: list[str] = []
     group = str(f.raw("group_name", ""))
     js = f.mapping("start_state").mapping("joint_state")
@@ -272,6 +306,8 @@ def read_request(path: str | Path, robot: Robot) -> tuple[np.ndarray, np.ndarray
         js.fail(js.path("position"), f"expected one position per name ({len(names)}), got {len(positions)}")
     start_values = {}
     for k, (n, v) in enumerate(zip(names, positions)):
+        if str(n) in start_values:
+            js.fail(js.path(f"name[{k}]"), f"joint '{short(str(n))}' is named twice")
         start_values[str(n)] = js.check_number(v, js.path(f"position[{k}]"))
     goals = f.items("goal_constraints")
     if not goals:
@@ -285,7 +321,10 @@ def read_request(path: str | Path, robot: Robot) -> tuple[np.ndarray, np.ndarray
     goal_values = {}
     for k, item in enumerate(gf.items("joint_constraints")):
         jf = Fields(item, path, gf.path(f"joint_constraints[{k}]"), MoveItImportError)
-        goal_values[jf.string("joint_name")] = jf.check_number(jf.raw("position"), jf.path("position"))
+        joint = jf.string("joint_name")
+        if joint in goal_values:
+            jf.fail(jf.path("joint_name"), f"joint '{short(joint)}' has a second constraint")
+        goal_values[joint] = jf.check_number(jf.raw("position"), jf.path("position"))
     locked = {n: v for n, v in start_values.items() if n in robot.locked_joints}
     start = _joint_vector({n: v for n, v in start_values.items() if n not in locked}, robot, path,
                           "start_state.joint_state", notes)

@@ -16,7 +16,7 @@ from typing import Any
 import numpy as np
 import pinocchio as pin
 
-from ._fields import Fields, load_yaml_mapping, read_text, short
+from ._fields import Fields, load_yaml_mapping, read_text, real_array, short
 from ._errors import InputError, RobotModelError
 from ._geometry import Box, Capsule, Cylinder, Mesh, Shape, Sphere, checked_pose
 from ._limits import (MAX_ACCELERATION, MAX_DOF, MAX_GEOMETRIES, MAX_NAME_CHARS, MAX_PRISMATIC_LIMIT_M,
@@ -160,13 +160,13 @@ class Robot:
     # ----------------------------------------------------------------- kinematics
     def within_limits(self, q: np.ndarray, tol: float = JOINT_LIMIT_TOLERANCE) -> bool:
         """True when every joint of `q` (dof,) lies inside its position limits (with `tol`)."""
-        q = np.asarray(q, dtype=float)
+        q = q if isinstance(q, np.ndarray) and q.dtype == np.float64 else real_array(q, "configuration", InputError)
         if tol == JOINT_LIMIT_TOLERANCE:
             return bool((q >= self._lower_tol).all() and (q <= self._upper_tol).all())
         return bool((q >= self.lower - tol).all() and (q <= self.upper + tol).all())
 
     def _fk(self, q: np.ndarray) -> None:
-        q = np.asarray(q, dtype=float)
+        q = real_array(q, f"robot '{self.name}': configuration", InputError)
         if q.shape != (self.dof,):
             raise InputError(f"robot '{self.name}': expected a configuration of shape ({self.dof},), got {q.shape}")
         pin.forwardKinematics(self._model, self._data, q)
@@ -201,7 +201,7 @@ class Robot:
 
     def tcp_jacobian(self, q: np.ndarray) -> np.ndarray:
         """Jacobian (6, dof) of the tool-centre point in its own frame (rows: linear, then angular velocity)."""
-        q = np.asarray(q, dtype=float)
+        q = real_array(q, f"robot '{self.name}': configuration", InputError)
         self._fk(q)
         return pin.computeFrameJacobian(self._model, self._data, q, self._tcp_id, pin.LOCAL)
 

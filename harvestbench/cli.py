@@ -625,6 +625,12 @@ def _seed_list(text: str) -> list[int]:
         if first < 0 or last < first or last > MAX_SEED or last - first > 1000:
             raise argparse.ArgumentTypeError(f"expected seeds like 0-9 or 0,3,5, got {text!r}")
         seeds.extend(range(first, last + 1))
+    seen: set[int] = set()
+    for seed in seeds:
+        if seed in seen:
+            raise argparse.ArgumentTypeError(f"seed {seed} is listed twice in {text!r} (its row would run and count "
+                                             "twice)")
+        seen.add(seed)
     return seeds
 
 

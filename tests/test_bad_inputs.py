@@ -139,6 +139,12 @@ SPEC_CASES = {
                         r"families\[0\]\.seed'.*integer"),
     "memory limit 1 MB": ("silent", {"memory_limit_mb": 1}, r"'memory_limit_mb'.*at least"),
     "runs as text": ("silent", {"runs": "three"}, r"'runs'.*integer"),
+    # round 3: nothing runs or counts twice
+    "a scenario listed twice": ("twice", {"scenarios": ["paper_2dof", "paper_6dof", "paper_2dof"]},
+                                r"'scenarios\[2\]': 'paper_2dof' .* is already in 'scenarios\[0\]'"),
+    "a family listed twice": ("twice", {"scenarios": [], "families": [{"type": "greenhouse_row", "seed": 3},
+                                                                      {"type": "greenhouse_row", "seed": 3}]},
+                              r"'families\[1\]': 'row3-.*' .* is already in 'families\[0\]'"),
 }
 
 
@@ -149,6 +155,25 @@ def test_bad_specs_are_named_errors_before_anything_runs(tmp_path, case):
     path.write_text(yaml.safe_dump({**SPEC, **change}))
     with pytest.raises(BenchSpecError, match=message):
         load_spec(path)
+
+
+def test_two_scenarios_of_one_name_are_refused_and_trial_ids_are_unique(tmp_path):
+    """Two files of one name in two folders would share trial ids (the report and --resume would keep
+    one): refused before any trial. A '|' in a label cannot make two trials' ids collide."""
+    from harvestbench.benchmark._trial import TrialSpec
+
+    from harvestbench._resources import scenarios_dir
+
+    for folder in ("a", "b"):
+        (tmp_path / folder).mkdir()
+        (tmp_path / folder / "same.yaml").write_text((scenarios_dir() / "paper_2dof.yaml").read_text())
+    path = tmp_path / "spec.yaml"
+    path.write_text(yaml.safe_dump({"scenarios": ["a/same.yaml", "b/same.yaml"], "planners": ["astar"]}))
+    with pytest.raises(BenchSpecError, match=r"share the scenario name 'same'"):
+        load_spec(path)
+    one = TrialSpec(scenario="x.yaml", planner="astar", seed=0, time_limit_s=1, label="a|b")
+    two = TrialSpec(scenario="x|a.yaml", planner="astar", seed=0, time_limit_s=1, label="b")
+    assert one.trial_id != two.trial_id  # 'x|a|b|0' twice without the escape
 
 
 def test_an_alias_bomb_in_a_spec_is_refused(tmp_path):
@@ -206,6 +231,12 @@ def test_a_robot_config_with_an_alias_bomb_is_refused(tmp_path):
 
 
 # ----------------------------------------------------------------------------- the Python API
+def _run_with_workers(workers):
+    from harvestbench.benchmark import run_benchmark, spec_from_mapping
+
+    return run_benchmark(spec_from_mapping(SPEC), "never-written", workers=workers)
+
+
 @pytest.fixture(scope="module")
 def planar_context():
     return hb.load_scenario("paper_2dof").context()
@@ -226,11 +257,25 @@ def planar_context():
     (lambda c: hb.Obstacle("far", "post", hb.Sphere(0.1), hb.pose([1e300, 0, 0])), r"far.*position.*at most"),
     (lambda c: hb.simplify_path(c, np.zeros((3, 5))), r"shape \(N, 2\)"),
     (lambda c: hb.make_planner("astar", c).plan([0.0, 0.0], [1.0, 1.0], time_limit_s=float("nan")), r"time_limit_s"),
+    # numbers only: a numeric string, a boolean or a complex number is not a joint value (round 3)
+    (lambda c: c.planning.is_valid(["0.1", "0.2"]), r"real numbers, got str '0.1'"),
+    (lambda c: c.planning.is_valid([True, 0.0]), r"real numbers, got bool True"),
+    (lambda c: c.planning.is_valid([0.5j, 0.0]), r"real numbers, got complex"),
+    (lambda c: c.planning.is_valid(np.array(["0", "0"])), r"real numbers, got an array of <U1"),
+    (lambda c: c.planning.is_valid_batch([[0.0, 0.0], [False, 0.0]]), r"real numbers, got bool False"),
+    (lambda c: hb.make_planner("astar", c).plan(["0", "0"], [1.0, 1.0]), r"start must be real numbers"),
+    (lambda c: hb.time_parametrize(c, [[0.0, 0.0], ["1", 1.0]]), r"path must be real numbers"),
+    (lambda c: c.robot.tcp_pose([0.0, True]), r"configuration must be real numbers"),
+    (lambda c: _run_with_workers(0), r"workers must be an integer from 1"),
+    (lambda c: _run_with_workers(True), r"workers must be an integer from 1"),
 ])
-def test_bad_arguments_to_the_api_are_value_errors_that_say_what(planar_context, call, message):
+def test_bad_arguments_to_the_api_are_value_errors_that_say_what(planar_context, call, message, tmp_path,
+                                                                monkeypatch):
+    monkeypatch.chdir(tmp_path)
     with pytest.raises(ValueError, match=message) as err:
         call(planar_context)
     assert isinstance(err.value, hb.HarvestBenchError)  # the command line reports them as errors
+    assert not (tmp_path / "never-written").exists()  # refused before anything is written
 
 
 def test_a_motion_to_far_outside_the_limits_is_invalid_without_stepping(planar_context):
@@ -248,6 +293,8 @@ def _cli(argv, capsys):
 
 
 @pytest.mark.parametrize("argv, message", [
+    (["harvest-row", "--seeds", "0,1,0"], r"seed 0 is listed twice"),
+    (["harvest-row", "--seeds", "0-3,2"], r"seed 2 is listed twice"),
     (["plan", "paper_2dof", "--time-limit", "0"], r"--time-limit.*positive"),
     (["plan", "paper_2dof", "--time-limit", "-1"], r"--time-limit.*positive"),
     (["plan", "paper_2dof", "--time-limit", "nan"], r"--time-limit.*positive"),
@@ -411,7 +458,7 @@ def test_a_plugin_that_exits_is_an_import_error(tmp_path):
         load_spec(path)
 
 
-def test_a_report_of_hand_edited_rows_counts_text_as_missing(tmp_path):
+def test_a_report_of_hand_edited_rows_names_and_excludes_them(tmp_path):
     from harvestbench.benchmark import RunStore, build_report, spec_from_mapping
     from harvestbench.benchmark._trial import base_row
 
@@ -424,8 +471,42 @@ def test_a_report_of_hand_edited_rows_counts_text_as_missing(tmp_path):
         store.append(row)
     report = build_report(tmp_path / "run")
     assert "wrong type" in report.warning  # success "yes" is not a row harvestbench wrote: named, left out
-    assert report.summary["runs"].iloc[0] == 1 and report.summary["solved"].iloc[0] == 1
-    assert np.isnan(report.trials["planning_time_s"].iloc[0])  # "fast" counts as a missing time
+    assert "a planning time that is not a number ('fast')" in report.warning  # nor a planning time "fast"
+    assert report.trials.empty and report.summary.empty
+
+
+INCONSISTENT_ROWS = {
+    "timeout counted as success": (dict(status="timeout", success=True), "success true with status 'timeout'"),
+    "unknown status": (dict(status="kinda", success=False), "an unknown status 'kinda'"),
+    "NaN planning time of a solved trial": (dict(planning_time_s=float("nan")), "a solved trial without a planning time"),
+    "negative planning time": (dict(planning_time_s=-0.5), "a planning time of -0.5 s"),
+    "infinite planning time": (dict(planning_time_s=float("inf")), "a planning time of inf s"),
+    "a scenario the spec does not have": (dict(scenario="paper_6dof", trial_id="paper_6dof|astar|1"),
+                                          "which the run's spec does not have"),
+    "an id that is not its trial": (dict(trial_id="paper_2dof|astar|7"), "that is not its scenario, planner label and seed"),
+    "a seed the spec does not have": (dict(seed=5, trial_id="paper_2dof|astar|5"), "which the run's spec does not have"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(INCONSISTENT_ROWS))
+def test_the_report_names_excludes_and_counts_an_inconsistent_row(tmp_path, case):
+    from harvestbench.benchmark import RunStore, build_report, spec_from_mapping
+    from harvestbench.benchmark._trial import base_row
+
+    edit, reason = INCONSISTENT_ROWS[case]
+    spec = spec_from_mapping(dict(SPEC, runs=2))
+    store = RunStore(tmp_path / "run")
+    store.start(spec, resume=False)
+    good, bad = (base_row(t) for t in spec.trials())
+    good.update(status="solved", success=True, planning_time_s=0.01)
+    bad.update(status="solved", success=True, planning_time_s=0.02)
+    bad.update(edit)
+    store.append(good)
+    store.append(bad)
+    report = build_report(tmp_path / "run", figures=False, arena=False)
+    assert "1 line(s)" in report.warning and "line 2 (" in report.warning and reason in report.warning, report.warning
+    assert len(report.trials) == 1 and report.summary["runs"].iloc[0] == 1
+    assert report.markdown.startswith("**WARNING: 1 line(s)")  # the table says so
 
 
 # ----------------------------------------------------------------------------- a second round (fresh cases)
@@ -559,5 +640,5 @@ def test_rows_with_wrong_types_are_named_by_the_report(tmp_path):
     for row in rows:
         store.append(row)
     report = build_report(tmp_path / "run", figures=False, arena=False)
-    assert "1 line(s)" in report.warning and "wrong type" in report.warning
-    assert report.summary["runs"].iloc[0] == 2  # the huge time counts as missing, not as a crash
+    assert "2 line(s)" in report.warning and "wrong type" in report.warning and "out of range" in report.warning
+    assert report.summary["runs"].iloc[0] == 1  # the huge time is no row harvestbench wrote: left out, not a crash

@@ -140,3 +140,49 @@ def test_trial_processes_leave_nothing_in_the_temporary_folder(tmp_path):
     assert cli.returncode == 0 and "Traceback" not in cli.stderr, cli.stderr
     assert len(RunStore(tmp_path / "run").rows()) == 2
     assert sorted(os.listdir(scratch)) == []  # no OMPL logs, no multiprocessing folders
+
+
+# ----------------------------------------------------------------------------- round 3: caches
+def _box_mesh(size=(0.1, 0.06, 0.04)):
+    corners = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], dtype=float) * np.array(size) / 2
+    faces = [(0, 1, 3), (0, 3, 2), (4, 6, 7), (4, 7, 5), (0, 4, 5), (0, 5, 1), (2, 3, 7), (2, 7, 6), (0, 2, 6), (0, 6, 4),
+             (1, 5, 7), (1, 7, 3)]
+    return hb.Mesh(corners, np.array(faces), source="box")
+
+
+@pytest.mark.parametrize("poison", ["radii shrunk", "radii shrunk, checksum redone", "wrong shapes", "garbage",
+                                    "another mesh's fit"])
+def test_a_poisoned_sphere_fit_cache_is_detected_and_fitted_again(tmp_path, monkeypatch, caplog, poison):
+    from harvestbench.collision import _spheres as S
+
+    monkeypatch.setenv("HARVESTBENCH_CACHE", str(tmp_path))
+    monkeypatch.setattr(S, "_CACHE", {})
+    mesh = _box_mesh()
+    centres, radii = S.fit_spheres(mesh)
+    assert S.coverage_margin(mesh, centres, radii) >= 0
+    (stored,) = (tmp_path / "spheres").glob("*.npz")
+    data = dict(np.load(stored))
+    if poison.startswith("radii shrunk"):
+        data["radii"] = data["radii"] * 0.5
+        if "checksum" in poison:
+            data["checksum"] = np.array(S._checksum(data["centres"], data["radii"]))
+        np.savez(stored, **data)
+    elif poison == "wrong shapes":
+        data["centres"] = data["centres"][:, :2]
+        np.savez(stored, **data)
+    elif poison == "garbage":
+        stored.write_bytes(b"not a zip file at all")
+    else:
+        other = _box_mesh((0.02, 0.02, 0.02))
+        oc, orad = S._fit(other, S.SPHERE_EXCESS_M, S.MAX_SPHERES)
+        np.savez(stored, centres=oc, radii=orad, key=np.array("another|key"), checksum=np.array(S._checksum(oc, orad)))
+    monkeypatch.setattr(S, "_CACHE", {})
+    with caplog.at_level("WARNING", logger="harvestbench.collision._spheres"):
+        again = S.fit_spheres(mesh)
+    assert "fitting the mesh again" in caplog.text and str(stored) in caplog.text
+    assert np.array_equal(again[0], centres) and np.array_equal(again[1], radii)  # the fit, not the poison
+    monkeypatch.setattr(S, "_CACHE", {})
+    caplog.clear()
+    with caplog.at_level("WARNING", logger="harvestbench.collision._spheres"):
+        third = S.fit_spheres(mesh)  # the file was replaced by a good one
+    assert caplog.text == "" and np.array_equal(third[1], radii)

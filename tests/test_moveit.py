@@ -115,6 +115,21 @@ REFUSALS = {
     "attached object": (lambda s: s.update(robot_state={"attached_collision_objects": [{"link_name": "panda_hand"}]}),
                         None, "attached collision objects"),
     "no goal": (None, lambda r: r.update(goal_constraints=[]), "expected a goal constraint"),
+    # round 3: nothing dropped or altered without a word
+    "misspelt object key": (lambda s: s["world"]["collision_objects"][0].update(primitve_poses=[]), None,
+                            "primitve_poses': not a field of a MoveIt CollisionObject"),
+    "misspelt world key": (lambda s: s["world"].update(collision_object=s["world"].pop("collision_objects")), None,
+                           "world.collision_object': not a field of a MoveIt PlanningSceneWorld"),
+    "misspelt scene key": (lambda s: s.update(wrld=s.pop("world")), None, "'wrld': not a field of a MoveIt PlanningScene"),
+    "box with 5 dimensions": (lambda s: s["world"]["collision_objects"][0]["primitives"][0].update(
+        type="box", dimensions=[0.1, 0.2, 0.3, 0.4, 0.5]), None, "a box has 3 dimensions, got 5"),
+    "joint named twice": (None, lambda r: (r["start_state"]["joint_state"]["name"].append("panda_joint1"),
+                                           r["start_state"]["joint_state"]["position"].append(0.3)),
+                          "joint 'panda_joint1' is named twice"),
+    "goal joint twice": (None, lambda r: r["goal_constraints"][0]["joint_constraints"].append(
+        dict(r["goal_constraints"][0]["joint_constraints"][0])), "has a second constraint"),
+    "path constraints": (None, lambda r: r.update(path_constraints={"name": "", "orientation_constraints": [{}]}),
+                         "constraints along the path are not imported"),
 }
 
 
@@ -124,6 +139,19 @@ def test_a_problem_that_does_not_import_is_refused_with_its_reason(case, tmp_pat
     problem = import_moveit(*_problem(tmp_path, scene_edit, request_edit), hb.load_robot("panda"))
     assert problem.scenario is None and reason in problem.refused, problem.refused
     assert "scene0001.yaml" in problem.refused or "request0001.yaml" in problem.refused
+
+
+def test_an_object_without_shapes_and_subframes_are_named_notes(tmp_path):
+    def edit(scene):
+        scene["world"]["collision_objects"][0]["primitives"] = []
+        scene["world"]["collision_objects"][0]["primitive_poses"] = []
+        scene["world"]["collision_objects"][1]["subframe_names"] = ["handle"]
+
+    problem = import_moveit(*_problem(tmp_path, edit), hb.load_robot("panda"))
+    assert problem.scenario is not None
+    first = yaml.safe_load((MBM / "shelf_cans" / "scene0001.yaml").read_text())["world"]["collision_objects"]
+    assert any(f"'{first[0]['id']}': no primitives, nothing imported" in n for n in problem.notes), problem.notes
+    assert any(f"'{first[1]['id']}': subframes ignored" in n for n in problem.notes), problem.notes
 
 
 def test_a_cone_becomes_its_cylinder_and_is_noted(tmp_path):

@@ -21,7 +21,7 @@ from typing import Callable, Iterable, Sequence
 
 from .._errors import HarvestBenchError
 from ..planners import PlanStatus
-from ._runner import TrialJob, run_jobs, trial_jobs
+from ._runner import TrialJob, check_workers, run_jobs, trial_jobs
 from ._trial import TrialSpec, base_row, run_trial
 
 log = logging.getLogger(__name__)
@@ -66,6 +66,7 @@ def run_trials_dask(specs: Iterable[TrialSpec], on_row: Callable[[dict], None], 
     if not specs:
         return 0
     jobs = trial_jobs(specs, trial_fn, imports)
+    check_workers("run_trials_dask", workers)
     with dask.config.set({"distributed.worker.daemon": False}):  # for restarted workers too: the whole run
         return _run_on_cluster(distributed, jobs, on_row, scheduler, workers, grace_s, retries)
 

@@ -37,8 +37,8 @@ def unreadable_warning(store: RunStore) -> str:
         return ""
     lines = ", ".join(f"{n} ({why})" for n, why in store.unreadable[:8])
     more = f" and {len(store.unreadable) - 8} more" if len(store.unreadable) > 8 else ""
-    return (f"WARNING: {len(store.unreadable)} line(s) of {store.trials_path} are not trial rows and are left "
-            f"out of this report: line {lines}{more}.")
+    return (f"WARNING: {len(store.unreadable)} line(s) of {store.trials_path} are not rows harvestbench wrote for "
+            f"this run and are left out of this report: line {lines}{more}.")
 
 
 def _latex(summary: pd.DataFrame) -> str:

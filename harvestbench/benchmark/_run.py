@@ -10,7 +10,7 @@ from typing import Callable, TextIO
 import pandas as pd
 
 from .._errors import HarvestBenchError, InputError
-from ._runner import run_trials
+from ._runner import check_workers, run_trials
 from ._spec import BenchSpec
 from ._store import RunStore
 from ._trial import run_trial
@@ -53,6 +53,8 @@ def run_benchmark(spec: BenchSpec, out_dir: str | Path, workers: int | None = No
     """
     if executor not in ("local", "dask"):
         raise InputError(f"run_benchmark: executor must be 'local' or 'dask', got '{executor}'")
+    if workers is not None:
+        check_workers("run_benchmark", workers)
     store = RunStore(out_dir)
     done = store.start(spec, resume)
     todo = [t for t in spec.trials() if t.trial_id not in done]

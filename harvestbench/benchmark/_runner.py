@@ -32,7 +32,8 @@ from typing import Any, Callable, Iterable, Sequence
 
 import cloudpickle
 
-from .._errors import HarvestBenchError
+from .._errors import HarvestBenchError, InputError
+from .._limits import MAX_WORKERS
 from ..planners import PlanStatus
 from ..planners._registry import planner_entry, restore_entry
 from ._families import is_family_reference, remember, resolved
@@ -182,9 +183,18 @@ def run_trials(specs: Iterable[TrialSpec], on_row: Callable[[dict], None], worke
     return run_jobs(trial_jobs(list(specs), trial_fn, imports), on_row, workers, grace_s)
 
 
+def check_workers(what: str, workers: Any) -> int:
+    """`workers` if it is an integer in [1, MAX_WORKERS], else an `InputError` naming `what` (0 is not
+    quietly 1)."""
+    if not (isinstance(workers, int) and not isinstance(workers, bool) and 1 <= workers <= MAX_WORKERS):
+        raise InputError(f"{what}: workers must be an integer from 1 to {MAX_WORKERS}, got {workers!r}")
+    return workers
+
+
 def run_jobs(jobs: Iterable[TrialJob], on_row: Callable[[dict], None], workers: int = 1,
              grace_s: float = 10.0) -> int:
     """Run prepared `TrialJob`s (see `run_trials`)."""
+    check_workers("run_trials", workers)
     ctx = process_context()
     pending = list(jobs)
     running: list[_Running] = []

@@ -28,7 +28,7 @@ from ..collision import BACKENDS, DEFAULT_BACKEND
 from ..planners._options import build_options
 from ..planners._registry import planner_entry
 from .._scenario import load_scenario, resolve_scenario_path
-from ._families import DEFAULT_LEGS, family_report, greenhouse_row_family, moveit_family
+from ._families import DEFAULT_LEGS, family_report, greenhouse_row_family, moveit_family, reference_name
 from ._trial import TrialSpec
 
 
@@ -204,6 +204,27 @@ def _scenarios(items: list[Any], base: Path | None, where: Fields) -> list[str]:
     return out
 
 
+def _refuse_repeats(scenarios: list[str], families: tuple[dict, ...], source: str) -> None:
+    """A `BenchSpecError` for a scenario listed twice, a family problem given twice, or two scenarios
+    that share a table name (trial ids, `--resume` and the tables name a scenario by it)."""
+    where_of: dict[str, str] = {}
+    entries = [(f"scenarios[{i}]", ref) for i, ref in enumerate(scenarios)]
+    entries += [(f"families[{k}]", ref) for k, family in enumerate(families) for ref in family["members"]]
+    for field, ref in entries:
+        if ref in where_of:
+            raise BenchSpecError(f"{source}: field '{field}': {reference_name(ref)!r} ({short(ref)}) is already in "
+                                 f"'{where_of[ref]}'; a scenario runs once per planner and seed (raise 'runs' for "
+                                 "more seeds)")
+        where_of[ref] = field
+    named: dict[str, str] = {}
+    for field, ref in entries:
+        name = reference_name(ref)
+        if name in named and named[name] != ref:
+            raise BenchSpecError(f"{source}: field '{field}': {short(ref)} and {short(named[name])} share the scenario "
+                                 f"name {name!r} (trial ids and tables name scenarios by it); rename one of them")
+        named[name] = ref
+
+
 def _families(items: list[Any], where: Fields) -> tuple[list[str], tuple[dict, ...]]:
     refs, described, total_length = [], [], 0.0
     for i, item in enumerate(items):
@@ -255,9 +276,10 @@ def _moveit_family(ff: Fields, where: Fields) -> tuple[list[str], dict[str, Any]
     if skipped:
         log.warning("MoveIt folder %s: %d of %d problems do not import (see the spec's families)", folder,
                     len(skipped), len(skipped) + len(members))
-    return members, {"type": "moveit", "dir": folder_text, "robot": robot, "padding_m": padding, "count": count,
-                     "members": members,
-                     "skipped": skipped, "notes": notes}
+    entry = {"type": "moveit", "dir": folder_text, "robot": robot, "padding_m": padding}
+    if count is not None:  # absent means all (a null would not read back)
+        entry["count"] = count
+    return members, {**entry, "members": members, "skipped": skipped, "notes": notes}
 
 
 #: plugin files already run in this process, by resolved path (a file registers its planners once)
@@ -329,6 +351,7 @@ def spec_from_mapping(data: dict[str, Any], source: str = "<flags>", base: Path 
                              f"{len(planners)} x {runs} trials; a run holds at most {MAX_TRIALS:,}")
     scenarios = _scenarios(scenario_items, base, f)
     family_refs, families = _families(family_items, f)
+    _refuse_repeats(scenarios, families, source)
     if not scenarios and not family_refs:
         raise BenchSpecError(f"{source}: fields 'scenarios' / 'families': expected at least one scenario")
     trials = (len(scenarios) + len(family_refs)) * len(planners) * runs

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import logging
+import math
 import os
 import platform
 import socket
@@ -21,7 +22,10 @@ from typing import Any
 from .._errors import HarvestBenchError
 from .._fields import is_regular_file, short
 from .._paths import writable_folder
+from ..planners import PlanStatus
+from ._families import reference_name
 from ._spec import BenchSpec
+from ._trial import trial_key
 
 log = logging.getLogger(__name__)
 
@@ -36,6 +40,39 @@ REQUIRED_COLUMNS = ("trial_id", "scenario", "planner_label", "seed", "status", "
 #: the types those columns must have (a row with other types is not one harvestbench wrote)
 REQUIRED_TYPES = {"trial_id": str, "scenario": str, "planner_label": str, "seed": int, "status": str, "success": bool,
                   "time_limit_s": (int, float)}
+
+
+_STATUSES = frozenset(status.value for status in PlanStatus)
+
+
+def inconsistency(row: dict[str, Any], expected: set[str] | None = None) -> str:
+    """Why a row (of the required columns and types) is not one harvestbench wrote for this run ('' when
+    it is): an unknown status, a success that contradicts the status, a planning time that is not a
+    non-negative number (a solved trial's must be finite), an id that is not its scenario, label and
+    seed, or a trial the run's spec (`expected` ids) does not have."""
+    status = row["status"]
+    if status not in _STATUSES:
+        return f"an unknown status {short(status)!r}"
+    if row["success"] != (status == PlanStatus.SOLVED.value):
+        return f"success {str(row['success']).lower()} with status {status!r}"
+    time_s = row.get("planning_time_s")
+    if time_s is not None and not (isinstance(time_s, (int, float)) and not isinstance(time_s, bool)):
+        return f"a planning time that is not a number ({short(time_s)!r})"
+    try:
+        seconds = None if time_s is None else float(time_s)
+    except OverflowError:
+        return f"a planning time out of range ({short(time_s)})"
+    if seconds is not None and (seconds < 0 or math.isinf(seconds)):
+        return f"a planning time of {seconds!r} s"
+    if status == PlanStatus.SOLVED.value and not (seconds is not None and math.isfinite(seconds)):
+        return "a solved trial without a planning time"
+    if not (math.isfinite(row["time_limit_s"]) and row["time_limit_s"] > 0) or row["seed"] < 0:
+        return "a time limit or seed out of range"
+    if row["trial_id"] != trial_key(row["scenario"], row["planner_label"], row["seed"]):
+        return f"a trial id {short(row['trial_id'])!r} that is not its scenario, planner label and seed"
+    if expected is not None and row["trial_id"] not in expected:
+        return f"trial {short(row['trial_id'])!r}, which the run's spec does not have"
+    return ""
 
 
 def _versions() -> dict[str, str]:
@@ -175,6 +212,7 @@ class RunStore:
         self.unreadable = []
         if not self.trials_path.exists():
             return []
+        expected = self.expected_trials() if is_regular_file(self.meta_path) else None
         rows = []
         try:
             text = self.trials_path.read_bytes().decode("utf-8", errors="replace")
@@ -200,8 +238,23 @@ class RunStore:
             if wrong:
                 self.unreadable.append((number, f"a row whose {', '.join(wrong)} have the wrong type"))
                 continue
+            why = inconsistency(row, expected)
+            if why:
+                self.unreadable.append((number, why))
+                continue
             rows.append(row)
         return rows
+
+    def expected_trials(self) -> set[str] | None:
+        """The trial ids of the run's spec (from `meta.json`), or None where it cannot be read."""
+        try:
+            spec = self.meta().get("spec")
+            names = [reference_name(ref) for ref in spec["scenarios"]]
+            labels = [p.get("label") or p["planner"] for p in spec["planners"]]
+            seeds = range(int(spec["seed"]), int(spec["seed"]) + int(spec["runs"]))
+        except (HarvestBenchError, AttributeError, KeyError, TypeError, ValueError):
+            return None
+        return {trial_key(n, label, seed) for n in names for label in labels for seed in seeds}
 
     def rows(self) -> list[dict[str, Any]]:
         """The row that counts for each trial (its latest), in the order the trials first finished."""

@@ -49,8 +49,9 @@ class TrialSpec:
 
     @property
     def trial_id(self) -> str:
-        """A stable key: scenario, label and seed (what `--resume` matches on)."""
-        return f"{self.scenario_name}|{self.planner_label}|{self.seed}"
+        """A stable key: scenario, label and seed joined by '|' (what `--resume` matches on); a '|' or
+        '\\' inside a part is escaped with '\\', so distinct (name, label, seed) never share an id."""
+        return trial_key(self.scenario_name, self.planner_label, self.seed)
 
     @property
     def scenario_name(self) -> str:
@@ -58,6 +59,12 @@ class TrialSpec:
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)
+
+
+def trial_key(scenario_name: str, planner_label: str, seed: int) -> str:
+    """The trial id of (scenario name, planner label, seed): the three joined by '|', a '|' or '\\'
+    inside a name escaped with '\\' (distinct triples never share an id)."""
+    return "|".join(part.replace("\\", "\\\\").replace("|", "\\|") for part in (scenario_name, planner_label, str(seed)))
 
 
 def base_row(spec: TrialSpec) -> dict[str, Any]:

@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from .._errors import InputError
+from .._fields import real_array
 from .._limits import (MAX_ANGLE_STEP_RAD, MAX_DISTANCE_STEP_M, MAX_MOTION_STEPS, MAX_PADDING_M, MAX_REFINEMENT,
                        MIN_ANGLE_STEP_RAD, MIN_DISTANCE_STEP_M)
 from .._robot import JOINT_LIMIT_TOLERANCE, Robot
@@ -207,22 +208,17 @@ class CollisionChecker:
 
     # ----------------------------------------------------------------- checked arguments
     def configuration(self, q: np.ndarray, what: str = "configuration") -> np.ndarray:
-        """`q` as a (dof,) float array of finite values, or an `InputError` that says what is wrong."""
-        try:
-            arr = np.asarray(q, dtype=float)
-        except (TypeError, ValueError, OverflowError):
-            raise InputError(f"{what} must be {self.robot.dof} finite joint values, got {type(q).__name__}") from None
+        """`q` as a (dof,) float array of finite values, or an `InputError` that says what is wrong (numbers
+        only: strings, booleans and complex values are refused, not converted)."""
+        arr = real_array(q, what, InputError)
         if arr.shape != (self.robot.dof,) or not np.all(np.isfinite(arr)):
             raise InputError(f"{what} must be {self.robot.dof} finite joint values for robot '{self.robot.name}', "
                              f"got shape {arr.shape}{'' if np.all(np.isfinite(arr)) else ' with NaN or inf'}")
         return arr
 
     def configurations(self, Q: np.ndarray, what: str = "configurations") -> np.ndarray:
-        """`Q` as an (N, dof) float array of finite values, or an `InputError`."""
-        try:
-            arr = np.asarray(Q, dtype=float)
-        except (TypeError, ValueError, OverflowError):
-            raise InputError(f"{what} must be an (N, {self.robot.dof}) array of numbers") from None
+        """`Q` as an (N, dof) float array of finite values, or an `InputError` (numbers only)."""
+        arr = real_array(Q, what, InputError)
         if arr.ndim != 2 or arr.shape[1] != self.robot.dof:
             raise InputError(f"{what}: expected configurations of shape (N, {self.robot.dof}) for robot "
                              f"'{self.robot.name}', got {arr.shape}")

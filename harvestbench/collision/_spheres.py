@@ -16,6 +16,7 @@ trades sphere count against excess volume. Fits are cached per mesh in the proce
 from __future__ import annotations
 
 import hashlib
+import logging
 import heapq
 import math
 import os
@@ -45,6 +46,7 @@ BALL_STEPS = 40
 FIT_VERSION = 3
 
 _CACHE: dict[tuple[str, float, int], tuple[np.ndarray, np.ndarray]] = {}
+log = logging.getLogger(__name__)
 
 
 def subdivide(corners: np.ndarray, edge_m: float) -> np.ndarray:
@@ -291,36 +293,94 @@ def fit_spheres(mesh: Mesh, excess_m: float = SPHERE_EXCESS_M,
                 max_spheres: int = MAX_SPHERES) -> tuple[np.ndarray, np.ndarray]:
     """Centres (K, 3) [m, mesh frame] and radii (K,) [m], K <= `max_spheres`, of spheres that cover
     every point of the surface of `mesh` (each piece of its subdivided triangles inside one sphere),
-    bulging out of it by about `excess_m` [m] (more where `max_spheres` would not suffice)."""
+    bulging out of it by about `excess_m` [m] (more where `max_spheres` would not suffice).
+
+    Fits are kept on disk, keyed to the mesh (its hash), the settings, the fit's version and the
+    package's; a stored fit is used only when its recorded key and checksum match and its spheres
+    hold every vertex of the mesh; any other file is fitted again and replaced, with a warning (a
+    stale, shared or edited cache would otherwise change collision verdicts)."""
     key = (hashlib.sha1(mesh.vertices.tobytes() + mesh.triangles.tobytes()).hexdigest(), float(excess_m),
            int(max_spheres))
     if key in _CACHE:
         return _CACHE[key]
     stored = _disk_path(key)
     if stored is not None and stored.is_file():
-        try:
-            with np.load(stored) as data:
-                _CACHE[key] = (data["centres"], data["radii"])
-            return _CACHE[key]
-        except Exception:  # a torn or foreign file (zipfile.BadZipFile, EOFError, ...): fit again
-            pass
+        found = _read_fit(stored, key, mesh)
+        if found is not None:
+            _CACHE[key] = found
+            return found
     centres, radii = _fit(mesh, float(excess_m), int(max_spheres))
     _CACHE[key] = (centres, radii)
     if stored is not None:
         try:
             stored.parent.mkdir(parents=True, exist_ok=True)
             temporary = stored.with_suffix(f".{os.getpid()}.{threading.get_ident()}.tmp.npz")
-            np.savez(temporary, centres=centres, radii=radii)
+            np.savez(temporary, centres=centres, radii=radii, key=np.array(_key_text(key)),
+                     checksum=np.array(_checksum(centres, radii)))
             temporary.replace(stored)
         except OSError:
             pass  # no writable cache: fit again next time
     return centres, radii
 
 
+def _key_text(key: tuple[str, float, int]) -> str:
+    return f"{key[0]}|{key[1]!r}|{key[2]}|fit {FIT_VERSION}|harvestbench {_package_version()}"
+
+
+def _checksum(centres: np.ndarray, radii: np.ndarray) -> str:
+    return hashlib.sha256(np.ascontiguousarray(centres, dtype="<f8").tobytes()
+                          + np.ascontiguousarray(radii, dtype="<f8").tobytes()).hexdigest()
+
+
+def _package_version() -> str:
+    from .. import __version__
+
+    return __version__
+
+
+def _read_fit(path: Path, key: tuple[str, float, int], mesh: Mesh) -> tuple[np.ndarray, np.ndarray] | None:
+    """The fit stored at `path` if it is this mesh's and settings' and its spheres cover the mesh, else
+    None (and a warning that says why; the caller fits again and replaces the file)."""
+    try:
+        with np.load(path, allow_pickle=False) as data:
+            centres, radii = np.array(data["centres"]), np.array(data["radii"])
+            stored_key, checksum = str(data["key"]), str(data["checksum"])
+    except Exception as exc:  # a torn or foreign file (zipfile.BadZipFile, EOFError, KeyError, ...)
+        why = f"unreadable ({type(exc).__name__})"
+    else:
+        if stored_key != _key_text(key):
+            why = "written for another mesh, setting or version"
+        elif (centres.dtype != np.float64 or radii.dtype != np.float64 or centres.ndim != 2 or centres.shape[1:] != (3,)
+              or radii.shape != (len(centres),) or not 1 <= len(radii) <= key[2]):
+            why = f"arrays of the wrong shape ({centres.shape}, {radii.shape})"
+        elif not (np.all(np.isfinite(centres)) and np.all(np.isfinite(radii)) and np.all(radii > 0)):
+            why = "non-finite or non-positive values"
+        elif checksum != _checksum(centres, radii):
+            why = "its checksum does not match its spheres (edited or corrupted)"
+        elif not _hold_vertices(mesh.vertices, centres, radii):
+            why = "its spheres do not hold every vertex of the mesh"
+        else:
+            return centres, radii
+    log.warning("sphere-fit cache %s is %s: fitting the mesh again and replacing it", path, why)
+    return None
+
+
+def _hold_vertices(vertices: np.ndarray, centres: np.ndarray, radii: np.ndarray) -> bool:
+    """Whether every vertex (V, 3) lies inside some sphere (a cheap necessary condition of a fit's
+    cover: spheres shrunk or moved fail it)."""
+    for start in range(0, len(vertices), 2048):
+        v = vertices[start:start + 2048]
+        d2 = ((v[:, None, :] - centres[None, :, :]) ** 2).sum(axis=2)  # (V, K)
+        if not np.all((d2 <= (radii * (1 + 1e-12)) ** 2).any(axis=1)):
+            return False
+    return True
+
+
 def _disk_path(key: tuple[str, float, int]) -> Path | None:
     root = os.environ.get("HARVESTBENCH_CACHE") or os.path.join(
         os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache"), "harvestbench")
-    return Path(root) / "spheres" / f"{key[0]}-{key[1]:g}-{key[2]}-v{FIT_VERSION}.npz" if root else None
+    return (Path(root) / "spheres" / f"{key[0]}-{key[1]:g}-{key[2]}-v{FIT_VERSION}-{_package_version()}.npz"
+            if root else None)
 
 
 def coverage_margin(mesh: Mesh, centres: np.ndarray, radii: np.ndarray) -> float:

@@ -21,6 +21,7 @@ import pinocchio as pin
 from .._context import same_robot
 from ..collision import CollisionChecker, Contact
 from .._errors import InputError
+from .._fields import real_array
 from .._limits import require
 from .._robot import Robot
 
@@ -106,7 +107,7 @@ def solve_ik(robot: Robot, checker: CollisionChecker, target: np.ndarray, q_curr
         raise InputError(f"solve_ik: rng must be a numpy.random.Generator, got {type(rng).__name__}")
     rng = rng if rng is not None else np.random.default_rng(0)
     q_current = robot.home if q_current is None else checker.configuration(q_current, "solve_ik: q_current")
-    target = np.asarray(target, dtype=float)
+    target = real_array(target, "solve_ik: target", InputError)
     if target.shape != (4, 4) or not np.all(np.isfinite(target)):
         raise InputError(f"solve_ik: target must be a finite (4, 4) pose, got shape {target.shape}")
     target_se3 = pin.SE3(target)

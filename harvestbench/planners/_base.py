@@ -48,6 +48,14 @@ def _warn_seed_once(planner: str, seed: int) -> None:
             "to reproduce a path from its seed", planner, seed)
 
 
+def _own_check_s(outcome: Any) -> float:
+    """The time [s] of the fine re-validation a planner ran itself on the path it returns, when that path
+    passed it (it is the kept path's re-validation, reported apart from planning); else 0."""
+    check = getattr(outcome, "check", None)
+    ok = isinstance(outcome, SolveOutcome) and outcome.status is PlanStatus.SOLVED and check is not None and check.valid
+    return float(check.time_s) if ok else 0.0
+
+
 @runtime_checkable
 class Planner(Protocol):
     """What every planner offers: `plan(start, goal, time_limit_s, seed) -> PlanResult`."""
@@ -137,7 +145,7 @@ class BasePlanner:
         ctx.validation  # the re-validation checker is built once per context, outside the timings
         states_before = checker.states_checked
         random_before = random_source_state()
-        solved_at = None  # when the last path came back
+        solved_at, kept_check_s = None, 0.0  # when the last path came back; its own re-validation there
         t0 = time.perf_counter()
         if not checker.is_valid(start):
             outcome = SolveOutcome(PlanStatus.INVALID_START, message=f"start is invalid: {checker.explain_invalid(start)}")
@@ -146,6 +154,7 @@ class BasePlanner:
         else:
             outcome = self._solve_checked(start, goal, t0 + time_limit_s, seed)
             solved_at = time.perf_counter()
+            kept_check_s = _own_check_s(outcome)
             discarded, iterations = [], 0
             while self.retries_invalid_paths:
                 outcome, path = self._checked_outcome(outcome)
@@ -164,14 +173,15 @@ class BasePlanner:
                 outcome = self._solve_checked(start, goal, t0 + time_limit_s,
                                               (seed + 1000003 * len(discarded)) % 2**63)
                 solved_at = time.perf_counter()
+                kept_check_s = _own_check_s(outcome)
             if discarded and isinstance(outcome, SolveOutcome):
                 outcome.iterations += iterations  # every run's, as states_checked counts every run's states
                 outcome.details["discarded_paths"] = len(discarded)
                 outcome.message += (f" (after {len(discarded)} path(s) that failed the fine re-validation, "
                                     f"discarded: {discarded[0]})")
         # the time to the last path: a discarded path's re-validation counts, the kept one's does not (it is
-        # every planner's re-validation, reported apart)
-        planning_time = (time.perf_counter() if solved_at is None else solved_at) - t0
+        # every planner's re-validation, reported apart), also where the planner ran it itself
+        planning_time = (time.perf_counter() if solved_at is None else solved_at - kept_check_s) - t0
         states = checker.states_checked - states_before
         took_effect = seed_took_effect(random_before, seed)
         if not took_effect:

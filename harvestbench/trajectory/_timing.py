@@ -30,6 +30,7 @@ import numpy as np
 from ..collision import CollisionChecker
 from .._context import PlanningContext, as_context
 from .._errors import InputError
+from .._fields import real_array
 from .._limits import MAX_TIME_LIMIT_S, MIN_SPEED_SCALE
 from ..planners._result import path_length
 from .._robot import Robot
@@ -50,7 +51,7 @@ class TrajectoryError(InputError):
 
 
 def _clean_path(robot: Robot, path: np.ndarray) -> np.ndarray:
-    path = np.asarray(path, dtype=float)
+    path = real_array(path, "time_parametrize: path", TrajectoryError)
     if path.ndim != 2 or path.shape[1] != robot.dof or len(path) == 0:
         raise TrajectoryError(f"time_parametrize: expected a path of shape (N, {robot.dof}) with N >= 1, "
                               f"got {path.shape}")
