@@ -7,6 +7,7 @@ import dataclasses
 import logging
 import os
 import platform
+import signal
 import sys
 from pathlib import Path
 
@@ -921,14 +922,37 @@ def main(argv: list[str] | None = None) -> int:
     if args.verbose < 2:
         for chatty in ("toppra", "matplotlib", "numba", "distributed"):
             logging.getLogger(chatty).setLevel(logging.WARNING)
+    previous = _terminate_as_interrupt()
     try:
         return args.func(args)
     except HarvestBenchError as exc:
         print(f"harvestbench: error: {exc}", file=sys.stderr)
         return 2
+    except _Terminated:
+        print("harvestbench: terminated", file=sys.stderr)
+        return 143
     except KeyboardInterrupt:
         print("harvestbench: interrupted", file=sys.stderr)
         return 130
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGTERM, previous)
+
+
+class _Terminated(KeyboardInterrupt):
+    """SIGTERM, handled as Ctrl-C is: running trials are stopped and nothing is left behind."""
+
+
+def _terminate_as_interrupt():
+    """Make SIGTERM raise `_Terminated` in the main thread (returns the previous handler; None where
+    signals cannot be set, off the main thread)."""
+    def handler(signum, frame):
+        raise _Terminated()
+
+    try:
+        return signal.signal(signal.SIGTERM, handler)
+    except ValueError:
+        return None
 
 
 def run() -> None:

@@ -186,3 +186,98 @@ def test_a_poisoned_sphere_fit_cache_is_detected_and_fitted_again(tmp_path, monk
     with caplog.at_level("WARNING", logger="harvestbench.collision._spheres"):
         third = S.fit_spheres(mesh)  # the file was replaced by a good one
     assert caplog.text == "" and np.array_equal(third[1], radii)
+
+
+# ----------------------------------------------------------------------------- round 3: one run per folder
+def test_a_second_run_into_a_folder_in_use_is_refused_and_a_stale_lock_is_replaced(tmp_path, caplog):
+    spec = spec_from_mapping({"scenarios": ["paper_2dof"], "planners": ["astar"], "runs": 1, "trajectory": False})
+    holder = RunStore(tmp_path / "run")
+    holder.folder.mkdir()
+    holder.lock()  # a run in progress (this process)
+    try:
+        with pytest.raises(hb.HarvestBenchError, match=rf"in use by another run \(pid {os.getpid()} on host"):
+            run_benchmark(spec, tmp_path / "run")
+        with pytest.raises(hb.HarvestBenchError, match="in use by another run"):
+            run_benchmark(spec, tmp_path / "run", resume=True)
+        assert not (tmp_path / "run" / "trials.jsonl").exists()  # nothing written by the refused runs
+    finally:
+        holder.unlock()
+    dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"], capture_output=True, text=True)
+    lock = tmp_path / "run" / _store.LOCK_FILE
+    lock.write_text(json.dumps({"pid": int(dead.stdout), "host": __import__("socket").gethostname(),
+                                "started": "earlier"}))
+    with caplog.at_level("WARNING", logger="harvestbench.benchmark._store"):
+        rows = run_benchmark(spec, tmp_path / "run")
+    assert "removing a stale lock" in caplog.text and len(rows) == 1
+    assert not lock.exists()  # released when the run ended
+
+
+# ----------------------------------------------------------------------------- round 3: no orphans
+SLEEPER = '''
+import os, time
+from dataclasses import dataclass
+from harvestbench.planners import BasePlanner, PlanStatus, SolveOutcome, register_planner
+
+
+@dataclass(frozen=True)
+class Options:
+    pass
+
+
+class Sleeper(BasePlanner):
+    name = "test_sleeper"
+    Options = Options
+
+    def _solve(self, start, goal, deadline, seed):
+        with open(os.environ["SLEEPER_MARK"], "w") as fh:
+            fh.write(str(os.getpid()))
+        while time.perf_counter() < deadline:
+            time.sleep(0.05)
+        return SolveOutcome(PlanStatus.TIMEOUT)
+
+
+register_planner("test_sleeper", Sleeper, Options, replace=True)
+'''
+
+
+def _gone(pid: int) -> bool:
+    try:
+        with open(f"/proc/{pid}/status") as fh:
+            return any(line.startswith("State:") and "Z" in line.split()[1] for line in fh)
+    except FileNotFoundError:
+        return True
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="PR_SET_PDEATHSIG is Linux's")
+@pytest.mark.parametrize("signal_name", ["SIGTERM", "SIGKILL"])
+def test_killing_the_cli_leaves_no_trial_process(tmp_path, signal_name):
+    import signal
+    import time
+
+    (tmp_path / "sleeper.py").write_text(SLEEPER)
+    (tmp_path / "spec.yaml").write_text(json.dumps({"scenarios": ["paper_2dof"], "planners": ["test_sleeper"], "runs": 1,
+                                                    "time_limit_s": 60, "trajectory": False,
+                                                    "imports": ["sleeper.py"]}))
+    mark = tmp_path / "trial.pid"
+    env = dict(os.environ, SLEEPER_MARK=str(mark))
+    cli = subprocess.Popen([sys.executable, "-m", "harvestbench.cli", "bench", str(tmp_path / "spec.yaml"), "--out",
+                            str(tmp_path / "run")], env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        deadline = time.monotonic() + 120
+        while not (mark.exists() and mark.read_text()) and time.monotonic() < deadline and cli.poll() is None:
+            time.sleep(0.1)
+        assert mark.exists(), cli.communicate(timeout=30)
+        trial = int(mark.read_text())
+        cli.send_signal(getattr(signal, signal_name))
+        cli.wait(timeout=30)
+        if signal_name == "SIGTERM":
+            assert cli.returncode == 143 and "terminated" in cli.stderr.read()
+        gone_by = time.monotonic() + 5
+        while not _gone(trial) and time.monotonic() < gone_by:
+            time.sleep(0.1)
+        assert _gone(trial), f"the trial process {trial} is still running after the CLI got {signal_name}"
+    finally:
+        if cli.poll() is None:
+            cli.kill()
+        if mark.exists() and mark.read_text() and not _gone(int(mark.read_text())):
+            os.kill(int(mark.read_text()), signal.SIGKILL)

@@ -56,7 +56,17 @@ def run_benchmark(spec: BenchSpec, out_dir: str | Path, workers: int | None = No
     if workers is not None:
         check_workers("run_benchmark", workers)
     store = RunStore(out_dir)
-    done = store.start(spec, resume)
+    done = store.start(spec, resume)  # takes the folder's lock: a second run there is refused
+    try:
+        return _run_started(spec, store, done, workers, resume, progress, grace_s, trial_fn, executor, scheduler)
+    finally:
+        store.unlock()
+
+
+def _run_started(spec: BenchSpec, store: RunStore, done: set[str], workers: int | None, resume: bool,
+                 progress: TextIO | None, grace_s: float, trial_fn: Callable[..., dict], executor: str,
+                 scheduler: str | None) -> pd.DataFrame:
+    out_dir = store.folder
     todo = [t for t in spec.trials() if t.trial_id not in done]
     if resume:
         crashed = store.crashed_ids() & {t.trial_id for t in todo}

@@ -21,6 +21,7 @@ from __future__ import annotations
 import contextlib
 import logging
 import multiprocessing as mp
+import os
 import pickle
 import sys
 import threading
@@ -82,7 +83,24 @@ def limit_memory(megabytes: int) -> None:
     resource.setrlimit(resource.RLIMIT_AS, (limit, hard))
 
 
-def _child(conn, payload: bytes) -> None:
+def die_with_runner(lifeline) -> None:
+    """End this trial process the moment the process that runs the trials ends, however it ends
+    (SIGKILL included): `lifeline` is the read end of a pipe whose only write end the runner holds and
+    never writes; a daemon thread waits on it, and its end of file exits the process. (A trial's parent
+    is a forkserver, which need not end with the runner, so the parent's death is no signal.)"""
+    def watch() -> None:
+        try:
+            lifeline.poll(None)
+        except (OSError, EOFError):
+            pass
+        os._exit(1)
+
+    threading.Thread(target=watch, name="harvestbench-lifeline", daemon=True).start()
+
+
+def _child(conn, payload: bytes, lifeline=None) -> None:
+    if lifeline is not None:
+        die_with_runner(lifeline)
     memory = None
     try:
         job: TrialJob = pickle.loads(payload)
@@ -109,6 +127,7 @@ class _Running:
     process: mp.Process
     conn: object
     started: float
+    lifeline: Any = None  # the write end of the child's lifeline (`die_with_runner`)
 
 
 def process_context() -> mp.context.BaseContext:
@@ -207,6 +226,7 @@ def run_jobs(jobs: Iterable[TrialJob], on_row: Callable[[dict], None], workers: 
         if item.process.is_alive():
             item.process.kill()
             item.process.join()
+        item.lifeline.close()
         on_row(row)
         produced += 1
 
@@ -214,11 +234,13 @@ def run_jobs(jobs: Iterable[TrialJob], on_row: Callable[[dict], None], workers: 
         while pending and len(running) < max(1, workers):
             job = pending.pop(0)
             parent_conn, child_conn = ctx.Pipe(duplex=False)
-            process = ctx.Process(target=_child, args=(child_conn, cloudpickle.dumps(job)), daemon=True)
+            life_r, life_w = ctx.Pipe(duplex=False)  # the child's lifeline: closed when this process ends
+            process = ctx.Process(target=_child, args=(child_conn, cloudpickle.dumps(job), life_r), daemon=True)
             with _main_module_hidden():
                 process.start()
             child_conn.close()
-            running.append(_Running(job.spec, process, parent_conn, time.perf_counter()))
+            life_r.close()
+            running.append(_Running(job.spec, process, parent_conn, time.perf_counter(), life_w))
         ready = wait([r.conn for r in running] + [r.process.sentinel for r in running], timeout=0.2)
         now = time.perf_counter()
         for item in list(running):

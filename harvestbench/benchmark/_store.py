@@ -31,6 +31,8 @@ log = logging.getLogger(__name__)
 
 TRIALS_FILE = "trials.jsonl"
 META_FILE = "meta.json"
+#: held by the run writing into a folder (its pid, host and start); a second run or resume refuses it
+LOCK_FILE = "run.lock"
 _PACKAGES = ("harvestbench", "numpy", "pandas", "pin", "python-fcl", "ompl", "toppra", "example-robot-data",
              "numba", "cloudpickle", "matplotlib", "pyyaml", "scipy")
 #: statuses of trials that `--resume` runs again
@@ -112,6 +114,29 @@ def provenance(spec: BenchSpec) -> dict[str, Any]:
             "started": time.strftime("%Y-%m-%d %H:%M:%S %z")}
 
 
+def _alive_here(holder: dict[str, Any]) -> bool:
+    """Whether a lock's process still runs (a lock of another host counts as alive: it cannot be told)."""
+    pid = holder.get("pid")
+    if holder.get("host") != socket.gethostname():
+        return True
+    if not isinstance(pid, int) or isinstance(pid, bool) or pid <= 0:
+        return False
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # another user's live process
+        return True
+    return True
+
+
+def _describe_holder(holder: dict[str, Any] | None) -> str:
+    if holder is None:
+        return "an unreadable lock file"
+    return (f"pid {short(str(holder.get('pid')))} on host {short(str(holder.get('host')))}, since "
+            f"{short(str(holder.get('started')))}")
+
+
 class RunStore:
     """The files of one benchmark run in `folder`.
 
@@ -142,6 +167,58 @@ class RunStore:
         (dropped; its trial runs again). The folder must be writable before any trial runs.
         """
         writable_folder(self.folder, "run folder")
+        self.lock()
+        try:
+            return self._start(spec, resume)
+        except BaseException:
+            self.unlock()
+            raise
+
+    def lock(self) -> None:
+        """Take the folder's `LOCK_FILE` (created exclusively), or an error that names who holds it. A
+        lock of a process that no longer runs on this host is stale: replaced, with a warning."""
+        path = self.folder / LOCK_FILE
+        mine = {"pid": os.getpid(), "host": socket.gethostname(), "started": time.strftime("%Y-%m-%d %H:%M:%S %z")}
+        for _ in range(2):
+            try:
+                fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o644)
+            except FileExistsError:
+                holder = self._lock_holder(path)
+                if holder is None or not _alive_here(holder):
+                    log.warning("%s: removing a stale lock (%s)", path, _describe_holder(holder))
+                    try:
+                        path.unlink()
+                    except FileNotFoundError:
+                        pass
+                    continue
+                raise HarvestBenchError(f"{self.folder}: in use by another run ({_describe_holder(holder)}); two runs "
+                                        f"in one folder would write the same trials twice. Wait for it to end, or "
+                                        f"remove {path} if that process is gone") from None
+            with os.fdopen(fd, "w") as fh:
+                json.dump(mine, fh)
+            self._locked = path
+            return
+        raise HarvestBenchError(f"{path}: cannot take the run's lock (another run keeps taking it)")
+
+    def unlock(self) -> None:
+        """Release the lock this store took (nothing where it took none)."""
+        path = getattr(self, "_locked", None)
+        if path is not None:
+            self._locked = None
+            try:
+                path.unlink()
+            except OSError:
+                pass
+
+    @staticmethod
+    def _lock_holder(path: Path) -> dict[str, Any] | None:
+        try:
+            holder = json.loads(path.read_text(errors="replace")[:4096])
+        except (OSError, json.JSONDecodeError, RecursionError):
+            return None
+        return holder if isinstance(holder, dict) else None
+
+    def _start(self, spec: BenchSpec, resume: bool) -> set[str]:
         if resume:
             if not is_regular_file(self.meta_path):
                 raise HarvestBenchError(f"{self.folder}: nothing to resume (no {META_FILE})")
