@@ -9,8 +9,14 @@ subpackages.
 """
 
 import logging
+from pathlib import Path
 
-from .collision import CollisionChecker, Contact, MotionResolution
+from ._numba_cache import ensure_numba_cache, guard_corrupt_caches
+
+ensure_numba_cache(Path(__file__).parent)  # before any compiled kernel is defined
+guard_corrupt_caches()
+
+from .collision import CollisionChecker, Contact, MotionResolution  # noqa: E402
 from ._context import ContextError, PathCheck, PlanningContext
 from ._errors import HarvestBenchError, InputError, RobotModelError, ScenarioError
 from ._geometry import Box, Capsule, Cylinder, Mesh, Sphere, pose

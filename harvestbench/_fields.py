@@ -71,8 +71,30 @@ def _check_nodes(root: yaml.Node) -> None:
         stack.append((node, depth, True))
         stack.extend((k, depth + 1, False) for k in kids if id(k) not in expanded)
     if expanded[id(root)] > MAX_YAML_NODES:
-        raise _Refused(f"the file expands to more than {MAX_YAML_NODES:,} values through its aliases "
+        field, line = _largest_field(root, expanded)
+        where = f"field '{field}' (line {line}): " if field else ""
+        raise _Refused(f"{where}the file expands to more than {MAX_YAML_NODES:,} values through its aliases "
                        "(anchors and *references) or its size; write fewer values")
+
+
+def _largest_field(root: yaml.Node, expanded: dict[int, int]) -> tuple[str, int]:
+    """The dotted path and line of the field that holds most of an oversized document: from the top,
+    into the largest value while it holds at least half of its parent's values."""
+    path, node = "", root
+    for _ in range(MAX_NESTING):
+        if isinstance(node, yaml.MappingNode):
+            kids = [(f"{path}.{k.value}" if path else str(k.value), v) for k, v in node.value]
+        elif isinstance(node, yaml.SequenceNode):
+            kids = [(f"{path}[{i}]", v) for i, v in enumerate(node.value)]
+        else:
+            break
+        if not kids:
+            break
+        name, child = max(kids, key=lambda kv: expanded.get(id(kv[1]), 1))
+        if path and 2 * expanded.get(id(child), 1) < expanded.get(id(node), 1):
+            break
+        path, node = name, child
+    return short(path, 120), node.start_mark.line + 1
 
 
 def is_regular_file(path: Path) -> bool:

@@ -1,10 +1,14 @@
-"""numba's disk cache of a module is keyed on that module's own file: code it compiled in from
-another module (the collision kernels) is not checked. `drop_stale_cache` removes a module's cached
-machine code when a module it calls into is newer, so that numba compiles it again."""
+"""numba's disk cache, made safe. A module's cache is keyed on that module's own file: code it
+compiled in from another module (the collision kernels) is not checked, so `drop_stale_cache` removes
+a module's cached machine code when a module it calls into is newer. `ensure_numba_cache` gives numba
+a folder where it would have none (an unwritable install and home)."""
 
 from __future__ import annotations
 
 import logging
+import os
+import stat
+import tempfile
 from pathlib import Path
 
 log = logging.getLogger(__name__)
@@ -24,3 +28,91 @@ def drop_stale_cache(module_file: str, *dependencies: str) -> None:
                 log.debug("removed stale numba cache %s", path)
         except OSError:  # another process removed it, or the folder is read-only: numba copes
             pass
+
+
+def _writable(folder: Path) -> bool:
+    """Whether numba could keep its cache in `folder` (created if needed; a file can be written there)."""
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+        tempfile.TemporaryFile(dir=folder).close()
+        return True
+    except OSError:
+        return False
+
+
+def _private_folder() -> Path:
+    """This user's own folder for numba's cache in the temporary folder: reused across processes when
+    it is ours and no one else can write it, else a fresh one (a folder another user made could hold
+    planted machine code)."""
+    folder = Path(tempfile.gettempdir()) / f"harvestbench-numba-{os.getuid() if hasattr(os, 'getuid') else 'user'}"
+    try:
+        folder.mkdir(mode=0o700, exist_ok=True)
+        info = folder.lstat()
+        if (stat.S_ISDIR(info.st_mode) and not stat.S_ISLNK(info.st_mode) and info.st_mode & 0o022 == 0
+                and (not hasattr(os, "getuid") or info.st_uid == os.getuid()) and _writable(folder)):
+            return folder
+    except OSError:
+        pass
+    return Path(tempfile.mkdtemp(prefix="harvestbench-numba-"))
+
+
+def ensure_numba_cache(package_dir: Path) -> Path | None:
+    """Give numba a cache folder where it would find none: it keeps compiled kernels next to the
+    package's sources (`__pycache__`) or in the user's cache folder, and with neither writable (an
+    install owned by another user and no writable home, e.g. user `nobody`) every `cache=True`
+    function fails at import. Then NUMBA_CACHE_DIR is pointed at this user's folder in the temporary
+    folder, with one warning; returns that folder (None where numba has a place, or the user chose one)."""
+    if os.environ.get("NUMBA_CACHE_DIR"):
+        return None
+    if _writable(package_dir / "collision" / "__pycache__"):
+        return None
+    try:
+        from numba.misc.appdirs import AppDirs
+
+        if _writable(Path(AppDirs(appname="numba", appauthor=False).user_cache_dir)):
+            return None
+    except Exception:  # numba's layout changed: decide as if there were no user folder
+        pass
+    folder = _private_folder()
+    os.environ["NUMBA_CACHE_DIR"] = str(folder)
+    try:
+        from numba.core import config
+
+        config.reload_config()
+    except Exception:
+        pass
+    log.warning("numba can cache compiled kernels neither next to harvestbench (%s) nor in the user's cache folder: "
+                "using %s (kernels compile again when it is cleared)", package_dir, folder)
+    return folder
+
+
+_PACKAGE_DIR = Path(__file__).resolve().parent
+
+
+def guard_corrupt_caches() -> None:
+    """A cache file of one of harvestbench's kernels that numba cannot read (corrupted, truncated, of
+    another build) is a cache miss, with a warning, instead of an `UnpicklingError` at the first call:
+    the kernel is compiled again and its cache rewritten. Other packages' numba caches are untouched."""
+    from numba.core.caching import Cache
+
+    original = Cache.load_overload
+    if getattr(original, "harvestbench_guard", False):
+        return
+
+    def load_overload(self, sig, target_context):
+        try:
+            return original(self, sig, target_context)
+        except Exception as exc:
+            source = getattr(getattr(self, "_py_func", None), "__code__", None)
+            if source is None or not Path(source.co_filename).resolve().is_relative_to(_PACKAGE_DIR):
+                raise
+            log.warning("numba's cache of %s in %s is unreadable (%s): compiling it again", self._name,
+                        getattr(self, "_cache_path", "?"), type(exc).__name__)
+            try:
+                self.flush()
+            except OSError:
+                pass
+            return None
+
+    load_overload.harvestbench_guard = True
+    Cache.load_overload = load_overload

@@ -43,5 +43,10 @@ def writable_file(path: str | Path, what: str, suffixes: tuple[str, ...] = ()) -
         raise HarvestBenchError(f"{what} {short(str(path), 200)}: cannot write there ({exc.strerror or exc})") from None
     if folder_given:
         raise HarvestBenchError(f"{what} {path}: is a folder, expected a file name")
-    writable_folder(path.parent if str(path.parent) else Path("."), what)
+    try:
+        writable_folder(path.parent if str(path.parent) else Path("."), what)
+    except HarvestBenchError as exc:  # named by the file asked for, the folder's reason kept
+        reason = str(exc).split(": ", 1)[-1]
+        raise HarvestBenchError(f"{what} {short(str(path), 200)}: cannot be written (its folder "
+                                f"{short(str(path.parent), 200)}: {reason})") from None
     return path

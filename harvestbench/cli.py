@@ -934,6 +934,11 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("harvestbench: interrupted", file=sys.stderr)
         return 130
+    except Exception as exc:  # a failure no check named: still one line (the traceback with -vv)
+        logging.getLogger("harvestbench").debug("unexpected failure", exc_info=True)
+        print(f"harvestbench: error: {type(exc).__name__}: {str(exc)[:500]} (unexpected; run with -vv for the "
+              "traceback)", file=sys.stderr)
+        return 2
     finally:
         if previous is not None:
             signal.signal(signal.SIGTERM, previous)

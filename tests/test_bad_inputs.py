@@ -176,6 +176,20 @@ def test_two_scenarios_of_one_name_are_refused_and_trial_ids_are_unique(tmp_path
     assert one.trial_id != two.trial_id  # 'x|a|b|0' twice without the escape
 
 
+def test_an_alias_bomb_inside_a_field_names_the_field(tmp_path):
+    levels = ["&l0 [0.1, 0.1, 0.1]"] + [f"&l{i} [" + ", ".join([f"*l{i - 1}"] * 9) + "]" for i in range(1, 8)]
+    path = tmp_path / "s.yaml"
+    path.write_text(scenario(obstacle(xyz="[" + ", ".join(levels) + "]")))
+    with pytest.raises(hb.ScenarioError, match=r"s.yaml: field 'obstacles\[0\]\.xyz\[\d\]' \(line \d+\): the file "
+                                                r"expands to more than"):
+        hb.load_scenario(path)
+
+
+def test_an_output_file_in_a_folder_that_cannot_be_written_is_named(capsys):
+    code, _, err = _cli(["show", "paper_2dof", "--out", "/proc/x.png"], capsys)
+    assert code == 2 and "--out /proc/x.png: cannot be written (its folder /proc:" in err, err
+
+
 def test_an_alias_bomb_in_a_spec_is_refused(tmp_path):
     path = tmp_path / "spec.yaml"
     path.write_text(alias_bomb() + "\nscenarios: *a8\nplanners: [astar]\n")

@@ -281,3 +281,63 @@ def test_killing_the_cli_leaves_no_trial_process(tmp_path, signal_name):
             cli.kill()
         if mark.exists() and mark.read_text() and not _gone(int(mark.read_text())):
             os.kill(int(mark.read_text()), signal.SIGKILL)
+
+
+# ----------------------------------------------------------------------------- round 3: no hang, no traceback
+def test_the_report_of_a_run_whose_rows_are_a_fifo_is_an_error_not_a_hang(finished_run):
+    _, folder = finished_run
+    (folder / "trials.jsonl").unlink()
+    os.mkfifo(folder / "trials.jsonl")
+    done = subprocess.run([sys.executable, "-m", "harvestbench.cli", "report", str(folder)], capture_output=True,
+                          text=True, timeout=120)
+    assert done.returncode == 2 and "trials.jsonl: not a regular file" in done.stderr, done.stderr
+
+
+def test_view_of_a_row_with_a_path_edited_into_text_is_a_one_line_error(finished_run, capsys):
+    _, folder = finished_run
+    rows = [json.loads(line) for line in (folder / "trials.jsonl").read_text().splitlines()]
+    solved = next(r for r in rows if r["path"])
+    solved["path"] = [["a", "b"]] * 3
+    (folder / "trials.jsonl").write_text("\n".join(json.dumps(r) for r in rows) + "\n")
+    code = main(["view", str(folder), "--trial", solved["trial_id"], "--export", str(folder / "v.html")])
+    err = capsys.readouterr().err
+    assert code == 2 and "Traceback" not in err and len(err.strip().splitlines()) == 1
+    assert f"trial {solved['trial_id']}: its path must be real numbers, got str 'a'" in err, err
+
+
+def test_without_a_writable_cache_folder_compiled_code_still_imports(tmp_path):
+    """An install whose __pycache__ cannot be written and no writable home (user `nobody`): numba's
+    `cache=True` fails at import ('no locator available') unless harvestbench gives it a folder."""
+    pkg = tmp_path / "pkg"
+    pkg.mkdir()
+    (pkg / "__pycache__").write_text("a file where numba would make its folder")
+    (pkg / "collision").write_text("likewise")
+    (pkg / "kern.py").write_text("from numba import njit\n\n@njit(cache=True)\ndef f(x):\n    return 2 * x\n")
+    blocked = tmp_path / "no-home"
+    blocked.write_text("")
+    code = ("import logging, sys\nfrom pathlib import Path\nfrom harvestbench._numba_cache import ensure_numba_cache\n"
+            "logging.basicConfig()\n"
+            "print(ensure_numba_cache(Path(sys.argv[1])))\nsys.path.insert(0, sys.argv[1])\nimport kern\nprint(kern.f(21))\n")
+    env = {k: v for k, v in os.environ.items() if k != "NUMBA_CACHE_DIR"}
+    env.update(XDG_CACHE_HOME=str(blocked / "cache"), HOME=str(blocked / "home"))
+    done = subprocess.run([sys.executable, "-c", code, str(pkg)], env=env, capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr[-2000:]
+    folder, answer = done.stdout.split()
+    assert answer == "42" and "harvestbench-numba-" in folder
+    assert "numba can cache compiled kernels neither" in done.stderr  # said once
+
+
+def test_a_corrupted_numba_cache_of_a_kernel_is_compiled_again_not_a_traceback():
+    run = lambda code: subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+    first = run("from harvestbench.planners._native_rrt import halton01\nprint(halton01(3, 2.0, 0.1))\n"
+                "print(halton01._cache._cache_path)")
+    assert first.returncode == 0, first.stderr[-2000:]
+    folder = first.stdout.split()[1]
+    data = list(__import__("pathlib").Path(folder).glob("_native_rrt.halton01-*.nbc"))
+    assert data
+    for path in data:
+        path.write_bytes(os.urandom(200))  # what a torn write or a foreign build leaves
+    second = run("import logging\nlogging.basicConfig()\nfrom harvestbench.planners._native_rrt import halton01\n"
+                 "print(halton01(3, 2.0, 0.1))")
+    assert second.returncode == 0 and second.stdout.split() == ["0.85"], second.stderr[-2000:]
+    assert "is unreadable" in second.stderr and "compiling it again" in second.stderr and "Traceback" not in second.stderr

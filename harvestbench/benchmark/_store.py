@@ -218,7 +218,14 @@ class RunStore:
             return None
         return holder if isinstance(holder, dict) else None
 
+    def _require_regular_trials(self) -> None:
+        """An error unless `trials.jsonl` is a regular file (a FIFO or device would block the read)."""
+        if self.trials_path.exists() and not is_regular_file(self.trials_path):
+            raise HarvestBenchError(f"{self.trials_path}: not a regular file (a pipe, device or folder); a run's "
+                                    "rows are a plain file")
+
     def _start(self, spec: BenchSpec, resume: bool) -> set[str]:
+        self._require_regular_trials()
         if resume:
             if not is_regular_file(self.meta_path):
                 raise HarvestBenchError(f"{self.folder}: nothing to resume (no {META_FILE})")
@@ -289,6 +296,7 @@ class RunStore:
         self.unreadable = []
         if not self.trials_path.exists():
             return []
+        self._require_regular_trials()
         expected = self.expected_trials() if is_regular_file(self.meta_path) else None
         rows = []
         try:

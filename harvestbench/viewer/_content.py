@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from .._errors import HarvestBenchError
+from .._fields import real_array
 from .._robot import Robot
 from .._scenario import Scenario, load_scenario
 from .._scene import AttachedObject, Obstacle, Scene
@@ -183,12 +184,16 @@ def trial_content(run_dir: str | Path, trial_id: str | None = None) -> ViewConte
                                 f"file is read from the current folder) cannot be loaded: {exc}") from None
     ctx = scenario.context(backend=row.get("backend") or "fast")
     notes = [f"run **{Path(run_dir).name}**, trial {trial_id}",
-             f"{row['planner_label']}: {row['status']} in {row['planning_time_s'] or 0:.3g} s"
+             f"{row['planner_label']}: {row['status']} in {_seconds(row.get('planning_time_s')):.3g} s"
              + (f" - {row['message']}" if row.get("message") and not row.get("success") else "")]
     segment = _rest(scenario.robot, scenario.start, scenario.attached, "start")
     followed = row.get("trajectory_path") or row.get("path")
     if followed:
-        path = np.asarray(followed, dtype=float)
+        where = f"{store.trials_path}: trial {trial_id}: its {'trajectory_path' if row.get('trajectory_path') else 'path'}"
+        path = real_array(followed, where, HarvestBenchError)
+        if path.ndim != 2 or path.shape[1] != scenario.robot.dof or not np.all(np.isfinite(path)):
+            raise HarvestBenchError(f"{where}: expected finite waypoints of {scenario.robot.dof} joint values, got an "
+                                    f"array of shape {path.shape}")
         trajectory = time_parametrize(ctx, path)
         segment, note = _trajectory_segment("motion", scenario.robot, trajectory, path, scenario.attached)
         if not row.get("success"):
@@ -197,12 +202,18 @@ def trial_content(run_dir: str | Path, trial_id: str | None = None) -> ViewConte
             note = note or f"trajectory {trajectory.duration:.2f} s (the trial computed none; parametrised here)"
         elif row.get("trajectory_path") is None and _smoothed(meta.get("spec", {}), row["planner_label"]):
             note = note or (f"trajectory {trajectory.duration:.2f} s of the unsmoothed path (the trial smoothed it: "
-                            f"{row['trajectory_duration_s']:.2f} s; its run predates storing the smoothed path)")
+                            f"{_seconds(row.get('trajectory_duration_s')):.2f} s; its run predates storing the "
+                            "smoothed path)")
         notes.append(note or f"trajectory {trajectory.duration:.2f} s (re-parametrised from the path it followed)")
     contacts = _contacts(ctx.planning, scenario.start, scenario.goal)
     clip = Clip(trial_id, (segment,), scenario.start, scenario.goal, contacts=contacts, info=notes[-1])
     return ViewContent(f"{row['scenario']} - {row['planner_label']} seed {row['seed']}", scenario.robot,
                        scenario.scene, (clip,), notes=tuple(notes))
+
+
+def _seconds(value) -> float:
+    """A row's time as a float (NaN where a hand-edited row holds something else)."""
+    return float(value) if isinstance(value, (int, float)) and not isinstance(value, bool) else float("nan")
 
 
 def _smoothed(spec: dict, label: str) -> bool:
