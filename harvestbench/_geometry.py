@@ -12,7 +12,7 @@ from typing import Union
 import numpy as np
 
 from ._errors import InputError
-from ._limits import MAX_COORDINATE_M, MAX_SHAPE_M, MIN_SIZE_M
+from ._limits import MAX_COORDINATE_M, MAX_MESH_TRIANGLES, MAX_MESH_VERTICES, MAX_SHAPE_M, MIN_SIZE_M
 
 
 @dataclass(frozen=True)
@@ -76,6 +76,9 @@ class Mesh:
             t = np.array(self.triangles, dtype=np.int64).reshape(-1, 3)
         except (TypeError, ValueError, OverflowError):
             raise InputError(f"Mesh {self.source!r}: expected (V, 3) vertices and (T, 3) triangles") from None
+        if len(v) > MAX_MESH_VERTICES or len(t) > MAX_MESH_TRIANGLES:
+            raise InputError(f"Mesh {self.source!r}: {len(v):,} vertices and {len(t):,} triangles; a collision mesh has "
+                             f"at most {MAX_MESH_VERTICES:,} and {MAX_MESH_TRIANGLES:,} (simplify it)")
         if not len(v) or not len(t) or not np.all(np.isfinite(v)) or t.min() < 0 or t.max() >= len(v):
             raise InputError(f"Mesh {self.source!r}: expected finite vertices and triangles that index them")
         if np.max(np.abs(v)) > MAX_SHAPE_M:

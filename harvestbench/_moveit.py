@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import math
 import re
+from collections import Counter
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -266,10 +267,10 @@ def read_planning_scene(path: str | Path, robot: Robot) -> tuple[list[Obstacle],
         for j, (shape, T) in enumerate(zip(shapes, poses)):
             obstacle_name = name if len(shapes) == 1 else f"{name}/{j}"
             obstacles.append(Obstacle(obstacle_name, kind, shape, checked_pose(T, obstacle_name)))
-    names = [o.name for o in obstacles]
-    for n in set(names):
-        if names.count(n) > 1:
-            raise MoveItImportError(f"{path}: collision object id '{n}' is used {names.count(n)} times")
+    counts = Counter(o.name for o in obstacles)
+    for n, count in counts.items():
+        if count > 1:
+            raise MoveItImportError(f"{path}: collision object id '{n}' is used {count} times")
     return obstacles, base, notes
 
 

@@ -6,6 +6,7 @@ in code (`Scene([Obstacle(...), ...])`) or load them from a scenario file.
 
 from __future__ import annotations
 
+from collections import Counter
 from dataclasses import dataclass, field
 from typing import Iterable, Iterator
 
@@ -70,7 +71,7 @@ class Scene:
         if len(self.obstacles) > MAX_OBSTACLES:
             raise InputError(f"scene: at most {MAX_OBSTACLES:,} obstacles, got {len(self.obstacles):,}")
         names = [o.name for o in self.obstacles]
-        duplicates = sorted({n for n in names if names.count(n) > 1})
+        duplicates = sorted(n for n, count in Counter(names).items() if count > 1)
         if duplicates:
             raise InputError(f"scene: obstacle names must be unique; repeated: {', '.join(duplicates)}")
 

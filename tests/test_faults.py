@@ -341,3 +341,17 @@ def test_a_corrupted_numba_cache_of_a_kernel_is_compiled_again_not_a_traceback()
                  "print(halton01(3, 2.0, 0.1))")
     assert second.returncode == 0 and second.stdout.split() == ["0.85"], second.stderr[-2000:]
     assert "is unreadable" in second.stderr and "compiling it again" in second.stderr and "Traceback" not in second.stderr
+
+
+def test_a_huge_or_dense_mesh_is_bounded_not_a_hang():
+    from harvestbench._limits import MAX_FIT_PIECES, MAX_MESH_TRIANGLES
+    from harvestbench.collision import _spheres as S
+
+    box = _box_mesh()
+    big = hb.Mesh(box.vertices * 1000, box.triangles, "scaled x1000")  # a 100 m link
+    corners = big.vertices[big.triangles]
+    edge = S.piece_edge(corners)
+    assert edge > S.SUBDIVISION_EDGE_M and len(S.subdivide(corners, edge)) <= MAX_FIT_PIECES
+    assert S.piece_edge(box.vertices[box.triangles]) == S.SUBDIVISION_EDGE_M  # ordinary links are cut as before
+    with pytest.raises(hb.InputError, match=r"triangles; a collision mesh has at most"):
+        hb.Mesh(np.zeros((3, 3)) + np.eye(3), np.zeros((MAX_MESH_TRIANGLES + 1, 3), dtype=int) + [0, 1, 2], "dense")

@@ -16,8 +16,8 @@ trades sphere count against excess volume. Fits are cached per mesh in the proce
 from __future__ import annotations
 
 import hashlib
-import logging
 import heapq
+import logging
 import math
 import os
 import threading
@@ -27,6 +27,7 @@ import numpy as np
 from numba import njit
 
 from .._geometry import Mesh
+from .._limits import MAX_FIT_PIECES
 
 #: default bulge of a sphere out of its mesh [m] and most spheres per mesh (a robot's config can set
 #: them: `sphere_fit: {excess_m, max_per_mesh}`). On the MotionBenchMaker-format test problems
@@ -263,9 +264,26 @@ def _group_spheres(pieces: np.ndarray, max_radius_m: float, max_spheres: int) ->
     return np.array([g[3] for g in heap]).reshape(-1, 3), np.array([g[4] for g in heap])
 
 
+def piece_edge(corners: np.ndarray) -> float:
+    """The longest piece edge [m] for triangles (T, 3, 3): `SUBDIVISION_EDGE_M`, or longer where that
+    would cut them into more than `MAX_FIT_PIECES` pieces (a huge or finely meshed link: its spheres
+    then bulge more, still covering it)."""
+    longest = np.max(np.linalg.norm(corners - np.roll(corners, 1, axis=1), axis=2), axis=1)
+    edge = SUBDIVISION_EDGE_M
+    for _ in range(60):
+        if float((np.maximum(1, np.ceil(longest / edge - 1e-12)) ** 2).sum()) <= MAX_FIT_PIECES:
+            return edge
+        edge *= 1.25
+    return float(longest.max())
+
+
 def _fit(mesh: Mesh, excess_m: float, max_spheres: int) -> tuple[np.ndarray, np.ndarray]:
     triangles = mesh.vertices[mesh.triangles]
-    pieces = subdivide(triangles, SUBDIVISION_EDGE_M)
+    edge = piece_edge(triangles)
+    if edge > SUBDIVISION_EDGE_M:
+        log.info("mesh %s: cut into pieces of %.3g m (not %.3g m) to stay within %d pieces", mesh.source, edge,
+                 SUBDIVISION_EDGE_M, MAX_FIT_PIECES)
+    pieces = subdivide(triangles, edge)
     candidates, depth = _interior_candidates(triangles)
     tries = 6
     for step in range(tries):  # fewer, larger spheres until `max_spheres` suffice
@@ -281,7 +299,7 @@ def _fit(mesh: Mesh, excess_m: float, max_spheres: int) -> tuple[np.ndarray, np.
         if not left.any():
             return np.array(centres).reshape(-1, 3), np.array(radii)
         if budget >= 1:
-            largest = max(2 * excess, SUBDIVISION_EDGE_M)
+            largest = max(2 * excess, edge)
             rest_c, rest_r = _group_spheres(pieces[left], largest, budget)
             if rest_r.max() <= largest or step == tries - 1:
                 return np.concatenate([np.array(centres).reshape(-1, 3), rest_c]), np.concatenate([radii, rest_r])
@@ -387,7 +405,8 @@ def coverage_margin(mesh: Mesh, centres: np.ndarray, radii: np.ndarray) -> float
     """The least, over the pieces of the mesh's subdivided triangles, of how far inside some single
     sphere all three corners of the piece lie [m]; >= 0: every piece, hence every point of the
     surface (and every vertex), is inside the spheres."""
-    pieces = subdivide(mesh.vertices[mesh.triangles], SUBDIVISION_EDGE_M)
+    corners = mesh.vertices[mesh.triangles]
+    pieces = subdivide(corners, piece_edge(corners))
     worst = np.inf
     for start in range(0, len(pieces), 4096):
         p = pieces[start:start + 4096]
