@@ -100,6 +100,8 @@ def _run_on_cluster(distributed, jobs: list[TrialJob], on_row: Callable[[dict], 
                            message=f"the trial failed on the cluster after {retries + 1} tries: {type(exc).__name__}: {exc}")
             on_row(row)
             produced += 1
+            del futures[future]  # its row is on disk: released, so a worker lost later is not asked to
+            future.release()  # compute it again (Dask recomputes the results a dead worker held)
         return produced
     finally:
         client.close()
