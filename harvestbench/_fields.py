@@ -181,7 +181,8 @@ def real_array(value: Any, what: str, error: type[HarvestBenchError]) -> np.ndar
     """`value` (a number, nested lists or tuples of numbers, or an int or float array) as a float64
     array, or `error` naming `what`: strings (also numeric ones), booleans, complex numbers and other
     objects that numpy would convert are refused, not coerced."""
-    if isinstance(value, np.ndarray):
+    if not isinstance(value, (list, tuple)) and hasattr(value, "__array__"):  # numpy, pandas, ... arrays
+        value = np.asarray(value)
         if value.dtype.kind not in "iuf":
             raise error(f"{what} must be real numbers, got an array of {value.dtype}")
         return value.astype(float)
