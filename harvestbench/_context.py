@@ -172,14 +172,12 @@ class PlanningContext:
         t0 = time.perf_counter()
         fine = self.validation
         before = fine.states_checked
-        problem = ""
         try:
             path = real_array(path, "the path", InputError)
-        except InputError as exc:
-            path, problem = np.empty((0, 0)), str(exc)
-        if problem:
-            pass
-        elif path.ndim != 2 or path.shape[1] != self.dof or len(path) == 0:
+        except InputError as exc:  # not an array of numbers: nothing to check
+            return PathCheck(False, str(exc), time.perf_counter() - t0, 0)
+        problem = ""
+        if path.ndim != 2 or path.shape[1] != self.dof or len(path) == 0:
             problem = f"expected a path of shape (N, {self.dof}), got {path.shape}"
         elif not np.all(np.isfinite(path)):
             problem = "the path holds NaN or infinite values"

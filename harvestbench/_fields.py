@@ -180,15 +180,18 @@ def describe(value: Any) -> str:
 def real_array(value: Any, what: str, error: type[HarvestBenchError]) -> np.ndarray:
     """`value` (a number, nested lists or tuples of numbers, or an int or float array) as a float64
     array, or `error` naming `what`: strings (also numeric ones), booleans, complex numbers and other
-    objects that numpy would convert are refused, not coerced."""
+    objects that numpy would convert are refused, not coerced. A float64 array is returned as it is."""
     if not isinstance(value, (list, tuple)) and hasattr(value, "__array__"):  # numpy, pandas, ... arrays
         value = np.asarray(value)
         if value.dtype.kind not in "iuf":
             raise error(f"{what} must be real numbers, got an array of {value.dtype}")
-        return value.astype(float)
-    pending = [value]
+        return np.asarray(value, dtype=float)
+    pending, seen = [value], 0
     while pending:
         item = pending.pop()
+        seen += 1
+        if seen > MAX_YAML_NODES:  # also a list that holds itself
+            raise error(f"{what}: more than {MAX_YAML_NODES:,} values")
         if isinstance(item, (list, tuple)):
             pending.extend(reversed(item))  # popped in order: the first offending value is named
         elif isinstance(item, np.ndarray):
@@ -198,7 +201,9 @@ def real_array(value: Any, what: str, error: type[HarvestBenchError]) -> np.ndar
             raise error(f"{what} must be real numbers, got {describe(item)}")
     try:
         return np.asarray(value, dtype=float)
-    except (TypeError, ValueError, OverflowError):  # ragged nesting
+    except OverflowError:
+        raise error(f"{what}: a number too large for a float") from None
+    except (TypeError, ValueError):  # ragged nesting
         raise error(f"{what} must be a regular array of numbers (rows of one length)") from None
 
 

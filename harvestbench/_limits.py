@@ -31,7 +31,8 @@ MAX_DOF, MAX_GEOMETRIES = 64, 256
 #: The most vertices and triangles of one collision mesh (a link's; simplified meshes have thousands).
 MAX_MESH_VERTICES, MAX_MESH_TRIANGLES = 200_000, 200_000
 #: The most pieces a sphere fit cuts a mesh into (the Panda's links: 4,000-41,000): a larger mesh is cut
-#: into coarser pieces (larger, still covering spheres) so that a fit's cost stays bounded.
+#: into coarser pieces (larger, still covering spheres) so that a fit's cost stays bounded (a mesh of
+#: more triangles than this is not cut: one piece each).
 MAX_FIT_PIECES = 60_000
 #: The smallest fraction of the velocity and acceleration limits a trajectory may run at.
 MIN_SPEED_SCALE = 0.01

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ._errors import HarvestBenchError
+from ._errors import HarvestBenchError, Terminated
 from ._paths import FIGURE_SUFFIXES, writable_file, writable_folder
 from ._limits import (DEFAULT_MEMORY_MB, MAX_MEMORY_MB, MAX_PADDING_M, MAX_ROW_LENGTH_M, MAX_RUNS, MAX_SEED,
                       MAX_TIME_LIMIT_S, MAX_WORKERS, MIN_MEMORY_MB, MIN_SPEED_SCALE)
@@ -928,7 +928,7 @@ def main(argv: list[str] | None = None) -> int:
     except HarvestBenchError as exc:
         print(f"harvestbench: error: {exc}", file=sys.stderr)
         return 2
-    except _Terminated:
+    except Terminated:
         print("harvestbench: terminated", file=sys.stderr)
         return 143
     except KeyboardInterrupt:
@@ -944,15 +944,11 @@ def main(argv: list[str] | None = None) -> int:
             signal.signal(signal.SIGTERM, previous)
 
 
-class _Terminated(KeyboardInterrupt):
-    """SIGTERM, handled as Ctrl-C is: running trials are stopped and nothing is left behind."""
-
-
 def _terminate_as_interrupt():
-    """Make SIGTERM raise `_Terminated` in the main thread (returns the previous handler; None where
+    """Make SIGTERM raise `Terminated` in the main thread (returns the previous handler; None where
     signals cannot be set, off the main thread)."""
     def handler(signum, frame):
-        raise _Terminated()
+        raise Terminated()
 
     try:
         return signal.signal(signal.SIGTERM, handler)

@@ -189,11 +189,11 @@ def test_a_poisoned_sphere_fit_cache_is_detected_and_fitted_again(tmp_path, monk
 
 
 # ----------------------------------------------------------------------------- round 3: one run per folder
-def test_a_second_run_into_a_folder_in_use_is_refused_and_a_stale_lock_is_replaced(tmp_path, caplog):
+def test_a_second_run_into_a_folder_in_use_is_refused_and_a_dead_runs_lock_is_free(tmp_path):
     spec = spec_from_mapping({"scenarios": ["paper_2dof"], "planners": ["astar"], "runs": 1, "trajectory": False})
     holder = RunStore(tmp_path / "run")
     holder.folder.mkdir()
-    holder.lock()  # a run in progress (this process)
+    holder.lock()  # a run in progress (this process, another open file: flock refuses it as it would another process)
     try:
         with pytest.raises(hb.HarvestBenchError, match=rf"in use by another run \(pid {os.getpid()} on host"):
             run_benchmark(spec, tmp_path / "run")
@@ -202,14 +202,16 @@ def test_a_second_run_into_a_folder_in_use_is_refused_and_a_stale_lock_is_replac
         assert not (tmp_path / "run" / "trials.jsonl").exists()  # nothing written by the refused runs
     finally:
         holder.unlock()
-    dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"], capture_output=True, text=True)
-    lock = tmp_path / "run" / _store.LOCK_FILE
-    lock.write_text(json.dumps({"pid": int(dead.stdout), "host": __import__("socket").gethostname(),
-                                "started": "earlier"}))
-    with caplog.at_level("WARNING", logger="harvestbench.benchmark._store"):
-        rows = run_benchmark(spec, tmp_path / "run")
-    assert "removing a stale lock" in caplog.text and len(rows) == 1
-    assert not lock.exists()  # released when the run ended
+    # a run killed while it held the lock: the kernel released it with the process; its text is left
+    code = (f"from harvestbench.benchmark import RunStore\nimport os\ns = RunStore({str(tmp_path / 'run')!r})\n"
+            "s.lock()\nos._exit(9)\n")
+    assert subprocess.run([sys.executable, "-c", code], timeout=120).returncode == 9
+    assert '"pid"' in (tmp_path / "run" / _store.LOCK_FILE).read_text()
+    rows = run_benchmark(spec, tmp_path / "run")
+    assert len(rows) == 1
+    again = RunStore(tmp_path / "run")
+    again.lock()  # released when the run ended
+    again.unlock()
 
 
 # ----------------------------------------------------------------------------- round 3: no orphans

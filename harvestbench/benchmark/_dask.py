@@ -65,8 +65,8 @@ def run_trials_dask(specs: Iterable[TrialSpec], on_row: Callable[[dict], None], 
     specs = list(specs)
     if not specs:
         return 0
-    jobs = trial_jobs(specs, trial_fn, imports)
     check_workers("run_trials_dask", workers)
+    jobs = trial_jobs(specs, trial_fn, imports)
     with dask.config.set({"distributed.worker.daemon": False}):  # for restarted workers too: the whole run
         return _run_on_cluster(distributed, jobs, on_row, scheduler, workers, grace_s, retries)
 

@@ -236,8 +236,13 @@ def run_jobs(jobs: Iterable[TrialJob], on_row: Callable[[dict], None], workers: 
             parent_conn, child_conn = ctx.Pipe(duplex=False)
             life_r, life_w = ctx.Pipe(duplex=False)  # the child's lifeline: closed when this process ends
             process = ctx.Process(target=_child, args=(child_conn, cloudpickle.dumps(job), life_r), daemon=True)
-            with _main_module_hidden():
-                process.start()
+            try:
+                with _main_module_hidden():
+                    process.start()
+            except BaseException:
+                for end in (parent_conn, child_conn, life_r, life_w):
+                    end.close()
+                raise
             child_conn.close()
             life_r.close()
             running.append(_Running(job.spec, process, parent_conn, time.perf_counter(), life_w))

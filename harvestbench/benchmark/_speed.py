@@ -113,7 +113,7 @@ def block_speeds(samples: int = 100_000, repeats: int = 3) -> list[BlockSpeed]:
 def format_blocks(rows: list[BlockSpeed]) -> str:
     """The block table as Markdown: CPU us per state of the three kernels and the verdicts that differ
     from the one-at-a-time kernel's, then the C kernel's motion checks."""
-    lines = ["| scene | obstacles | valid | one at a time [us/state] | numba blocks of 8 | C blocks of 8 | one / C "
+    lines = ["| scene | obstacles | valid | one at a time [us/state] | numba blocks of 8 | C vectors | one / C "
              "| verdicts differing (numba, C) | C motions [us/state] (valid) |", "|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         c = "-" if np.isnan(r.c_block_us) else f"{r.c_block_us:.3f}"

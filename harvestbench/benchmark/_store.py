@@ -31,7 +31,7 @@ log = logging.getLogger(__name__)
 
 TRIALS_FILE = "trials.jsonl"
 META_FILE = "meta.json"
-#: held by the run writing into a folder (its pid, host and start); a second run or resume refuses it
+#: locked (flock) by the run writing into a folder, naming it (pid, host, start); a second run or resume refuses it
 LOCK_FILE = "run.lock"
 _PACKAGES = ("harvestbench", "numpy", "pandas", "pin", "python-fcl", "ompl", "toppra", "example-robot-data",
              "numba", "cloudpickle", "matplotlib", "pyyaml", "scipy")
@@ -114,25 +114,17 @@ def provenance(spec: BenchSpec) -> dict[str, Any]:
             "started": time.strftime("%Y-%m-%d %H:%M:%S %z")}
 
 
-def _alive_here(holder: dict[str, Any]) -> bool:
-    """Whether a lock's process still runs (a lock of another host counts as alive: it cannot be told)."""
-    pid = holder.get("pid")
-    if holder.get("host") != socket.gethostname():
-        return True
-    if not isinstance(pid, int) or isinstance(pid, bool) or pid <= 0:
-        return False
+def _lock_holder(text: str) -> dict[str, Any] | None:
     try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    except PermissionError:  # another user's live process
-        return True
-    return True
+        holder = json.loads(text)
+    except (json.JSONDecodeError, RecursionError):
+        return None
+    return holder if isinstance(holder, dict) else None
 
 
 def _describe_holder(holder: dict[str, Any] | None) -> str:
     if holder is None:
-        return "an unreadable lock file"
+        return "a process that has not yet named itself"
     return (f"pid {short(str(holder.get('pid')))} on host {short(str(holder.get('host')))}, since "
             f"{short(str(holder.get('started')))}")
 
@@ -175,48 +167,43 @@ class RunStore:
             raise
 
     def lock(self) -> None:
-        """Take the folder's `LOCK_FILE` (created exclusively), or an error that names who holds it. A
-        lock of a process that no longer runs on this host is stale: replaced, with a warning."""
-        path = self.folder / LOCK_FILE
-        mine = {"pid": os.getpid(), "host": socket.gethostname(), "started": time.strftime("%Y-%m-%d %H:%M:%S %z")}
-        for _ in range(2):
-            try:
-                fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o644)
-            except FileExistsError:
-                holder = self._lock_holder(path)
-                if holder is None or not _alive_here(holder):
-                    log.warning("%s: removing a stale lock (%s)", path, _describe_holder(holder))
-                    try:
-                        path.unlink()
-                    except FileNotFoundError:
-                        pass
-                    continue
-                raise HarvestBenchError(f"{self.folder}: in use by another run ({_describe_holder(holder)}); two runs "
-                                        f"in one folder would write the same trials twice. Wait for it to end, or "
-                                        f"remove {path} if that process is gone") from None
-            with os.fdopen(fd, "w") as fh:
-                json.dump(mine, fh)
-            self._locked = path
+        """Hold the folder's `LOCK_FILE` for this run: an exclusive `flock` on it (the kernel releases it
+        when the process ends, however it ends, so a lock is never stale), its text naming the holder
+        (pid, host, start); or an error that names who holds it. Where `fcntl` is missing (not POSIX),
+        nothing is locked."""
+        try:
+            import fcntl
+        except ImportError:
+            log.info("%s: no file locking on this platform: a second run into this folder is not refused", self.folder)
             return
-        raise HarvestBenchError(f"{path}: cannot take the run's lock (another run keeps taking it)")
+        path = self.folder / LOCK_FILE
+        handle = open(path, "a+")
+        try:
+            fcntl.flock(handle.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:  # BlockingIOError: another process holds it
+            handle.seek(0)
+            holder = _lock_holder(handle.read(4096))
+            handle.close()
+            raise HarvestBenchError(f"{self.folder}: in use by another run ({_describe_holder(holder)}); two runs in "
+                                    "one folder would write the same trials twice. Wait for it to end") from None
+        handle.seek(0)
+        handle.truncate()
+        json.dump({"pid": os.getpid(), "host": socket.gethostname(),
+                   "started": time.strftime("%Y-%m-%d %H:%M:%S %z")}, handle)
+        handle.flush()
+        self._lock_handle = handle
 
     def unlock(self) -> None:
-        """Release the lock this store took (nothing where it took none)."""
-        path = getattr(self, "_locked", None)
-        if path is not None:
-            self._locked = None
+        """Release the lock this store holds (nothing where it holds none)."""
+        handle = getattr(self, "_lock_handle", None)
+        if handle is not None:
+            self._lock_handle = None
             try:
-                path.unlink()
+                handle.seek(0)
+                handle.truncate()  # no holder named any more
             except OSError:
                 pass
-
-    @staticmethod
-    def _lock_holder(path: Path) -> dict[str, Any] | None:
-        try:
-            holder = json.loads(path.read_text(errors="replace")[:4096])
-        except (OSError, json.JSONDecodeError, RecursionError):
-            return None
-        return holder if isinstance(holder, dict) else None
+            handle.close()
 
     def _require_regular_trials(self) -> None:
         """An error unless `trials.jsonl` is a regular file (a FIFO or device would block the read)."""

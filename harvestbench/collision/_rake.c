@@ -1,4 +1,5 @@
-/* The block kernel of sphere-model robots in C: LANES configurations at once, as VAMP's "rake".
+/* The block kernel of sphere-model robots in C, as VAMP's "rake": a motion's states in blocks of LANES, each
+ * block checked one vector of lanes (2, 4 or 8 configurations) at a time.
  *
  * Same verdicts as the numba kernels (`_kernels.validity_into`, `_block.block_validity`) for worlds
  * whose moving shapes are all spheres (`_block.sphere_world`): joint limits, each link's spheres

@@ -201,8 +201,9 @@ def states_c(F, I, Q, out, work):
 
 @njit(cache=True)
 def motions_c(F, I, A, B, step, counts, work):
-    """`motion_c` for each motion A[k] -> B[k] (A, B (N, dof)) in one compiled loop: how many are valid
-    (counts (2+,) int64 added to; -1 without the library)."""
+    """`motion_c` for each motion A[k] -> B[k] (A, B (N, dof), C-contiguous float64: the rows are
+    passed by address) in one compiled loop: how many are valid (counts (2+,) int64 added to; -1
+    without the library)."""
     valid = 0
     for k in range(A.shape[0]):
         v = motion_c(F, I, A[k], B[k], step, 0, counts, work)

@@ -266,15 +266,15 @@ def _group_spheres(pieces: np.ndarray, max_radius_m: float, max_spheres: int) ->
 
 def piece_edge(corners: np.ndarray) -> float:
     """The longest piece edge [m] for triangles (T, 3, 3): `SUBDIVISION_EDGE_M`, or longer where that
-    would cut them into more than `MAX_FIT_PIECES` pieces (a huge or finely meshed link: its spheres
-    then bulge more, still covering it)."""
+    would cut them into more than `MAX_FIT_PIECES` pieces (a huge link: its spheres then bulge more,
+    still covering it); a mesh of more triangles than that is not cut at all (one piece each)."""
     longest = np.max(np.linalg.norm(corners - np.roll(corners, 1, axis=1), axis=2), axis=1)
     edge = SUBDIVISION_EDGE_M
-    for _ in range(60):
+    while edge < longest.max():
         if float((np.maximum(1, np.ceil(longest / edge - 1e-12)) ** 2).sum()) <= MAX_FIT_PIECES:
             return edge
         edge *= 1.25
-    return float(longest.max())
+    return max(edge, float(longest.max()))
 
 
 def _fit(mesh: Mesh, excess_m: float, max_spheres: int) -> tuple[np.ndarray, np.ndarray]:

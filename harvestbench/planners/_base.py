@@ -181,7 +181,7 @@ class BasePlanner:
                                     f"discarded: {discarded[0]})")
         # the time to the last path: a discarded path's re-validation counts, the kept one's does not (it is
         # every planner's re-validation, reported apart), also where the planner ran it itself
-        planning_time = (time.perf_counter() if solved_at is None else solved_at - kept_check_s) - t0
+        planning_time = (time.perf_counter() if solved_at is None else max(t0, solved_at - kept_check_s)) - t0
         states = checker.states_checked - states_before
         took_effect = seed_took_effect(random_before, seed)
         if not took_effect:

@@ -2,15 +2,19 @@
 
 The loop (sampling, nearest neighbour, extend, connect, motion checks) runs in one numba call per
 batch of iterations; Python only starts batches until the time limit and extracts the path. The
-algorithm is OMPL's RRT-Connect (Kuffner and LaValle 2000) as the `rrt_connect` planner runs it:
-two trees, from the start and from the goal, take turns; the active tree extends by at most `range`
-toward a uniform sample, the other tree then connects toward the new node in steps of `range` until
-it reaches it (solved) or is blocked; Euclidean joint-space distance, nearest neighbour by a linear
-scan (the harvest problems' trees hold tens to hundreds of nodes). Before any tree grows, the straight
-motion start -> goal is checked (VAMP does the same; a free problem is solved at once). Motions are
-checked by the block kernel (`collision._block.motion_valid_block`: at the checker's joint steps,
-`LANES` states at a time spread over the motion, the end in the first block) and counted on the
-checker (whole blocks).
+algorithm is RRT-Connect (Kuffner and LaValle 2000) as OMPL's `rrt_connect` runs it, with VAMP's two
+additions on by default: two trees, from the start and from the goal; the extending tree grows by at
+most `range` toward a sample (uniform, or a randomised Halton sequence), the other tree then connects
+toward the new node in steps of `range` until it reaches it (solved) or is blocked. The trees take
+turns unless one holds at least twice the other's nodes (then the smaller extends: `balance`), and
+a node whose extension failed only accepts samples within its dynamic-domain radius (Yershova et al.
+2005: `dynamic_domain_radius`); `balance=False, dynamic_domain_radius=None` is OMPL's algorithm.
+Euclidean joint-space distance, nearest neighbour by a linear scan over the nodes' coordinates joint
+by joint. Before any tree grows, the straight motion start -> goal is checked (VAMP does the same; a
+free problem is solved at once). Motions are checked by the block kernel (`collision._rake` in C
+for sphere models, else `collision._block.motion_valid_block`: at the checker's joint steps, `LANES`
+states at a time spread over the motion, the end in the first block) and counted on the checker
+(whole blocks).
 
 Random numbers come from the planner's own splitmix64 generator seeded by `seed`: no process-global
 state, so a seed gives the same path in any process.
@@ -195,8 +199,8 @@ def rrt_connect_grow(nodes, cols, parents, radii, sizes, turn, rng, halton, grow
     (1,) uint64: the generator state; halton (2, dof): the shifts and bases of a randomised Halton
     sequence, the k-th iteration sampling its k-th point ((0, dof): uniform samples from rng instead);
     growth (4,): the dynamic domain's radius (inf: off), growth factor alpha and least radius, and the
-    tree ratio below which the trees take turns (0: always; else a tree that is less than half the
-    other's size keeps extending, as VAMP balances them); lower, upper,
+    tree ratio r (0: the trees always take turns; else the smaller tree extends while the larger holds
+    at least (1 + r) times its nodes, as VAMP balances them at r = 1); lower, upper,
     step (dof,): sampling box and the checker's joint steps; counts (3,): states evaluated, motions
     checked, iterations (added to); link (2,): the joined nodes of trees 0 and 1 when solved; stop
     (1,): another thread sets stop[0] to end the call at its next iteration (RAN_OUT). Runs without
@@ -222,9 +226,10 @@ def rrt_connect_grow(nodes, cols, parents, radii, sizes, turn, rng, halton, grow
         if sizes[0] + room > cap or sizes[1] + room > cap:
             return TREE_FULL  # before the iteration starts, so the trees never depend on the capacity
         a = turn[0]
-        last = 1 - a
-        if growth[3] > 0.0 and not (abs(sizes[last] - sizes[a]) / sizes[last] < growth[3]):
-            a = last  # the tree extended last is still the smaller: it extends again
+        if growth[3] > 0.0:  # balanced: the smaller tree extends while the larger is (1 + ratio) x its size
+            small = 0 if sizes[0] <= sizes[1] else 1
+            if sizes[1 - small] - sizes[small] >= growth[3] * sizes[small]:
+                a = small
         b = 1 - a
         turn[0] = b
         counts[2] += 1

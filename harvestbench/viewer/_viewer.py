@@ -17,7 +17,7 @@ import time
 
 import numpy as np
 
-from .._errors import HarvestBenchError
+from .._errors import HarvestBenchError, Terminated
 from ._content import ViewContent
 from ._scene3d import SceneView
 
@@ -196,8 +196,9 @@ class Viewer:
         try:
             while not self._stopped.wait(0.5):
                 pass
-        except KeyboardInterrupt:
-            pass
+        except KeyboardInterrupt as exc:
+            if isinstance(exc, Terminated):  # SIGTERM: the command line says so (exit 143)
+                raise
         finally:
             self.stop()
 
