@@ -5,8 +5,10 @@ a folder where it would have none (an unwritable install and home)."""
 
 from __future__ import annotations
 
+import atexit
 import logging
 import os
+import shutil
 import stat
 import tempfile
 from pathlib import Path
@@ -14,20 +16,37 @@ from pathlib import Path
 log = logging.getLogger(__name__)
 
 
+def _cache_folders(module_file: str) -> list[Path]:
+    """Every folder numba may keep `module_file`'s cache in: `__pycache__` beside it, and below
+    NUMBA_CACHE_DIR and numba's user-wide cache folder (one sub-folder per source folder)."""
+    folders = [Path(module_file).parent / "__pycache__"]
+    try:
+        from numba.core.caching import _CacheLocator
+        from numba.misc.appdirs import AppDirs
+
+        sub = _CacheLocator.get_suitable_cache_subpath(module_file)
+        roots = [os.environ.get("NUMBA_CACHE_DIR"), AppDirs(appname="numba", appauthor=False).user_cache_dir]
+        folders += [Path(root) / sub for root in roots if root]
+    except Exception:  # numba's layout changed: the source-tree cache only
+        pass
+    return folders
+
+
 def drop_stale_cache(module_file: str, *dependencies: str) -> None:
-    """Remove `module_file`'s numba cache files (`__pycache__/STEM.*.nbi|nbc`) older than any of the
-    `dependencies` (source files); nothing happens where there is no cache."""
-    cache = Path(module_file).parent / "__pycache__"
-    if not cache.is_dir():
-        return
+    """Remove `module_file`'s numba cache files (`STEM.*.nbi|nbc`, wherever numba keeps them) older than
+    any of the `dependencies` (source files); nothing happens where there is no cache."""
     newest = max(Path(d).stat().st_mtime for d in dependencies)
-    for path in list(cache.glob(f"{Path(module_file).stem}.*.nbi")) + list(cache.glob(f"{Path(module_file).stem}.*.nbc")):
-        try:
-            if path.stat().st_mtime < newest:
-                path.unlink()
-                log.debug("removed stale numba cache %s", path)
-        except OSError:  # another process removed it, or the folder is read-only: numba copes
-            pass
+    stem = Path(module_file).stem
+    for cache in _cache_folders(module_file):
+        if not cache.is_dir():
+            continue
+        for path in list(cache.glob(f"{stem}.*.nbi")) + list(cache.glob(f"{stem}.*.nbc")):
+            try:
+                if path.stat().st_mtime < newest:
+                    path.unlink()
+                    log.debug("removed stale numba cache %s", path)
+            except OSError:  # another process removed it, or the folder is read-only: numba copes
+                pass
 
 
 def _writable(folder: Path) -> bool:
@@ -53,7 +72,9 @@ def _private_folder() -> Path:
             return folder
     except OSError:
         pass
-    return Path(tempfile.mkdtemp(prefix="harvestbench-numba-"))
+    fresh = Path(tempfile.mkdtemp(prefix="harvestbench-numba-"))
+    atexit.register(shutil.rmtree, fresh, ignore_errors=True)  # this process's alone: gone with it
+    return fresh
 
 
 def ensure_numba_cache(package_dir: Path) -> Path | None:
