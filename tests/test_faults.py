@@ -321,11 +321,11 @@ def test_without_a_writable_cache_folder_compiled_code_still_imports(tmp_path):
             "logging.basicConfig()\n"
             "print(ensure_numba_cache(Path(sys.argv[1])))\nsys.path.insert(0, sys.argv[1])\nimport kern\nprint(kern.f(21))\n")
     env = {k: v for k, v in os.environ.items() if k != "NUMBA_CACHE_DIR"}
-    env.update(XDG_CACHE_HOME=str(blocked / "cache"), HOME=str(blocked / "home"))
+    env.update(XDG_CACHE_HOME=str(blocked / "cache"), HOME=str(blocked / "home"), TMPDIR=str(tmp_path))  # its folder here
     done = subprocess.run([sys.executable, "-c", code, str(pkg)], env=env, capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr[-2000:]
     folder, answer = done.stdout.split()
-    assert answer == "42" and "harvestbench-numba-" in folder
+    assert answer == "42" and folder.startswith(str(tmp_path / "harvestbench-numba-"))
     assert "numba can cache compiled kernels neither" in done.stderr  # said once
 
 
