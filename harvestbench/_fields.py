@@ -181,10 +181,13 @@ def real_array(value: Any, what: str, error: type[HarvestBenchError]) -> np.ndar
     """`value` (a number, nested lists or tuples of numbers, or an int or float array) as a float64
     array, or `error` naming `what`: strings (also numeric ones), booleans, complex numbers and other
     objects that numpy would convert are refused, not coerced. A float64 array is returned as it is."""
+    def real_dtype(array: np.ndarray) -> None:
+        if array.dtype.kind not in "iuf":
+            raise error(f"{what} must be real numbers, got an array of {array.dtype}")
+
     if not isinstance(value, (list, tuple)) and hasattr(value, "__array__"):  # numpy, pandas, ... arrays
         value = np.asarray(value)
-        if value.dtype.kind not in "iuf":
-            raise error(f"{what} must be real numbers, got an array of {value.dtype}")
+        real_dtype(value)
         return np.asarray(value, dtype=float)
     pending, seen = [value], 0
     while pending:
@@ -195,8 +198,7 @@ def real_array(value: Any, what: str, error: type[HarvestBenchError]) -> np.ndar
         if isinstance(item, (list, tuple)):
             pending.extend(reversed(item))  # popped in order: the first offending value is named
         elif isinstance(item, np.ndarray):
-            if item.dtype.kind not in "iuf":
-                raise error(f"{what} must be real numbers, got an array of {item.dtype}")
+            real_dtype(item)
         elif isinstance(item, (bool, np.bool_)) or not isinstance(item, (int, float, np.integer, np.floating)):
             raise error(f"{what} must be real numbers, got {describe(item)}")
     try:

@@ -51,11 +51,13 @@ def drop_stale_cache(module_file: str, *dependencies: str) -> None:
 
 def _writable(folder: Path) -> bool:
     """Whether numba could keep its cache in `folder` (created if needed; a file can be written there)."""
+    from ._errors import HarvestBenchError
+    from ._paths import writable_folder
+
     try:
-        folder.mkdir(parents=True, exist_ok=True)
-        tempfile.TemporaryFile(dir=folder).close()
+        writable_folder(folder, "numba cache")
         return True
-    except OSError:
+    except HarvestBenchError:
         return False
 
 

@@ -284,7 +284,7 @@ class RunStore:
         if not self.trials_path.exists():
             return []
         self._require_regular_trials()
-        expected = self.expected_trials() if is_regular_file(self.meta_path) else None
+        expected = self.expected_trials()
         rows = []
         try:
             text = self.trials_path.read_bytes().decode("utf-8", errors="replace")
@@ -318,7 +318,12 @@ class RunStore:
         return rows
 
     def expected_trials(self) -> set[str] | None:
-        """The trial ids of the run's spec (from `meta.json`), or None where it cannot be read."""
+        """The trial ids of the run's spec (from `meta.json`, read once), or None where it cannot be read."""
+        if getattr(self, "_expected", None) is None and is_regular_file(self.meta_path):
+            self._expected = self._spec_trial_ids()
+        return getattr(self, "_expected", None)
+
+    def _spec_trial_ids(self) -> set[str] | None:
         try:
             spec = self.meta().get("spec")
             names = [reference_name(ref) for ref in spec["scenarios"]]

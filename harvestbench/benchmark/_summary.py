@@ -20,7 +20,7 @@ NUMERIC_COLUMNS = ("time_limit_s", "planning_time_s", "solve_time_s", "revalidat
                    "trajectory_duration_s", "trajectory_compute_time_s", "cycle_time_s")
 
 
-def _measure(value) -> float:
+def measured(value) -> float:
     """A row's measured value as a float: a finite, non-negative number, else missing (NaN)."""
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         return np.nan
@@ -36,7 +36,7 @@ def normalized(trials: pd.DataFrame) -> pd.DataFrame:
     `success` as a bool (only a real `true` is a success)."""
     df = trials.copy()
     for column in NUMERIC_COLUMNS:
-        df[column] = df[column].map(_measure) if column in df else np.nan
+        df[column] = df[column].map(measured) if column in df else np.nan
     df["success"] = df["success"].map(lambda v: v is True) if "success" in df else False
     if "best_cost_progress" in df:  # a list of finite (time [s], cost) pairs, else missing
         df["best_cost_progress"] = df["best_cost_progress"].map(_progress_or_none)
@@ -48,7 +48,7 @@ def _progress_or_none(value):
         return None
     pairs = []
     for item in value:
-        if not (isinstance(item, list) and len(item) == 2 and all(not np.isnan(_measure(v)) for v in item)):
+        if not (isinstance(item, list) and len(item) == 2 and all(not np.isnan(measured(v)) for v in item)):
             return None
         pairs.append([float(item[0]), float(item[1])])
     return pairs

@@ -21,7 +21,6 @@
 
 #include <math.h>
 #include <stdint.h>
-#include <string.h>
 
 #ifdef __FAST_MATH__
 #error "_rake.c must not be built with -ffast-math: the joint-limit test relies on NaN comparisons"

@@ -165,6 +165,7 @@ def trial_content(run_dir: str | Path, trial_id: str | None = None) -> ViewConte
     of an unsolved trial (approximate, failing re-validation) is shown, and said to be no solution."""
     from ..benchmark._families import reference_name, resolve_scenario
     from ..benchmark._store import META_FILE, RunStore
+    from ..benchmark._summary import measured
     from ..trajectory import time_parametrize
 
     store = RunStore(run_dir)
@@ -184,7 +185,7 @@ def trial_content(run_dir: str | Path, trial_id: str | None = None) -> ViewConte
                                 f"file is read from the current folder) cannot be loaded: {exc}") from None
     ctx = scenario.context(backend=row.get("backend") or "fast")
     notes = [f"run **{Path(run_dir).name}**, trial {trial_id}",
-             f"{row['planner_label']}: {row['status']} in {_seconds(row.get('planning_time_s')):.3g} s"
+             f"{row['planner_label']}: {row['status']} in {measured(row.get('planning_time_s')):.3g} s"
              + (f" - {row['message']}" if row.get("message") and not row.get("success") else "")]
     segment = _rest(scenario.robot, scenario.start, scenario.attached, "start")
     followed = row.get("trajectory_path") or row.get("path")
@@ -202,18 +203,13 @@ def trial_content(run_dir: str | Path, trial_id: str | None = None) -> ViewConte
             note = note or f"trajectory {trajectory.duration:.2f} s (the trial computed none; parametrised here)"
         elif row.get("trajectory_path") is None and _smoothed(meta.get("spec", {}), row["planner_label"]):
             note = note or (f"trajectory {trajectory.duration:.2f} s of the unsmoothed path (the trial smoothed it: "
-                            f"{_seconds(row.get('trajectory_duration_s')):.2f} s; its run predates storing the "
+                            f"{measured(row.get('trajectory_duration_s')):.2f} s; its run predates storing the "
                             "smoothed path)")
         notes.append(note or f"trajectory {trajectory.duration:.2f} s (re-parametrised from the path it followed)")
     contacts = _contacts(ctx.planning, scenario.start, scenario.goal)
     clip = Clip(trial_id, (segment,), scenario.start, scenario.goal, contacts=contacts, info=notes[-1])
     return ViewContent(f"{row['scenario']} - {row['planner_label']} seed {row['seed']}", scenario.robot,
                        scenario.scene, (clip,), notes=tuple(notes))
-
-
-def _seconds(value) -> float:
-    """A row's time as a float (NaN where a hand-edited row holds something else)."""
-    return float(value) if isinstance(value, (int, float)) and not isinstance(value, bool) else float("nan")
 
 
 def _smoothed(spec: dict, label: str) -> bool:
