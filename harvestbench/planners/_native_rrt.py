@@ -33,6 +33,7 @@ from numba import njit
 from ..collision import _block as B
 from ..collision import _kernels as K
 from ..collision import _rake as R
+from .._limits import require
 from .._numba_cache import drop_stale_cache
 from ._base import BasePlanner, SolveOutcome
 from ._compiled import c_world, next_batch, require_compiled_world
@@ -57,9 +58,10 @@ class NativeRRTConnectOptions:
     'uniform' or 'halton' (a randomised Halton sequence; no faster on that set); dynamic_domain_radius :
     a node whose extension fails accepts only samples within this distance from then on, shrinking by
     `dynamic_domain_alpha` at each further failure down to `dynamic_domain_min_radius` and growing by it
-    at each success (Yershova et al. 2005; default 4.0, None: off); balance : a tree less than half the
-    other's size keeps extending (`tree_ratio` 1.0) instead of strict turns (median 0.52 -> 0.35 ms and
-    95th percentile 11.4 -> 3.7 ms on that set, with the dynamic domain; False: OMPL's turns)."""
+    at each success (Yershova et al. 2005; default 4.0, None: off); balance : the smaller tree extends
+    while the larger holds at least 1 + `tree_ratio` (1.0) times its nodes, instead of strict turns
+    (median 0.52 -> 0.35 ms and 95th percentile 11.4 -> 3.7 ms on that set, with the dynamic domain;
+    False: OMPL's turns)."""
 
     range: float | None = 1.0
     max_iterations: int | None = None
@@ -71,20 +73,14 @@ class NativeRRTConnectOptions:
     tree_ratio: float = 1.0
 
     def __post_init__(self) -> None:
-        def positive(name: str, value, none_ok: bool = False) -> None:
-            if value is None and none_ok:
-                return
-            if not (isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
-                    and value > 0):
-                raise ValueError(f"{name} must be a positive number{' or None' if none_ok else ''}, got {value!r}")
-
-        positive("range", self.range, none_ok=True)
-        positive("dynamic_domain_radius", self.dynamic_domain_radius, none_ok=True)
-        positive("dynamic_domain_min_radius", self.dynamic_domain_min_radius)
-        positive("tree_ratio", self.tree_ratio)
-        if not (isinstance(self.dynamic_domain_alpha, (int, float)) and not isinstance(self.dynamic_domain_alpha, bool)
-                and 0 <= self.dynamic_domain_alpha < 1):
-            raise ValueError(f"dynamic_domain_alpha must be a number in [0, 1), got {self.dynamic_domain_alpha!r}")
+        if self.range is not None and not (isinstance(self.range, (int, float)) and not isinstance(self.range, bool)
+                                           and math.isfinite(self.range) and self.range > 0):
+            raise ValueError(f"range must be a positive number, got {self.range!r}")
+        if self.dynamic_domain_radius is not None:
+            require("dynamic_domain_radius", self.dynamic_domain_radius, positive=True)
+        require("dynamic_domain_min_radius", self.dynamic_domain_min_radius, positive=True)
+        require("dynamic_domain_alpha", self.dynamic_domain_alpha, 0.0, 0.999)
+        require("tree_ratio", self.tree_ratio, positive=True)
         if not isinstance(self.balance, bool):
             raise ValueError(f"balance must be true or false, got {self.balance!r}")
         if self.sampler not in ("uniform", "halton"):
