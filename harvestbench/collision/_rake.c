@@ -29,12 +29,12 @@
 #define LANES 8
 /* bump with every change of the layout (enum field, enum size) or of the functions' signatures;
  * `_rake.LAYOUT_VERSION` must match, else the library is not used */
-#define LAYOUT_VERSION 2
+#define LAYOUT_VERSION 3
 
 enum field {
     /* float fields (offsets into F) */
     F_LOWER, F_UPPER, F_PLACEMENTS, F_AXES, F_BASE, F_Q_SCALE, F_Q_OFFSET, F_G_CENTER, F_G_RADIUS, F_M_CENTER,
-    F_M_RADIUS, F_S_DIMS, F_S_POSE, F_S_LO, F_S_HI,
+    F_M_RADIUS, F_S_DIMS, F_S_POSE, F_S_LO, F_S_HI, F_S_MID, F_S_HALF,
     /* int fields (offsets into I) */
     I_PARENTS, I_KINDS, I_QIDX, I_G_JOINT, I_GROUP_START, I_M_JOINT, I_S_KIND, I_PAIRS,
     NFIELDS
@@ -51,22 +51,28 @@ enum { REVOLUTE = 1, PRISMATIC = 2 };
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 #define X86_VARIANTS 1
 #endif
+#if defined(__x86_64__) || defined(__SSE2__)
+#include <immintrin.h>
+#endif
 
 typedef struct {
     int64_t dof, J, G, M, S, P;
+    int64_t S8;  /* S rounded up to a multiple of 8: the row length of s_lo and s_hi (3 x S8, axis by axis) */
     const double *lower, *upper, *placements, *axes, *base, *q_scale, *q_offset, *g_center, *g_radius, *m_center,
-        *m_radius, *s_dims, *s_pose, *s_lo, *s_hi;
+        *m_radius, *s_dims, *s_pose, *s_lo, *s_hi, *s_mid, *s_half;
     const int64_t *parents, *kinds, *qidx, *g_joint, *group_start, *m_joint, *s_kind, *pairs;
 } World;
 
 static void unpack(const double *F, const int64_t *I, World *w) {
     w->dof = I[S_DOF]; w->J = I[S_JOINTS]; w->G = I[S_GROUPS]; w->M = I[S_SPHERES]; w->S = I[S_STATICS];
     w->P = I[S_PAIRS];
+    w->S8 = (w->S + 7) / 8 * 8;
     w->lower = F + I[F_LOWER]; w->upper = F + I[F_UPPER]; w->placements = F + I[F_PLACEMENTS];
     w->axes = F + I[F_AXES]; w->base = F + I[F_BASE]; w->q_scale = F + I[F_Q_SCALE]; w->q_offset = F + I[F_Q_OFFSET];
     w->g_center = F + I[F_G_CENTER]; w->g_radius = F + I[F_G_RADIUS]; w->m_center = F + I[F_M_CENTER];
     w->m_radius = F + I[F_M_RADIUS]; w->s_dims = F + I[F_S_DIMS]; w->s_pose = F + I[F_S_POSE];
-    w->s_lo = F + I[F_S_LO]; w->s_hi = F + I[F_S_HI];
+    w->s_lo = F + I[F_S_LO]; w->s_hi = F + I[F_S_HI]; w->s_mid = F + I[F_S_MID];
+    w->s_half = F + I[F_S_HALF];
     w->parents = I + I[I_PARENTS]; w->kinds = I + I[I_KINDS]; w->qidx = I + I[I_QIDX]; w->g_joint = I + I[I_G_JOINT];
     w->group_start = I + I[I_GROUP_START]; w->m_joint = I + I[I_M_JOINT]; w->s_kind = I + I[I_S_KIND];
     w->pairs = I + I[I_PAIRS];

@@ -27,16 +27,27 @@ log = logging.getLogger(__name__)
 SPHERE_WORLD = (
     ("lower", "F"), ("upper", "F"), ("placements", "F"), ("axes", "F"), ("base", "F"), ("q_scale", "F"),
     ("q_offset", "F"), ("g_center", "F"), ("g_radius", "F"), ("m_center", "F"), ("m_radius", "F"), ("s_dims", "F"),
-    ("s_pose", "F"), ("s_lo", "F"), ("s_hi", "F"),
+    ("s_pose", "F"), ("s_lo", "F"), ("s_hi", "F"), ("s_mid", "F"), ("s_half", "F"),
     ("parents", "I"), ("kinds", "I"), ("qidx", "I"), ("g_joint", "I"), ("group_start", "I"), ("m_joint", "I"),
     ("s_kind", "I"), ("pairs", "I"),
 )
 #: `LAYOUT_VERSION` of `_rake.c`: a library built from another layout is not used
-LAYOUT_VERSION = 2
+LAYOUT_VERSION = 3
+#: [m] the statics' boxes widened by this in the kernel's culling tests: any sphere the exact test could
+#: find in contact passes the culls whatever their rounding (about 1e-15 m here)
+CULL_MARGIN_M = 1e-9
 #: the sizes after the offsets, in the order of `enum size` in `_rake.c`
 SIZES = ("dof", "joints", "groups", "spheres", "statics", "pairs")
 #: the most joints of a configuration the C kernel holds on its stack
 MAX_C_DOF = 64
+
+
+def by_axis(corners: np.ndarray, pad: float) -> np.ndarray:
+    """The statics' box corners (S x 3) axis by axis, each axis padded with `pad` to a multiple of 8
+    statics (3 x S8): the kernel tests a vector of statics at once, and a padded one meets nothing."""
+    padded = np.full((3, -(-len(corners) // 8) * 8), pad)
+    padded[:, :len(corners)] = np.asarray(corners, dtype=float).reshape(-1, 3).T
+    return padded
 
 
 def sphere_world_fields(arrays: dict) -> dict[str, np.ndarray]:
@@ -46,8 +57,10 @@ def sphere_world_fields(arrays: dict) -> dict[str, np.ndarray]:
         "lower": arrays["lower"], "upper": arrays["upper"], "placements": arrays["placements"], "axes": arrays["axes"],
         "base": arrays["base"], "q_scale": np.ones(J), "q_offset": np.zeros(J),  # (no coupled mimic joints yet)
         "g_center": arrays["g_center"], "g_radius": arrays["g_radius"], "m_center": arrays["m_local"][:, :, 3],
-        "m_radius": arrays["m_dims"][:, 0], "s_dims": arrays["s_dims"], "s_pose": arrays["s_pose"], "s_lo": arrays["s_lo"],
-        "s_hi": arrays["s_hi"], "parents": arrays["parents"], "kinds": arrays["kinds"], "qidx": arrays["qidx"],
+        "m_radius": arrays["m_dims"][:, 0], "s_dims": arrays["s_dims"], "s_pose": arrays["s_pose"],
+        "s_lo": by_axis(arrays["s_lo"] - CULL_MARGIN_M, np.inf), "s_hi": by_axis(arrays["s_hi"] + CULL_MARGIN_M, -np.inf),
+        "s_mid": (arrays["s_lo"] + arrays["s_hi"]) / 2, "s_half": (arrays["s_hi"] - arrays["s_lo"]) / 2 + CULL_MARGIN_M,
+        "parents": arrays["parents"], "kinds": arrays["kinds"], "qidx": arrays["qidx"],
         "g_joint": arrays["g_joint"], "group_start": arrays["group_start"], "m_joint": arrays["m_joint"],
         "s_kind": arrays["s_kind"], "pairs": arrays["pairs"],
     }
@@ -151,6 +164,7 @@ def _bind() -> ctypes.CDLL | None:
     library.hb_use_lanes.argtypes = [ctypes.c_int64]
     library.hb_use_lanes.restype = ctypes.c_int64
     library.hb_vector_lanes.restype = ctypes.c_int64
+    library.hb_use_lanes(0)  # the widest variant this machine runs (its constructor does so too, where it runs)
     return library
 
 

@@ -8,27 +8,82 @@
 
 typedef double K(vd) __attribute__((vector_size(VW * sizeof(double))));
 typedef int64_t K(vl) __attribute__((vector_size(VW * sizeof(int64_t))));
+typedef double K(vdu) __attribute__((vector_size(VW * sizeof(double)), aligned(sizeof(double))));  /* unaligned */
 #define vd K(vd)
 #define vl K(vl)
+#define vdu K(vdu)
 
 INLINE vd K(vabs)(vd x) { return (vd)((vl)x & INT64_C(0x7fffffffffffffff)); }
 /* max(x, 0) lane by lane (+0 where x <= 0, as the scalar `x > 0 ? x : 0`) */
 INLINE vd K(vpos)(vd x) { return (vd)((vl)x & (x > 0.0)); }
 INLINE vd K(vselect)(vl m, vd a, vd b) { return (vd)(((vl)a & m) | ((vl)b & ~m)); }
+/* whether any lane of the mask m (lanes all ones or all zeros) is set; the minimum and maximum of x
+ * over its lanes: one instruction (or a short tree of them) where the instruction set has it */
+INLINE unsigned K(vbits)(vl m) {  /* bit l: lane l set */
+#if defined(X86_VARIANTS) && VW == 8
+    return _mm512_test_epi64_mask((__m512i)m, (__m512i)m);
+#elif defined(X86_VARIANTS) && VW == 4
+    return (unsigned)_mm256_movemask_pd((__m256d)m);
+#elif defined(__SSE2__) && VW == 2
+    return (unsigned)_mm_movemask_pd((__m128d)m);
+#else
+    unsigned bits = 0;
+    for (int l = 0; l < VW; l++) bits |= (m[l] != 0) << l;
+    return bits;
+#endif
+}
 INLINE int K(vany)(vl m) {
-    int64_t any = 0;
-    for (int l = 0; l < VW; l++) any |= m[l];
-    return any != 0;
+#if defined(X86_VARIANTS) && VW == 4
+    return !_mm256_testz_si256((__m256i)m, (__m256i)m);
+#else
+    return K(vbits)(m) != 0;
+#endif
 }
 INLINE double K(vmin)(vd x) {
+#if defined(X86_VARIANTS) && VW == 8
+    return _mm512_reduce_min_pd((__m512d)x);
+#else
     double v = x[0];
     for (int l = 1; l < VW; l++) v = x[l] < v ? x[l] : v;
     return v;
+#endif
 }
 INLINE double K(vmax)(vd x) {
+#if defined(X86_VARIANTS) && VW == 8
+    return _mm512_reduce_max_pd((__m512d)x);
+#else
     double v = x[0];
     for (int l = 1; l < VW; l++) v = x[l] > v ? x[l] : v;
     return v;
+#endif
+}
+
+/* the larger of a and b, lane by lane */
+INLINE vd K(vmax2)(vd a, vd b) {
+#if defined(X86_VARIANTS) && VW == 8
+    return (vd)_mm512_max_pd((__m512d)a, (__m512d)b);
+#elif defined(X86_VARIANTS) && VW == 4
+    return (vd)_mm256_max_pd((__m256d)a, (__m256d)b);
+#elif defined(__SSE2__) && VW == 2
+    return (vd)_mm_max_pd((__m128d)a, (__m128d)b);
+#else
+    return K(vselect)(a > b, a, b);
+#endif
+}
+
+/* the square root of every lane, correctly rounded (IEEE 754), as the scalar sqrt */
+INLINE vd K(vsqrt)(vd x) {
+#if defined(X86_VARIANTS) && VW == 8
+    return (vd)_mm512_sqrt_pd((__m512d)x);
+#elif defined(X86_VARIANTS) && VW == 4
+    return (vd)_mm256_sqrt_pd((__m256d)x);
+#elif defined(__SSE2__) && VW == 2
+    return (vd)_mm_sqrt_pd((__m128d)x);
+#else
+    vd root;
+    for (int l = 0; l < VW; l++) root[l] = sqrt(x[l]);
+    return root;
+#endif
 }
 
 /* sin and cos of every lane of x: x reduced to [-pi, pi] by the nearest multiple of 2 pi (rounded by
@@ -157,8 +212,7 @@ INLINE vl K(sphere_touches_static)(const World *w, int64_t s, const vd *restrict
         lim = (r + D[0]) * (r + D[0]);
     } else {
         const vd q = x * x + y * y;
-        vd root;
-        for (int l = 0; l < VW; l++) root[l] = sqrt(q[l]);
+        const vd root = K(vsqrt)(q);
         const vd er = K(vpos)(root - D[0]), ez = K(vpos)(K(vabs)(z) - D[1]);
         d2 = er * er + ez * ez;
         lim = r * r;
@@ -208,28 +262,37 @@ INLINE int64_t K(lanes_validity)(const World *wp, vd *restrict Qv, int64_t lanes
         for (int64_t g = 0; g < w.G; g++) {
             const vd *X = GC + 3 * g;
             const double rg = w.g_radius[g];
-            /* the box of the group's sphere over the live lanes: a static outside it meets no lane */
-            double box_lo[3], box_hi[3];
+            /* the box of the group's sphere over the live lanes: a static outside it meets no lane;
+             * VW statics tested at a time (their corners axis by axis, padded with statics that meet
+             * nothing) */
+            vd box_lo[3], box_hi[3];
             for (int i = 0; i < 3; i++) {
-                box_lo[i] = K(vmin)(K(vselect)(alive, X[i], (vd){0} + INFINITY));
-                box_hi[i] = K(vmax)(K(vselect)(alive, X[i], (vd){0} - INFINITY));
+                box_lo[i] = (vd){0} + (K(vmin)(K(vselect)(alive, X[i], (vd){0} + INFINITY)) - rg);
+                box_hi[i] = (vd){0} + (K(vmax)(K(vselect)(alive, X[i], (vd){0} - INFINITY)) + rg);
             }
-            for (int64_t s = 0; s < w.S; s++) {
-                const double *lo = w.s_lo + 3 * s, *hi = w.s_hi + 3 * s;
-                if (box_lo[0] - rg > hi[0] || box_hi[0] + rg < lo[0] || box_lo[1] - rg > hi[1] ||
-                    box_hi[1] + rg < lo[1] || box_lo[2] - rg > hi[2] || box_hi[2] + rg < lo[2])
-                    continue;
-                vl near = alive & (X[0] - rg <= hi[0]) & (X[0] + rg >= lo[0]) & (X[1] - rg <= hi[1])
-                          & (X[1] + rg >= lo[1]) & (X[2] - rg <= hi[2]) & (X[2] + rg >= lo[2]);
-                if (!K(vany)(near)) continue;
-                near = K(sphere_touches_static)(&w, s, X, rg, near);
-                if (!K(vany)(near)) continue;
-                K(place_group)(&w, T, SC, placed, g);
-                for (int64_t m = w.group_start[g]; m < w.group_start[g + 1]; m++) {
-                    const vl hit = K(sphere_touches_static)(&w, s, SC + 3 * m, w.m_radius[m], near);
-                    if (first_contact && K(vany)(hit)) return 0;
-                    alive &= ~hit;
-                    near &= ~hit;
+            for (int64_t s0 = 0; s0 < w.S; s0 += VW) {
+                vl overlap = (vl){0} - 1;
+                for (int i = 0; i < 3; i++)
+                    overlap &= (box_lo[i] <= *(const vdu *)(w.s_hi + i * w.S8 + s0))
+                               & (box_hi[i] >= *(const vdu *)(w.s_lo + i * w.S8 + s0));
+                for (unsigned bits = K(vbits)(overlap); bits; bits &= bits - 1) {
+                    const int64_t s = s0 + __builtin_ctz(bits);
+                    /* the lanes whose group sphere meets the static's box (its half sizes widened by
+                     * `_rake.CULL_MARGIN_M`): the largest of the distances beyond the half sizes */
+                    const double *mid = w.s_mid + 3 * s, *half = w.s_half + 3 * s;
+                    const vd beyond = K(vmax2)(K(vmax2)(K(vabs)(X[0] - mid[0]) - half[0], K(vabs)(X[1] - mid[1]) - half[1]),
+                                               K(vabs)(X[2] - mid[2]) - half[2]);
+                    vl near = alive & (beyond <= rg);
+                    if (!K(vany)(near)) continue;
+                    near = K(sphere_touches_static)(&w, s, X, rg, near);
+                    if (!K(vany)(near)) continue;
+                    K(place_group)(&w, T, SC, placed, g);
+                    for (int64_t m = w.group_start[g]; m < w.group_start[g + 1]; m++) {
+                        const vl hit = K(sphere_touches_static)(&w, s, SC + 3 * m, w.m_radius[m], near);
+                        if (first_contact && K(vany)(hit)) return 0;
+                        alive &= ~hit;
+                        near &= ~hit;
+                    }
                 }
             }
             if (!K(vany)(alive)) break;
@@ -304,3 +367,4 @@ static int64_t K(interpolated_valid)(const World *w, const double *a, const doub
 
 #undef vd
 #undef vl
+#undef vdu
