@@ -74,7 +74,7 @@ class Robot:
                  tcp_frame: str, home: np.ndarray, acceleration: np.ndarray,
                  allowed_links: set[frozenset[str]], base_pose: np.ndarray | None,
                  source: str, description: str = "", assumptions: dict[str, str] | None = None,
-                 sphere_fit: tuple[float, int] | None = None):
+                 sphere_fit: tuple[float, int] | None = None, mimic_joints: dict[str, MimicJoint] | None = None):
         self.name = name
         self.description = description
         self.source = source
@@ -91,8 +91,10 @@ class Robot:
         self._data = model.createData()
         self._geom_model = geom_model
         self.dof = int(model.nq)
-        self.joint_names = tuple(model.names[j] for j in range(1, model.njoints))
-        self.joint_types = tuple(_joint_type(model, j, source) for j in range(1, model.njoints))
+        #: the moving joints that follow another (URDF <mimic>), by name: no coordinate of their own
+        self.mimic_joints: dict[str, MimicJoint] = dict(mimic_joints or {})
+        self.joint_names = configuration_joint_names(model)
+        self.joint_types = tuple(_joint_type(model, model.getJointId(n), source) for n in self.joint_names)
         self.lower = np.array(model.lowerPositionLimit, dtype=float)
         self.upper = np.array(model.upperPositionLimit, dtype=float)
         self.velocity = np.array(model.velocityLimit, dtype=float)
@@ -246,28 +248,43 @@ class Robot:
         """The chain as plain arrays (for compiled kinematics).
 
         parents (J,), placements (J, 4, 4) of each joint in its parent, kinds (J,) 0 root / 1 revolute /
-        2 prismatic, axes (J, 3) unit axes, qidx (J,) configuration index; geom_joint (G,), geom_placement
+        2 prismatic, axes (J, 3) unit axes, qidx (J,) configuration index, q_scale and q_offset (J,): joint
+        j moves by q_offset[j] + q_scale[j] * q[qidx[j]] (1 and 0 but for mimic joints); geom_joint (G,), geom_placement
         (G, 4, 4); tcp_joint, tcp_placement (4, 4). Index 0 is the URDF root.
         """
         m = self._model
         n = m.njoints
         kinds, axes, qidx = np.zeros(n, dtype=np.int64), np.zeros((n, 3)), np.zeros(n, dtype=np.int64)
+        q_scale, q_offset = np.ones(n), np.zeros(n)
         for j in range(1, n):
             joint = m.joints[j]
-            kinds[j] = 2 if self.joint_types[j - 1] == "prismatic" else 1
+            qidx[j] = joint.idx_q
+            mimic = self.mimic_joints.get(m.names[j])
+            if mimic is not None:  # it moves by offset + multiplier x the followed joint's value
+                kinds[j] = 2 if mimic.kind == "prismatic" else 1
+                axes[j] = mimic.axis
+                q_scale[j], q_offset[j] = mimic.multiplier, mimic.offset
+                continue
+            kinds[j] = 2 if _joint_type(m, j, self.source) == "prismatic" else 1
             short = joint.shortname()
             if short[-1] in "XYZ" and "Unaligned" not in short:
                 axes[j]["XYZ".index(short[-1])] = 1.0
             else:
                 axes[j] = np.asarray(joint.extract().axis if hasattr(joint, "extract") else joint.axis, dtype=float)
-            qidx[j] = joint.idx_q
         return {
             "parents": np.array([int(p) for p in m.parents], dtype=np.int64),
             "placements": np.array([M.homogeneous for M in m.jointPlacements.tolist()]),
-            "kinds": kinds, "axes": axes, "qidx": qidx,
+            "kinds": kinds, "axes": axes, "qidx": qidx, "q_scale": q_scale, "q_offset": q_offset,
             "geom_joint": self._geom_joint.astype(np.int64), "geom_placement": self._geom_placement.copy(),
             "tcp_joint": self._tcp_joint, "tcp_placement": self._tcp_placement.copy(),
         }
+
+    def joint_values(self, q: np.ndarray) -> dict[str, float]:
+        """Every moving joint's value at configuration `q` (dof,) by name, the mimic joints' included."""
+        values = dict(zip(self.joint_names, (float(v) for v in q)))
+        for m in self.mimic_joints.values():
+            values[m.name] = m.offset + m.multiplier * values[m.follows]
+        return values
 
     def random_configurations(self, n: int, rng: np.random.Generator) -> np.ndarray:
         """`n` configurations (n, dof) drawn uniformly inside the joint limits from `rng`."""
@@ -301,7 +318,7 @@ def _load_visuals(where: tuple[Path, dict[str, float]] | None, model: "pin.Model
         return empty
     urdf, locked = where
     try:
-        full = pin.buildModelFromUrdf(str(urdf))
+        full = pin.buildModelFromUrdf(str(urdf), mimic=bool(mimic_joints(urdf, locked)))
         visual = pin.buildGeomFromUrdf(full, str(urdf), pin.GeometryType.VISUAL, package_dirs=package_dirs(urdf))
         if locked:
             q_ref = pin.neutral(full)
@@ -320,6 +337,13 @@ def _load_visuals(where: tuple[Path, dict[str, float]] | None, model: "pin.Model
         return empty
     return (tuple(shapes), np.array([g.parentJoint for g in visual.geometryObjects], dtype=int),
             np.array([g.placement.homogeneous for g in visual.geometryObjects]).reshape(-1, 4, 4))
+
+
+def configuration_joint_names(model: "pin.Model") -> tuple[str, ...]:
+    """The names of the joints with a coordinate of their own (mimic joints have none), in the order of
+    the configuration."""
+    own = [j for j in range(1, model.njoints) if model.joints[j].nq > 0]
+    return tuple(model.names[j] for j in sorted(own, key=lambda j: model.joints[j].idx_q))
 
 
 def _joint_type(model: "pin.Model", j: int, source: str) -> str:
@@ -367,9 +391,9 @@ def check_urdf(urdf: Path, locked: set[str] = frozenset()) -> int:
     returns the number of primitive collision shapes the file declares.
 
     The file must be UTF-8 XML of at most `MAX_FILE_BYTES`; joints must be revolute, prismatic or fixed
-    (continuous, floating and planar joints have no single bounded coordinate), a moving joint may
-    mimic another only if it is locked (`mimic_locks` locks it with the joint it follows; a fixed
-    joint's <mimic>, as in MotionBenchMaker's Panda, is ignored), each
+    (continuous, floating and planar joints have no single bounded coordinate), a moving joint that
+    mimics another follows it (`mimic_joints`; locked with it where that is locked, `mimic_locks`; a
+    fixed joint's <mimic>, as in MotionBenchMaker's Panda, is ignored), each
     movable joint needs a unit axis, at least one must move; primitive collision shapes need all their
     numbers, sizes in [MIN_SIZE_M, MAX_SIZE_M], finite origins; at most `MAX_GEOMETRIES` shapes.
     `locked` : the names of the joints the robot's config locks.
@@ -385,10 +409,8 @@ def check_urdf(urdf: Path, locked: set[str] = frozenset()) -> int:
         if kind not in JOINT_TYPES + ("fixed",):
             raise RobotModelError(f"{where} has type '{short(kind, 40)}'; expected revolute, prismatic or fixed")
         mimic = joint.find("mimic")
-        if mimic is not None and kind != "fixed" and joint.get("name") not in locked:
-            raise RobotModelError(f"{where} mimics joint '{short(mimic.get('joint', '?'), 60)}' and moves: a moving "
-                                  "mimic joint must be locked (locked_joints; locking the joint it mimics locks it "
-                                  "too, at multiplier x value + offset); a fixed joint's <mimic> is ignored")
+        if mimic is not None and kind != "fixed":
+            _check_mimic(root, joint, where, locked)
         origin = joint.find("origin")
         if origin is not None:
             for attribute in ("xyz", "rpy"):
@@ -603,8 +625,9 @@ def _build(urdf: Path, config: Fields | None, locked: dict[str, float], allowed:
            name: str, base_pose: np.ndarray | None, source: str) -> Robot:
     """Build the model from `urdf`, then read the config fields that need it (and reject the rest)."""
     declared = check_urdf(urdf, set(locked))
+    mimics = mimic_joints(urdf, locked)
     try:
-        model = pin.buildModelFromUrdf(str(urdf))
+        model = pin.buildModelFromUrdf(str(urdf), mimic=bool(mimics))
         geom_model = pin.buildGeomFromUrdf(model, str(urdf), pin.GeometryType.COLLISION,
                                           package_dirs=package_dirs(urdf))
     except Exception as exc:  # pinocchio raises plain RuntimeError/ValueError with its own text
@@ -631,7 +654,8 @@ def _build(urdf: Path, config: Fields | None, locked: dict[str, float], allowed:
         model, geom_model = pin.buildReducedModel(model, geom_model, ids, q_ref)
     if model.nq == 0:
         raise RobotModelError(f"{source}: the robot has no movable joint left (every joint is fixed or locked)")
-    joint_names = tuple(model.names[j] for j in range(1, model.njoints))
+    _follow_mimic_limits(model, mimics, source)
+    joint_names = configuration_joint_names(model)
     f = config if config is not None else Fields({}, source, "", RobotModelError)
     description = f.string("description", default="")
     tcp_frame = f.string("tcp_frame", default=model.frames[len(model.frames) - 1].name, max_chars=MAX_NAME_CHARS)
@@ -657,7 +681,8 @@ def _build(urdf: Path, config: Fields | None, locked: dict[str, float], allowed:
     f.finish()
     robot = Robot(name=name, model=model, geom_model=geom_model, tcp_frame=tcp_frame, home=home_q,
                   acceleration=acceleration, allowed_links=allowed, base_pose=base_pose,
-                  source=source, description=description, assumptions=assumptions, sphere_fit=sphere_fit)
+                  source=source, description=description, assumptions=assumptions, sphere_fit=sphere_fit,
+                  mimic_joints=mimics)
     robot._visual_source = (urdf, dict(locked))
     if spheres_file is not None:
         robot.sphere_model = _sphere_model(robot, spheres_file, locked, source)
@@ -674,10 +699,88 @@ def _sphere_model(robot: Robot, path: Path, locked: dict[str, float], source: st
     base_inverse = np.linalg.inv(robot.base_pose)
     # its kinematics against the robot's at home and at a second posture where every joint moves
     for q in (robot.home, robot.lower + 0.37 * (robot.upper - robot.lower)):
-        reference = urdf_link_poses(path, {**locked, **dict(zip(robot.joint_names, q.tolist()))})
+        reference = urdf_link_poses(path, {**locked, **robot.joint_values(q)})
         poses = {name: base_inverse @ T for name, T in robot.link_poses(q).items()}
         check_sphere_links(model, poses, reference, source)
     return model
+
+
+@dataclass(frozen=True)
+class MimicJoint:
+    """A moving URDF joint that follows another (`<mimic>`): its value is multiplier x the followed
+    joint's value + offset [rad | m]; it has no coordinate of its own in the configuration."""
+    name: str
+    follows: str
+    multiplier: float
+    offset: float
+    kind: str  # 'revolute' | 'prismatic'
+    axis: tuple[float, float, float]  # unit, in its joint frame
+    lower: float
+    upper: float
+    velocity: float
+
+
+def _check_mimic(root, joint, where: str, locked: set[str]) -> None:
+    """Refuse a moving <mimic> joint the kinematics cannot follow, naming it."""
+    mimic = joint.find("mimic")
+    followed = mimic.get("joint")
+    if followed in locked:
+        return  # `mimic_locks` locks it with the joint it follows
+    if joint.get("name") in locked:
+        raise RobotModelError(f"{where} is locked but mimics joint '{short(followed or '?', 60)}', which moves: lock "
+                              "the joint it mimics instead (it is then locked with it)")
+    master = next((j for j in root.findall("joint") if j.get("name") == followed), None)
+    if master is None or master.get("type") not in JOINT_TYPES:
+        raise RobotModelError(f"{where} mimics joint '{short(followed or '?', 60)}', which is "
+                              f"{'not a joint of the URDF' if master is None else 'not a moving joint'}: a mimic "
+                              "joint must follow a revolute or prismatic joint")
+    if master.find("mimic") is not None and followed not in locked:
+        raise RobotModelError(f"{where} mimics joint '{short(followed, 60)}', itself a mimic joint: follow the "
+                              "joint that one follows (multipliers and offsets composed)")
+    for attribute, default in (("multiplier", "1"), ("offset", "0")):
+        _urdf_numbers(f"{where} <mimic {attribute}>", mimic.get(attribute, default), 1)
+
+
+def mimic_joints(urdf: Path, locked: dict[str, float]) -> dict[str, MimicJoint]:
+    """The URDF's moving mimic joints that follow a joint the robot moves (not one in `locked`), by name
+    (`check_urdf` has refused the ones that cannot be followed)."""
+    out = {}
+    for joint in parse_urdf(urdf).findall("joint"):
+        mimic, name = joint.find("mimic"), joint.get("name", "")
+        if mimic is None or joint.get("type") not in JOINT_TYPES or name in locked or mimic.get("joint") in locked:
+            continue
+        where = f"{urdf}: joint '{short(name, 80)}'"
+        axis_element = joint.find("axis")
+        axis = np.array(_urdf_numbers(f"{where} <axis xyz>", "1 0 0" if axis_element is None
+                                      else axis_element.get("xyz", "1 0 0"), 3), dtype=float)
+        limit = joint.find("limit")
+        given = {a: (limit.get(a) if limit is not None else None) for a in ("lower", "upper", "velocity")}
+        bounds = [default if given[a] is None else float(_urdf_numbers(f"{where} <limit {a}>", given[a], 1)[0])
+                  for a, default in (("lower", -math.inf), ("upper", math.inf), ("velocity", math.inf))]
+        multiplier = float(_urdf_numbers(f"{where} <mimic multiplier>", mimic.get("multiplier", "1"), 1)[0])
+        offset = float(_urdf_numbers(f"{where} <mimic offset>", mimic.get("offset", "0"), 1)[0])
+        out[name] = MimicJoint(name, mimic.get("joint"), multiplier, offset, joint.get("type"),
+                               tuple(float(v) for v in axis / np.linalg.norm(axis)), *bounds)
+    return out
+
+
+def _follow_mimic_limits(model: "pin.Model", mimics: dict[str, MimicJoint], source: str) -> None:
+    """Narrow each followed joint's position and velocity limits so that its mimic joints stay within
+    theirs (a mimic joint has no coordinate of its own)."""
+    for m in mimics.values():
+        k = model.idx_qs[model.getJointId(m.follows)]
+        lo, hi = model.lowerPositionLimit[k], model.upperPositionLimit[k]
+        if m.multiplier != 0.0:
+            a, b = sorted(((m.lower - m.offset) / m.multiplier, (m.upper - m.offset) / m.multiplier))
+            lo, hi = max(lo, a), min(hi, b)
+            model.velocityLimit[k] = min(model.velocityLimit[k], m.velocity / abs(m.multiplier))
+        elif not m.lower <= m.offset <= m.upper:
+            lo, hi = 1.0, 0.0
+        if not lo < hi:
+            raise RobotModelError(f"{source}: joint '{m.name}' mimics '{m.follows}' (x {m.multiplier:g} + "
+                                  f"{m.offset:g}): no value of '{m.follows}' keeps it within its limits "
+                                  f"[{m.lower:g}, {m.upper:g}]")
+        model.lowerPositionLimit[k], model.upperPositionLimit[k] = lo, hi
 
 
 def mimic_locks(urdf: Path, locked: dict[str, float]) -> dict[str, float]:

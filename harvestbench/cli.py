@@ -177,6 +177,19 @@ def cmd_check_agreement(args: argparse.Namespace) -> int:
             worst = max(worst, a["misses"])
             print(f"| {s.name} | {label} | {a['agree']}/{a['samples']} | {a['misses']} | {a['false_positives']} | "
                   f"{100 * a['false_positive_rate']:.3f} % | {100 * a['invalid_fraction']:.1f} % |")
+    if args.mbm_problems:
+        from .benchmark._mbm import mbm_agreement
+
+        print(f"\nMotionBenchMaker's scenes, robot panda_mbm: its sphere model (fast) against its meshes (python-fcl), "
+              f"no padding; uniform on each scene's first problem, and near the goals of its first {args.mbm_problems} "
+              "problem(s). Misses here are the sphere model's approximation (VAMP's model of this robot), not a "
+              "fault of the kernels: reported, not counted in the exit status")
+        print("| scene | sampling | agree | misses | false positives | false-positive rate | invalid |")
+        print("|---|---|---|---|---|---|---|")
+        for r in mbm_agreement(args.samples, args.seed, args.mbm_problems):
+            for label, a in (("uniform", r.uniform), ("near the goals", r.near_goals)):
+                print(f"| {r.scene} | {label} | {a['agree']}/{a['samples']} | {a['misses']} | {a['false_positives']} | "
+                      f"{100 * a['false_positive_rate']:.3f} % | {100 * a['invalid_fraction']:.1f} % |")
     return 1 if worst else 0
 
 
@@ -751,9 +764,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", type=Path, help="write every (problem, planner) row to this CSV file")
     p.set_defaults(func=cmd_mbm)
 
-    p = sub.add_parser("check-agreement", help="fast backend vs python-fcl on every shipped scenario")
+    p = sub.add_parser("check-agreement", help="fast backend vs python-fcl on every shipped scenario and MBM scene")
     p.add_argument("--samples", type=COUNT, default=10000, help="random configurations per scenario")
     p.add_argument("--seed", type=SEED, default=0, help="random seed")
+    p.add_argument("--mbm-problems", type=_number(int, 0, 100, what="0 to 100 problems"), default=1, metavar="N",
+                   help="also the MotionBenchMaker scenes (sphere model vs meshes), near the goals of their first N "
+                        "problems (0: skip them)")
     p.set_defaults(func=cmd_check_agreement)
 
     p = sub.add_parser("scenarios", help="list the shipped scenarios")

@@ -214,7 +214,7 @@ def urdf(geometry="<box size='0.1 0.1 0.1'/>", joint_type="revolute", lower="-1"
 
 MIMIC = urdf(joints=JOINT.format(type="revolute", lower="-1", extra="") + """
   <link name="link2"/><joint name="k" type="revolute"><parent link="link1"/><child link="link2"/>
-  <axis xyz="0 0 1"/><limit lower="-1" upper="1" velocity="2" effort="1"/><mimic joint="j" multiplier="2"/></joint>""")
+  <axis xyz="0 0 1"/><limit lower="-1" upper="1" velocity="2" effort="1"/><mimic joint="nowhere" multiplier="2"/></joint>""")
 ROBOT_CASES = {
     "zero box": ("tracebacks", urdf("<box size='0 0.1 0.1'/>"), r"collision geometry .*link1.*size"),
     "negative sphere": ("tracebacks", urdf("<sphere radius='-0.1'/>"), r"collision geometry .*link1.*radius"),
@@ -222,7 +222,7 @@ ROBOT_CASES = {
     "continuous joint": ("misleading", urdf(joint_type="continuous"), r"joint 'j' is continuous.*not supported"),
     "floating joint": ("misleading", urdf(joint_type="floating"), r"joint 'j' is floating.*not supported"),
     "planar joint": ("misleading", urdf(joint_type="planar"), r"joint 'j' is planar.*not supported"),
-    "mimic joint": ("silent", MIMIC, r"joint 'k' mimics joint 'j' and moves: a moving mimic joint must be locked"),
+    "mimic of no joint": ("silent", MIMIC, r"joint 'k' mimics joint 'nowhere', which is not a joint of the URDF"),
     "binary URDF": ("decoding", "\x00\x01\x02garbage", r"not valid URDF"),
     "huge box": ("huge", urdf("<box size='1e300 1 1'/>"), r"collision geometry .*link1.*at most"),
     "huge joint limit": ("huge", urdf(lower="-1e300"), r"joint 'j'.*limits"),

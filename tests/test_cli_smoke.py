@@ -87,6 +87,17 @@ def test_printing_commands(argv, expect, capsys):
     assert expect in capsys.readouterr().out
 
 
+def test_check_agreement_reports_the_mbm_scenes_sphere_model_against_their_meshes(capsys):
+    assert main(["check-agreement", "--samples", "40", "--mbm-problems", "2"]) == 0
+    out = capsys.readouterr().out
+    mbm = out[out.index("MotionBenchMaker's scenes"):]
+    for scene in ("bookshelf_small_panda", "box_panda", "cage_panda", "table_under_pick_panda"):
+        for sampling in ("uniform", "near the goals"):
+            row = next(line for line in mbm.splitlines() if line.startswith(f"| {scene} | {sampling} |"))
+            agree, misses, false_positives = row.split("|")[3:6]
+            assert int(agree.split("/")[0]) + int(misses) + int(false_positives) == int(agree.split("/")[1]) == 40
+
+
 def test_bench_and_report(tmp_path, capsys):
     run = tmp_path / "run"
     assert main(["bench", "--scenario", "paper_2dof", "--planner", "rrt_connect,prm", "--runs", "2",

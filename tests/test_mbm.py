@@ -103,6 +103,27 @@ def test_the_c_world_layout_round_trips(first_problems):
                      "pairs": len(arrays["pairs"])}
 
 
+@pytest.mark.parametrize("scene", ["cage_panda", "harvest_approach"])
+def test_the_numba_world_layout_round_trips_every_field(first_problems, scene):
+    """`_fast.WORLD_FIELDS` is the one table of the numba kernels' packed world: every field comes back
+    from `_kernels.unpack_world` with its values and shape, in the table's order (a mesh robot with
+    hulls and a grid, and a sphere model)."""
+    from harvestbench.collision import _fast
+
+    scenario = first_problems[scene] if scene in first_problems else hb.load_scenario(scene)
+    arrays = scenario.context(backend="fast").planning._fast.arrays
+    F, I = _fast.pack_world(arrays)
+    back = K.unpack_world(F, I)
+    assert len(back) == len(_fast.WORLD_FIELDS)
+    sizes = _fast.world_sizes(arrays)
+    for (name, kind, shape), value in zip(_fast.WORLD_FIELDS, back):
+        assert value.dtype == (np.float64 if kind == "F" else np.int64), name
+        assert value.shape == _fast.field_shape(shape, sizes), name
+        assert np.array_equal(value, np.asarray(arrays[name]).reshape(value.shape)), name
+    with pytest.raises(ValueError, match="world field axes"):
+        _fast.pack_world({**arrays, "axes": arrays["axes"][:, :2]})
+
+
 @pytest.mark.skipif(not R.AVAILABLE, reason="the C block kernel is not built")
 def test_the_c_and_numba_kernels_grow_the_same_trees(first_problems):
     """The planner calls the C kernel where it serves the world and the numba block kernel elsewhere:
@@ -283,17 +304,94 @@ def test_sphere_models_that_do_not_fit_the_robot_are_named_errors(tmp_path):
         hb.load_robot(tmp_path / "config.yaml")
 
 
-def test_a_moving_mimic_joint_follows_the_joint_it_mimics_when_that_is_locked(tmp_path):
-    _arm(tmp_path, """
-  <link name="l2"/><joint name="j2" type="prismatic"><parent link="l1"/><child link="l2"/><axis xyz="1 0 0"/>
+_FINGERS = """
+  <link name="l2"><collision><origin xyz="0 0 0.6"/><geometry><box size="0.02 0.02 0.02"/></geometry></collision></link>
+  <joint name="j2" type="prismatic"><parent link="l1"/><child link="l2"/><axis xyz="1 0 0"/>
   <limit lower="0" upper="0.1" velocity="1" effort="1"/></joint>
-  <link name="l3"/><joint name="j3" type="prismatic"><parent link="l1"/><child link="l3"/><axis xyz="0 1 0"/>
-  <limit lower="0" upper="0.1" velocity="1" effort="1"/><mimic joint="j2" multiplier="0.5" offset="0.01"/></joint>""")
+  <link name="l3"><collision><origin xyz="0 0 0.6"/><geometry><box size="0.02 0.02 0.02"/></geometry></collision></link>
+  <joint name="j3" type="prismatic"><parent link="l1"/><child link="l3"/><axis xyz="0 -1 0"/>
+  <limit lower="0" upper="0.04" velocity="0.2" effort="1"/><mimic joint="j2" multiplier="0.5" offset="0.01"/></joint>"""
+
+
+def test_a_moving_mimic_joint_follows_the_joint_it_mimics_when_that_is_locked(tmp_path):
+    _arm(tmp_path, _FINGERS)
     (tmp_path / "config.yaml").write_text("urdf: arm.urdf\nlocked_joints: {j2: 0.06}\n")
     robot = hb.load_robot(tmp_path / "config.yaml")
-    assert robot.joint_names == ("j1",)
+    assert robot.joint_names == ("j1",) and not robot.mimic_joints
     assert robot.locked_joints["j3"] == pytest.approx(0.04)
-    assert robot.link_poses(np.zeros(1))["l3"][1, 3] == pytest.approx(0.04)
-    (tmp_path / "config.yaml").write_text("urdf: arm.urdf\nlocked_joints: {j1: 0.0}\n")
-    with pytest.raises(RobotModelError, match=r"joint 'j3' mimics joint 'j2' and moves"):
+    assert robot.link_poses(np.zeros(1))["l3"][1, 3] == pytest.approx(-0.04)
+
+
+@pytest.mark.parametrize("change, message", [
+    (('mimic joint="j2"', 'mimic joint="nowhere"'), r"joint 'j3' mimics joint 'nowhere', which is not a joint"),
+    (('<limit lower="0" upper="0.04"', '<limit lower="0.2" upper="0.3"'), r"no value of 'j2' keeps it within"),
+    (('<mimic joint="j2" multiplier="0.5"', '<mimic joint="j2" multiplier="x"'), r"<mimic multiplier>: expected 1"),
+])
+def test_mimic_joints_that_cannot_be_followed_are_named_errors(tmp_path, change, message):
+    _arm(tmp_path, _FINGERS.replace(*change))
+    (tmp_path / "config.yaml").write_text("urdf: arm.urdf\n")
+    with pytest.raises(RobotModelError, match=message):
         hb.load_robot(tmp_path / "config.yaml")
+
+
+def test_a_locked_mimic_joint_of_a_moving_joint_is_refused(tmp_path):
+    _arm(tmp_path, _FINGERS)
+    (tmp_path / "config.yaml").write_text("urdf: arm.urdf\nlocked_joints: {j3: 0.02}\n")
+    with pytest.raises(RobotModelError, match=r"joint 'j3' is locked but mimics joint 'j2', which moves"):
+        hb.load_robot(tmp_path / "config.yaml")
+
+
+def test_a_mimic_of_a_mimic_joint_is_refused(tmp_path):
+    _arm(tmp_path, _FINGERS + """
+  <link name="l4"/><joint name="j4" type="prismatic"><parent link="l1"/><child link="l4"/><axis xyz="0 0 1"/>
+  <limit lower="0" upper="0.1" velocity="1" effort="1"/><mimic joint="j3"/></joint>""")
+    (tmp_path / "config.yaml").write_text("urdf: arm.urdf\n")
+    with pytest.raises(RobotModelError, match=r"joint 'j4' mimics joint 'j3', itself a mimic joint"):
+        hb.load_robot(tmp_path / "config.yaml")
+
+
+def test_a_moving_mimic_joint_follows_a_planned_joint_on_every_backend_and_kernel(tmp_path):
+    """A gripper's second finger (j3 = 0.01 + 0.5 j2, along -y) has no coordinate of its own: the
+    configuration is (j1, j2); j2's limits narrow to keep j3 within its own (j3 <= 0.04: j2 <= 0.06, and
+    its velocity to 0.2 / 0.5); the compiled kinematics (numba one at a time, numba blocks, C) place it
+    where pinocchio does, and the backends agree on states where it touches an obstacle or not."""
+    _arm(tmp_path, _FINGERS)
+    (tmp_path / "spheres.yml").write_text("collision_spheres:\n  l1:\n    - {center: [0, 0, 0.25], radius: 0.05}\n"
+                                          "  l2:\n    - {center: [0, 0, 0.6], radius: 0.015}\n"
+                                          "  l3:\n    - {center: [0, 0, 0.6], radius: 0.015}\n")
+    (tmp_path / "config.yaml").write_text("urdf: arm.urdf\ncollision_spheres: spheres.yml\n"
+                                          "allowed_collisions: [[l2, l3]]\n")
+    robot = hb.load_robot(tmp_path / "config.yaml")
+    assert robot.joint_names == ("j1", "j2") and robot.dof == 2 and set(robot.mimic_joints) == {"j3"}
+    assert robot.upper[1] == pytest.approx(0.06) and robot.lower[1] == 0.0 and robot.velocity[1] == pytest.approx(0.4)
+    q = np.array([0.3, 0.05])
+    finger = robot.link_poses(q)["l3"]
+    turn = np.array([[np.cos(0.3), -np.sin(0.3), 0.0], [np.sin(0.3), np.cos(0.3), 0.0], [0.0, 0.0, 1.0]])
+    assert np.allclose(finger[:3, 3], turn @ [0.0, -(0.01 + 0.5 * 0.05), 0.0])
+    assert robot.joint_values(q)["j3"] == pytest.approx(0.035)
+    # an obstacle that the second finger's box reaches at j2 = 0.04 (j3 = 0.03), its sphere at j2 = 0.03
+    post = np.eye(4)
+    post[:3, 3] = [0.0, -0.03 - 0.02, 0.6]
+    scene = hb.Scene([hb.Obstacle("post", "other", hb.Box([0.02, 0.02, 0.02]), post)])
+    Q = np.array([[0.0, v] for v in np.linspace(0.0, 0.06, 121)])
+    on_fcl = CollisionChecker(robot, scene, backend="fcl").is_valid_batch(Q)
+    assert on_fcl[:79].all() and not on_fcl[82:].any()  # touching from j2 = 0.04 (index 80) on
+    spheres = CollisionChecker(robot, scene, backend="fast")
+    one = np.zeros(len(Q), dtype=np.bool_)
+    K.check_states(np.ascontiguousarray(Q), False, one, *spheres.compiled_world)
+    block = np.zeros(len(Q), dtype=np.bool_)
+    B.check_states_block(np.ascontiguousarray(Q), block, *spheres.compiled_world)
+    assert np.array_equal(one, block) and one[:59].all() and not one[62:].any()  # its sphere from j2 = 0.03
+    if R.AVAILABLE:
+        assert np.array_equal(one, spheres._fast.rake.states(Q))
+    # the kernels' joint frames are pinocchio's, the mimic joint's included
+    rng = np.random.default_rng(3)
+    for q in robot.random_configurations(20, rng):
+        frames = K.joint_frames(np.ascontiguousarray(q[None]), *spheres.compiled_world)[0]
+        assert np.allclose(frames, robot.joint_poses(q)[:, :3, :], atol=1e-12)
+    # a plan opens both fingers away from the post; its path is valid on the reference backend too
+    context = hb.PlanningContext(robot, scene, backend="fast")
+    start, goal = np.array([-1.0, 0.0]), np.array([1.0, 0.06])
+    result = hb.make_planner("rrt_connect_native", context).plan(start, goal, time_limit_s=5.0, seed=1)
+    assert result.success
+    assert context.replace(backend="fcl").validate_path(result.path, start, goal).valid

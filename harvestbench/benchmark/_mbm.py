@@ -230,3 +230,37 @@ def endpoint_counts(per_scene: int | None = None) -> list[EndpointCounts]:
         out.append(EndpointCounts(scene, len(problems), len(imported), valid["fcl"], valid["fast"], tuple(sphere_only),
                                   tuple(mesh_only)))
     return out
+
+
+@dataclass(frozen=True)
+class SceneAgreement:
+    """The sphere model (fast backend) against the meshes (python-fcl) on one MBM scene: `compare_backends`
+    of uniform states and of states near each of the scene's first problems' goals (grasps at contact
+    range, where the two models differ most)."""
+    scene: str
+    uniform: dict[str, float]
+    near_goals: dict[str, float]
+
+
+def mbm_agreement(samples: int = 10000, seed: int = 0, problems: int = 1) -> list[SceneAgreement]:
+    """`SceneAgreement` of every MBM scene: `samples` uniform states on its first problem's obstacles,
+    and `samples` split over the goals of its first `problems` problems (normal, 0.05 rad, around each);
+    no padding (the sphere model as the field checks it)."""
+    from ..collision._throughput import compare_backends
+
+    out = []
+    for scene, loaded in load_mbm(problems, padding_m=0.0).items():
+        imported = [p.scenario for p in loaded if p.scenario is not None]
+        if not imported:
+            continue
+        uniform = compare_backends(imported[0].checker(backend="fast"), samples=samples, seed=seed)
+        near: dict[str, float] = {}
+        share = max(1, samples // len(imported))
+        for k, s in enumerate(imported):
+            part = compare_backends(s.checker(backend="fast"), samples=share, seed=seed + 1 + k, around=s.goal)
+            for key in ("samples", "agree", "reference_valid", "misses", "false_positives"):
+                near[key] = near.get(key, 0) + part[key]
+        near["false_positive_rate"] = near["false_positives"] / max(1, near["reference_valid"])
+        near["invalid_fraction"] = 1.0 - near["reference_valid"] / max(1, near["samples"])
+        out.append(SceneAgreement(scene, uniform, near))
+    return out

@@ -74,9 +74,9 @@ def sphere_world(world):
 
 
 @njit(cache=True, inline="always")
-def _block_fk(Qb, parents, placements, kinds, axes, qidx, base, T):
+def _block_fk(Qb, parents, placements, kinds, axes, qidx, q_scale, q_offset, base, T):
     """Joint frames of the block of states Qb (LANES, dof) into T (J, 12, LANES): entry
-    4 * row + column of each (3, 4) frame [R | t]."""
+    4 * row + column of each (3, 4) frame [R | t]; joint j moves by q_offset[j] + q_scale[j] * q[qidx[j]]."""
     for e in range(12):
         v = base[0, e // 4, e % 4]
         for ln in range(LANES):
@@ -96,18 +96,19 @@ def _block_fk(Qb, parents, placements, kinds, axes, qidx, base, T):
                 T[j, 4 * i + 1, ln] = a0 * b01 + a1 * b11 + a2 * b21
                 T[j, 4 * i + 2, ln] = a0 * b02 + a1 * b12 + a2 * b22
                 T[j, 4 * i + 3, ln] = a0 * b03 + a1 * b13 + a2 * b23 + a3
-        q = qidx[j]
+        q, scale, offset = qidx[j], q_scale[j], q_offset[j]
         ax, ay, az = axes[j, 0], axes[j, 1], axes[j, 2]
         if kinds[j] == K.PRISMATIC:
             for i in range(3):
                 for ln in range(LANES):
-                    v = Qb[ln, q]
+                    v = offset + scale * Qb[ln, q]
                     T[j, 4 * i + 3, ln] += v * (T[j, 4 * i, ln] * ax + T[j, 4 * i + 1, ln] * ay
                                                 + T[j, 4 * i + 2, ln] * az)
             continue
         for ln in range(LANES):
-            c[ln] = math.cos(Qb[ln, q])
-            s[ln] = math.sin(Qb[ln, q])
+            v = offset + scale * Qb[ln, q]
+            c[ln] = math.cos(v)
+            s[ln] = math.sin(v)
         if ax == 0.0 and ay == 0.0:  # about +-z: columns 0 and 1 turn
             sign = 1.0 if az > 0.0 else -1.0
             for i in range(3):
@@ -271,7 +272,7 @@ def _group_hits_static(T, ln, g, s, world, work):
     link) its convex hull, decide, as in `_kernels.validity_into`."""
     (lower, upper, parents, placements, placement_pure, kinds, axes, qidx, base, m_kind, m_dims, m_joint, m_local,
      m_pure, s_kind, s_dims, s_pose, s_lo, s_hi, grid, grid_dims, cell_start, cell_items, pairs, group_start,
-     g_joint, g_center, g_radius, g_hull, h_vertices) = world
+     g_joint, g_center, g_radius, g_hull, h_vertices, q_scale, q_offset) = world
     j = g_joint[g]
     for m in range(group_start[g], group_start[g + 1]):
         if _member_touches_static(T, work[10], ln, m, j, m_kind, m_dims, m_local, m_pure, s_kind, s_dims, s_pose, s_lo,
@@ -310,7 +311,7 @@ def _groups_hit(T, C, ln, ga, gb, world, work):
     and then, where a group is a mesh link, its convex hull decide."""
     (lower, upper, parents, placements, placement_pure, kinds, axes, qidx, base, m_kind, m_dims, m_joint, m_local,
      m_pure, s_kind, s_dims, s_pose, s_lo, s_hi, grid, grid_dims, cell_start, cell_items, pairs, group_start,
-     g_joint, g_center, g_radius, g_hull, h_vertices) = world
+     g_joint, g_center, g_radius, g_hull, h_vertices, q_scale, q_offset) = world
     near_a, near_b, centres_a, centres_b = work[6], work[7], work[8], work[9]
     ja, jb = g_joint[ga], g_joint[gb]
     na = _near_members(T, work[10], ln, ga, C[gb, 0, ln], C[gb, 1, ln], C[gb, 2, ln], g_radius[gb], m_kind, m_dims, m_local,
@@ -346,7 +347,7 @@ def block_validity(Qb, lanes, out, world, work):
     left as they are); returns whether every one of them is valid."""
     (lower, upper, parents, placements, placement_pure, kinds, axes, qidx, base, m_kind, m_dims, m_joint, m_local,
      m_pure, s_kind, s_dims, s_pose, s_lo, s_hi, grid, grid_dims, cell_start, cell_items, pairs, group_start,
-     g_joint, g_center, g_radius, g_hull, h_vertices) = world
+     g_joint, g_center, g_radius, g_hull, h_vertices, q_scale, q_offset) = world
     T, C, _, alive = work[0], work[1], work[2], work[3]
     dof, n_groups = Qb.shape[1], group_start.shape[0] - 1
     gx, gy, gz, per_cell = grid[0], grid[1], grid[2], 1.0 / grid[3]
@@ -367,7 +368,7 @@ def block_validity(Qb, lanes, out, world, work):
                 if not alive[ln]:
                     for i in range(dof):
                         Qb[ln, i] = lower[i]
-        _block_fk(Qb, parents, placements, kinds, axes, qidx, base, T)
+        _block_fk(Qb, parents, placements, kinds, axes, qidx, q_scale, q_offset, base, T)
         for g in range(n_groups):
             j = g_joint[g]
             for ln in range(LANES):

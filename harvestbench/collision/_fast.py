@@ -100,23 +100,53 @@ def static_grid(lo: np.ndarray, hi: np.ndarray, reach: float) -> tuple[np.ndarra
     return (np.array([*origin, cell]), dims, np.cumsum(start), np.ascontiguousarray(items[order]))
 
 
-_INT_FIELDS = ("parents", "kinds", "qidx", "placement_pure", "m_kind", "m_joint", "m_pure", "s_kind", "grid_dims",
-               "cell_start", "cell_items", "pairs", "group_start", "g_joint", "g_hull")
-_FLOAT_FIELDS = ("lower", "upper", "placements", "axes", "base", "m_dims", "m_local", "s_dims", "s_pose", "s_lo", "s_hi",
-                 "grid", "g_center", "g_radius", "h_vertices")
+#: The packed world, the one table of its layout: (name, 'F' float64 / 'I' int64, shape), in the order
+#: `_kernels.unpack_world` returns the fields; a shape names the sizes of `WORLD_SIZES` or is a number
+#: ("G+1": one more than G). `pack_world` writes each field's offset after the sizes.
+WORLD_FIELDS = (
+    ("lower", "F", ("dof",)), ("upper", "F", ("dof",)), ("parents", "I", ("J",)), ("placements", "F", ("J", 3, 4)),
+    ("placement_pure", "I", ("J",)), ("kinds", "I", ("J",)), ("axes", "F", ("J", 3)), ("qidx", "I", ("J",)),
+    ("base", "F", (1, 3, 4)), ("m_kind", "I", ("M",)), ("m_dims", "F", ("M", 3)), ("m_joint", "I", ("M",)),
+    ("m_local", "F", ("M", 3, 4)), ("m_pure", "I", ("M",)), ("s_kind", "I", ("S",)), ("s_dims", "F", ("S", 3)),
+    ("s_pose", "F", ("S", 3, 4)), ("s_lo", "F", ("S", 3)), ("s_hi", "F", ("S", 3)), ("grid", "F", (4,)),
+    ("grid_dims", "I", (3,)), ("cell_start", "I", ("C+1",)), ("cell_items", "I", ("E",)), ("pairs", "I", ("P", 2)),
+    ("group_start", "I", ("G+1",)), ("g_joint", "I", ("G",)), ("g_center", "F", ("G", 3)), ("g_radius", "F", ("G",)),
+    ("g_hull", "I", ("G+1",)), ("h_vertices", "F", ("H", 3)), ("q_scale", "F", ("J",)), ("q_offset", "F", ("J",)),
+)
+#: the sizes at the head of I: configuration values, joints, moving shapes, statics, pairs, grid cells,
+#: grid entries, groups, hull vertices
+WORLD_SIZES = ("dof", "J", "M", "S", "P", "C", "E", "G", "H")
+
+
+def world_sizes(arrays: dict) -> dict[str, int]:
+    """The `WORLD_SIZES` of a world's arrays."""
+    return {"dof": len(arrays["lower"]), "J": len(arrays["parents"]), "M": len(arrays["m_kind"]),
+            "S": len(arrays["s_kind"]), "P": len(arrays["pairs"]), "C": len(arrays["cell_start"]) - 1,
+            "E": len(arrays["cell_items"]), "G": len(arrays["group_start"]) - 1, "H": len(arrays["h_vertices"])}
+
+
+def field_shape(shape: tuple, sizes: dict[str, int]) -> tuple[int, ...]:
+    """A `WORLD_FIELDS` shape in numbers."""
+    return tuple(d if isinstance(d, int) else sizes[d[:-2]] + 1 if d.endswith("+1") else sizes[d] for d in shape)
 
 
 def pack_world(arrays: dict) -> tuple[np.ndarray, np.ndarray]:
-    """(F, I): the world's arrays flattened into one float64 and one int64 array, in the order that
-    `_kernels.unpack_world` reads them; I begins with (dof, joints, moving shapes, statics, pairs,
-    grid cells, grid entries, groups, hull vertices)."""
-    sizes = [len(arrays["lower"]), len(arrays["parents"]), len(arrays["m_kind"]), len(arrays["s_kind"]),
-             len(arrays["pairs"]), len(arrays["cell_start"]) - 1, len(arrays["cell_items"]),
-             len(arrays["group_start"]) - 1, len(arrays["h_vertices"])]
-    I = np.concatenate([np.array(sizes, dtype=np.int64)]
-                       + [np.asarray(arrays[k], dtype=np.int64).ravel() for k in _INT_FIELDS])
-    F = np.concatenate([np.asarray(arrays[k], dtype=float).ravel() for k in _FLOAT_FIELDS])
-    return np.ascontiguousarray(F), np.ascontiguousarray(I)
+    """(F, I): the world's arrays flattened into one float64 and one int64 array by `WORLD_FIELDS`: I
+    begins with `WORLD_SIZES`, then each field's offset (into F or I), then the int fields; F holds the
+    float fields. Each array must have its field's shape."""
+    sizes = world_sizes(arrays)
+    header = len(WORLD_SIZES) + len(WORLD_FIELDS)
+    offsets, parts = [], {"F": [], "I": []}
+    at = {"F": 0, "I": header}
+    for name, kind, shape in WORLD_FIELDS:
+        flat = np.asarray(arrays[name], dtype=float if kind == "F" else np.int64)
+        if flat.shape != field_shape(shape, sizes):
+            raise ValueError(f"world field {name}: shape {flat.shape}, expected {field_shape(shape, sizes)}")
+        offsets.append(at[kind])
+        parts[kind].append(flat.ravel())
+        at[kind] += flat.size
+    I = np.concatenate([np.array([sizes[k] for k in WORLD_SIZES] + offsets, dtype=np.int64)] + parts["I"])
+    return np.ascontiguousarray(np.concatenate(parts["F"])), np.ascontiguousarray(I)
 
 
 def merge_capsules(kinds: np.ndarray, dims: np.ndarray, joint: np.ndarray, local: np.ndarray,
@@ -309,7 +339,8 @@ class FastWorld:
         self.arrays = dict(
             lower=robot.lower - JOINT_LIMIT_TOLERANCE, upper=robot.upper + JOINT_LIMIT_TOLERANCE,
             parents=tree["parents"], placements=placements, placement_pure=_translates_only(placements),
-            kinds=tree["kinds"], axes=tree["axes"], qidx=tree["qidx"], base=_rigid(robot.base_pose[None]),
+            kinds=tree["kinds"], axes=tree["axes"], qidx=tree["qidx"], q_scale=tree["q_scale"], q_offset=tree["q_offset"],
+            base=_rigid(robot.base_pose[None]),
             m_kind=m_kind, m_dims=m_dims, m_joint=m_joint, m_local=m_local, m_pure=_translates_only(m_local),
             s_kind=s_kind, s_dims=s_dims, s_pose=s_pose, s_lo=s_lo, s_hi=s_hi, grid=grid, grid_dims=grid_dims,
             cell_start=cell_start, cell_items=cell_items, pairs=pairs, group_start=group_start, g_joint=g_joint,

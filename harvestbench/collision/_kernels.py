@@ -116,16 +116,17 @@ def _apply_joint(T, j, kind, axes, value):
 
 
 @njit(cache=True, inline="always")
-def forward_kinematics(Q, n, parents, placements, placement_pure, kinds, axes, qidx, base, out):
+def forward_kinematics(Q, n, parents, placements, placement_pure, kinds, axes, qidx, q_scale, q_offset, base, out):
     """World poses (njoints, 3, 4) of the joint frames at configuration Q[n] into `out`; index 0 is
     the URDF root at `base` (1, 3, 4); `placements` (njoints, 3, 4) place each joint in its parent,
-    `placement_pure` (njoints,) marks those that only translate."""
+    `placement_pure` (njoints,) marks those that only translate; joint j moves by q_offset[j] +
+    q_scale[j] * Q[n, qidx[j]] (1 and 0 but for mimic joints)."""
     for i in range(3):
         for k in range(4):
             out[0, i, k] = base[0, i, k]
     for j in range(1, parents.shape[0]):
         _place(out, parents[j], placements, j, placement_pure[j], out, j)
-        _apply_joint(out, j, kinds[j], axes, Q[n, qidx[j]])
+        _apply_joint(out, j, kinds[j], axes, q_offset[j] + q_scale[j] * Q[n, qidx[j]])
 
 
 # --------------------------------------------------------------------------- shape helpers
@@ -618,57 +619,28 @@ def shapes_touch(kind_a, Pa, Da, kind_b, Pb, Db):
 # costs about 4 microseconds a call, two arrays about 1, and OMPL calls once per state or motion.
 @njit(cache=True)
 def unpack_world(F, I):
-    """The world's arrays as views into F (float64) and I (int64), laid out by `_fast.pack_world`:
-    (lower, upper, parents, placements, placement_pure, kinds, axes, qidx, base, m_kind, m_dims,
-    m_joint, m_local, m_pure, s_kind, s_dims, s_pose, s_lo, s_hi, grid, grid_dims, cell_start, cell_items,
-    pairs, group_start, g_joint, g_center, g_radius, g_hull, h_vertices): the moving shapes form groups
-    (group g: shapes group_start[g] to group_start[g + 1] - 1, one robot geometry or the carried object)
-    with a bounding sphere each (centre g_center in the frame of joint g_joint, radius g_radius), and
-    `pairs` are pairs of groups. A mesh link's group also has the convex hull of its mesh, vertices
-    h_vertices[g_hull[g]:g_hull[g + 1]] in the joint's frame (none for primitive groups)."""
+    """The world's arrays as views into F (float64) and I (int64), in the order and shapes of
+    `_fast.WORLD_FIELDS` (the offsets are I's, written by `_fast.pack_world`; a test packs and unpacks
+    every field): (lower, upper, parents, placements, placement_pure, kinds, axes, qidx, base, m_kind,
+    m_dims, m_joint, m_local, m_pure, s_kind, s_dims, s_pose, s_lo, s_hi, grid, grid_dims, cell_start,
+    cell_items, pairs, group_start, g_joint, g_center, g_radius, g_hull, h_vertices, q_scale, q_offset).
+    The moving shapes form groups (group g: shapes group_start[g] to group_start[g + 1] - 1, one robot
+    geometry or the carried object) with a bounding sphere each (centre g_center in the frame of joint
+    g_joint, radius g_radius), and `pairs` are pairs of groups. A mesh link's group also has the convex
+    hull of its mesh, vertices h_vertices[g_hull[g]:g_hull[g + 1]] in the joint's frame (none for
+    primitive groups). Joint j moves by q_offset[j] + q_scale[j] * q[qidx[j]] (a mimic joint follows
+    the value it mimics)."""
     dof, J, M, S, P, C, E, G, H = I[0], I[1], I[2], I[3], I[4], I[5], I[6], I[7], I[8]
-    i = 9
-    parents = I[i:i + J]
-    kinds = I[i + J:i + 2 * J]
-    qidx = I[i + 2 * J:i + 3 * J]
-    placement_pure = I[i + 3 * J:i + 4 * J]
-    i += 4 * J
-    m_kind = I[i:i + M]
-    m_joint = I[i + M:i + 2 * M]
-    m_pure = I[i + 2 * M:i + 3 * M]
-    i += 3 * M
-    s_kind = I[i:i + S]
-    grid_dims = I[i + S:i + S + 3]
-    i += S + 3
-    cell_start = I[i:i + C + 1]
-    cell_items = I[i + C + 1:i + C + 1 + E]
-    i += C + 1 + E
-    pairs = I[i:i + 2 * P].reshape((P, 2))
-    group_start = I[i + 2 * P:i + 2 * P + G + 1]
-    g_joint = I[i + 2 * P + G + 1:i + 2 * P + 2 * G + 1]
-    g_hull = I[i + 2 * P + 2 * G + 1:i + 2 * P + 3 * G + 2]
-    lower = F[0:dof]
-    upper = F[dof:2 * dof]
-    f = 2 * dof
-    placements = F[f:f + 12 * J].reshape((J, 3, 4))
-    axes = F[f + 12 * J:f + 15 * J].reshape((J, 3))
-    base = F[f + 15 * J:f + 15 * J + 12].reshape((1, 3, 4))
-    f += 15 * J + 12
-    m_dims = F[f:f + 3 * M].reshape((M, 3))
-    m_local = F[f + 3 * M:f + 15 * M].reshape((M, 3, 4))
-    f += 15 * M
-    s_dims = F[f:f + 3 * S].reshape((S, 3))
-    s_pose = F[f + 3 * S:f + 15 * S].reshape((S, 3, 4))
-    s_lo = F[f + 15 * S:f + 18 * S].reshape((S, 3))
-    s_hi = F[f + 18 * S:f + 21 * S].reshape((S, 3))
-    grid = F[f + 21 * S:f + 21 * S + 4]
-    f += 21 * S + 4
-    g_center = F[f:f + 3 * G].reshape((G, 3))
-    g_radius = F[f + 3 * G:f + 4 * G]
-    h_vertices = F[f + 4 * G:f + 4 * G + 3 * H].reshape((H, 3))
-    return (lower, upper, parents, placements, placement_pure, kinds, axes, qidx, base, m_kind, m_dims, m_joint,
-            m_local, m_pure, s_kind, s_dims, s_pose, s_lo, s_hi, grid, grid_dims, cell_start, cell_items, pairs,
-            group_start, g_joint, g_center, g_radius, g_hull, h_vertices)
+    o = I[9:41]
+    return (F[o[0]:o[0] + dof], F[o[1]:o[1] + dof], I[o[2]:o[2] + J], F[o[3]:o[3] + 12 * J].reshape((J, 3, 4)),
+            I[o[4]:o[4] + J], I[o[5]:o[5] + J], F[o[6]:o[6] + 3 * J].reshape((J, 3)), I[o[7]:o[7] + J],
+            F[o[8]:o[8] + 12].reshape((1, 3, 4)), I[o[9]:o[9] + M], F[o[10]:o[10] + 3 * M].reshape((M, 3)),
+            I[o[11]:o[11] + M], F[o[12]:o[12] + 12 * M].reshape((M, 3, 4)), I[o[13]:o[13] + M], I[o[14]:o[14] + S],
+            F[o[15]:o[15] + 3 * S].reshape((S, 3)), F[o[16]:o[16] + 12 * S].reshape((S, 3, 4)),
+            F[o[17]:o[17] + 3 * S].reshape((S, 3)), F[o[18]:o[18] + 3 * S].reshape((S, 3)), F[o[19]:o[19] + 4],
+            I[o[20]:o[20] + 3], I[o[21]:o[21] + C + 1], I[o[22]:o[22] + E], I[o[23]:o[23] + 2 * P].reshape((P, 2)),
+            I[o[24]:o[24] + G + 1], I[o[25]:o[25] + G], F[o[26]:o[26] + 3 * G].reshape((G, 3)), F[o[27]:o[27] + G],
+            I[o[28]:o[28] + G + 1], F[o[29]:o[29] + 3 * H].reshape((H, 3)), F[o[30]:o[30] + J], F[o[31]:o[31] + J])
 
 
 @njit(cache=True)
@@ -761,7 +733,7 @@ def validity_into(Q, stop_at_first, out, world, work):
     boxes that meet go to the exact test."""
     (lower, upper, parents, placements, placement_pure, kinds, axes, qidx, base, m_kind, m_dims, m_joint, m_local,
      m_pure, s_kind, s_dims, s_pose, s_lo, s_hi, grid, grid_dims, cell_start, cell_items, pairs, group_start,
-     g_joint, g_center, g_radius, g_hull, h_vertices) = world
+     g_joint, g_center, g_radius, g_hull, h_vertices, q_scale, q_offset) = world
     joints, poses, m_lo, m_hi, g_lo, g_hi, placed, near_a, near_b = work
     dof, n_groups = Q.shape[1], group_start.shape[0] - 1
     gx, gy, gz, per_cell = grid[0], grid[1], grid[2], 1.0 / grid[3]
@@ -773,7 +745,7 @@ def validity_into(Q, stop_at_first, out, world, work):
                 valid = False
                 break
         if valid and n_groups == m_kind.shape[0]:  # one shape a group (primitive robots): the flat loop
-            forward_kinematics(Q, n, parents, placements, placement_pure, kinds, axes, qidx, base, joints)
+            forward_kinematics(Q, n, parents, placements, placement_pure, kinds, axes, qidx, q_scale, q_offset, base, joints)
             for m in range(m_kind.shape[0]):
                 _place(joints, m_joint[m], m_local, m, m_pure[m], poses, m)
                 aabb_into(m_kind, m_dims, poses, m, m_lo, m_hi)
@@ -806,7 +778,7 @@ def validity_into(Q, stop_at_first, out, world, work):
                                 dims_of(m_dims, b)):
                     valid = False
         elif valid:  # groups of shapes (mesh links as spheres): the two-level loop
-            forward_kinematics(Q, n, parents, placements, placement_pure, kinds, axes, qidx, base, joints)
+            forward_kinematics(Q, n, parents, placements, placement_pure, kinds, axes, qidx, q_scale, q_offset, base, joints)
             for g in range(n_groups):
                 j, r = g_joint[g], g_radius[g]
                 for i in range(3):
@@ -903,10 +875,12 @@ def check_state(q, F, I):
 @njit(cache=True)
 def joint_frames(Q, F, I):
     """World poses (N, J, 3, 4) of the joint frames at every configuration of Q (N, dof)."""
-    parents, placements, placement_pure, kinds, axes, qidx, base = unpack_world(F, I)[2:9]
+    world = unpack_world(F, I)
+    parents, placements, placement_pure, kinds, axes, qidx, base = world[2:9]
+    q_scale, q_offset = world[30], world[31]
     out = np.empty((Q.shape[0], parents.shape[0], 3, 4))
     for n in range(Q.shape[0]):
-        forward_kinematics(Q, n, parents, placements, placement_pure, kinds, axes, qidx, base, out[n])
+        forward_kinematics(Q, n, parents, placements, placement_pure, kinds, axes, qidx, q_scale, q_offset, base, out[n])
     return out
 
 

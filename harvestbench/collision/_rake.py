@@ -52,10 +52,9 @@ def by_axis(corners: np.ndarray, pad: float) -> np.ndarray:
 
 def sphere_world_fields(arrays: dict) -> dict[str, np.ndarray]:
     """The C kernel's fields from a fast world's arrays (`_fast.FastWorld.arrays`, a sphere world)."""
-    J = len(arrays["parents"])
     return {
         "lower": arrays["lower"], "upper": arrays["upper"], "placements": arrays["placements"], "axes": arrays["axes"],
-        "base": arrays["base"], "q_scale": np.ones(J), "q_offset": np.zeros(J),  # (no coupled mimic joints yet)
+        "base": arrays["base"], "q_scale": arrays["q_scale"], "q_offset": arrays["q_offset"],
         "g_center": arrays["g_center"], "g_radius": arrays["g_radius"], "m_center": arrays["m_local"][:, :, 3],
         "m_radius": arrays["m_dims"][:, 0], "s_dims": arrays["s_dims"], "s_pose": arrays["s_pose"],
         "s_lo": by_axis(arrays["s_lo"] - CULL_MARGIN_M, np.inf), "s_hi": by_axis(arrays["s_hi"] + CULL_MARGIN_M, -np.inf),
