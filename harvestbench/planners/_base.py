@@ -147,9 +147,9 @@ class BasePlanner:
         random_before = random_source_state()
         solved_at, kept_check_s = None, 0.0  # when the last path came back; its own re-validation there
         t0 = time.perf_counter()
-        if not checker.is_valid(start):
+        if not checker.is_valid_trusted(start):  # (start and goal checked as configurations above)
             outcome = SolveOutcome(PlanStatus.INVALID_START, message=f"start is invalid: {checker.explain_invalid(start)}")
-        elif not checker.is_valid(goal):
+        elif not checker.is_valid_trusted(goal):
             outcome = SolveOutcome(PlanStatus.INVALID_GOAL, message=f"goal is invalid: {checker.explain_invalid(goal)}")
         else:
             outcome = self._solve_checked(start, goal, t0 + time_limit_s, seed)

@@ -307,17 +307,49 @@ def shortcut_vertices(path, step, attempts, rng, counts, F, I, RF, RI, rwork):
     return out[:m].copy()
 
 
+@njit(cache=True)
+def new_trees(start, goal, capacity):
+    """The arrays of two trees holding their roots start and goal (dof,): (nodes (2, capacity, dof),
+    cols (2, dof, capacity), parents (2, capacity), radii (2, capacity), sizes (2,)); the entries past
+    each tree's size are written when a node is added (`_add_node`), never read before. One compiled
+    call: a plan's fixed cost."""
+    dof = start.shape[0]
+    nodes, cols = np.empty((2, capacity, dof)), np.empty((2, dof, capacity))
+    parents, radii = np.empty((2, capacity), dtype=np.int64), np.empty((2, capacity))
+    sizes = np.zeros(2, dtype=np.int64)
+    _add_node(nodes, cols, parents, radii, sizes, 0, start, -1)
+    _add_node(nodes, cols, parents, radii, sizes, 1, goal, -1)
+    return nodes, cols, parents, radii, sizes
+
+
+@njit(cache=True)
+def joined_path(nodes, parents, link):
+    """Start -> the joined nodes link (2,) -> goal: the branch of tree 0 to link[0], then tree 1's
+    from link[1] to its root, the joined state once (both trees hold it) (N, dof)."""
+    n0, node = 0, link[0]
+    while node >= 0:
+        n0, node = n0 + 1, parents[0, node]
+    n1, node = 0, link[1]
+    while node >= 0:
+        n1, node = n1 + 1, parents[1, node]
+    out = np.empty((n0 + n1 - 1, nodes.shape[2]))
+    k, node = n0 - 1, link[0]
+    while node >= 0:
+        out[k] = nodes[0, node]
+        k, node = k - 1, parents[0, node]
+    k, node = n0, parents[1, link[1]]
+    while node >= 0:
+        out[k] = nodes[1, node]
+        k, node = k + 1, parents[1, node]
+    return out
+
+
 class _Trees:
     """The two trees' arrays (tree 0 from the start, tree 1 from the goal) and the generator state."""
 
     def __init__(self, start: np.ndarray, goal: np.ndarray, seed: int, capacity: int, halton: bool = False):
-        self.nodes = np.zeros((2, capacity, len(start)))
-        self.cols = np.zeros((2, len(start), capacity))  # the nodes by joint (the nearest-neighbour scan's)
-        self.radii = np.full((2, capacity), np.inf)  # the dynamic-domain radii
-        self.parents = np.full((2, capacity), -1, dtype=np.int64)
-        self.nodes[0, 0], self.nodes[1, 0] = start, goal
-        self.cols[0, :, 0], self.cols[1, :, 0] = start, goal
-        self.sizes = np.ones(2, dtype=np.int64)
+        #: nodes and the nodes by joint (the nearest-neighbour scan's), parents, dynamic-domain radii, sizes
+        self.nodes, self.cols, self.parents, self.radii, self.sizes = new_trees(start, goal, capacity)
         self.turn = np.zeros(1, dtype=np.int64)
         self.rng = np.array([seed], dtype=np.uint64)
         dof = len(start)
@@ -336,19 +368,9 @@ class _Trees:
         nodes[:, :cap], cols[:, :, :cap], radii[:, :cap], parents[:, :cap] = self.nodes, self.cols, self.radii, self.parents
         self.nodes, self.cols, self.radii, self.parents = nodes, cols, radii, parents
 
-    def branch(self, tree: int, node: int) -> list[np.ndarray]:
-        """The states from the root of `tree` to `node`."""
-        out = []
-        while node >= 0:
-            out.append(self.nodes[tree, node].copy())
-            node = self.parents[tree, node]
-        return out[::-1]
-
     def path(self) -> np.ndarray:
         """Start -> joined node -> goal (the joined node once: both trees hold it)."""
-        to_start = self.branch(0, int(self.link[0]))
-        to_goal = self.branch(1, int(self.link[1]))[::-1]
-        return np.array(to_start + to_goal[1:])
+        return joined_path(self.nodes, self.parents, self.link)
 
 
 # --------------------------------------------------------------------------- the planner
