@@ -63,6 +63,43 @@ def test_native_rrt_connect_is_reproducible_from_its_seed_in_any_process():
     assert json.loads(out.strip().splitlines()[-1]) == here[2::-1]
 
 
+_NO_FIRST_USE_IN_PLAN = """
+import sys
+import numba, numpy as np
+import harvestbench as hb
+from harvestbench.benchmark._mbm import load_mbm
+
+def compiled():
+    found = {}
+    for name, module in list(sys.modules.items()):
+        if name.startswith("harvestbench"):
+            for attr, value in vars(module).items():
+                if isinstance(value, numba.core.registry.CPUDispatcher):
+                    found[f"{name}.{attr}"] = len(value.signatures)
+    return found
+
+s = load_mbm(1)["box_panda"][0].scenario
+context = s.context(backend="fast")
+context.validation
+planner = hb.make_planner(sys.argv[1], context)
+before = compiled()
+result = planner.plan(s.start, s.goal, time_limit_s=float(sys.argv[2]), seed=3)
+after = compiled()
+print(result.status.value, sorted(k for k in after if after[k] != before.get(k, 0)))
+"""
+
+
+@pytest.mark.parametrize("name, limit_s", [("rrt_connect_native", 5.0), ("rrt_connect_portfolio", 5.0),
+                                           ("astar_native", 0.5)])
+def test_a_compiled_planner_compiles_or_loads_nothing_inside_plan(name, limit_s):
+    """Loading a compiled function from numba's cache costs milliseconds, compiling it seconds: a
+    planner does it when it is made, never inside the timed `plan` (in a fresh process, as a benchmark
+    trial runs; a function first used inside `plan` once made every trial's median 7 ms instead of 0.6)."""
+    out = subprocess.run([sys.executable, "-c", _NO_FIRST_USE_IN_PLAN, name, str(limit_s)], capture_output=True,
+                         text=True, check=True).stdout.split(None, 1)
+    assert out[1].strip() == "[]", out
+
+
 def test_native_planners_refuse_the_python_fcl_backend():
     s = hb.load_scenario("paper_2dof")
     for name in ("rrt_connect_native", "astar_native"):

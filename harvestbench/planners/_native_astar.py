@@ -414,6 +414,7 @@ class NativeGridAStar(GridAStar):
                    0, F, I)
         search.grow(GROW_TABLE)
         search.grow(GROW_HEAP)
+        _heuristic(0, 0, self._strides, self._shape, self.grid.unit, HEURISTICS[self.options.heuristic])
 
     def _solve(self, start: np.ndarray, goal: np.ndarray, deadline: float, seed: int) -> SolveOutcome:
         grid, checker, o = self.grid, self.checker, self.options

@@ -393,7 +393,10 @@ class NativeRRTConnect(BasePlanner):
         self._growth = np.array([o.dynamic_domain_radius if o.dynamic_domain_radius is not None else np.inf,
                                  o.dynamic_domain_alpha, o.dynamic_domain_min_radius, o.tree_ratio if o.balance else 0.0])
         home = np.asarray(self.robot.home, dtype=float)  # compile or load the kernel now, not in a plan
-        self._run(_Trees(home, home, 0, 2), 1, np.zeros(3, dtype=np.int64))
+        warm = _Trees(home, home, 0, 2)
+        self._run(warm, 1, np.zeros(3, dtype=np.int64))
+        warm.link[:] = 0
+        warm.path()
         check_motion(home, home, self._step, *self.checker.compiled_world, *c_world(self.checker))
 
     def _run(self, trees: _Trees, iterations: int, counts: np.ndarray, stop: np.ndarray | None = None,
