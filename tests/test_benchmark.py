@@ -16,7 +16,7 @@ import pytest
 import harvestbench as hb
 from harvestbench.benchmark import (BenchSpecError, RunStore, build_report, load_spec, run_benchmark,
                                     spec_from_mapping)
-from harvestbench.benchmark._trial import base_row, run_trial
+from harvestbench.benchmark._trial import ROW_COLUMNS, TrialSpec, base_row, run_trial
 from harvestbench.planners import BasePlanner, PlanStatus, SolveOutcome, register_planner, unregister_planner
 
 TINY = {"name": "tiny", "scenarios": ["paper_2dof", "paper_6dof"], "planners": ["astar", "rrt_connect"],
@@ -250,3 +250,16 @@ def test_a_resume_runs_exactly_the_crashed_trial_again(tmp_path, capsys):
     history = store.all_rows()
     assert len(history) == 4 and history[-1]["trial_id"] == "paper_2dof|astar|1"  # only it ran again
     assert not store.crashed_ids()
+
+
+def test_a_row_holds_the_plan_calls_cpu_time_and_a_portfolios_winning_seed():
+    rows = {name: run_trial(TrialSpec(scenario="harvest_approach", planner=name, seed=4, time_limit_s=5.0,
+                                      trajectory=False))
+            for name in ("rrt_connect_native", "rrt_connect_portfolio")}
+    for row in rows.values():
+        assert row["status"] == "solved" and row["plan_cpu_time_s"] > 0.0
+    assert rows["rrt_connect_native"]["winner_seed"] is None
+    from harvestbench.planners._native_rrt import thread_seed
+
+    assert rows["rrt_connect_portfolio"]["winner_seed"] in {thread_seed(4, k) for k in range(2)}
+    assert set(ROW_COLUMNS) <= set(rows["rrt_connect_portfolio"])

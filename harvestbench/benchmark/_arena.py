@@ -20,7 +20,7 @@ STATUSES = [s.value for s in PlanStatus]
 PROPERTIES = (
     ("planning_time_s", "time", "REAL"),
     ("solve_time_s", "solve time", "REAL"),
-    ("planning_cpu_time_s", "planning cpu time", "REAL"),
+    ("plan_cpu_time_s", "plan cpu time", "REAL"),
     ("revalidation_time_s", "revalidation time", "REAL"),
     ("success", "solved", "BOOLEAN"),
     ("status", "status", "ENUM"),

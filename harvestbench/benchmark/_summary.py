@@ -15,7 +15,7 @@ def rows_frame(rows: list[dict]) -> pd.DataFrame:
 
 
 #: the row columns the summary computes with, read as numbers
-NUMERIC_COLUMNS = ("time_limit_s", "planning_time_s", "solve_time_s", "planning_cpu_time_s", "revalidation_time_s",
+NUMERIC_COLUMNS = ("time_limit_s", "planning_time_s", "solve_time_s", "plan_cpu_time_s", "revalidation_time_s",
                    "states_checked",
                    "path_length_raw", "path_length_simplified",
                    "trajectory_duration_s", "trajectory_compute_time_s", "cycle_time_s")
@@ -82,7 +82,7 @@ def summarize(trials: pd.DataFrame) -> pd.DataFrame:
         planning_time_q3_s=("time_at_limit_s", lambda s: s.quantile(0.75)),
         planning_time_p95_s=("time_at_limit_s", lambda s: s.quantile(0.95)),
         solve_time_median_s=("solve_time_s", "median"),
-        planning_cpu_time_median_s=("planning_cpu_time_s", "median"),
+        plan_cpu_time_median_s=("plan_cpu_time_s", "median"),
         revalidation_time_median_s=("revalidation_time_s", "median"),
         states_checked_median=("states_checked", "median"),
         path_length_raw_median=("path_length_raw", "median"),
@@ -113,7 +113,7 @@ def summarize(trials: pd.DataFrame) -> pd.DataFrame:
         out["seed_not_effective"] = groups["seed_took_effect"].agg(lambda s: int((s == False).sum()))  # noqa: E712
     order = ["runs", "solved", "success_rate", "success_ci_low", "success_ci_high", "planning_time_median_s",
              "planning_time_median_ci_low_s", "planning_time_median_ci_high_s", "planning_time_q1_s", "planning_time_q3_s",
-             "planning_time_p95_s", "censored", "solve_time_median_s", "planning_cpu_time_median_s",
+             "planning_time_p95_s", "censored", "solve_time_median_s", "plan_cpu_time_median_s",
              "revalidation_time_median_s",
              "states_checked_median", "path_length_raw_median", "best_cost_first_median", "best_cost_final_median",
              "path_length_simplified_median", "trajectory_duration_median_s", "trajectory_compute_median_s",

@@ -74,7 +74,7 @@ def base_row(spec: TrialSpec) -> dict[str, Any]:
         "planner": spec.planner, "options": json.dumps(spec.options, sort_keys=True), "seed": spec.seed,
         "time_limit_s": spec.time_limit_s, "status": None, "success": False, "planning_time_s": None,
         "states_checked": None, "iterations": None, "check_time_s": None, "revalidation_time_s": None,
-        "solve_time_s": None, "planning_cpu_time_s": None, "winner_seed": None,
+        "solve_time_s": None, "plan_cpu_time_s": None, "winner_seed": None,
         "seed_took_effect": None, "reproducible": None, "path_waypoints": 0,
         "path_length_raw": None, "path_length_simplified": None, "simplify_time_s": None,
         "simplify_states_checked": None, "revalidated": None, "simplified_revalidated": None,
@@ -93,11 +93,12 @@ def run_trial(spec: TrialSpec) -> dict[str, Any]:
     scenario = resolve_scenario(spec.scenario)
     context = scenario.context(backend=spec.backend)
     planner = make_planner(spec.planner, context, **spec.options)
+    context.validation  # built before the clocks, as `plan` itself does
     cpu0 = time.process_time()  # every thread of this process: a portfolio's threads count
     result = planner.plan(scenario.start, scenario.goal, time_limit_s=spec.time_limit_s, seed=spec.seed)
-    planning_cpu_s = time.process_time() - cpu0
+    plan_cpu_s = time.process_time() - cpu0
     row.update(
-        planning_cpu_time_s=planning_cpu_s, winner_seed=result.details.get("winner_seed"),
+        plan_cpu_time_s=plan_cpu_s, winner_seed=result.details.get("winner_seed"),
         status=result.status.value, success=result.success, planning_time_s=result.planning_time_s,
         states_checked=result.states_checked, iterations=result.iterations,
         check_time_s=context.planning.check_time_s, revalidation_time_s=result.details.get("revalidation_time_s"),
