@@ -343,6 +343,10 @@ def _joint_vector(values: dict[str, float], robot: Robot, path: Path, where: str
         if joint not in values:
             raise MoveItImportError(f"{path}: field '{where}': no value for joint '{joint}' of robot '{robot.name}'")
         q[i] = values[joint]
+        if joint in robot.continuous_joints and np.isfinite(q[i]) and not -math.pi <= q[i] <= math.pi:
+            turned = math.remainder(q[i], 2 * math.pi)  # the same orientation within the one turn planned
+            notes.append(f"{where}: continuous joint '{joint}' = {q[i]:.4f} taken as {turned:.4f} (the same angle)")
+            q[i] = turned
         if not (robot.lower[i] - JOINT_LIMIT_TOLERANCE <= q[i] <= robot.upper[i] + JOINT_LIMIT_TOLERANCE):
             raise MoveItImportError(f"{path}: field '{where}': joint '{joint}' = {q[i]:.4f} is outside its limits "
                                     f"[{robot.lower[i]:.4f}, {robot.upper[i]:.4f}]")

@@ -28,6 +28,10 @@ from ._robot_spheres import (SphereModel, check_sphere_links, parse_urdf, read_s
 log = logging.getLogger(__name__)
 
 JOINT_TYPES = ("revolute", "prismatic")
+#: the URDF joint types that move: a continuous joint is planned as a revolute one over `CONTINUOUS_RANGE_RAD`
+MOVING_JOINT_TYPES = ("revolute", "continuous", "prismatic")
+#: the range a continuous joint is planned over [rad] (one turn: every orientation, without wrapping)
+CONTINUOUS_RANGE_RAD = (-math.pi, math.pi)
 #: A joint value this far [rad | m] outside its limit still counts as within it (rounding).
 JOINT_LIMIT_TOLERANCE = 1e-9
 
@@ -93,6 +97,8 @@ class Robot:
         self.dof = int(model.nq)
         #: the moving joints that follow another (URDF <mimic>), by name: no coordinate of their own
         self.mimic_joints: dict[str, MimicJoint] = dict(mimic_joints or {})
+        #: the URDF's continuous joints among `joint_names`, planned as revolute over `CONTINUOUS_RANGE_RAD`
+        self.continuous_joints: tuple[str, ...] = ()
         self.joint_names = configuration_joint_names(model)
         self.joint_types = tuple(_joint_type(model, model.getJointId(n), source) for n in self.joint_names)
         self.lower = np.array(model.lowerPositionLimit, dtype=float)
@@ -318,14 +324,10 @@ def _load_visuals(where: tuple[Path, dict[str, float]] | None, model: "pin.Model
         return empty
     urdf, locked = where
     try:
-        full = pin.buildModelFromUrdf(str(urdf), mimic=bool(mimic_joints(urdf, locked)))
-        visual = pin.buildGeomFromUrdf(full, str(urdf), pin.GeometryType.VISUAL, package_dirs=package_dirs(urdf))
+        full, xml = build_model(urdf, bool(mimic_joints(urdf, locked)))
+        visual = build_geometry(full, urdf, xml, pin.GeometryType.VISUAL)
         if locked:
-            q_ref = pin.neutral(full)
-            ids = [full.getJointId(j) for j in locked]
-            for joint, value in locked.items():
-                q_ref[full.idx_qs[full.getJointId(joint)]] = value
-            _, visual = pin.buildReducedModel(full, visual, ids, q_ref)
+            _, visual = lock_joints(full, visual, locked)
         shapes = []
         for g in visual.geometryObjects:
             link = model.frames[g.parentFrame].name
@@ -337,6 +339,21 @@ def _load_visuals(where: tuple[Path, dict[str, float]] | None, model: "pin.Model
         return empty
     return (tuple(shapes), np.array([g.parentJoint for g in visual.geometryObjects], dtype=int),
             np.array([g.placement.homogeneous for g in visual.geometryObjects]).reshape(-1, 4, 4))
+
+
+def lock_joints(model: "pin.Model", geometry: "pin.GeometryModel",
+                locked: dict[str, float]) -> tuple["pin.Model", "pin.GeometryModel"]:
+    """The model and geometry with the `locked` joints fixed at their values (each a joint of the
+    model). A locked mimic joint (in a model built with mimic joints) has no coordinate: its joint's
+    value, locked too (`mimic_locks`), places it."""
+    q_ref = pin.neutral(model)
+    ids = []
+    for joint, value in locked.items():
+        jid = model.getJointId(joint)
+        if model.nqs[jid] == 1:
+            q_ref[model.idx_qs[jid]] = value
+        ids.append(jid)
+    return pin.buildReducedModel(model, geometry, ids, q_ref)
 
 
 def configuration_joint_names(model: "pin.Model") -> tuple[str, ...]:
@@ -386,12 +403,57 @@ _URDF_LENGTHS = {"box": (("size", 3),), "cylinder": (("radius", 1), ("length", 1
                  "capsule": (("radius", 1), ("length", 1))}
 
 
+def continuous_joints(urdf: Path) -> tuple[str, ...]:
+    """The names of the URDF's continuous joints, in file order."""
+    return tuple(j.get("name", "") for j in parse_urdf(urdf).findall("joint") if j.get("type") == "continuous")
+
+
+def model_xml(urdf: Path) -> str | None:
+    """The URDF as the model builder reads it where it has continuous joints, else None (the file as it
+    is): each continuous joint a revolute one over `CONTINUOUS_RANGE_RAD` (pinocchio would give it two
+    coordinates, cos and sin), its velocity and effort limits kept; relative mesh file names made
+    absolute (the text is read without its folder)."""
+    root = parse_urdf(urdf)
+    joints = [j for j in root.findall("joint") if j.get("type") == "continuous"]
+    if not joints:
+        return None
+    for joint in joints:
+        joint.set("type", "revolute")
+        limit = joint.find("limit")
+        if limit is None:
+            limit = ET.SubElement(joint, "limit", {"effort": "0", "velocity": "0"})
+        limit.set("lower", repr(CONTINUOUS_RANGE_RAD[0]))
+        limit.set("upper", repr(CONTINUOUS_RANGE_RAD[1]))
+    for mesh in root.iter("mesh"):
+        name = mesh.get("filename", "")
+        if name and "://" not in name and not Path(name).is_absolute():
+            mesh.set("filename", str((urdf.parent / name).resolve()))
+    return ET.tostring(root, encoding="unicode")
+
+
+def build_model(urdf: Path, mimic: bool) -> tuple["pin.Model", str | None]:
+    """pinocchio's model of `urdf` (mimic joints as pinocchio's where `mimic`) and the text it was read
+    from (`model_xml`; None: the file itself)."""
+    xml = model_xml(urdf)
+    if xml is None:
+        return pin.buildModelFromUrdf(str(urdf), mimic=mimic), None
+    return pin.buildModelFromXML(xml, mimic=mimic), xml
+
+
+def build_geometry(model: "pin.Model", urdf: Path, xml: str | None, kind: "pin.GeometryType") -> "pin.GeometryModel":
+    """The collision or visual geometry of `urdf` on `model` (read from `xml` where `build_model` gave one)."""
+    if xml is None:
+        return pin.buildGeomFromUrdf(model, str(urdf), kind, package_dirs=package_dirs(urdf))
+    return pin.buildGeomFromUrdfString(model, xml, kind, package_dirs=package_dirs(urdf))
+
+
 def check_urdf(urdf: Path, locked: set[str] = frozenset()) -> int:
     """Refuse what the model builder would misread, crash on or drop silently, naming the element;
     returns the number of primitive collision shapes the file declares.
 
-    The file must be UTF-8 XML of at most `MAX_FILE_BYTES`; joints must be revolute, prismatic or fixed
-    (continuous, floating and planar joints have no single bounded coordinate), a moving joint that
+    The file must be UTF-8 XML of at most `MAX_FILE_BYTES`; joints must be revolute, continuous, prismatic or fixed
+    (floating and planar joints have no single bounded coordinate; a continuous joint is read as a
+    revolute one over `CONTINUOUS_RANGE_RAD`, `model_xml`), a moving joint that
     mimics another follows it (`mimic_joints`; locked with it where that is locked, `mimic_locks`; a
     fixed joint's <mimic>, as in MotionBenchMaker's Panda, is ignored), each
     movable joint needs a unit axis, at least one must move; primitive collision shapes need all their
@@ -403,11 +465,12 @@ def check_urdf(urdf: Path, locked: set[str] = frozenset()) -> int:
     for joint in root.findall("joint"):  # the robot's own joints (not those of <transmission> elements)
         name, kind = short(joint.get("name", "?"), MAX_NAME_CHARS), joint.get("type", "?")
         where = f"{urdf}: joint '{name}'"
-        if kind in ("continuous", "floating", "planar"):
-            raise RobotModelError(f"{where} is {kind}: not supported (only revolute, prismatic and fixed joints, "
-                                  "each with limits; a continuous joint can be written as a revolute joint with limits)")
-        if kind not in JOINT_TYPES + ("fixed",):
-            raise RobotModelError(f"{where} has type '{short(kind, 40)}'; expected revolute, prismatic or fixed")
+        if kind in ("floating", "planar"):
+            raise RobotModelError(f"{where} is {kind}: not supported (only revolute, continuous, prismatic and fixed "
+                                  "joints: a floating or planar joint has no single bounded coordinate)")
+        if kind not in MOVING_JOINT_TYPES + ("fixed",):
+            raise RobotModelError(f"{where} has type '{short(kind, 40)}'; expected revolute, continuous, prismatic "
+                                  "or fixed")
         mimic = joint.find("mimic")
         if mimic is not None and kind != "fixed":
             _check_mimic(root, joint, where, locked)
@@ -627,39 +690,47 @@ def _build(urdf: Path, config: Fields | None, locked: dict[str, float], allowed:
     declared = check_urdf(urdf, set(locked))
     mimics = mimic_joints(urdf, locked)
     try:
-        model = pin.buildModelFromUrdf(str(urdf), mimic=bool(mimics))
-        geom_model = pin.buildGeomFromUrdf(model, str(urdf), pin.GeometryType.COLLISION,
-                                          package_dirs=package_dirs(urdf))
+        model, xml = build_model(urdf, bool(mimics))
+        geom_model = build_geometry(model, urdf, xml, pin.GeometryType.COLLISION)
     except Exception as exc:  # pinocchio raises plain RuntimeError/ValueError with its own text
         raise RobotModelError(f"{urdf}: cannot build the model ({exc})") from None
     if geom_model.ngeoms != declared:  # the builder skips what it cannot parse, with only a print
         raise RobotModelError(f"{urdf}: {declared} collision elements declared but {geom_model.ngeoms} could be "
                               "read; check each <collision> element's shape and origin")
     for joint, value in locked.items():
-        if model.existJointName(joint):
+        if model.existJointName(joint) and model.nqs[model.getJointId(joint)] == 1:  # (a mimic joint: its joint's)
             jid = model.getJointId(joint)
             lo, hi = model.lowerPositionLimit[model.idx_qs[jid]], model.upperPositionLimit[model.idx_qs[jid]]
             if not lo - JOINT_LIMIT_TOLERANCE <= value <= hi + JOINT_LIMIT_TOLERANCE:
                 raise RobotModelError(f"{source}: field 'locked_joints.{joint}': {value:g} is outside the joint's "
                                       f"limits [{lo:g}, {hi:g}]")
     if locked:
-        q_ref = pin.neutral(model)
-        ids = []
-        for joint, value in locked.items():
+        for joint in locked:
             if not model.existJointName(joint):
                 raise RobotModelError(f"{source}: field 'locked_joints.{joint}': no joint of that name in {urdf.name}")
-            jid = model.getJointId(joint)
-            q_ref[model.idx_qs[jid]] = value
-            ids.append(jid)
-        model, geom_model = pin.buildReducedModel(model, geom_model, ids, q_ref)
+        model, geom_model = lock_joints(model, geom_model, locked)
     if model.nq == 0:
         raise RobotModelError(f"{source}: the robot has no movable joint left (every joint is fixed or locked)")
-    _follow_mimic_limits(model, mimics, source)
+    ignored = _follow_mimic_limits(model, mimics)
     joint_names = configuration_joint_names(model)
     f = config if config is not None else Fields({}, source, "", RobotModelError)
     description = f.string("description", default="")
     tcp_frame = f.string("tcp_frame", default=model.frames[len(model.frames) - 1].name, max_chars=MAX_NAME_CHARS)
     assumptions = f.texts("assumptions")
+    if ignored:
+        assumptions.setdefault("mimic limits", "the position limits of these mimic joints are not enforced: "
+                               + "; ".join(ignored))
+    turning = [n for n in continuous_joints(urdf) if n in joint_names]
+    if turning:
+        assumptions.setdefault("continuous joints", f"{', '.join(turning)}: planned as revolute joints over "
+                               f"[{CONTINUOUS_RANGE_RAD[0]:.4f}, {CONTINUOUS_RANGE_RAD[1]:.4f}] rad (one turn, no wrapping)")
+    fast = [(n, float(model.velocityLimit[model.idx_vs[model.getJointId(n)]])) for n in joint_names
+            if model.velocityLimit[model.idx_vs[model.getJointId(n)]] > MAX_VELOCITY]
+    for n, _ in fast:  # a URDF's placeholder (Baxter's head: 10,000 rad/s): no joint moves so fast
+        model.velocityLimit[model.idx_vs[model.getJointId(n)]] = MAX_VELOCITY
+    if fast:
+        assumptions.setdefault("velocity", "URDF velocity limits above {:g} taken as {:g}: {}".format(
+            MAX_VELOCITY, MAX_VELOCITY, ", ".join(f"{n} ({v:g})" for n, v in fast)))
     if f.has("acceleration"):
         acceleration = _per_joint(f, "acceleration", joint_names, None)
     else:
@@ -684,6 +755,7 @@ def _build(urdf: Path, config: Fields | None, locked: dict[str, float], allowed:
                   source=source, description=description, assumptions=assumptions, sphere_fit=sphere_fit,
                   mimic_joints=mimics)
     robot._visual_source = (urdf, dict(locked))
+    robot.continuous_joints = tuple(turning)
     if spheres_file is not None:
         robot.sphere_model = _sphere_model(robot, spheres_file, locked, source)
     return robot
@@ -724,17 +796,17 @@ def _check_mimic(root, joint, where: str, locked: set[str]) -> None:
     """Refuse a moving <mimic> joint the kinematics cannot follow, naming it."""
     mimic = joint.find("mimic")
     followed = mimic.get("joint")
+    master = next((j for j in root.findall("joint") if j.get("name") == followed), None)
+    if master is None or master.get("type") not in MOVING_JOINT_TYPES:
+        raise RobotModelError(f"{where} mimics joint '{short(followed or '?', 60)}', which is "
+                              f"{'not a joint of the URDF' if master is None else 'not a moving joint'}: a mimic "
+                              "joint must follow a revolute, continuous or prismatic joint")
     if followed in locked:
         return  # `mimic_locks` locks it with the joint it follows
     if joint.get("name") in locked:
-        raise RobotModelError(f"{where} is locked but mimics joint '{short(followed or '?', 60)}', which moves: lock "
+        raise RobotModelError(f"{where} is locked but mimics joint '{short(followed, 60)}', which moves: lock "
                               "the joint it mimics instead (it is then locked with it)")
-    master = next((j for j in root.findall("joint") if j.get("name") == followed), None)
-    if master is None or master.get("type") not in JOINT_TYPES:
-        raise RobotModelError(f"{where} mimics joint '{short(followed or '?', 60)}', which is "
-                              f"{'not a joint of the URDF' if master is None else 'not a moving joint'}: a mimic "
-                              "joint must follow a revolute or prismatic joint")
-    if master.find("mimic") is not None and followed not in locked:
+    if master.find("mimic") is not None:
         raise RobotModelError(f"{where} mimics joint '{short(followed, 60)}', itself a mimic joint: follow the "
                               "joint that one follows (multipliers and offsets composed)")
     for attribute, default in (("multiplier", "1"), ("offset", "0")):
@@ -747,7 +819,7 @@ def mimic_joints(urdf: Path, locked: dict[str, float]) -> dict[str, MimicJoint]:
     out = {}
     for joint in parse_urdf(urdf).findall("joint"):
         mimic, name = joint.find("mimic"), joint.get("name", "")
-        if mimic is None or joint.get("type") not in JOINT_TYPES or name in locked or mimic.get("joint") in locked:
+        if mimic is None or joint.get("type") not in MOVING_JOINT_TYPES or name in locked or mimic.get("joint") in locked:
             continue
         where = f"{urdf}: joint '{short(name, 80)}'"
         axis_element = joint.find("axis")
@@ -759,28 +831,34 @@ def mimic_joints(urdf: Path, locked: dict[str, float]) -> dict[str, MimicJoint]:
                   for a, default in (("lower", -math.inf), ("upper", math.inf), ("velocity", math.inf))]
         multiplier = float(_urdf_numbers(f"{where} <mimic multiplier>", mimic.get("multiplier", "1"), 1)[0])
         offset = float(_urdf_numbers(f"{where} <mimic offset>", mimic.get("offset", "0"), 1)[0])
-        out[name] = MimicJoint(name, mimic.get("joint"), multiplier, offset, joint.get("type"),
+        kind = "revolute" if joint.get("type") == "continuous" else joint.get("type")
+        out[name] = MimicJoint(name, mimic.get("joint"), multiplier, offset, kind,
                                tuple(float(v) for v in axis / np.linalg.norm(axis)), *bounds)
     return out
 
 
-def _follow_mimic_limits(model: "pin.Model", mimics: dict[str, MimicJoint], source: str) -> None:
+def _follow_mimic_limits(model: "pin.Model", mimics: dict[str, MimicJoint]) -> list[str]:
     """Narrow each followed joint's position and velocity limits so that its mimic joints stay within
-    theirs (a mimic joint has no coordinate of its own)."""
+    theirs (a mimic joint has no coordinate of its own). Where a mimic joint's limits leave its joint
+    no value (URDFs do this: PR2's gripper), they are ignored, as MoveIt ignores a mimic joint's
+    bounds; returns a note for each."""
+    notes = []
     for m in mimics.values():
-        k = model.idx_qs[model.getJointId(m.follows)]
+        jid = model.getJointId(m.follows)
+        k, v = model.idx_qs[jid], model.idx_vs[jid]
         lo, hi = model.lowerPositionLimit[k], model.upperPositionLimit[k]
         if m.multiplier != 0.0:
             a, b = sorted(((m.lower - m.offset) / m.multiplier, (m.upper - m.offset) / m.multiplier))
             lo, hi = max(lo, a), min(hi, b)
-            model.velocityLimit[k] = min(model.velocityLimit[k], m.velocity / abs(m.multiplier))
+            model.velocityLimit[v] = min(model.velocityLimit[v], m.velocity / abs(m.multiplier))
         elif not m.lower <= m.offset <= m.upper:
             lo, hi = 1.0, 0.0
-        if not lo < hi:
-            raise RobotModelError(f"{source}: joint '{m.name}' mimics '{m.follows}' (x {m.multiplier:g} + "
-                                  f"{m.offset:g}): no value of '{m.follows}' keeps it within its limits "
-                                  f"[{m.lower:g}, {m.upper:g}]")
-        model.lowerPositionLimit[k], model.upperPositionLimit[k] = lo, hi
+        if lo < hi:
+            model.lowerPositionLimit[k], model.upperPositionLimit[k] = lo, hi
+        else:
+            notes.append(f"{m.name} (x {m.multiplier:g} + {m.offset:g} of {m.follows}; its limits [{m.lower:g}, "
+                         f"{m.upper:g}] leave {m.follows} no value)")
+    return notes
 
 
 def mimic_locks(urdf: Path, locked: dict[str, float]) -> dict[str, float]:

@@ -190,8 +190,11 @@ def urdf_link_poses(path: Path, joint_values: dict[str, float]) -> dict[str, np.
         raise RobotModelError(f"{path}: cannot build the model ({exc})") from None
     q = pin.neutral(model)
     for j in range(1, model.njoints):
+        value = joint_values.get(model.names[j], 0.0)
         if model.nqs[j] == 1:
-            q[model.idx_qs[j]] = joint_values.get(model.names[j], 0.0)
+            q[model.idx_qs[j]] = value
+        elif model.nqs[j] == 2 and model.nvs[j] == 1:  # a continuous joint: (cos, sin) of its angle
+            q[model.idx_qs[j]:model.idx_qs[j] + 2] = np.cos(value), np.sin(value)
     data = model.createData()
     pin.forwardKinematics(model, data, q)
     pin.updateFramePlacements(model, data)

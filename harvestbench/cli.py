@@ -175,8 +175,7 @@ def cmd_check_agreement(args: argparse.Namespace) -> int:
         for label, around in (("uniform", None), ("near the goal", s.goal)):
             a = compare_backends(s.checker(backend="fast"), samples=args.samples, seed=args.seed, around=around)
             worst = max(worst, a["misses"])
-            print(f"| {s.name} | {label} | {a['agree']}/{a['samples']} | {a['misses']} | {a['false_positives']} | "
-                  f"{100 * a['false_positive_rate']:.3f} % | {100 * a['invalid_fraction']:.1f} % |")
+            print(_agreement_row(s.name, label, a))
     if args.mbm_problems:
         from .benchmark._mbm import mbm_agreement
 
@@ -188,9 +187,14 @@ def cmd_check_agreement(args: argparse.Namespace) -> int:
         print("|---|---|---|---|---|---|---|")
         for r in mbm_agreement(args.samples, args.seed, args.mbm_problems):
             for label, a in (("uniform", r.uniform), ("near the goals", r.near_goals)):
-                print(f"| {r.scene} | {label} | {a['agree']}/{a['samples']} | {a['misses']} | {a['false_positives']} | "
-                      f"{100 * a['false_positive_rate']:.3f} % | {100 * a['invalid_fraction']:.1f} % |")
+                print(_agreement_row(r.scene, label, a))
     return 1 if worst else 0
+
+
+def _agreement_row(name: str, sampling: str, a: dict) -> str:
+    """One Markdown row of `compare_backends`' answer `a`."""
+    return (f"| {name} | {sampling} | {a['agree']}/{a['samples']} | {a['misses']} | {a['false_positives']} | "
+            f"{100 * a['false_positive_rate']:.3f} % | {100 * a['invalid_fraction']:.1f} % |")
 
 
 def cmd_scenarios(args: argparse.Namespace) -> int:

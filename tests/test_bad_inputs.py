@@ -212,14 +212,15 @@ def urdf(geometry="<box size='0.1 0.1 0.1'/>", joint_type="revolute", lower="-1"
         </robot>""")
 
 
-MIMIC = urdf(joints=JOINT.format(type="revolute", lower="-1", extra="") + """
+TWO_JOINTS = urdf(joints=JOINT.format(type="revolute", lower="-1", extra="") + """
   <link name="link2"/><joint name="k" type="revolute"><parent link="link1"/><child link="link2"/>
-  <axis xyz="0 0 1"/><limit lower="-1" upper="1" velocity="2" effort="1"/><mimic joint="nowhere" multiplier="2"/></joint>""")
+  <axis xyz="0 0 1"/><limit lower="-1" upper="1" velocity="2" effort="1"/></joint>""")
+_head, _tail = TWO_JOINTS.rsplit("</joint>", 1)  # joint k's end
+MIMIC = _head + '<mimic joint="nowhere" multiplier="2"/></joint>' + _tail
 ROBOT_CASES = {
     "zero box": ("tracebacks", urdf("<box size='0 0.1 0.1'/>"), r"collision geometry .*link1.*size"),
     "negative sphere": ("tracebacks", urdf("<sphere radius='-0.1'/>"), r"collision geometry .*link1.*radius"),
     "no joint": ("tracebacks", urdf(joints=""), r"no movable joint"),
-    "continuous joint": ("misleading", urdf(joint_type="continuous"), r"joint 'j' is continuous.*not supported"),
     "floating joint": ("misleading", urdf(joint_type="floating"), r"joint 'j' is floating.*not supported"),
     "planar joint": ("misleading", urdf(joint_type="planar"), r"joint 'j' is planar.*not supported"),
     "mimic of no joint": ("silent", MIMIC, r"joint 'k' mimics joint 'nowhere', which is not a joint of the URDF"),
@@ -553,7 +554,7 @@ def test_robot_files_that_would_load_wrong_are_refused(tmp_path, case):
 
 
 def test_a_locked_joint_outside_its_limits_is_refused(tmp_path):
-    (tmp_path / "arm.urdf").write_text(MIMIC)
+    (tmp_path / "arm.urdf").write_text(TWO_JOINTS)
     (tmp_path / "config.yaml").write_text("urdf: arm.urdf\nlocked_joints: {k: 100.0}\n")
     with pytest.raises(hb.RobotModelError, match=r"locked_joints.k.*outside the joint's limits"):
         hb.load_robot(tmp_path)

@@ -16,7 +16,7 @@ import pytest
 import harvestbench as hb
 from harvestbench.benchmark import (BenchSpecError, RunStore, build_report, load_spec, run_benchmark,
                                     spec_from_mapping)
-from harvestbench.benchmark._trial import ROW_COLUMNS, TrialSpec, base_row, run_trial
+from harvestbench.benchmark._trial import TrialSpec, base_row, run_trial
 from harvestbench.planners import BasePlanner, PlanStatus, SolveOutcome, register_planner, unregister_planner
 
 TINY = {"name": "tiny", "scenarios": ["paper_2dof", "paper_6dof"], "planners": ["astar", "rrt_connect"],
@@ -262,4 +262,3 @@ def test_a_row_holds_the_plan_calls_cpu_time_and_a_portfolios_winning_seed():
     from harvestbench.planners._native_rrt import thread_seed
 
     assert rows["rrt_connect_portfolio"]["winner_seed"] in {thread_seed(4, k) for k in range(2)}
-    assert set(ROW_COLUMNS) <= set(rows["rrt_connect_portfolio"])

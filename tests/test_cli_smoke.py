@@ -77,7 +77,7 @@ def test_paper_example2(capsys):
 
 @pytest.mark.parametrize("argv, expect", [
     (["speed", "--runs", "1", "--astar-limit", "0.2"], "RRT-Connect"),
-    (["check-agreement", "--samples", "50"], "| harvest_approach |"),
+    (["check-agreement", "--samples", "50", "--mbm-problems", "0"], "| harvest_approach |"),
     (["check-speed", "paper_2dof", "--samples", "200", "--repeats", "1"], "agreement"),
     (["scenarios"], "harvest_approach"),
     (["planners"], "rrt_connect"),

@@ -324,7 +324,6 @@ def test_a_moving_mimic_joint_follows_the_joint_it_mimics_when_that_is_locked(tm
 
 @pytest.mark.parametrize("change, message", [
     (('mimic joint="j2"', 'mimic joint="nowhere"'), r"joint 'j3' mimics joint 'nowhere', which is not a joint"),
-    (('<limit lower="0" upper="0.04"', '<limit lower="0.2" upper="0.3"'), r"no value of 'j2' keeps it within"),
     (('<mimic joint="j2" multiplier="0.5"', '<mimic joint="j2" multiplier="x"'), r"<mimic multiplier>: expected 1"),
 ])
 def test_mimic_joints_that_cannot_be_followed_are_named_errors(tmp_path, change, message):
@@ -395,3 +394,54 @@ def test_a_moving_mimic_joint_follows_a_planned_joint_on_every_backend_and_kerne
     result = hb.make_planner("rrt_connect_native", context).plan(start, goal, time_limit_s=5.0, seed=1)
     assert result.success
     assert context.replace(backend="fcl").validate_path(result.path, start, goal).valid
+
+
+def test_a_locked_mimic_pair_beside_a_planned_one_is_placed_by_its_own_values(tmp_path):
+    """A second gripper locked (j5 = 0.04, so its mimic j6 = 0.03) while the first moves (the model then
+    has mimic joints): each locked joint keeps its own value."""
+    second = _FINGERS.replace("l2", "l5").replace("l3", "l6").replace('"j2"', '"j5"').replace('"j3"', '"j6"')
+    _arm(tmp_path, _FINGERS + second)
+    (tmp_path / "config.yaml").write_text("urdf: arm.urdf\nlocked_joints: {j5: 0.04}\n"
+                                          "allowed_collisions: [[l2, l3], [l5, l6], [l2, l5], [l2, l6], [l3, l5], [l3, l6]]\n")
+    robot = hb.load_robot(tmp_path / "config.yaml")
+    assert robot.joint_names == ("j1", "j2") and set(robot.mimic_joints) == {"j3"}
+    assert robot.locked_joints == {"j5": 0.04, "j6": pytest.approx(0.03)}
+    poses = robot.link_poses(np.array([0.0, 0.05]))
+    assert poses["l5"][0, 3] == pytest.approx(0.04) and poses["l6"][1, 3] == pytest.approx(-0.03)
+    assert poses["l3"][1, 3] == pytest.approx(-0.035)
+
+
+@pytest.mark.parametrize("mimic, lower, upper, note", [
+    ('multiplier="-0.5" offset="0.04"', 0.0, 0.08, False),  # j3 = 0.04 - 0.5 j2 in [0, 0.04]: j2 <= 0.08
+    ('multiplier="-1"', 0.0, 0.1, True),  # j3 = -j2 never in [0, 0.04] but at 0: its limits are not enforced
+])
+def test_a_mimic_joints_limits_narrow_its_joints_or_are_noted_where_they_cannot(tmp_path, mimic, lower, upper, note):
+    _arm(tmp_path, _FINGERS.replace('multiplier="0.5" offset="0.01"', mimic))
+    (tmp_path / "config.yaml").write_text("urdf: arm.urdf\nallowed_collisions: [[l2, l3]]\n")
+    robot = hb.load_robot(tmp_path / "config.yaml")
+    assert robot.lower[1] == pytest.approx(lower) and robot.upper[1] == pytest.approx(upper)
+    assert ("mimic limits" in robot.assumptions) == note
+
+
+@pytest.mark.skipif(not R.AVAILABLE, reason="the C block kernel is not built")
+def test_every_c_variant_gives_the_exact_verdict_of_a_sphere_grazing_a_box_face(tmp_path):
+    """The culls widen the statics' boxes by `CULL_MARGIN_M`: a sphere a hair (1e-12 m) from a box face,
+    or touching it, gets the exact test's verdict on every variant, as on the numba kernels."""
+    _arm(tmp_path, limit=0.5)
+    (tmp_path / "spheres.yml").write_text("collision_spheres:\n  l1:\n    - {center: [0.4, 0, 0.1], radius: 0.05}\n")
+    (tmp_path / "config.yaml").write_text("urdf: arm.urdf\ncollision_spheres: spheres.yml\n")
+    robot = hb.load_robot(tmp_path / "config.yaml")
+    Q = np.zeros((9, 1))
+    for gap in (-1e-9, -1e-12, 0.0, 1e-12, 1e-9, 2e-9):
+        wall = np.eye(4)
+        wall[:3, 3] = [0.4 + 0.05 + gap + 0.1, 0.0, 0.1]  # its face 0.45 + gap from the joint axis
+        checker = CollisionChecker(robot, hb.Scene([hb.Obstacle("wall", "other", hb.Box([0.2, 0.2, 0.2]), wall)]),
+                                   backend="fast")
+        one = np.zeros(len(Q), dtype=np.bool_)
+        K.check_states(Q, False, one, *checker.compiled_world)
+        for lanes in (2, 4, 8):
+            if R.use_vector_lanes(lanes) == lanes:
+                assert np.array_equal(one, checker._fast.rake.states(Q)), (gap, lanes)
+        R.use_vector_lanes(0)
+        if abs(gap) >= 1e-9:  # (nearer, the rounding of the wall's pose decides; the kernels agree on it)
+            assert one.all() == (gap > 0) and (one.any() == (gap > 0)), gap

@@ -4,9 +4,11 @@ import math
 import textwrap
 
 import numpy as np
+import pinocchio as pin
 import pytest
 
 import harvestbench as hb
+from harvestbench._limits import MAX_VELOCITY
 from harvestbench._errors import RobotModelError
 
 D = math.radians
@@ -126,11 +128,54 @@ def test_bare_urdf_folder_loads_with_recorded_assumptions(tmp_path):
     assert "acceleration" in robot.assumptions
 
 
-def test_continuous_joint_and_mesh_are_rejected_clearly(tmp_path):
+def test_a_continuous_joint_is_planned_as_a_revolute_joint_over_one_turn(tmp_path):
+    """pinocchio gives a continuous joint two coordinates (cos, sin); harvestbench plans it as a
+    revolute joint over [-pi, pi] (noted), at the same poses, on both backends and the compiled
+    kinematics; a relative mesh path still resolves (the model is read from rewritten text)."""
+    from harvestbench.collision import CollisionChecker
+    from harvestbench.collision import _kernels as K
+
     folder = _write_urdf(tmp_path / "cont", """<joint name="spin" type="continuous"><parent link="base"/>
-        <child link="link1"/><axis xyz="0 0 1"/><limit velocity="2" effort="1"/></joint>""")
-    with pytest.raises(RobotModelError, match="joint 'spin'.*not supported"):
+        <child link="link1"/><origin xyz="0 0 0.1"/><axis xyz="0 0 1"/><limit velocity="2" effort="1"/></joint>
+        <link name="link2"><collision><origin xyz="0.3 0 0"/><geometry><box size="0.1 0.1 0.1"/></geometry>
+        </collision></link>
+        <joint name="turn" type="continuous"><parent link="link1"/><child link="link2"/><axis xyz="0 1 0"/></joint>
+        <link name="link3"><visual><geometry><mesh filename="part.stl"/></geometry></visual></link>
+        <joint name="tip" type="fixed"><parent link="link2"/><child link="link3"/></joint>""")
+    import trimesh
+
+    trimesh.creation.box((0.05, 0.05, 0.05)).export(folder / "part.stl")
+    (folder / "config.yaml").write_text("urdf: arm.urdf\nacceleration: {spin: 4.0, turn: 4.0}\n")
+    with pytest.raises(RobotModelError, match="joint 'turn'.*velocity"):  # no <limit velocity>: named
         hb.load_robot(folder)
+    text = (folder / "arm.urdf").read_text().replace('<axis xyz="0 1 0"/>', '<axis xyz="0 1 0"/><limit velocity="3" effort="1"/>')
+    (folder / "arm.urdf").write_text(text)
+    robot = hb.load_robot(folder)
+    assert robot.joint_names == ("spin", "turn") and robot.joint_types == ("revolute", "revolute")
+    assert np.allclose(robot.lower, -np.pi) and np.allclose(robot.upper, np.pi) and robot.velocity[1] == 3.0
+    assert "spin, turn" in robot.assumptions["continuous joints"] and robot.continuous_joints == ("spin", "turn")
+    from harvestbench._moveit import _joint_vector
+
+    notes: list[str] = []  # a MoveIt state's 4 rad of a continuous joint: the same angle within the turn
+    assert np.allclose(_joint_vector({"spin": 4.0, "turn": 0.5}, robot, folder, "start", notes), [4.0 - 2 * np.pi, 0.5])
+    assert "continuous joint 'spin' = 4.0000 taken as -2.2832" in notes[0]
+    assert len(robot.visual_geometries()) == 1  # the relative mesh, found
+    q = np.array([2.5, -1.0])
+    original = pin.buildModelFromUrdf(str(folder / "arm.urdf"))  # (cos, sin) per joint
+    data = original.createData()
+    pin.forwardKinematics(original, data, np.array([np.cos(2.5), np.sin(2.5), np.cos(-1.0), np.sin(-1.0)]))
+    assert np.allclose(robot.joint_poses(q)[2], data.oMi[2].homogeneous)
+    fast = CollisionChecker(robot, hb.Scene([]), backend="fast")
+    assert np.allclose(K.joint_frames(q[None], *fast.compiled_world)[0], robot.joint_poses(q)[:, :3, :])
+    Q = robot.random_configurations(200, np.random.default_rng(0))
+    assert np.array_equal(fast.is_valid_batch(Q), fast.with_backend("fcl").is_valid_batch(Q))
+
+
+def test_a_urdf_velocity_limit_beyond_reason_is_clipped_and_noted(tmp_path):
+    folder = _write_urdf(tmp_path / "fast", """<joint name="j" type="revolute"><parent link="base"/>
+        <child link="link1"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" velocity="10000" effort="1"/></joint>""")
+    robot = hb.load_robot(folder)  # Baxter's head says 10,000 rad/s
+    assert robot.velocity[0] == MAX_VELOCITY and "j (10000)" in robot.assumptions["velocity"]
 
 
 def test_config_errors_name_the_field(tmp_path):

@@ -155,7 +155,8 @@ def warm_planning(planners: list[str], per_scene: int | None = None, time_limit_
             done += 1
             if problem.scenario is None:
                 rows += [{"scene": scene, "problem": problem.name, "planner": p, "status": "refused",
-                          "planning_time_s": np.nan, "cpu_time_s": np.nan, "message": problem.refused} for p in planners]
+                          "planning_time_s": np.nan, "plan_cpu_time_s": np.nan, "message": problem.refused}
+                         for p in planners]
                 continue
             s = problem.scenario
             context = s.context(backend="fast")
@@ -165,7 +166,7 @@ def warm_planning(planners: list[str], per_scene: int | None = None, time_limit_
                 c0 = time.process_time()
                 result = planner.plan(s.start, s.goal, time_limit_s=time_limit_s, seed=seed + index)
                 rows.append({"scene": scene, "problem": problem.name, "planner": name, "status": result.status.value,
-                             "planning_time_s": result.planning_time_s, "cpu_time_s": time.process_time() - c0,
+                             "planning_time_s": result.planning_time_s, "plan_cpu_time_s": time.process_time() - c0,
                              "message": result.message})
             if progress is not None:
                 progress(done, total)
@@ -179,7 +180,7 @@ def summarise(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
     for name in dict.fromkeys(r["planner"] for r in rows):
         mine = [r for r in rows if r["planner"] == name]
         solved = np.array([r["planning_time_s"] for r in mine if r["status"] == "solved"])
-        cpu = np.array([r["cpu_time_s"] for r in mine if r["status"] == "solved"])
+        cpu = np.array([r["plan_cpu_time_s"] for r in mine if r["status"] == "solved"])
         others: dict[str, int] = {}
         for r in mine:
             if r["status"] != "solved":

@@ -118,6 +118,10 @@ WORLD_FIELDS = (
 WORLD_SIZES = ("dof", "J", "M", "S", "P", "C", "E", "G", "H")
 
 
+if (len(WORLD_SIZES), len(WORLD_FIELDS)) != (K.WORLD_SIZE_COUNT, K.WORLD_FIELD_COUNT):
+    raise ImportError("_fast.WORLD_FIELDS and _kernels.unpack_world disagree on the packed world's layout")
+
+
 def world_sizes(arrays: dict) -> dict[str, int]:
     """The `WORLD_SIZES` of a world's arrays."""
     return {"dof": len(arrays["lower"]), "J": len(arrays["parents"]), "M": len(arrays["m_kind"]),
@@ -339,8 +343,8 @@ class FastWorld:
         self.arrays = dict(
             lower=robot.lower - JOINT_LIMIT_TOLERANCE, upper=robot.upper + JOINT_LIMIT_TOLERANCE,
             parents=tree["parents"], placements=placements, placement_pure=_translates_only(placements),
-            kinds=tree["kinds"], axes=tree["axes"], qidx=tree["qidx"], q_scale=tree["q_scale"], q_offset=tree["q_offset"],
-            base=_rigid(robot.base_pose[None]),
+            kinds=tree["kinds"], axes=tree["axes"], qidx=tree["qidx"], q_scale=tree["q_scale"],
+            q_offset=tree["q_offset"], base=_rigid(robot.base_pose[None]),
             m_kind=m_kind, m_dims=m_dims, m_joint=m_joint, m_local=m_local, m_pure=_translates_only(m_local),
             s_kind=s_kind, s_dims=s_dims, s_pose=s_pose, s_lo=s_lo, s_hi=s_hi, grid=grid, grid_dims=grid_dims,
             cell_start=cell_start, cell_items=cell_items, pairs=pairs, group_start=group_start, g_joint=g_joint,

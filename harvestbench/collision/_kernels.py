@@ -617,6 +617,11 @@ def shapes_touch(kind_a, Pa, Da, kind_b, Pb, Db):
 # --------------------------------------------------------------------------- the packed world
 # The world travels as two flat arrays (floats F, integers I): handing numba a tuple of twenty arrays
 # costs about 4 microseconds a call, two arrays about 1, and OMPL calls once per state or motion.
+#: the counts of `_fast.WORLD_SIZES` and `_fast.WORLD_FIELDS` (`_fast` checks them): I[:WORLD_SIZE_COUNT]
+#: are the sizes, the next WORLD_FIELD_COUNT entries the fields' offsets
+WORLD_SIZE_COUNT, WORLD_FIELD_COUNT = 9, 32
+
+
 @njit(cache=True)
 def unpack_world(F, I):
     """The world's arrays as views into F (float64) and I (int64), in the order and shapes of
@@ -631,7 +636,7 @@ def unpack_world(F, I):
     primitive groups). Joint j moves by q_offset[j] + q_scale[j] * q[qidx[j]] (a mimic joint follows
     the value it mimics)."""
     dof, J, M, S, P, C, E, G, H = I[0], I[1], I[2], I[3], I[4], I[5], I[6], I[7], I[8]
-    o = I[9:41]
+    o = I[WORLD_SIZE_COUNT:WORLD_SIZE_COUNT + WORLD_FIELD_COUNT]
     return (F[o[0]:o[0] + dof], F[o[1]:o[1] + dof], I[o[2]:o[2] + J], F[o[3]:o[3] + 12 * J].reshape((J, 3, 4)),
             I[o[4]:o[4] + J], I[o[5]:o[5] + J], F[o[6]:o[6] + 3 * J].reshape((J, 3)), I[o[7]:o[7] + J],
             F[o[8]:o[8] + 12].reshape((1, 3, 4)), I[o[9]:o[9] + M], F[o[10]:o[10] + 3 * M].reshape((M, 3)),
@@ -745,7 +750,8 @@ def validity_into(Q, stop_at_first, out, world, work):
                 valid = False
                 break
         if valid and n_groups == m_kind.shape[0]:  # one shape a group (primitive robots): the flat loop
-            forward_kinematics(Q, n, parents, placements, placement_pure, kinds, axes, qidx, q_scale, q_offset, base, joints)
+            forward_kinematics(Q, n, parents, placements, placement_pure, kinds, axes, qidx, q_scale, q_offset, base,
+                               joints)
             for m in range(m_kind.shape[0]):
                 _place(joints, m_joint[m], m_local, m, m_pure[m], poses, m)
                 aabb_into(m_kind, m_dims, poses, m, m_lo, m_hi)
@@ -778,7 +784,8 @@ def validity_into(Q, stop_at_first, out, world, work):
                                 dims_of(m_dims, b)):
                     valid = False
         elif valid:  # groups of shapes (mesh links as spheres): the two-level loop
-            forward_kinematics(Q, n, parents, placements, placement_pure, kinds, axes, qidx, q_scale, q_offset, base, joints)
+            forward_kinematics(Q, n, parents, placements, placement_pure, kinds, axes, qidx, q_scale, q_offset, base,
+                               joints)
             for g in range(n_groups):
                 j, r = g_joint[g], g_radius[g]
                 for i in range(3):
@@ -880,7 +887,8 @@ def joint_frames(Q, F, I):
     q_scale, q_offset = world[30], world[31]
     out = np.empty((Q.shape[0], parents.shape[0], 3, 4))
     for n in range(Q.shape[0]):
-        forward_kinematics(Q, n, parents, placements, placement_pure, kinds, axes, qidx, q_scale, q_offset, base, out[n])
+        forward_kinematics(Q, n, parents, placements, placement_pure, kinds, axes, qidx, q_scale, q_offset, base,
+                           out[n])
     return out
 
 

@@ -279,6 +279,9 @@ class FirstKernelWorld:
 
         robot, attached = checker.robot, checker.attached
         tree = robot.kinematic_tree()
+        if robot.mimic_joints:
+            raise ValueError(f"robot '{robot.name}': the first kernels (kept for `speed`'s history column) do "
+                             "not follow mimic joints")
         _, shapes, pairs = moving_shapes(robot, attached)
         m = [_v1_shape(s) for s in shapes]
         st = [_v1_shape(o.shape, checker.padding_m) for o in checker.scene]

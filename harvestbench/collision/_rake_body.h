@@ -17,8 +17,9 @@ INLINE vd K(vabs)(vd x) { return (vd)((vl)x & INT64_C(0x7fffffffffffffff)); }
 /* max(x, 0) lane by lane (+0 where x <= 0, as the scalar `x > 0 ? x : 0`) */
 INLINE vd K(vpos)(vd x) { return (vd)((vl)x & (x > 0.0)); }
 INLINE vd K(vselect)(vl m, vd a, vd b) { return (vd)(((vl)a & m) | ((vl)b & ~m)); }
-/* whether any lane of the mask m (lanes all ones or all zeros) is set; the minimum and maximum of x
- * over its lanes: one instruction (or a short tree of them) where the instruction set has it */
+/* the lanes set in the mask m (lanes all ones or all zeros), whether any is, the minimum and maximum of
+ * x over its lanes: one instruction (or AVX-512's short reduction) where the instruction set has one,
+ * else a loop over the lanes (min and max on AVX2 and SSE2) */
 INLINE unsigned K(vbits)(vl m) {  /* bit l: lane l set */
 #if defined(X86_VARIANTS) && VW == 8
     return _mm512_test_epi64_mask((__m512i)m, (__m512i)m);
@@ -280,7 +281,8 @@ INLINE int64_t K(lanes_validity)(const World *wp, vd *restrict Qv, int64_t lanes
                     /* the lanes whose group sphere meets the static's box (its half sizes widened by
                      * `_rake.CULL_MARGIN_M`): the largest of the distances beyond the half sizes */
                     const double *mid = w.s_mid + 3 * s, *half = w.s_half + 3 * s;
-                    const vd beyond = K(vmax2)(K(vmax2)(K(vabs)(X[0] - mid[0]) - half[0], K(vabs)(X[1] - mid[1]) - half[1]),
+                    const vd beyond = K(vmax2)(K(vmax2)(K(vabs)(X[0] - mid[0]) - half[0],
+                                                        K(vabs)(X[1] - mid[1]) - half[1]),
                                                K(vabs)(X[2] - mid[2]) - half[2]);
                     vl near = alive & (beyond <= rg);
                     if (!K(vany)(near)) continue;
