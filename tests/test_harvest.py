@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 import harvestbench as hb
-from harvestbench.harvest import (CycleSettings, Fruit, IKStatus, generate_row, holding_links, pick_fruit,
-                                  solve_ik)
+from harvestbench.harvest import (CycleSettings, Fruit, HarvestOutcome, IKStatus, generate_row, holding_links,
+                                  pick_fruit, solve_ik)
 from harvestbench.harvest._ik import ORIENTATION_TOLERANCE_RAD, POSITION_TOLERANCE_M
 from harvestbench.harvest._row import FRUIT_ZONE_M
 
@@ -84,7 +84,8 @@ def test_a_pick_cycle_completes_and_every_leg_is_checked():
     assert pick.legs[0].context.attached is None and item.fruit.name in [o.name for o in pick.legs[0].context.scene]
     assert pick.cycle_time_s > pick.trajectory_duration_s > 0
     record = pick.record()
-    assert record["outcome"] == "harvested" and record["cycle_time_s"] == pytest.approx(pick.cycle_time_s)
+    assert pick.outcome is HarvestOutcome.HARVESTED  # an enum whose value is the row's word
+    assert json.dumps(record["outcome"]) == '"harvested"' and record["cycle_time_s"] == pytest.approx(pick.cycle_time_s)
     # the benchmark's row family holds exactly the problems this cycle moved through
     for leg in (pick.legs[0], pick.legs[2], pick.legs[3]):
         family = resolve_scenario(row_reference(2, 1.6, item.fruit.name, leg.name))

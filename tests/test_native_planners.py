@@ -293,3 +293,9 @@ def test_native_planner_edge_cases():
     mesh = hb.Mesh([[0, 0, 0], [0.1, 0, 0], [0, 0.1, 0]], [[0, 1, 2]])
     with pytest.raises(InputError, match="meshes only as robot links"):
         hb.Obstacle("m", "other", mesh)
+
+
+def test_compiled_astar_reports_the_time_its_kernel_took():
+    s = hb.load_scenario("paper_2dof")
+    result = hb.make_planner("astar_native", s.context(backend="fast")).plan(s.start, s.goal, time_limit_s=5.0)
+    assert result.success and 0.0 < result.details["kernel_time_s"] <= result.planning_time_s

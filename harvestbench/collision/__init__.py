@@ -1,4 +1,5 @@
-"""The one collision checker every planner shares (python-fcl backend)."""
+"""The one collision checker every planner shares: backend 'fast' (compiled kernels, the default) or
+'fcl' (python-fcl, the reference)."""
 
 from ._checker import BACKENDS, DEFAULT_BACKEND, CollisionChecker, MotionResolution
 from ._contact import Contact

@@ -615,7 +615,7 @@ def shapes_touch(kind_a, Pa, Da, kind_b, Pb, Db):
 
 # --------------------------------------------------------------------------- configurations
 # --------------------------------------------------------------------------- the packed world
-# The world travels as two flat arrays (floats F, integers I): handing numba a tuple of twenty arrays
+# The world travels as two flat arrays (floats F, integers I): handing numba a tuple of its 32 arrays
 # costs about 4 microseconds a call, two arrays about 1, and OMPL calls once per state or motion.
 #: the counts of `_fast.WORLD_SIZES` and `_fast.WORLD_FIELDS` (`_fast` checks them): I[:WORLD_SIZE_COUNT]
 #: are the sizes, the next WORLD_FIELD_COUNT entries the fields' offsets

@@ -19,7 +19,7 @@ import numpy as np
 from .._robot import Robot
 from ..trajectory import time_parametrize
 from ._leg import Leg, plan_leg
-from ._problem import GRASP_SPEED_SCALE, CycleSettings, PickProblem, prepare_pick
+from ._problem import GRASP_SPEED_SCALE, CycleSettings, HarvestOutcome, PickProblem, prepare_pick
 from ._row import GreenhouseRow, RowFruit
 
 log = logging.getLogger(__name__)
@@ -33,11 +33,11 @@ CYCLE_BUDGET_S = 10.0
 
 @dataclass(frozen=True, eq=False)
 class PickResult:
-    """One fruit's pick cycle: outcome ('harvested' or why not), its legs and the totals."""
+    """One fruit's pick cycle: outcome (`HarvestOutcome.HARVESTED` or why not), its legs and the totals."""
 
     fruit: str
     category: str
-    outcome: str
+    outcome: HarvestOutcome
     reason: str
     legs: list[Leg]
     ik_time_s: float
@@ -52,7 +52,7 @@ class PickResult:
 
     @property
     def success(self) -> bool:
-        return self.outcome == "harvested"
+        return self.outcome == HarvestOutcome.HARVESTED
 
     @property
     def planning_time_s(self) -> float:
@@ -167,7 +167,7 @@ def run_pick(problem: PickProblem, go_home: bool = True) -> PickResult:
                                       acceleration_scale=GRASP_SPEED_SCALE)
         legs.append(Leg("grasp", None, trajectory, "grasp: straight line of the tool", grasp.context))
         if legs[-1].success and planned("retreat").success and (not go_home or planned("home").success):
-            return PickResult(fruit.name, item.category, "harvested", "", legs, problem.ik_time_s,
+            return PickResult(fruit.name, item.category, HarvestOutcome.HARVESTED, "", legs, problem.ik_time_s,
                               s.fixed_time_s, problem.configurations, s.pipeline)
     failed = next(leg for leg in legs if not leg.success)
     return PickResult(fruit.name, item.category, _failure(failed), failed.message, legs, problem.ik_time_s, 0.0,
@@ -181,10 +181,11 @@ def _plan(problem: PickProblem, name: str) -> Leg:
                     time_limit_s=s.time_limit_s, seed=s.seed, smooth=s.smooth)
 
 
-def _failure(leg: Leg) -> str:
+def _failure(leg: Leg) -> HarvestOutcome:
     """The outcome of a pick that `leg` failed: its trajectory (after planning) or its planning."""
     planned = leg.plan is None or leg.plan.success
-    return "trajectory_failed" if planned and leg.trajectory is not None else "planning_failed"
+    return (HarvestOutcome.TRAJECTORY_FAILED if planned and leg.trajectory is not None
+            else HarvestOutcome.PLANNING_FAILED)
 
 
 def go_home(pick: PickResult, problem: PickProblem) -> PickResult:

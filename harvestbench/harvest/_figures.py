@@ -8,11 +8,14 @@ from pathlib import Path
 from .._render import draw_snapshots, new_figure, save_figure
 from .._robot import Robot
 from ._cycle import CYCLE_BUDGET_S, PickResult, RowResult, holding_links
+from ._problem import HarvestOutcome
 from ._row import GreenhouseRow
 from ._rows import RowsSummary, cycle_parts
 
-OUTCOME_COLOURS = {"harvested": "#2ca02c", "unreachable": "#7f7f7f", "colliding": "#d62728",
-                   "planning_failed": "#ff7f0e", "trajectory_failed": "#9467bd", "no_drop_pose": "#8c564b"}
+#: the colour of each outcome a pick can end with (keys: `HarvestOutcome`, equal to their words)
+OUTCOME_COLOURS = {HarvestOutcome.HARVESTED: "#2ca02c", HarvestOutcome.UNREACHABLE: "#7f7f7f",
+                   HarvestOutcome.COLLIDING: "#d62728", HarvestOutcome.PLANNING_FAILED: "#ff7f0e",
+                   HarvestOutcome.TRAJECTORY_FAILED: "#9467bd", HarvestOutcome.NO_DROP_POSE: "#8c564b"}
 
 
 def draw_pick_cycle(robot: Robot, row: GreenhouseRow, pick: PickResult, stop: int, out: str | Path) -> Path:

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field
+from enum import StrEnum
 from typing import Any
 
 import numpy as np
@@ -140,8 +141,8 @@ class PickProblem:
     robot : placed at the fruit's vehicle stop. contexts : 'full' (the target fruit is an obstacle),
     'touch' (the gripper may touch the target), 'carrying' (the fruit held by the gripper, at the
     carry speed scale). configurations : home, pregrasp, grasp (the end of the tracked line), drop.
-    grasp_line : (K, dof) the IK-tracked straight final approach. outcome / reason : 'ready', or why
-    not ('unreachable', 'colliding', 'no_drop_pose', 'planning_failed') with a sentence.
+    grasp_line : (K, dof) the IK-tracked straight final approach. outcome / reason : `HarvestOutcome.READY`,
+    or why not (UNREACHABLE, COLLIDING, NO_DROP_POSE, PLANNING_FAILED) with a sentence.
     ik_time_s : time spent on IK and line tracking.
     """
 
@@ -150,7 +151,7 @@ class PickProblem:
     robot: Robot
     settings: CycleSettings
     contexts: dict[str, PlanningContext]
-    outcome: str
+    outcome: HarvestOutcome
     reason: str
     ik_time_s: float
     configurations: dict[str, np.ndarray] = field(default_factory=dict)
@@ -159,7 +160,7 @@ class PickProblem:
 
     @property
     def ready(self) -> bool:
-        return self.outcome == "ready"
+        return self.outcome == HarvestOutcome.READY
 
     def leg(self, name: str) -> LegProblem:
         """The leg `name` (one of `LEGS`) of a ready problem."""
@@ -222,7 +223,7 @@ def prepare_pick(robot: Robot, row: GreenhouseRow, item: RowFruit, settings: Cyc
     rng = np.random.default_rng(s.seed)
     t0 = time.perf_counter()
 
-    def problem(outcome: str, reason: str, **found: Any) -> PickProblem:
+    def problem(outcome: HarvestOutcome, reason: str, **found: Any) -> PickProblem:
         return PickProblem(fruit, item, robot, s, contexts, outcome, reason, time.perf_counter() - t0, **found)
 
     failures: list[tuple[str, float, IKResult | None]] = []
@@ -261,7 +262,7 @@ def prepare_pick(robot: Robot, row: GreenhouseRow, item: RowFruit, settings: Cyc
         pre_solutions[angle] = pre.solutions
         drop = follow(angle, pre.q, rng, all_drops=s.ik_choice == "time")
         if drop is not None and not drop.success:
-            return problem("no_drop_pose", f"crate: {drop.message}")
+            return problem(HarvestOutcome.NO_DROP_POSE, f"crate: {drop.message}")
         if candidates:
             break
     if s.ik_choice == "time" and candidates:
@@ -278,22 +279,34 @@ def prepare_pick(robot: Robot, row: GreenhouseRow, item: RowFruit, settings: Cyc
                 follow(angle, q_pre, extra, all_drops=True)
     if candidates:
         _, configurations, line, angle = min(candidates, key=lambda c: c[0])  # the first of equals
-        return problem("ready", "", configurations=configurations, grasp_line=line, approach_angle_deg=angle)
+        return problem(HarvestOutcome.READY, "", configurations=configurations, grasp_line=line, approach_angle_deg=angle)
     return problem(*_why(failures))
 
 
-def _why(failures: list[tuple[str, float, IKResult | None]]) -> tuple[str, str]:
+class HarvestOutcome(StrEnum):
+    """What became of one fruit: `READY` (a pick problem with every configuration found) and then
+    `HARVESTED`, or why not. The values are the rows' and figures' words."""
+    READY = "ready"
+    HARVESTED = "harvested"
+    UNREACHABLE = "unreachable"
+    COLLIDING = "colliding"
+    NO_DROP_POSE = "no_drop_pose"
+    PLANNING_FAILED = "planning_failed"
+    TRAJECTORY_FAILED = "trajectory_failed"
+
+
+def _why(failures: list[tuple[str, float, IKResult | None]]) -> tuple[HarvestOutcome, str]:
     """(outcome, reason) of a fruit for which no approach direction worked."""
     if not failures:
-        return "unreachable", "no approach direction to try (approach_angles_deg is empty)"
+        return HarvestOutcome.UNREACHABLE, "no approach direction to try (approach_angles_deg is empty)"
     ik = [(stage, angle, r) for stage, angle, r in failures if r is not None]
     if ik and len(ik) == len(failures) and all(r.status.value == "unreachable" for _, _, r in ik):
         stage, _, r = ik[0]
-        return "unreachable", f"{stage}: {r.message}"
+        return HarvestOutcome.UNREACHABLE, f"{stage}: {r.message}"
     colliding = next(((st, a, r) for st, a, r in ik if r.status.value == "colliding"), None)
     if colliding is not None:
         stage, angle, r = colliding
-        return "colliding", f"{stage} (approach {angle:+.0f} deg): {r.message}"
+        return HarvestOutcome.COLLIDING, f"{stage} (approach {angle:+.0f} deg): {r.message}"
     stage, angle, _ = next(f for f in failures if f[2] is None)
-    return "planning_failed", (f"grasp (approach {angle:+.0f} deg): the straight final approach cannot be "
-                               "tracked collision-free")
+    return HarvestOutcome.PLANNING_FAILED, (f"grasp (approach {angle:+.0f} deg): the straight final approach "
+                                            "cannot be tracked collision-free")

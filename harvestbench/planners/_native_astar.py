@@ -467,10 +467,10 @@ class NativeGridAStar(GridAStar):
                 break
             batch = next_batch((now - t0) / max(1, int(counters[0]) - done), now, deadline, 10**7)
         checker.count_checks(counters[3], counters[4], kernel_s)
-        return self._finish(search, code, counters, start, goal, start_node, goal_node, validity)
+        return self._finish(search, code, counters, start, goal, start_node, goal_node, validity, kernel_s)
 
     def _finish(self, search: _Search, code: int, counters: np.ndarray, start, goal, start_node, goal_node,
-                validity: dict) -> SolveOutcome:
+                validity: dict, kernel_s: float | None = None) -> SolveOutcome:
         o, grid = self.options, self.grid
         iterations = int(counters[0])
         checked = int(np.count_nonzero(search.valid))
@@ -479,7 +479,7 @@ class NativeGridAStar(GridAStar):
                    "nodes_reopened": int(counters[2]), "nodes_checked": checked, "faithful": o.faithful,
                    "heuristic": o.heuristic, "weight": o.weight, "bidirectional": o.bidirectional,
                    "cost_bound": (o.weight if not o.bidirectional or o.weight == 1.0 else None),
-                   "kernel_time_s": None}
+                   "kernel_time_s": kernel_s}
         if o.record_nodes:
             log = search.log[:int(search.log_count[0])]
             for kind, name in ((0, "expanded"), (1, "rejected")):
