@@ -198,3 +198,31 @@ def test_robot_survives_pickling(rv_e2_slide):
     clone = pickle.loads(pickle.dumps(rv_e2_slide))
     q = rv_e2_slide.home
     assert clone.tcp_pose(q) == pytest.approx(rv_e2_slide.tcp_pose(q))
+
+
+@pytest.mark.parametrize("urdf, dof, notes", [
+    ("ur_description/urdf/ur5_robot.urdf", 6, ()),
+    ("xarm_description/urdf/xarm7.urdf", 7, ()),
+    ("kinova_description/robots/kinova.urdf", 6, ("continuous joints",)),
+    ("baxter_description/urdf/baxter.urdf", 17, ("velocity",)),
+    ("pr2_description/urdf/pr2.urdf", 20, ("continuous joints", "mimic limits")),
+])
+def test_the_field_s_robots_from_example_robot_data_load(urdf, dof, notes):
+    """Other robots' URDFs as they ship (continuous joints, mimic grippers, placeholder limits) load
+    with what they hold noted; their compiled kinematics are pinocchio's."""
+    from harvestbench._resources import cmeel_share_dirs
+    from harvestbench.collision import _kernels as K
+
+    path = next(d / "example-robot-data" / "robots" / urdf for d in cmeel_share_dirs()
+                if (d / "example-robot-data" / "robots" / urdf).is_file())
+    robot = hb.load_robot(path)
+    assert robot.dof == dof and all(n in robot.assumptions for n in notes)
+    tree = robot.kinematic_tree()
+    q = robot.lower + 0.3 * (robot.upper - robot.lower)
+    frames = np.empty((len(tree["parents"]), 3, 4))
+    placements = np.ascontiguousarray(tree["placements"][:, :3, :])
+    pure = np.array([np.allclose(T[:3, :3], np.eye(3)) for T in tree["placements"]], dtype=np.int64)
+    K.forward_kinematics(np.ascontiguousarray(q[None]), 0, tree["parents"], placements, pure, tree["kinds"],
+                         tree["axes"], tree["qidx"], tree["q_scale"], tree["q_offset"],
+                         np.ascontiguousarray(robot.base_pose[None, :3, :]), frames)
+    assert np.allclose(frames, robot.joint_poses(q)[:, :3, :], atol=1e-9)

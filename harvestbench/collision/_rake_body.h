@@ -306,11 +306,11 @@ INLINE int64_t K(lanes_validity)(const World *wp, vd *restrict Qv, int64_t lanes
             vl meet = K(spheres_meet)(A, w.g_radius[ga], B, w.g_radius[gb], alive);
             if (!K(vany)(meet)) continue;
             K(place_group)(&w, T, SC, placed, ga);
-            K(place_group)(&w, T, SC, placed, gb);
             int64_t na = 0, nb = 0;
             for (int64_t a = w.group_start[ga]; a < w.group_start[ga + 1]; a++)
                 if (K(vany)(K(spheres_meet)(SC + 3 * a, w.m_radius[a], B, w.g_radius[gb], meet))) list_a[na++] = a;
-            if (na == 0) continue;
+            if (na == 0) continue;  /* (the wrist's pairs mostly end here: gb's spheres are then not placed) */
+            K(place_group)(&w, T, SC, placed, gb);
             for (int64_t b = w.group_start[gb]; b < w.group_start[gb + 1]; b++)
                 if (K(vany)(K(spheres_meet)(SC + 3 * b, w.m_radius[b], A, w.g_radius[ga], meet))) list_b[nb++] = b;
             for (int64_t ka = 0; ka < na; ka++) {
