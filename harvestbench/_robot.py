@@ -27,7 +27,6 @@ from ._robot_spheres import (SphereModel, check_sphere_links, parse_urdf, read_s
 
 log = logging.getLogger(__name__)
 
-JOINT_TYPES = ("revolute", "prismatic")
 #: the URDF joint types that move: a continuous joint is planned as a revolute one over `CONTINUOUS_RANGE_RAD`
 MOVING_JOINT_TYPES = ("revolute", "continuous", "prismatic")
 #: the range a continuous joint is planned over [rad] (one turn: every orientation, without wrapping)
@@ -440,7 +439,8 @@ def build_model(urdf: Path, mimic: bool) -> tuple["pin.Model", str | None]:
     return pin.buildModelFromXML(xml, mimic=mimic), xml
 
 
-def build_geometry(model: "pin.Model", urdf: Path, xml: str | None, kind: "pin.GeometryType") -> "pin.GeometryModel":
+def build_geometry(model: "pin.Model", urdf: Path, xml: str | None,
+                   kind: "pin.GeometryType") -> "pin.GeometryModel":
     """The collision or visual geometry of `urdf` on `model` (read from `xml` where `build_model` gave one)."""
     if xml is None:
         return pin.buildGeomFromUrdf(model, str(urdf), kind, package_dirs=package_dirs(urdf))
@@ -451,9 +451,9 @@ def check_urdf(urdf: Path, locked: set[str] = frozenset()) -> int:
     """Refuse what the model builder would misread, crash on or drop silently, naming the element;
     returns the number of primitive collision shapes the file declares.
 
-    The file must be UTF-8 XML of at most `MAX_FILE_BYTES`; joints must be revolute, continuous, prismatic or fixed
-    (floating and planar joints have no single bounded coordinate; a continuous joint is read as a
-    revolute one over `CONTINUOUS_RANGE_RAD`, `model_xml`), a moving joint that
+    The file must be UTF-8 XML of at most `MAX_FILE_BYTES`; joints must be revolute, continuous,
+    prismatic or fixed (floating and planar joints have no single bounded coordinate; a continuous
+    joint is read as a revolute one over `CONTINUOUS_RANGE_RAD`, `model_xml`), a moving joint that
     mimics another follows it (`mimic_joints`; locked with it where that is locked, `mimic_locks`; a
     fixed joint's <mimic>, as in MotionBenchMaker's Panda, is ignored), each
     movable joint needs a unit axis, at least one must move; primitive collision shapes need all their
@@ -722,8 +722,9 @@ def _build(urdf: Path, config: Fields | None, locked: dict[str, float], allowed:
                                + "; ".join(ignored))
     turning = [n for n in continuous_joints(urdf) if n in joint_names]
     if turning:
+        low, high = CONTINUOUS_RANGE_RAD
         assumptions.setdefault("continuous joints", f"{', '.join(turning)}: planned as revolute joints over "
-                               f"[{CONTINUOUS_RANGE_RAD[0]:.4f}, {CONTINUOUS_RANGE_RAD[1]:.4f}] rad (one turn, no wrapping)")
+                               f"[{low:.4f}, {high:.4f}] rad (one turn, no wrapping)")
     fast = [(n, float(model.velocityLimit[model.idx_vs[model.getJointId(n)]])) for n in joint_names
             if model.velocityLimit[model.idx_vs[model.getJointId(n)]] > MAX_VELOCITY]
     for n, _ in fast:  # a URDF's placeholder (Baxter's head: 10,000 rad/s): no joint moves so fast
@@ -819,7 +820,8 @@ def mimic_joints(urdf: Path, locked: dict[str, float]) -> dict[str, MimicJoint]:
     out = {}
     for joint in parse_urdf(urdf).findall("joint"):
         mimic, name = joint.find("mimic"), joint.get("name", "")
-        if mimic is None or joint.get("type") not in MOVING_JOINT_TYPES or name in locked or mimic.get("joint") in locked:
+        moving = joint.get("type") in MOVING_JOINT_TYPES
+        if mimic is None or not moving or name in locked or mimic.get("joint") in locked:
             continue
         where = f"{urdf}: joint '{short(name, 80)}'"
         axis_element = joint.find("axis")

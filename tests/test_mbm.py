@@ -401,8 +401,8 @@ def test_a_locked_mimic_pair_beside_a_planned_one_is_placed_by_its_own_values(tm
     has mimic joints): each locked joint keeps its own value."""
     second = _FINGERS.replace("l2", "l5").replace("l3", "l6").replace('"j2"', '"j5"').replace('"j3"', '"j6"')
     _arm(tmp_path, _FINGERS + second)
-    (tmp_path / "config.yaml").write_text("urdf: arm.urdf\nlocked_joints: {j5: 0.04}\n"
-                                          "allowed_collisions: [[l2, l3], [l5, l6], [l2, l5], [l2, l6], [l3, l5], [l3, l6]]\n")
+    (tmp_path / "config.yaml").write_text("urdf: arm.urdf\nlocked_joints: {j5: 0.04}\nallowed_collisions: "
+                                          "[[l2, l3], [l5, l6], [l2, l5], [l2, l6], [l3, l5], [l3, l6]]\n")
     robot = hb.load_robot(tmp_path / "config.yaml")
     assert robot.joint_names == ("j1", "j2") and set(robot.mimic_joints) == {"j3"}
     assert robot.locked_joints == {"j5": 0.04, "j6": pytest.approx(0.03)}

@@ -148,7 +148,8 @@ def test_a_continuous_joint_is_planned_as_a_revolute_joint_over_one_turn(tmp_pat
     (folder / "config.yaml").write_text("urdf: arm.urdf\nacceleration: {spin: 4.0, turn: 4.0}\n")
     with pytest.raises(RobotModelError, match="joint 'turn'.*velocity"):  # no <limit velocity>: named
         hb.load_robot(folder)
-    text = (folder / "arm.urdf").read_text().replace('<axis xyz="0 1 0"/>', '<axis xyz="0 1 0"/><limit velocity="3" effort="1"/>')
+    text = (folder / "arm.urdf").read_text().replace('<axis xyz="0 1 0"/>',
+                                                     '<axis xyz="0 1 0"/><limit velocity="3" effort="1"/>')
     (folder / "arm.urdf").write_text(text)
     robot = hb.load_robot(folder)
     assert robot.joint_names == ("spin", "turn") and robot.joint_types == ("revolute", "revolute")

@@ -11,7 +11,8 @@ from ._row import GreenhouseRow, RowFruit, generate_row
 from ._rows import CYCLE_OPTIONS, RowsSummary, all_options, cycle_parts, simulate_rows, summarize_rows, waterfall
 
 __all__ = ["CYCLE_BUDGET_S", "CycleSettings", "FRUIT_CARRY_SCALE", "Fruit", "GRASP_SPEED_SCALE", "GreenhouseRow",
-           "HarvestOutcome", "IKResult", "IKStatus", "LEGS", "Leg", "LegProblem", "PLANNED_LEGS", "PAPER_FIELD_CYCLE_S", "PAPER_FIELD_SUCCESS",
+           "HarvestOutcome", "IKResult", "IKStatus", "LEGS", "Leg", "LegProblem", "PLANNED_LEGS",
+           "PAPER_FIELD_CYCLE_S", "PAPER_FIELD_SUCCESS",
            "PickProblem", "PickResult", "ROW_ROBOT", "RowFruit", "RowResult", "generate_row", "holding_links",
            "pick_fruit", "plan_leg", "prepare_pick", "run_pick", "simulate_row", "solve_ik", "CYCLE_OPTIONS",
            "RowsSummary", "all_options", "cycle_parts", "simulate_rows", "summarize_rows", "waterfall"]

@@ -279,7 +279,8 @@ def prepare_pick(robot: Robot, row: GreenhouseRow, item: RowFruit, settings: Cyc
                 follow(angle, q_pre, extra, all_drops=True)
     if candidates:
         _, configurations, line, angle = min(candidates, key=lambda c: c[0])  # the first of equals
-        return problem(HarvestOutcome.READY, "", configurations=configurations, grasp_line=line, approach_angle_deg=angle)
+        return problem(HarvestOutcome.READY, "", configurations=configurations, grasp_line=line,
+                       approach_angle_deg=angle)
     return problem(*_why(failures))
 
 
