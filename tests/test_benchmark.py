@@ -262,3 +262,21 @@ def test_a_row_holds_the_plan_calls_cpu_time_and_a_portfolios_winning_seed():
     from harvestbench.planners._native_rrt import thread_seed
 
     assert rows["rrt_connect_portfolio"]["winner_seed"] in {thread_seed(4, k) for k in range(2)}
+
+
+def test_a_run_loads_its_compiled_planners_kernels_before_its_trials_and_says_so(tmp_path):
+    """The compiled kernels are compiled (or loaded) once in the caller before any trial process starts,
+    saying so, so that no trial compiles them inside its watchdog; a run of OMPL planners only makes no
+    planner in the caller (OMPL's seeding stays untouched there)."""
+    import io
+
+    out = io.StringIO()
+    spec = spec_from_mapping({"scenarios": ["paper_2dof"], "planners": ["rrt_connect_native", "rrt_connect"],
+                              "runs": 1, "trajectory": False})
+    rows = run_benchmark(spec, tmp_path / "run", progress=out)
+    assert list(rows["status"]) == ["solved", "solved"]
+    assert "loading the compiled collision kernels and the planners' (rrt_connect_native)" in out.getvalue()
+    out = io.StringIO()
+    run_benchmark(spec_from_mapping({"scenarios": ["paper_2dof"], "planners": ["rrt_connect"], "runs": 1,
+                                     "trajectory": False}), tmp_path / "ompl", progress=out)
+    assert "loading the compiled collision kernels (the first run" in out.getvalue()

@@ -63,6 +63,34 @@ def run_benchmark(spec: BenchSpec, out_dir: str | Path, workers: int | None = No
         store.unlock()
 
 
+#: the planners compiled with numba: their kernels take long to compile the first time (then cached on disk)
+COMPILED_PLANNERS = ("astar_native", "rrt_connect_native", "rrt_connect_portfolio")
+
+
+def load_compiled_planners(planners: list[str], progress: TextIO | None = None) -> None:
+    """Compile (the first time) or load the fast backend's kernels and those of the compiled planners
+    among `planners` in this process, on a tiny problem, before any trial starts, saying so on
+    `progress`: numba caches them on disk, so the trial server and each trial process then load them
+    in milliseconds, and no first compile (a minute or more) runs silently or into a trial's watchdog.
+    Planners that are not compiled are not made here (an OMPL planner made in the caller's process
+    would use up OMPL's seeding)."""
+    from .._context import PlanningContext
+    from .._robot import load_robot
+    from .._scene import Scene
+    from ..planners import make_planner
+
+    compiled = [p for p in planners if p in COMPILED_PLANNERS]
+    if progress is not None:
+        which = f" and the planners' ({', '.join(compiled)})" if compiled else ""
+        progress.write(f"loading the compiled collision kernels{which} (the first run after an install compiles "
+                       "them: a minute or more)\n")
+        progress.flush()
+    context = PlanningContext(load_robot("planar_2r"), Scene(), backend="fast")
+    context.planning  # the collision kernels
+    for name in compiled:
+        make_planner(name, context)
+
+
 def _run_started(spec: BenchSpec, store: RunStore, done: set[str], workers: int | None, resume: bool,
                  progress: TextIO | None, grace_s: float, trial_fn: Callable[..., dict], executor: str,
                  scheduler: str | None) -> pd.DataFrame:
@@ -79,6 +107,7 @@ def _run_started(spec: BenchSpec, store: RunStore, done: set[str], workers: int 
                           + ", ".join(str(n) for n, _ in store.unreadable[:10]) if store.unreadable else "")
             progress.write(f"resuming: {len(done)} of {len(spec.trials())} trials done, {len(todo)} to run "
                            f"({len(crashed)} of them crashed before and run again){torn}{unreadable}\n")
+    load_compiled_planners(sorted({t.planner for t in todo}), progress)
     bar = Progress(len(todo), progress)
 
     def on_row(row: dict) -> None:

@@ -17,17 +17,14 @@ log = logging.getLogger(__name__)
 
 
 def _load_kernels() -> None:
-    """Compile or load the fast backend's kernels and the compiled planners' (numba caches them on
-    disk) on a tiny problem: once here, rather than in every trial process (where a first compile,
-    tens of seconds, would run into the trial's watchdog)."""
-    from harvestbench._context import PlanningContext
+    """Compile or load the fast backend's kernels (numba caches them on disk) on a tiny problem. The
+    compiled planners' kernels are the caller's to compile first, for the planners a run uses
+    (`_run.load_compiled_planners`)."""
     from harvestbench._robot import load_robot
     from harvestbench._scene import Scene
-    from harvestbench.planners import make_planner
+    from harvestbench.collision._fast import FastWorld
 
-    context = PlanningContext(load_robot("planar_2r"), Scene(), backend="fast")
-    for name in ("rrt_connect_native", "astar_native"):  # their constructors load their kernels
-        make_planner(name, context)
+    FastWorld(load_robot("planar_2r"), Scene(), None)
 
 
 try:
