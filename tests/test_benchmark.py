@@ -280,3 +280,32 @@ def test_a_run_loads_its_compiled_planners_kernels_before_its_trials_and_says_so
     run_benchmark(spec_from_mapping({"scenarios": ["paper_2dof"], "planners": ["rrt_connect"], "runs": 1,
                                      "trajectory": False}), tmp_path / "ompl", progress=out)
     assert "loading the compiled collision kernels (the first run" in out.getvalue()
+
+
+@pytest.mark.parametrize("text", ["row:3:1.6:fruit_2:retreat",
+                                  "moveit:panda_mbm:0.0:box_panda-0007:/data/mbm/box_panda",
+                                  "moveit:panda:0.005:cage-0001:relative/folder:with:colons"])
+def test_a_family_reference_is_parsed_by_one_typed_reader_and_reads_back_as_its_text(text):
+    from harvestbench.benchmark._families import MoveItReference, RowReference, parse_reference, reference_name
+
+    reference = parse_reference(text)
+    assert str(reference) == text and reference_name(text) == reference.name
+    if isinstance(reference, RowReference):
+        assert (reference.seed, reference.length_m, reference.leg, reference.name) == (3, 1.6, "retreat",
+                                                                                       "row3-fruit_2-retreat")
+    else:
+        assert isinstance(reference, MoveItReference) and reference.number == reference.problem[-4:]
+    assert parse_reference("scenarios/harvest_approach.yaml") is None
+
+
+@pytest.mark.parametrize("text, message", [
+    ("row:3:long:fruit_2:retreat", r"expected row:SEED:LENGTH_M:FRUIT:LEG"),
+    ("row:3:1.6:fruit_2:lunch", r"leg 'lunch' is not one of"),
+    ("moveit:panda:0.0:nonumber:/f", r"expected moveit:ROBOT:PADDING_M:FOLDER-NNNN:FOLDER"),
+    ("moveit:panda:wide:cage-0001:/f", r"expected moveit:ROBOT:PADDING_M:FOLDER-NNNN:FOLDER"),
+])
+def test_a_malformed_family_reference_names_the_form_it_expected(text, message):
+    from harvestbench.benchmark._families import parse_reference
+
+    with pytest.raises(hb.HarvestBenchError, match=message):
+        parse_reference(text)

@@ -18,6 +18,7 @@ requestNNNN.yaml pair of PROBLEM (FOLDER-NNNN) in FOLDER, imported for ROBOT wit
 from __future__ import annotations
 
 import logging
+from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 
@@ -39,8 +40,76 @@ _SKIPPED: dict[tuple[int, float, str], str] = {}
 _REFUSED: dict[str, str] = {}
 
 
+@dataclass(frozen=True)
+class RowReference:
+    """A problem of a generated greenhouse row: ``row:SEED:LENGTH_M:FRUIT:LEG`` (its text: `str()`)."""
+
+    seed: int
+    length_m: float
+    fruit: str
+    leg: str
+
+    def __str__(self) -> str:
+        return f"{ROW_PREFIX}{self.seed}:{self.length_m:g}:{self.fruit}:{self.leg}"
+
+    @property
+    def name(self) -> str:
+        """The table name: row<seed>-<fruit>-<leg>."""
+        return f"row{self.seed}-{self.fruit}-{self.leg}"
+
+
+@dataclass(frozen=True)
+class MoveItReference:
+    """A problem of a MoveIt folder: ``moveit:ROBOT:PADDING_M:PROBLEM:FOLDER`` (PROBLEM: FOLDER-NNNN)."""
+
+    robot: str
+    padding_m: float
+    problem: str
+    folder: Path
+
+    def __str__(self) -> str:
+        return f"{MOVEIT_PREFIX}{self.robot}:{self.padding_m!r}:{self.problem}:{self.folder}"
+
+    @property
+    def name(self) -> str:
+        """The table name: the problem's FOLDER-NNNN."""
+        return self.problem
+
+    @property
+    def number(self) -> str:
+        """The NNNN of its sceneNNNN.yaml and requestNNNN.yaml."""
+        return self.problem.rsplit("-", 1)[1]
+
+
+FamilyReference = RowReference | MoveItReference
+
+
+def parse_reference(ref: str) -> FamilyReference | None:
+    """The family member `ref` names, or None where it names a scenario file or shipped scenario; a
+    malformed reference is a `HarvestBenchError` that names the expected form (the one parser of
+    references)."""
+    if ref.startswith(MOVEIT_PREFIX):
+        try:
+            robot, padding, problem, folder = ref[len(MOVEIT_PREFIX):].split(":", 3)
+            reference = MoveItReference(robot, float(padding), problem, Path(folder))
+            reference.number
+        except (ValueError, IndexError):
+            raise HarvestBenchError(f"{ref}: expected moveit:ROBOT:PADDING_M:FOLDER-NNNN:FOLDER") from None
+        return reference
+    if ref.startswith(ROW_PREFIX):
+        try:
+            seed_text, length_text, fruit_name, leg = ref[len(ROW_PREFIX):].split(":")
+            reference = RowReference(int(seed_text), float(length_text), fruit_name, leg)
+        except ValueError:
+            raise HarvestBenchError(f"{ref}: expected row:SEED:LENGTH_M:FRUIT:LEG") from None
+        if leg not in LEGS:
+            raise HarvestBenchError(f"{ref}: leg '{leg}' is not one of {', '.join(LEGS)}")
+        return reference
+    return None
+
+
 def row_reference(seed: int, length_m: float, fruit: str, leg: str) -> str:
-    return f"{ROW_PREFIX}{seed}:{length_m:g}:{fruit}:{leg}"
+    return str(RowReference(seed, length_m, fruit, leg))
 
 
 def is_family_reference(ref: str) -> bool:
@@ -49,7 +118,7 @@ def is_family_reference(ref: str) -> bool:
 
 
 def moveit_reference(robot: str, padding_m: float, problem: str, folder: Path) -> str:
-    return f"{MOVEIT_PREFIX}{robot}:{padding_m!r}:{problem}:{folder}"
+    return str(MoveItReference(robot, padding_m, problem, folder))
 
 
 def moveit_family(folder: Path, robot: str, padding_m: float = 0.0,
@@ -75,12 +144,8 @@ def moveit_family(folder: Path, robot: str, padding_m: float = 0.0,
 def reference_name(ref: str) -> str:
     """The table name of a scenario reference (a file's stem, row<seed>-<fruit>-<leg>, or a MoveIt
     problem's FOLDER-NNNN)."""
-    if ref.startswith(MOVEIT_PREFIX):
-        return ref[len(MOVEIT_PREFIX):].split(":", 3)[2]
-    if ref.startswith(ROW_PREFIX):
-        seed, _, fruit, leg = ref[len(ROW_PREFIX):].split(":")
-        return f"row{seed}-{fruit}-{leg}"
-    return Path(ref).stem
+    reference = parse_reference(ref)
+    return Path(ref).stem if reference is None else reference.name
 
 
 def greenhouse_row_family(seed: int, length_m: float = 1.6, legs: tuple[str, ...] = DEFAULT_LEGS) -> list[str]:
@@ -112,8 +177,9 @@ def resolve_scenario(ref: str) -> Scenario:
     if scenario is None and ref.startswith(MOVEIT_PREFIX):
         raise HarvestBenchError(f"{ref}: this MoveIt problem does not import: {_REFUSED.get(ref, '')}")
     if scenario is None:
-        seed, length, fruit, _ = _parse(ref)
-        raise HarvestBenchError(f"{ref}: this fruit cannot be picked: {_SKIPPED.get((seed, length, fruit), '')}")
+        row = parse_reference(ref)
+        why = _SKIPPED.get((row.seed, row.length_m, row.fruit), "")
+        raise HarvestBenchError(f"{ref}: this fruit cannot be picked: {why}")
     return scenario
 
 
@@ -134,27 +200,12 @@ def _moveit_problem(ref: str) -> Scenario | None:
     from .._moveit import import_moveit
     from .._robot import load_robot
 
-    try:
-        robot, padding, problem, folder = ref[len(MOVEIT_PREFIX):].split(":", 3)
-        number, padding_m = problem.rsplit("-", 1)[1], float(padding)
-    except (ValueError, IndexError):
-        raise HarvestBenchError(f"{ref}: expected moveit:ROBOT:PADDING_M:FOLDER-NNNN:FOLDER") from None
-    found = import_moveit(Path(folder) / f"scene{number}.yaml", Path(folder) / f"request{number}.yaml",
-                          load_robot(robot), problem, padding_m)
+    r = parse_reference(ref)
+    found = import_moveit(r.folder / f"scene{r.number}.yaml", r.folder / f"request{r.number}.yaml",
+                          load_robot(r.robot), r.problem, r.padding_m)
     if found.scenario is None:
         _REFUSED[ref] = found.refused
     return found.scenario
-
-
-def _parse(ref: str) -> tuple[int, float, str, str]:
-    try:
-        seed_text, length_text, fruit_name, leg = ref[len(ROW_PREFIX):].split(":")
-        seed, length_m = int(seed_text), float(length_text)
-    except ValueError:
-        raise HarvestBenchError(f"{ref}: expected row:SEED:LENGTH_M:FRUIT:LEG") from None
-    if leg not in LEGS:
-        raise HarvestBenchError(f"{ref}: leg '{leg}' is not one of {', '.join(LEGS)}")
-    return seed, length_m, fruit_name, leg
 
 
 @lru_cache(maxsize=32)
@@ -169,7 +220,8 @@ def _pick_problem(seed: int, length_m: float, fruit_name: str):
 
 
 def _row_problem(ref: str) -> Scenario | None:
-    seed, length_m, fruit_name, leg_name = _parse(ref)
+    r = parse_reference(ref)
+    seed, length_m, fruit_name, leg_name = r.seed, r.length_m, r.fruit, r.leg
     problem = _pick_problem(seed, length_m, fruit_name)
     if problem is None:
         raise HarvestBenchError(f"{ref}: row {seed} has no fruit '{fruit_name}'")
@@ -178,6 +230,6 @@ def _row_problem(ref: str) -> Scenario | None:
         return None
     leg = problem.leg(leg_name)
     c = leg.context
-    return Scenario(name=reference_name(ref), path=None, robot=c.robot, scene=c.scene, start=leg.start,
+    return Scenario(name=r.name, path=None, robot=c.robot, scene=c.scene, start=leg.start,
                     goal=leg.goal, attached=c.attached, resolution=c.resolution, padding_m=c.padding_m,
                     speed_scale=c.speed_scale, description=f"generated: row {seed}, {fruit_name}, {leg_name}")
