@@ -725,10 +725,12 @@ def _build(urdf: Path, config: Fields | None, locked: dict[str, float], allowed:
         low, high = CONTINUOUS_RANGE_RAD
         assumptions.setdefault("continuous joints", f"{', '.join(turning)}: planned as revolute joints over "
                                f"[{low:.4f}, {high:.4f}] rad (one turn, no wrapping)")
-    fast = [(n, float(model.velocityLimit[model.idx_vs[model.getJointId(n)]])) for n in joint_names
-            if model.velocityLimit[model.idx_vs[model.getJointId(n)]] > MAX_VELOCITY]
-    for n, _ in fast:  # a URDF's placeholder (Baxter's head: 10,000 rad/s): no joint moves so fast
-        model.velocityLimit[model.idx_vs[model.getJointId(n)]] = MAX_VELOCITY
+    fast = []
+    for n in joint_names:  # a URDF's placeholder (Baxter's head: 10,000 rad/s): no joint moves so fast
+        v = model.idx_vs[model.getJointId(n)]
+        if model.velocityLimit[v] > MAX_VELOCITY:
+            fast.append((n, float(model.velocityLimit[v])))
+            model.velocityLimit[v] = MAX_VELOCITY
     if fast:
         assumptions.setdefault("velocity", "URDF velocity limits above {:g} taken as {:g}: {}".format(
             MAX_VELOCITY, MAX_VELOCITY, ", ".join(f"{n} ({v:g})" for n, v in fast)))
@@ -810,8 +812,13 @@ def _check_mimic(root, joint, where: str, locked: set[str]) -> None:
     if master.find("mimic") is not None:
         raise RobotModelError(f"{where} mimics joint '{short(followed, 60)}', itself a mimic joint: follow the "
                               "joint that one follows (multipliers and offsets composed)")
-    for attribute, default in (("multiplier", "1"), ("offset", "0")):
-        _urdf_numbers(f"{where} <mimic {attribute}>", mimic.get(attribute, default), 1)
+    _mimic_factors(mimic, where)
+
+
+def _mimic_factors(mimic: ET.Element, where: str) -> tuple[float, float]:
+    """(multiplier, offset) of a <mimic> element (1 and 0 where not given), or a `RobotModelError`."""
+    return tuple(float(_urdf_numbers(f"{where} <mimic {attribute}>", mimic.get(attribute, default), 1)[0])
+                 for attribute, default in (("multiplier", "1"), ("offset", "0")))
 
 
 def mimic_joints(urdf: Path, locked: dict[str, float]) -> dict[str, MimicJoint]:
@@ -831,8 +838,7 @@ def mimic_joints(urdf: Path, locked: dict[str, float]) -> dict[str, MimicJoint]:
         given = {a: (limit.get(a) if limit is not None else None) for a in ("lower", "upper", "velocity")}
         bounds = [default if given[a] is None else float(_urdf_numbers(f"{where} <limit {a}>", given[a], 1)[0])
                   for a, default in (("lower", -math.inf), ("upper", math.inf), ("velocity", math.inf))]
-        multiplier = float(_urdf_numbers(f"{where} <mimic multiplier>", mimic.get("multiplier", "1"), 1)[0])
-        offset = float(_urdf_numbers(f"{where} <mimic offset>", mimic.get("offset", "0"), 1)[0])
+        multiplier, offset = _mimic_factors(mimic, where)
         kind = "revolute" if joint.get("type") == "continuous" else joint.get("type")
         out[name] = MimicJoint(name, mimic.get("joint"), multiplier, offset, kind,
                                tuple(float(v) for v in axis / np.linalg.norm(axis)), *bounds)
@@ -875,9 +881,7 @@ def mimic_locks(urdf: Path, locked: dict[str, float]) -> dict[str, float]:
             mimic, name = joint.find("mimic"), joint.get("name", "")
             if mimic is None or joint.get("type") == "fixed" or name in out or mimic.get("joint") not in out:
                 continue
-            where = f"{urdf}: joint '{short(name, 80)}' <mimic>"
-            multiplier = _urdf_numbers(f"{where} multiplier", mimic.get("multiplier", "1"), 1)[0]
-            offset = _urdf_numbers(f"{where} offset", mimic.get("offset", "0"), 1)[0]
-            out[name] = float(multiplier * out[mimic.get("joint")] + offset)
+            multiplier, offset = _mimic_factors(mimic, f"{urdf}: joint '{short(name, 80)}'")
+            out[name] = multiplier * out[mimic.get("joint")] + offset
             changed = True
     return out

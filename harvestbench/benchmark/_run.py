@@ -63,13 +63,9 @@ def run_benchmark(spec: BenchSpec, out_dir: str | Path, workers: int | None = No
         store.unlock()
 
 
-#: the planners compiled with numba: their kernels take long to compile the first time (then cached on disk)
-COMPILED_PLANNERS = ("astar_native", "rrt_connect_native", "rrt_connect_portfolio")
-
-
 def load_compiled_planners(planners: list[str], progress: TextIO | None = None) -> None:
     """Compile (the first time) or load the fast backend's kernels and those of the compiled planners
-    among `planners` in this process, on a tiny problem, before any trial starts, saying so on
+    (`BasePlanner.compiled`) among `planners` in this process, on a tiny problem, before any trial starts, saying so on
     `progress`: numba caches them on disk, so the trial server and each trial process then load them
     in milliseconds, and no first compile (a minute or more) runs silently or into a trial's watchdog.
     Planners that are not compiled are not made here (an OMPL planner made in the caller's process
@@ -77,9 +73,9 @@ def load_compiled_planners(planners: list[str], progress: TextIO | None = None) 
     from .._context import PlanningContext
     from .._robot import load_robot
     from .._scene import Scene
-    from ..planners import make_planner
+    from ..planners import make_planner, planner_entry
 
-    compiled = [p for p in planners if p in COMPILED_PLANNERS]
+    compiled = [p for p in planners if getattr(planner_entry(p).factory, "compiled", False)]
     if progress is not None:
         which = f" and the planners' ({', '.join(compiled)})" if compiled else ""
         progress.write(f"loading the compiled collision kernels{which} (the first run after an install compiles "

@@ -18,7 +18,7 @@ from .._scene import AttachedObject, Scene
 from . import _kernels as K
 from ._block import sphere_world
 from ._fcl import moving_shapes
-from ._rake import MAX_C_DOF, SphereWorldC
+from ._rake import MAX_C_DOF, SphereWorldC, pack_fields
 from ._spheres import fit_spheres
 
 
@@ -139,18 +139,11 @@ def pack_world(arrays: dict) -> tuple[np.ndarray, np.ndarray]:
     begins with `WORLD_SIZES`, then each field's offset (into F or I), then the int fields; F holds the
     float fields. Each array must have its field's shape."""
     sizes = world_sizes(arrays)
-    header = len(WORLD_SIZES) + len(WORLD_FIELDS)
-    offsets, parts = [], {"F": [], "I": []}
-    at = {"F": 0, "I": header}
-    for name, kind, shape in WORLD_FIELDS:
-        flat = np.asarray(arrays[name], dtype=float if kind == "F" else np.int64)
-        if flat.shape != field_shape(shape, sizes):
-            raise ValueError(f"world field {name}: shape {flat.shape}, expected {field_shape(shape, sizes)}")
-        offsets.append(at[kind])
-        parts[kind].append(flat.ravel())
-        at[kind] += flat.size
-    I = np.concatenate([np.array([sizes[k] for k in WORLD_SIZES] + offsets, dtype=np.int64)] + parts["I"])
-    return np.ascontiguousarray(np.concatenate(parts["F"])), np.ascontiguousarray(I)
+    for name, _, shape in WORLD_FIELDS:
+        expected = field_shape(shape, sizes)
+        if np.shape(arrays[name]) != expected:
+            raise ValueError(f"world field {name}: shape {np.shape(arrays[name])}, expected {expected}")
+    return pack_fields(WORLD_FIELDS, arrays, [sizes[k] for k in WORLD_SIZES], sizes_first=True)
 
 
 def merge_capsules(kinds: np.ndarray, dims: np.ndarray, joint: np.ndarray, local: np.ndarray,

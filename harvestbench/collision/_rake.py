@@ -66,27 +66,30 @@ def sphere_world_fields(arrays: dict) -> dict[str, np.ndarray]:
     }
 
 
+def pack_fields(table, arrays: dict, sizes: list[int], sizes_first: bool) -> tuple[np.ndarray, np.ndarray]:
+    """(F float64, I int64) of the fields of `table` ((name, 'F' | 'I', ...) in order) from `arrays`:
+    F holds the float fields one after the other, I a header of each field's offset (into F or I) and
+    the `sizes` (before the offsets where `sizes_first`), then the int fields. The packing of both
+    compiled worlds (this module's C world, `_fast.pack_world`'s numba world)."""
+    header = len(table) + len(sizes)
+    offsets, parts, at = [], {"F": [], "I": []}, {"F": 0, "I": header}
+    for name, kind, *_ in table:
+        flat = np.ascontiguousarray(arrays[name], dtype=float if kind == "F" else np.int64).ravel()
+        offsets.append(at[kind])
+        parts[kind].append(flat)
+        at[kind] += flat.size
+    head = sizes + offsets if sizes_first else offsets + sizes
+    I = np.concatenate([np.array(head, dtype=np.int64)] + parts["I"])
+    F = np.concatenate(parts["F"]) if parts["F"] else np.zeros(0)
+    return np.ascontiguousarray(F), np.ascontiguousarray(I)
+
+
 def pack_sphere_world(fields: dict[str, np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
     """(F float64, I int64) in the layout of `SPHERE_WORLD`: I begins with each field's offset (into F
     or I), then `SIZES`, then the int fields; F holds the float fields."""
     sizes = [len(fields["lower"]), len(fields["parents"]), len(fields["group_start"]) - 1, len(fields["m_joint"]),
              len(fields["s_kind"]), len(fields["pairs"])]
-    header = len(SPHERE_WORLD) + len(SIZES)
-    offsets, f_parts, i_parts = [], [], []
-    f_at, i_at = 0, header
-    for name, kind in SPHERE_WORLD:
-        flat = np.ascontiguousarray(fields[name], dtype=float if kind == "F" else np.int64).ravel()
-        if kind == "F":
-            offsets.append(f_at)
-            f_parts.append(flat)
-            f_at += flat.size
-        else:
-            offsets.append(i_at)
-            i_parts.append(flat)
-            i_at += flat.size
-    I = np.concatenate([np.array(offsets + sizes, dtype=np.int64)] + i_parts)
-    F = np.concatenate(f_parts) if f_parts else np.zeros(0)
-    return np.ascontiguousarray(F), np.ascontiguousarray(I)
+    return pack_fields(SPHERE_WORLD, fields, sizes, sizes_first=False)
 
 
 def unpack_sphere_world(F: np.ndarray, I: np.ndarray) -> tuple[dict[str, np.ndarray], dict[str, int]]:

@@ -99,6 +99,9 @@ class BasePlanner:
     #: the fine re-validation is then discarded and the planner runs again (seed + 1000003 k for the
     #: k-th run) while its time lasts, instead of returning `invalid_path` (details['discarded_paths'])
     retries_invalid_paths: ClassVar[bool] = False
+    #: True for a planner compiled with numba, whose kernels it loads when made (a first compile takes a
+    #: minute or more): a benchmark makes it once in the caller before its trials (`_run.load_compiled_planners`)
+    compiled: ClassVar[bool] = False
 
     def __init__(self, context: PlanningContext, options: Any = None):
         if not isinstance(context, PlanningContext):

@@ -377,6 +377,7 @@ class NativeGridAStar(GridAStar):
 
     name = "astar_native"
     Options = NativeAStarOptions
+    compiled = True
 
     def __init__(self, context, options=None):
         super().__init__(context, options)

@@ -73,9 +73,8 @@ class NativeRRTConnectOptions:
     tree_ratio: float = 1.0
 
     def __post_init__(self) -> None:
-        if self.range is not None and not (isinstance(self.range, (int, float)) and not isinstance(self.range, bool)
-                                           and math.isfinite(self.range) and self.range > 0):
-            raise ValueError(f"range must be a positive number, got {self.range!r}")
+        if self.range is not None:
+            require("range", self.range, positive=True)
         if self.dynamic_domain_radius is not None:
             require("dynamic_domain_radius", self.dynamic_domain_radius, positive=True)
         require("dynamic_domain_min_radius", self.dynamic_domain_min_radius, positive=True)
@@ -380,6 +379,7 @@ class NativeRRTConnect(BasePlanner):
     name = "rrt_connect_native"
     Options = NativeRRTConnectOptions
     retries_invalid_paths = True
+    compiled = True
 
     def __init__(self, context, options=None):
         super().__init__(context, options)
