@@ -1,7 +1,8 @@
 """harvestbench: plan and compare collision-free motions of fruit-harvesting manipulators.
 
-Pipeline: robot model -> scene -> collision checker -> planners -> trajectory -> harvest task ->
-benchmark -> report. The library never prints; it logs to the 'harvestbench' logger.
+Pipeline: robot model -> scene -> collision checker -> planners -> trajectory -> pipeline (a plan and
+the steps after it) -> harvest task -> benchmark -> report. The library never prints; it logs to
+the 'harvestbench' logger.
 
 The public API is what this module exports (`__all__`), plus the `harvestbench.harvest` (fruit
 poses, IK, the pick cycle, greenhouse rows) and `harvestbench.benchmark` (specs, runs, reports)
@@ -27,6 +28,7 @@ from ._robot import LinkGeometry, Robot, load_robot
 from ._scenario import Scenario, load_scenario
 from ._scene import OBSTACLE_KINDS, AttachedObject, Obstacle, Scene
 from .trajectory import Trajectory, TrajectoryError, TrajectoryStatus, time_parametrize
+from .pipeline import Problem, Simplify, Smooth, Solution, Step, StepRecord, TimeParametrize, solve
 
 
 def view(target, **kwargs):
@@ -44,7 +46,8 @@ __version__ = "0.1.0"
 __all__ = [
     "AttachedObject", "BasePlanner", "Box", "Capsule", "Mesh", "CollisionChecker", "Contact", "ContextError", "Cylinder",
     "HarvestBenchError", "InputError", "LinkGeometry", "MotionResolution", "OBSTACLE_KINDS", "Obstacle", "PathCheck", "PlanResult",
-    "PlanStatus", "PlanningContext", "Planner", "PlannerOptionError", "Robot", "RobotModelError", "Scenario", "ScenarioError", "Scene",
+    "PlanStatus", "PlanningContext", "Planner", "PlannerOptionError", "Problem", "Simplify", "Smooth", "Solution",
+    "Step", "StepRecord", "TimeParametrize", "solve", "Robot", "RobotModelError", "Scenario", "ScenarioError", "Scene",
     "SimplifiedPath", "SolveOutcome", "Sphere", "Trajectory", "TrajectoryError", "TrajectoryStatus",
     "available_planners", "load_robot", "load_scenario", "make_planner", "pose", "register_planner",
     "simplify_path", "time_parametrize", "unregister_planner", "view", "__version__",

@@ -248,12 +248,13 @@ def cmd_plan(args: argparse.Namespace) -> int:
     planner = make_planner(args.planner, context, **_parse_options(args.option))
     print(f"{args.planner} on {scenario.name} ({scenario.robot.dof} DOF), time limit {args.time_limit} s, "
           f"seed {args.seed}")
-    result = planner.plan(scenario.start, scenario.goal, time_limit_s=args.time_limit, seed=args.seed)
-    _print_result(result)
-    if args.simplify and result.success:
-        from .planners import simplify_path
+    from .pipeline import Problem, Simplify, solve
 
-        simplified = simplify_path(context, result.path, time_limit_s=args.simplify, seed=args.seed)
+    solution = solve(Problem(context, scenario.start, scenario.goal, args.time_limit, args.seed), planner,
+                     [Simplify(args.simplify)] if args.simplify else [])
+    result, simplified = solution.plan, solution.simplification
+    _print_result(result)
+    if simplified is not None:
         print(f"simplified      : length {simplified.raw_length:.3f} -> {simplified.length:.3f}, "
               f"{len(result.path)} -> {len(simplified.path)} waypoints, {simplified.time_s:.3f} s, "
               f"{simplified.states_checked} states, re-validation {'passed' if simplified.revalidated else 'FAILED'}")
@@ -379,6 +380,7 @@ def cmd_cycle(args: argparse.Namespace) -> int:
     from ._context import same_robot
     from .harvest import plan_leg
     from ._scenario import load_scenario
+    from .pipeline import Problem
 
     approach, retreat = load_scenario(args.approach), load_scenario(args.retreat)
     if not same_robot(approach.robot, retreat.robot):
@@ -407,10 +409,10 @@ def cmd_cycle(args: argparse.Namespace) -> int:
     print(header)
     for planner in planners:
         for smooth in (False, True):
-            legs = [plan_leg("approach", approach.context(), approach.start, approach.goal, planner,
-                             time_limit_s=args.time_limit, seed=args.seed, smooth=smooth),
-                    plan_leg("retreat", retreat.context().replace(speed_scale=retreat_scale), retreat.start,
-                             retreat.goal, planner, time_limit_s=args.time_limit, seed=args.seed, smooth=smooth)]
+            legs = [plan_leg("approach", Problem(approach.context(), approach.start, approach.goal, args.time_limit,
+                                                 args.seed), planner, smooth=smooth),
+                    plan_leg("retreat", Problem(retreat.context().replace(speed_scale=retreat_scale), retreat.start,
+                                                retreat.goal, args.time_limit, args.seed), planner, smooth=smooth)]
             if not all(leg.success for leg in legs):
                 failed = "; ".join(leg.message for leg in legs if not leg.success)
                 print(f"{planner:12s} {'yes' if smooth else 'no':8s} failed: {failed}")

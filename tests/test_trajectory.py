@@ -49,8 +49,10 @@ def test_trajectory_from_the_astar_grid_path():
 def test_smoothing_never_lengthens_or_invalidates(seed):
     s = hb.load_scenario("paper_2dof")
     checker = s.checker()
-    result = hb.make_planner("astar", s.robot, checker).plan(s.start, s.goal)
-    traj = time_parametrize(s.robot, result.path, checker, smooth=True, seed=seed, smooth_time_s=0.3)
+    solution = hb.solve(hb.Problem(hb.PlanningContext.from_checker(checker), s.start, s.goal, seed=seed), "astar",
+                        [hb.Smooth(0.3), hb.TimeParametrize()])
+    result, traj = solution.plan, solution.trajectory
+    assert np.array_equal(traj.path, solution.smoothing.path) and solution.smoothing.revalidated
     assert path_length(traj.path) <= result.path_length + 1e-9
     assert checker.with_resolution(checker.resolution.finer(8)).with_padding(0.0).is_path_valid(traj.path)
     _assert_executable(s.robot, checker, traj, s.start, s.goal)

@@ -17,10 +17,12 @@ start = np.radians([0, 0, 90, 0, 90, 0])
 goal = np.radians([80, 20, 100, 0, 60, 0])
 print("start valid:", context.planning.is_valid(start), "| goal valid:", context.planning.is_valid(goal))
 
-result = hb.make_planner("rrt_connect", context).plan(start, goal, time_limit_s=5.0, seed=0)
+# plan, then the steps after planning, in order: shortcut the path, make it a trajectory
+solution = hb.solve(hb.Problem(context, start, goal, time_limit_s=5.0, seed=0), "rrt_connect",
+                    [hb.Smooth(), hb.TimeParametrize()])
+result, trajectory = solution.plan, solution.trajectory
 print(result.status.value, f"{result.planning_time_s * 1000:.1f} ms,", len(result.path), "waypoints,",
       "re-validated" if result.revalidated else "NOT re-validated")
-trajectory = hb.time_parametrize(context, result.path, smooth=True)
 print(f"trajectory {trajectory.status.value}: {trajectory.duration:.2f} s, peak velocity "
       f"{100 * trajectory.max_velocity_fraction:.0f} % of the limit")
-assert result.success and trajectory.success
+assert solution.success

@@ -14,9 +14,8 @@ from typing import Any
 
 from ..collision import DEFAULT_BACKEND
 from .._limits import DEFAULT_MEMORY_MB
-from ..planners import PlanStatus, make_planner, simplify_path
 from ._families import reference_name, resolve_scenario
-from ..trajectory import time_parametrize
+from ..pipeline import Problem, post_planning_steps, solve
 
 
 @dataclass(frozen=True)
@@ -87,47 +86,14 @@ def base_row(spec: TrialSpec) -> dict[str, Any]:
 
 
 def run_trial(spec: TrialSpec) -> dict[str, Any]:
-    """Run one trial in this process and return its row (planning outcomes are statuses, not exceptions)."""
+    """Run one trial in this process and return its row (planning outcomes are statuses, not exceptions):
+    the spec's columns, then the solution's (`Solution.record`)."""
     t0 = time.perf_counter()
     row = base_row(spec)
     scenario = resolve_scenario(spec.scenario)
-    context = scenario.context(backend=spec.backend)
-    planner = make_planner(spec.planner, context, **spec.options)
-    context.validation  # built before the clocks, as `plan` itself does
-    cpu0 = time.process_time()  # every thread of this process: a portfolio's threads count
-    result = planner.plan(scenario.start, scenario.goal, time_limit_s=spec.time_limit_s, seed=spec.seed)
-    plan_cpu_s = time.process_time() - cpu0
-    row.update(
-        plan_cpu_time_s=plan_cpu_s, winner_seed=result.details.get("winner_seed"),
-        status=result.status.value, success=result.success, planning_time_s=result.planning_time_s,
-        states_checked=result.states_checked, iterations=result.iterations,
-        check_time_s=context.planning.check_time_s, revalidation_time_s=result.details.get("revalidation_time_s"),
-        solve_time_s=result.planning_time_s + result.details.get("revalidation_time_s", 0.0),
-        seed_took_effect=result.seed_took_effect, reproducible=result.reproducible,
-        path_waypoints=len(result.path), revalidated=result.revalidated, backend=context.backend,
-        message=result.message, path=result.path.tolist() if len(result.path) else None,
-        path_length_raw=result.path_length if len(result.path) else None,
-        best_cost_progress=result.details.get("cost_progress"),  # [[s, path length], ...] of an anytime run
-    )
-    if result.status is PlanStatus.SOLVED and spec.simplify_s > 0:
-        simplified = simplify_path(context, result.path, time_limit_s=spec.simplify_s, seed=spec.seed)
-        row.update(path_length_simplified=simplified.length, simplify_time_s=simplified.time_s,
-                   simplify_states_checked=simplified.states_checked,
-                   simplified_revalidated=simplified.revalidated, path=simplified.path.tolist())
-    if result.status is PlanStatus.SOLVED and spec.trajectory:
-        path = row["path"]
-        trajectory = time_parametrize(context, path, smooth=spec.smooth, seed=spec.seed)
-        row.update(trajectory_status=trajectory.status.value, trajectory_method=trajectory.method,
-                   trajectory_duration_s=trajectory.duration, trajectory_compute_time_s=trajectory.compute_time_s,
-                   max_velocity_fraction=trajectory.max_velocity_fraction,
-                   max_acceleration_fraction=trajectory.max_acceleration_fraction,
-                   trajectory_collision_free=trajectory.collision_free,
-                   # the smoothed path the trajectory follows (smoothing has a time budget: it does not repeat)
-                   trajectory_path=trajectory.path.tolist() if spec.smooth else None)
-        if trajectory.success:
-            # the robot waits for its plan: planning, simplification and parametrisation, then the motion
-            row["cycle_time_s"] = (result.planning_time_s + (row["simplify_time_s"] or 0.0)
-                                   + trajectory.compute_time_s + trajectory.duration)
+    problem = Problem.of_scenario(scenario, spec.backend, spec.time_limit_s, spec.seed)
+    steps = post_planning_steps(spec.simplify_s, spec.smooth, spec.trajectory)
+    row.update(solve(problem, spec.planner, steps, options=spec.options).record())
     row["wall_time_s"] = time.perf_counter() - t0
     row["host"] = platform.node()
     return row

@@ -18,6 +18,7 @@ import numpy as np
 
 from .._robot import Robot
 from ..trajectory import time_parametrize
+from ..pipeline import Problem
 from ._leg import Leg, plan_leg
 from ._problem import GRASP_SPEED_SCALE, CycleSettings, HarvestOutcome, PickProblem, prepare_pick
 from ._row import GreenhouseRow, RowFruit
@@ -177,8 +178,8 @@ def run_pick(problem: PickProblem, go_home: bool = True) -> PickResult:
 def _plan(problem: PickProblem, name: str) -> Leg:
     """Plan, parametrise and check the leg `name` of `problem` with its settings."""
     s, leg = problem.settings, problem.leg(name)
-    return plan_leg(name, leg.context, leg.start, leg.goal, s.planner, options=s.options,
-                    time_limit_s=s.time_limit_s, seed=s.seed, smooth=s.smooth)
+    return plan_leg(name, Problem(leg.context, leg.start, leg.goal, s.time_limit_s, s.seed), s.planner,
+                    options=s.options, smooth=s.smooth)
 
 
 def _failure(leg: Leg) -> HarvestOutcome:

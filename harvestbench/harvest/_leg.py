@@ -9,8 +9,9 @@ import numpy as np
 
 from .._context import PlanningContext
 from ..collision import CollisionChecker
-from ..planners import PlanResult, make_planner
-from ..trajectory import Trajectory, time_parametrize
+from ..planners import PlanResult
+from ..pipeline import Problem, Solution, post_planning_steps, solve
+from ..trajectory import Trajectory
 
 
 @dataclass(frozen=True, eq=False)
@@ -18,9 +19,10 @@ class Leg:
     """A leg: its plan (None for a straight Cartesian move), its trajectory (None when unplanned) and
     the context it was planned and checked in (its scene, carried object and speed scale).
 
-    planning_time_s : the planner's time; compute_time_s : smoothing + parametrisation + checks;
-    duration_s : the trajectory's duration; time_s : all three in sequence (the robot waits for its
-    plan), which is what the leg adds to the harvest cycle.
+    planning_time_s : the planner's time; compute_time_s : the steps after planning (smoothing,
+    parametrisation and their checks); duration_s : the trajectory's duration; time_s : all three in
+    sequence (the robot waits for its plan), which is what the leg adds to the harvest cycle.
+    solution : the planned leg's `Solution` (None for a straight move).
     """
 
     name: str
@@ -28,6 +30,7 @@ class Leg:
     trajectory: Trajectory | None
     message: str = ""
     context: PlanningContext | None = None
+    solution: Solution | None = None
 
     @property
     def checker(self) -> CollisionChecker | None:
@@ -45,6 +48,8 @@ class Leg:
 
     @property
     def compute_time_s(self) -> float:
+        if self.solution is not None:
+            return self.solution.compute_time_s
         return self.trajectory.compute_time_s if self.trajectory is not None else 0.0
 
     @property
@@ -66,12 +71,12 @@ class Leg:
         }
 
 
-def plan_leg(name: str, context: PlanningContext, start: np.ndarray, goal: np.ndarray, planner: str, *,
-             options: dict | None = None, time_limit_s: float = 10.0, seed: int = 0, smooth: bool = True) -> Leg:
-    """Plan start -> goal in `context` with `planner`, then (if solved) smooth and time-parametrise the
-    path at the context's `speed_scale` of the limits."""
-    result = make_planner(planner, context, **(options or {})).plan(start, goal, time_limit_s=time_limit_s, seed=seed)
+def plan_leg(name: str, problem: Problem, planner: str, *, options: dict | None = None, smooth: bool = True) -> Leg:
+    """Solve `problem` with `planner` (`options`), then (if solved) smooth (`smooth`) and
+    time-parametrise the path at the context's `speed_scale` of the limits."""
+    solution = solve(problem, planner, post_planning_steps(smooth=smooth), options=options)
+    result, trajectory = solution.plan, solution.trajectory
     if not result.success:
-        return Leg(name, result, None, f"{name}: {result.status.value}: {result.message}", context)
-    trajectory = time_parametrize(context, result.path, smooth=smooth, seed=seed)
-    return Leg(name, result, trajectory, f"{name}: {trajectory.status.value}: {trajectory.message}", context)
+        return Leg(name, result, None, f"{name}: {result.status.value}: {result.message}", problem.context, solution)
+    return Leg(name, result, trajectory, f"{name}: {trajectory.status.value}: {trajectory.message}", problem.context,
+               solution)

@@ -3,16 +3,15 @@
 The path is a polyline of waypoints that the shared checker validated segment by segment. The
 trajectory must stay on it closely enough to stay collision-free, so:
 
-1. optionally, the path is shortcut (`simplify_path`, on the context's shortcut checker);
-2. the polyline is densified (a waypoint every `densify_step` of joint-space length) and a cubic
+1. the polyline is densified (a waypoint every `densify_step` of joint-space length) and a cubic
    spline through the dense points is parametrised with TOPPRA; dense knots keep the spline within
    a small fraction of the spacing of the polyline, corners included;
-3. the result is re-checked: limits on a fine time grid, collisions of the sampled motion against
+2. the result is re-checked: limits on a fine time grid, collisions of the sampled motion against
    the exact geometry at 4x the planning resolution (the context's validation checker). A spline
    that fails is retried with denser knots and a stricter limit margin, and as a last resort the
    polyline itself is followed exactly, stopping at every corner (time-optimal trapezoidal profiles
    per straight segment): the `ATTEMPTS`, in order;
-4. whatever is returned says what it passed: a trajectory that collides or exceeds its limits is
+3. whatever is returned says what it passed: a trajectory that collides or exceeds its limits is
    never a success.
 
 Limits: TOPPRA enforces them at its grid points only, so it plans against `LIMIT_MARGIN` of each
@@ -153,23 +152,23 @@ ATTEMPTS = (
 
 def time_parametrize(context: PlanningContext | Robot, path: np.ndarray, checker: CollisionChecker | None = None, *,
                      velocity_scale: float | None = None, acceleration_scale: float | None = None,
-                     smooth: bool = False, smooth_time_s: float = 1.0, seed: int = 0, sample_dt: float = 0.01,
-                     densify_step: float = 0.05, method: str = "auto") -> Trajectory:
+                     sample_dt: float = 0.01, densify_step: float = 0.05, method: str = "auto") -> Trajectory:
     """Time-optimal trajectory along `path` (N, dof) under the robot's velocity and acceleration limits.
 
     Parameters
     ----------
     context : the problem's `PlanningContext`: limits come from its robot, the sampled motion is
-        re-checked with `context.validation` (exact geometry, fine resolution) and smoothing checks
-        its shortcuts with `context.shortcut`. A bare `Robot` (with or without the `checker` built for
+        re-checked with `context.validation` (exact geometry, fine resolution). A bare `Robot` (with or without the `checker` built for
         it) also works; without a checker `collision_free` is None.
     path : waypoints (N, dof), rad / m; repeated waypoints are dropped; one distinct waypoint gives a
         zero-duration trajectory at rest.
     velocity_scale, acceleration_scale : fractions (0, 1] of the limits (default: the context's
         `speed_scale`, 1 for a bare robot), e.g. a slower retreat with fruit.
-    smooth : shortcut the path first (needs collision checking; `smooth_time_s` budget; `seed`).
     sample_dt : spacing of the returned samples [s]. densify_step : knot spacing of the spline
         (joint-space length). method : 'auto' (the `ATTEMPTS` in order), 'spline' or 'polyline'.
+
+    It only parametrises: to shortcut a path first, run `harvestbench.solve`'s `Smooth` step (or
+    `simplify_path`) before it.
     """
     t0 = time.perf_counter()
     ctx = None if isinstance(context, Robot) and checker is None else as_context(context, checker, "time_parametrize")
@@ -182,21 +181,13 @@ def time_parametrize(context: PlanningContext | Robot, path: np.ndarray, checker
             raise TrajectoryError(f"time_parametrize: {name} must be in [{MIN_SPEED_SCALE:g}, 1], got {value!r}")
     if method not in ("auto", "spline", "polyline"):
         raise TrajectoryError(f"time_parametrize: method must be auto, spline or polyline, got {method!r}"[:120])
-    for name, value, low, high in (("sample_dt", sample_dt, 1e-4, 10.0), ("densify_step", densify_step, 1e-4, 10.0),
-                                   ("smooth_time_s", smooth_time_s, 1e-3, MAX_TIME_LIMIT_S)):
+    for name, value, low, high in (("sample_dt", sample_dt, 1e-4, 10.0), ("densify_step", densify_step, 1e-4, 10.0)):
         if isinstance(value, bool) or not isinstance(value, (int, float)) or not low <= value <= high:
             raise TrajectoryError(f"time_parametrize: {name} must be a number in [{low:g}, {high:g}], got {value!r}")
     path = _clean_path(robot, path)
     vlim = robot.velocity * velocity_scale
     alim = robot.acceleration * acceleration_scale
-    details: dict = {"raw_path_length": path_length(path)}
-    if smooth and ctx is not None and len(path) >= 3:
-        from ..planners._simplify import simplify_path
-
-        simplified = simplify_path(ctx, path, time_limit_s=smooth_time_s, seed=seed)
-        details.update(smoothing_time_s=simplified.time_s, smoothing_accepted=simplified.revalidated)
-        path = _clean_path(robot, simplified.path)
-    details["path_length"] = path_length(path)
+    details: dict = {"path_length": path_length(path)}
     fine = None if ctx is None else ctx.validation
 
     if len(path) == 1:

@@ -23,7 +23,6 @@ from .._robot import Robot
 from .._scenario import Scenario, load_scenario
 from .._scene import AttachedObject, Obstacle, Scene
 from ..collision import Contact
-from ..planners import make_planner
 
 log = logging.getLogger(__name__)
 
@@ -143,14 +142,15 @@ def scenario_content(scenario: Scenario | str | Path, planner: str | None = "rrt
     if contacts:
         notes.append("not planned: " + "; ".join(f"{where}: {c}" for where, c in contacts))
     elif planner is not None:
-        from ..trajectory import time_parametrize
+        from ..pipeline import Problem, post_planning_steps, solve
 
-        result = make_planner(planner, ctx, **(options or {})).plan(s.start, s.goal, time_limit_s=time_limit_s, seed=seed)
+        solution = solve(Problem(ctx, s.start, s.goal, time_limit_s, seed), planner, post_planning_steps(smooth=smooth),
+                         options=options)
+        result, trajectory = solution.plan, solution.trajectory
         notes.append(f"{planner} (seed {seed}): {result.status.value} in {result.planning_time_s:.3g} s"
                      + (f" - {result.message}" if not result.success and result.message else ""))
         if result.success:
-            path = result.path
-            trajectory = time_parametrize(ctx, path, smooth=smooth, seed=seed)
+            path = solution.path
             segment, note = _trajectory_segment("motion", s.robot, trajectory, path, s.attached)
             notes.append(note or f"trajectory {trajectory.duration:.2f} s ({trajectory.method})")
     clip = Clip(s.name, (segment,), s.start, s.goal, contacts=contacts, info=notes[-1])
