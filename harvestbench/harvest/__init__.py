@@ -4,7 +4,7 @@ from ._cycle import (CYCLE_BUDGET_S, PAPER_FIELD_CYCLE_S, PAPER_FIELD_SUCCESS, P
                      pick_fruit, run_pick, simulate_row)
 from ._fruit import Fruit
 from ._ik import IKResult, IKStatus, solve_ik
-from ._leg import Leg, plan_leg
+from ._leg import Leg, LegsCycle, plan_leg
 from ._problem import (FRUIT_CARRY_SCALE, GRASP_SPEED_SCALE, LEGS, PLANNED_LEGS, ROW_ROBOT, CycleSettings,
                        HarvestOutcome, LegProblem, PickProblem, prepare_pick)
 from ._row import GreenhouseRow, RowFruit, generate_row
@@ -14,5 +14,5 @@ __all__ = ["CYCLE_BUDGET_S", "CycleSettings", "FRUIT_CARRY_SCALE", "Fruit", "GRA
            "HarvestOutcome", "IKResult", "IKStatus", "LEGS", "Leg", "LegProblem", "PLANNED_LEGS",
            "PAPER_FIELD_CYCLE_S", "PAPER_FIELD_SUCCESS",
            "PickProblem", "PickResult", "ROW_ROBOT", "RowFruit", "RowResult", "generate_row", "holding_links",
-           "pick_fruit", "plan_leg", "prepare_pick", "run_pick", "simulate_row", "solve_ik", "CYCLE_OPTIONS",
+           "LegsCycle", "pick_fruit", "plan_leg", "prepare_pick", "run_pick", "simulate_row", "solve_ik", "CYCLE_OPTIONS",
            "RowsSummary", "all_options", "cycle_parts", "simulate_rows", "summarize_rows", "waterfall"]

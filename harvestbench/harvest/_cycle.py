@@ -228,6 +228,17 @@ class RowResult:
             "required_cycle_s": CYCLE_BUDGET_S,
         }
 
+    def harvested_medians(self) -> dict[str, float] | None:
+        """Medians over the harvested fruits of each part of their cycle [s]: `motion_s` (every leg's
+        trajectory), `fixed_s` (cut and release), `ik_s` and `compute_s` (planning and trajectory
+        computation) as far as the robot waits for them; None where no fruit was harvested."""
+        harvested = [p for p in self.picks if p.success]
+        if not harvested:
+            return None
+        return {name: float(np.median([getattr(p, attribute) for p in harvested]))
+                for name, attribute in (("motion_s", "trajectory_duration_s"), ("fixed_s", "fixed_time_s"),
+                                        ("ik_s", "exposed_ik_s"), ("compute_s", "exposed_compute_time_s"))}
+
 
 def simulate_row(robot: Robot, row: GreenhouseRow, settings: CycleSettings, progress=None) -> RowResult:
     """Harvest every fruit of `row` in order with `settings` (`progress(i, n, pick)` after each).

@@ -5,7 +5,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
-import numpy as np
 
 from .._context import PlanningContext
 from ..collision import CollisionChecker
@@ -69,6 +68,35 @@ class Leg:
             "planning_time_s": self.planning_time_s, "trajectory_compute_time_s": self.compute_time_s,
             "trajectory_duration_s": self.duration_s, "leg_time_s": self.time_s, "message": self.message,
         }
+
+
+@dataclass(frozen=True)
+class LegsCycle:
+    """Legs moved one after the other as a harvest cycle [s]: their motion, the fixed task time (cut and
+    release), their planning and the rest of their computation (the robot waits for both)."""
+
+    motion_s: float
+    fixed_s: float
+    planning_s: float
+    trajectory_compute_s: float
+
+    @classmethod
+    def of(cls, legs: list[Leg], fixed_time_s: float) -> LegsCycle:
+        return cls(sum(leg.duration_s for leg in legs), fixed_time_s, sum(leg.planning_time_s for leg in legs),
+                   sum(leg.compute_time_s for leg in legs))
+
+    @property
+    def compute_s(self) -> float:
+        return self.planning_s + self.trajectory_compute_s
+
+    @property
+    def total_s(self) -> float:
+        return self.motion_s + self.fixed_s + self.compute_s
+
+    @property
+    def compute_share(self) -> float:
+        """Computation's fraction of the cycle (what a faster computer would shrink)."""
+        return self.compute_s / self.total_s if self.total_s > 0 else 0.0
 
 
 def plan_leg(name: str, problem: Problem, planner: str, *, options: dict | None = None, smooth: bool = True) -> Leg:

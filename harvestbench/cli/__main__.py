@@ -1,0 +1,5 @@
+"""`python -m harvestbench.cli`: the `harvestbench` command."""
+
+from ._main import run
+
+run()

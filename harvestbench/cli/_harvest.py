@@ -1,0 +1,261 @@
+"""The harvest task: the approach + retreat cycle, greenhouse rows fruit by fruit."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+
+from .._errors import HarvestBenchError
+from .._paths import writable_folder
+from .._limits import MAX_ROW_LENGTH_M, MIN_SPEED_SCALE
+from ._args import SECONDS, SEED, names, number, parse_options, seed_list, speed_list, viewer_flags
+from ._scenes import serve
+
+
+def add_cycle(sub) -> None:
+    p = sub.add_parser("cycle", help="approach + retreat as executable trajectories, against the 10 s cycle")
+    p.add_argument("--planner", action="append", default=[], help="planner(s), comma-separated (default: rrt_connect)")
+    p.add_argument("--approach", default="harvest_approach", help="approach scenario")
+    p.add_argument("--retreat", default="harvest_retreat", help="retreat scenario (carrying the fruit)")
+    p.add_argument("--time-limit", type=SECONDS, default=10.0, help="planning budget per leg [s]")
+    p.add_argument("--seed", type=SEED, default=0, help="random seed")
+    p.add_argument("--retreat-scale", type=number(float, MIN_SPEED_SCALE, 1.0, what=f"a fraction in [{MIN_SPEED_SCALE:g}, 1]"),
+                   help="velocity/acceleration scale with the fruit (default: the retreat scenario's speed_scale)")
+    p.add_argument("--plot-dir", type=Path, help="write joint position/velocity figures here (default: none)")
+    p.set_defaults(func=cmd_cycle)
+
+
+def add_harvest_row(sub) -> None:
+    from ..harvest._problem import IK_CHOICES
+
+    p = sub.add_parser("harvest-row", help="harvest a seeded greenhouse row, fruit by fruit")
+    p.add_argument("--seed", type=SEED, default=0, help="row and planner seed")
+    p.add_argument("--length", type=number(float, 0.0, MAX_ROW_LENGTH_M, low_open=True,
+                                            what="a positive length in metres"), default=3.2, help="row length [m]")
+    p.add_argument("--planner", default="rrt_connect", help="planner of every planned leg")
+    p.add_argument("--option", action="append", default=[], metavar="KEY=VALUE", help="planner option (repeatable)")
+    p.add_argument("--time-limit", type=SECONDS, default=5.0, help="planning budget per leg [s]")
+    p.add_argument("--no-smooth", dest="smooth", action="store_false",
+                   help="do not shortcut planned paths before parametrisation (smoothing is on by default)")
+    p.add_argument("--chain", action="store_true", help="from the crate straight to the next fruit at the same stop")
+    p.add_argument("--pipeline", action="store_true", help="plan each leg (and the next fruit's IK) while the one "
+                   "before it moves")
+    p.add_argument("--ik-choice", choices=IK_CHOICES, default="margin",
+                   help="IK solution by joint-limit margin or by the quickest approach + retreat")
+    p.add_argument("--carry-scale", type=number(float, MIN_SPEED_SCALE, 1.0, what=f"a fraction in "
+                   f"[{MIN_SPEED_SCALE:g}, 1]"), default=0.5, help="speed and acceleration scale of the retreat "
+                   "with the fruit (an assumption)")
+    p.add_argument("--all-options", action="store_true", help="smoothing, --chain, --pipeline and --ik-choice time")
+    p.set_defaults(smooth=True)
+    p.add_argument("--seeds", type=seed_list, help="several rows, e.g. 0-9: a summary across them (default: the "
+                   "one row of --seed)")
+    p.add_argument("--speed-sweep", type=speed_list, metavar="K,K,...",
+                   help="with --seeds: the cycle were the arm K times as fast, e.g. 0.5,1,1.5,2")
+    p.add_argument("--waterfall", action="store_true", help="the rows once per option added in turn, from the "
+                   "options given to all of them")
+    p.add_argument("--out", type=Path, help="folder for fruits.csv, row.png, breakdown.png and pick_cycle.png (with --seeds: "
+                   "fruits.csv, breakdown.png; --waterfall: waterfall.png) (default: no files)")
+    p.add_argument("--view", action="store_true", help="then show the row in the browser: fruits coloured by outcome, "
+                   "any fruit's pick cycle replayed")
+    viewer_flags(p)
+    p.set_defaults(func=cmd_harvest_row)
+
+
+def cmd_cycle(args: argparse.Namespace) -> int:
+    from .._context import same_robot
+    from ..harvest import LegsCycle, plan_leg
+    from .._scenario import load_scenario
+    from ..pipeline import Problem
+
+    approach, retreat = load_scenario(args.approach), load_scenario(args.retreat)
+    if not same_robot(approach.robot, retreat.robot):
+        raise HarvestBenchError(f"--approach {approach.name} and --retreat {retreat.name} move different robots "
+                                f"({approach.robot.name}, {retreat.robot.name}); a cycle needs one robot")
+    if args.plot_dir:
+        writable_folder(args.plot_dir, "--plot-dir")
+    planners = names(args.planner, "--planner") or ["rrt_connect"]
+    from ..planners._base import expect_shared_seed
+
+    expect_shared_seed()  # the legs share one process: the first uses the seed, later ones continue its stream
+    retreat_scale = args.retreat_scale if args.retreat_scale is not None else retreat.speed_scale
+    from ..harvest import CYCLE_BUDGET_S as budget
+
+    from ..harvest import CycleSettings
+
+    fixed = CycleSettings().fixed_time_s
+    print(f"approach {approach.name} + retreat {retreat.name} (retreat at {retreat_scale:g} of the limits), "
+          f"seed {args.seed}, planning limit {args.time_limit} s")
+    print(f"cycle = motion (both trajectories; the same on any computer) + cut and release ({fixed:g} s, assumed)\n"
+          f"        + computation (planning and trajectory computation as measured here; the robot waits for it)")
+    header = (f"{'planner':12s} {'smoothed':8s} {'approach [s]':>12s} {'retreat [s]':>11s} {'cut+rel. [s]':>12s} "
+              f"{'planning [s]':>12s} {'trajectory [s]':>14s} {'cycle [s]':>9s} {'vs ' + format(budget, 'g') + ' s':>7s} "
+              f"{'compute':>7s}")
+    print("(approach, retreat: motion; planning, trajectory: computation; compute: its share of the cycle)")
+    print(header)
+    for planner in planners:
+        for smooth in (False, True):
+            legs = [plan_leg("approach", Problem(approach.context(), approach.start, approach.goal, args.time_limit,
+                                                 args.seed), planner, smooth=smooth),
+                    plan_leg("retreat", Problem(retreat.context().replace(speed_scale=retreat_scale), retreat.start,
+                                                retreat.goal, args.time_limit, args.seed), planner, smooth=smooth)]
+            if not all(leg.success for leg in legs):
+                failed = "; ".join(leg.message for leg in legs if not leg.success)
+                print(f"{planner:12s} {'yes' if smooth else 'no':8s} failed: {failed}")
+                continue
+            c = LegsCycle.of(legs, fixed)
+            print(f"{planner:12s} {'yes' if smooth else 'no':8s} {legs[0].duration_s:12.3f} {legs[1].duration_s:11.3f} "
+                  f"{fixed:12.2f} {c.planning_s:12.3f} {c.trajectory_compute_s:14.3f} {c.total_s:9.2f} "
+                  f"{'within' if c.total_s <= budget else 'OVER':>7s} {100 * c.compute_share:5.0f} %")
+            if args.plot_dir:
+                from ..trajectory import plot_trajectory
+
+                for leg in legs:
+                    out = Path(args.plot_dir) / f"trajectory_{planner}_{leg.name}_{'smooth' if smooth else 'raw'}.png"
+                    plot_trajectory(approach.robot, leg.trajectory, out)
+    return 0
+
+
+def cmd_harvest_row(args: argparse.Namespace) -> int:
+    from ..harvest import (CYCLE_BUDGET_S, PAPER_FIELD_CYCLE_S, PAPER_FIELD_SUCCESS, ROW_ROBOT, CycleSettings,
+                          generate_row, simulate_row)
+    from ..harvest._figures import draw_breakdown, draw_pick_cycle, draw_row
+    from ..planners import planner_entry
+    from ..planners._base import expect_shared_seed
+    from ..planners._options import build_options
+    from .._robot import load_robot
+
+    options = parse_options(args.option)
+    build_options(planner_entry(args.planner).options, args.planner, options)
+    if args.out:
+        writable_folder(args.out, "--out")
+    settings = CycleSettings(planner=args.planner, options=options, time_limit_s=args.time_limit, seed=args.seed,
+                             smooth=args.smooth, chain_fruits=args.chain, pipeline=args.pipeline,
+                             ik_choice=args.ik_choice, carry_scale=args.carry_scale)
+    if args.all_options:
+        from ..harvest import all_options
+
+        settings = all_options(settings)
+    expect_shared_seed()
+    if args.speed_sweep and args.seeds is None:
+        raise HarvestBenchError("--speed-sweep: give the rows with --seeds (e.g. --seeds 0-9)")
+    if args.seeds is not None or args.waterfall:
+        if args.view:
+            raise HarvestBenchError("--view shows one row: leave out --seeds and --waterfall (or view a row with --seed)")
+        return _harvest_rows(args, settings)
+    row = generate_row(args.seed, length_m=args.length)
+    print(f"row seed {args.seed}: {args.length} m, {len(row.fruits)} fruits, {len(row.stops)} vehicle stops; "
+          f"planner {args.planner}, {args.time_limit} s per leg")
+
+    def progress(i, n, pick):  # one line, rewritten in place on a terminal (the table below has the details)
+        if args.verbose:  # beside the log: a line a fruit
+            print(f"  fruit {i}/{n}: {pick.fruit} {pick.outcome} ({pick.cycle_time_s:.1f} s)", file=sys.stderr)
+        elif sys.stderr.isatty():
+            end = "\n" if i == n else ""
+            print(f"\r\033[K  fruit {i}/{n}: {pick.fruit} {pick.outcome} ({pick.cycle_time_s:.1f} s)", end=end,
+                  file=sys.stderr, flush=True)
+
+    result = simulate_row(load_robot(ROW_ROBOT), row, settings, progress)
+    table = result.table()
+    cols = [c for c in ("fruit", "category", "outcome", "ik_time_s", "planning_time_s", "trajectory_duration_s",
+                        "cycle_time_s", "reason") if c in table]
+    print(table[cols].round(3).to_markdown(index=False))
+    s = result.summary()
+    print()
+    print("| measure | harvestbench (simulated) | IMAG field test 2001 | requirement |")
+    print("|---|---|---|---|")
+    print(f"| harvest success | {100 * s['success_rate']:.0f} % ({s['harvested']}/{s['fruits']}) | "
+          f"{100 * PAPER_FIELD_SUCCESS:.0f} % | |")
+    print(f"| cycle time per harvested fruit, mean / median | {s['cycle_time_mean_s']:.1f} / "
+          f"{s['cycle_time_median_s']:.1f} s | {PAPER_FIELD_CYCLE_S:.0f} s | {CYCLE_BUDGET_S:.0f} s |")
+    print(f"| fruits per hour (all attempts counted) | {s['fruits_per_hour']:.0f} | "
+          f"{3600 * PAPER_FIELD_SUCCESS / PAPER_FIELD_CYCLE_S:.0f} | |")
+    medians = result.harvested_medians()
+    if medians is not None:
+        m = medians
+        print(f"| per harvested fruit, medians: motion / cut+release / IK / planning and trajectory computation "
+              f"(what the robot waits for) | {m['motion_s']:.1f} / {m['fixed_s']:.1f} / {m['ik_s']:.2f} / "
+              f"{m['compute_s']:.2f} s | | |")
+        print(f"| motion + cut+release alone (what a faster computer cannot shrink) | {m['motion_s'] + m['fixed_s']:.1f} s "
+              f"| | {CYCLE_BUDGET_S:.0f} s |")
+    print("(OMPL's seed takes effect once per process: the first planned leg uses it, later legs continue its "
+          "random stream)")
+    if args.out:
+        out = Path(args.out)
+        out.mkdir(parents=True, exist_ok=True)
+        table.to_csv(out / "fruits.csv", index=False)
+        print(f"wrote {out / 'fruits.csv'}")
+        print(f"wrote {draw_row(result, out / 'row.png')}")
+        if any(p.success for p in result.picks):
+            print(f"wrote {draw_breakdown([result], out / 'breakdown.png')}")
+        first = next((p for p in result.picks if p.success), None)
+        if first is not None:
+            stop = next(f.stop for f in row.fruits if f.fruit.name == first.fruit)
+            print(f"wrote {draw_pick_cycle(load_robot(ROW_ROBOT), row, first, stop, out / 'pick_cycle.png')}")
+    if args.view:
+        from ..viewer import row_content
+
+        return serve(row_content(result), args)
+    return 0
+
+
+def _harvest_rows(args: argparse.Namespace, settings) -> int:
+    """harvest-row over several seeded rows (--seeds), or the option-by-option waterfall (--waterfall)."""
+    from ..harvest import CYCLE_BUDGET_S, CYCLE_OPTIONS, ROW_ROBOT, simulate_rows, summarize_rows, waterfall
+    from ..harvest._figures import draw_breakdown, draw_waterfall
+    from ..harvest._rows import option_on, rows_table
+    from .._robot import load_robot
+
+    seeds = args.seeds if args.seeds is not None else [args.seed]
+    robot = load_robot(ROW_ROBOT)
+    out = Path(args.out) if args.out else None
+    on = [label for label, change in CYCLE_OPTIONS if option_on(settings, change)]
+    print(f"rows {seeds[0]}-{seeds[-1]} ({len(seeds)}), {args.length} m each; planner {args.planner}, "
+          f"{args.time_limit} s per leg; retreat at {settings.carry_scale:g} of the limits; options on: "
+          f"{', '.join(on) or 'none'}")
+    if args.waterfall and args.speed_sweep:
+        raise HarvestBenchError("--speed-sweep and --waterfall: one at a time")
+    if args.waterfall:
+        steps = waterfall(robot, seeds, args.length, settings,
+                          lambda label: print(f"  {label} done", file=sys.stderr) if sys.stderr.isatty() else None)
+        print("| cycle | harvested / reachable | median cycle [s] | 90th percentile [s] | change of the median [s] |")
+        print("|---|---|---|---|---|")
+        for k, (label, summary) in enumerate(steps):
+            change = "" if k == 0 else f"{summary.cycle_median_s - steps[k - 1][1].cycle_median_s:+.2f}"
+            print(f"| {label} | {summary.harvested}/{summary.reachable} | {summary.cycle_median_s:.2f} | "
+                  f"{summary.cycle_p90_s:.2f} | {change} |")
+        if out is not None:
+            print(f"wrote {draw_waterfall(steps, out / 'waterfall.png')}")
+        return 0
+
+    def progress(k, n, result):
+        s = result.summary()
+        print(f"  row {result.row.seed}: {s['harvested']}/{s['fruits']} harvested, median cycle "
+              f"{s['cycle_time_median_s']:.1f} s", file=sys.stderr if not args.verbose else sys.stdout)
+
+    results = simulate_rows(robot, seeds, args.length, settings, progress)
+    summary = summarize_rows(results)
+    print(rows_table(summary))
+    print()
+    print("mean parts of a harvested fruit's cycle: " + ", ".join(f"{name} {value:.2f} s"
+                                                                 for name, value in summary.parts_s.items()))
+    print("failures among the reachable fruits: " + ("; ".join(summary.failures) or "none"))
+    if args.speed_sweep:
+        from ..harvest._rows import speed_sweep
+
+        print()
+        print("what the hardware would need: the same motions with an arm k times as fast (velocity limits x k, "
+              "acceleration limits x k^2)")
+        print(f"| arm speed k | median cycle [s] | 90th percentile [s] | harvested fruits within {CYCLE_BUDGET_S:g} s |")
+        print("|---|---|---|---|")
+        for speed, median, p90, within in speed_sweep(results, args.speed_sweep):
+            print(f"| {speed:g}x | {median:.2f} | {p90:.2f} | {100 * within:.0f} % |")
+    if out is not None:
+        import pandas as pd
+
+        rows = [dict(row_seed=r.row.seed, **p.record()) for r in results for p in r.picks]
+        pd.DataFrame(rows).to_csv(out / "fruits.csv", index=False)
+        print(f"wrote {out / 'fruits.csv'}")
+        print(f"wrote {draw_breakdown(results, out / 'breakdown.png')}")
+    return 0
