@@ -231,11 +231,11 @@ def test_a_spec_naming_a_broken_scenario_fails_before_the_first_trial(tmp_path, 
         load_spec(tmp_path / "spec.yaml")
 
 
-def crash_on_seed_1(spec):
+def crash_on_seed_1(spec, resolver=None):
     """A trial function whose worker dies on seed 1 (module level: trial processes import it)."""
     if spec.seed == 1:
         os._exit(7)
-    return run_trial(spec)
+    return run_trial(spec, resolver)
 
 
 def test_a_resume_runs_exactly_the_crashed_trial_again(tmp_path, capsys):

@@ -65,7 +65,7 @@ def test_a_corrupt_meta_json_is_an_error_that_names_it(finished_run, capsys):
         build_report(folder)
 
 
-def never(spec):  # a trial function that must not run
+def never(spec, resolver=None):  # a trial function that must not run
     raise AssertionError("a trial ran")
 
 

@@ -65,7 +65,8 @@ def _same_problem(scenario, context, start, goal):
 
 
 def test_a_pick_cycle_completes_and_every_leg_is_checked():
-    from harvestbench.benchmark._families import resolve_scenario, row_reference
+    from harvestbench.benchmark import ScenarioResolver
+    from harvestbench.benchmark._families import row_reference
 
     robot = hb.load_robot("rv_e2_slide")
     row = generate_row(2, 1.6)
@@ -88,7 +89,7 @@ def test_a_pick_cycle_completes_and_every_leg_is_checked():
     assert json.dumps(record["outcome"]) == '"harvested"' and record["cycle_time_s"] == pytest.approx(pick.cycle_time_s)
     # the benchmark's row family holds exactly the problems this cycle moved through
     for leg in (pick.legs[0], pick.legs[2], pick.legs[3]):
-        family = resolve_scenario(row_reference(2, 1.6, item.fruit.name, leg.name))
+        family = ScenarioResolver().resolve(row_reference(2, 1.6, item.fruit.name, leg.name))
         _same_problem(family, leg.context, leg.plan.path[0], leg.plan.path[-1])
     assert np.array_equal(pick.legs[2].plan.path[0], pick.legs[1].trajectory.positions[-1])  # the line's end
 

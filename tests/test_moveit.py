@@ -230,12 +230,15 @@ def test_motionbenchmaker_s_list_vectors_zero_quaternions_and_octomaps(tmp_path)
 
 
 def test_family_members_keep_their_padding(tmp_path):
-    from harvestbench.benchmark._families import moveit_family, resolve_scenario
+    from harvestbench.benchmark import ScenarioResolver
 
-    refs0, _, _ = moveit_family(MBM / "table", "panda", 0.0)
-    refs5, _, _ = moveit_family(MBM / "table", "panda", 0.05)
+    resolver = ScenarioResolver()
+    refs0, _, _ = resolver.moveit_family(MBM / "table", "panda", 0.0)
+    refs5, _, _ = resolver.moveit_family(MBM / "table", "panda", 0.05)
     assert set(refs0).isdisjoint(refs5)
-    assert resolve_scenario(refs0[0]).padding_m == 0.0 and resolve_scenario(refs5[0]).padding_m == 0.05
+    assert resolver.resolve(refs0[0]).padding_m == 0.0 and resolver.resolve(refs5[0]).padding_m == 0.05
+    fresh = ScenarioResolver()  # another resolver imports the same problem from its reference alone
+    assert fresh.resolve(refs5[0]).padding_m == 0.05 and fresh.resolve(refs5[0]) is not resolver.resolve(refs5[0])
 
 
 def test_the_finger_opening_travels_with_the_start_state(tmp_path):

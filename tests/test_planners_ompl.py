@@ -3,6 +3,7 @@ reproduce a path from its seed in a fresh process."""
 
 import json
 import logging
+import warnings
 import subprocess
 import sys
 
@@ -148,6 +149,19 @@ def test_options_are_validated(planar):
     planner = hb.make_planner("rrt_connect", planar, checker, range=0.3)
     result = planner.plan(np.zeros(2), np.array([1.0, 1.0]), time_limit_s=1.0)
     assert result.details["ompl_settings"]["Range"] == pytest.approx(0.3)
+
+
+def test_an_ompl_seed_that_cannot_take_effect_is_a_warning_and_a_compiled_planner_never_warns():
+    s = hb.load_scenario("paper_2dof")
+    ctx = s.context()
+    hb.make_planner("rrt_connect", ctx).plan(s.start, s.goal, time_limit_s=1.0, seed=1)  # OMPL used in this process
+    with pytest.warns(hb.planners.SeedWarning, match="seed did not take effect"):
+        again = hb.make_planner("rrt_connect", ctx).plan(s.start, s.goal, time_limit_s=1.0, seed=2)
+    assert not again.seed_took_effect
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        native = hb.make_planner("rrt_connect_native", ctx).plan(s.start, s.goal, time_limit_s=1.0, seed=2)
+    assert native.seed_took_effect and native.success
 
 
 def test_ompl_output_goes_to_logging_not_the_console(caplog, capfd):

@@ -3,6 +3,7 @@
 spec (YAML or flags) -> trials -> rows appended to a run folder -> summary tables, figures, Planner Arena.
 """
 
+from ._families import ScenarioResolver
 from ._report import Report, build_report
 from ._run import run_benchmark
 from ._runner import run_trials
@@ -12,5 +13,5 @@ from ._summary import format_table, harvest_cycle_table, rows_frame, summarize
 from ._trial import ROW_COLUMNS, TrialSpec, run_trial
 
 __all__ = ["BenchSpec", "BenchSpecError", "PlannerConfig", "ROW_COLUMNS", "Report",
-           "RunStore", "TrialSpec", "build_report", "default_spec", "format_table", "harvest_cycle_table",
+           "RunStore", "ScenarioResolver", "TrialSpec", "build_report", "default_spec", "format_table", "harvest_cycle_table",
            "load_spec", "rows_frame", "run_benchmark", "run_trial", "run_trials", "spec_from_mapping", "summarize"]

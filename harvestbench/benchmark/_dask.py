@@ -21,7 +21,8 @@ from typing import Callable, Iterable, Sequence
 
 from .._errors import HarvestBenchError
 from ..planners import PlanStatus
-from ._runner import TrialJob, check_workers, run_jobs, trial_jobs
+from ._families import ScenarioResolver
+from ._runner import TrialFunction, TrialJob, check_workers, run_jobs, trial_jobs
 from ._trial import TrialSpec, base_row, run_trial
 
 log = logging.getLogger(__name__)
@@ -56,17 +57,19 @@ def watched_trial(job: TrialJob, grace_s: float) -> dict:
 
 def run_trials_dask(specs: Iterable[TrialSpec], on_row: Callable[[dict], None], scheduler: str | None = None,
                     workers: int = 2, grace_s: float = 10.0, retries: int = 1,
-                    trial_fn: Callable[[TrialSpec], dict] = run_trial, imports: Sequence[str] = ()) -> int:
+                    trial_fn: TrialFunction = run_trial, imports: Sequence[str] = (),
+                    resolver: ScenarioResolver | None = None) -> int:
     """Send every trial to the cluster at `scheduler` (None: a LocalCluster of `workers` processes).
 
     imports : modules or .py files each trial process imports first (those that register planners).
+    resolver : the scenarios of family references (the spec's; None: built here).
     """
     dask, distributed = _dask()
     specs = list(specs)
     if not specs:
         return 0
     check_workers("run_trials_dask", workers)
-    jobs = trial_jobs(specs, trial_fn, imports)
+    jobs = trial_jobs(specs, trial_fn, imports, resolver)
     with dask.config.set({"distributed.worker.daemon": False}):  # for restarted workers too: the whole run
         return _run_on_cluster(distributed, jobs, on_row, scheduler, workers, grace_s, retries)
 

@@ -32,14 +32,6 @@ ROW_PREFIX = "row:"
 MOVEIT_PREFIX = "moveit:"
 DEFAULT_LEGS = ("approach", "retreat")
 
-#: family references resolved in this process (a trial process receives its scenario from the parent)
-_RESOLVED: dict[str, Scenario | None] = {}
-#: why a fruit of a generated row gives no problem, by (seed, length, fruit)
-_SKIPPED: dict[tuple[int, float, str], str] = {}
-#: why a MoveIt problem does not import, by reference
-_REFUSED: dict[str, str] = {}
-
-
 @dataclass(frozen=True)
 class RowReference:
     """A problem of a generated greenhouse row: ``row:SEED:LENGTH_M:FRUIT:LEG`` (its text: `str()`)."""
@@ -121,26 +113,6 @@ def moveit_reference(robot: str, padding_m: float, problem: str, folder: Path) -
     return str(MoveItReference(robot, padding_m, problem, folder))
 
 
-def moveit_family(folder: Path, robot: str, padding_m: float = 0.0,
-                  count: int | None = None) -> tuple[list[str], dict[str, str], dict[str, list[str]]]:
-    """(references of the problems of a MoveIt folder that import, {problem: why refused},
-    {problem: notes}) for `robot` (a shipped name or a path); the first `count` problems where given."""
-    from .._moveit import moveit_folder
-    from .._robot import load_robot
-
-    refs, skipped, notes = [], {}, {}
-    for problem in moveit_folder(folder, load_robot(robot), padding_m, count):
-        if problem.scenario is None:
-            skipped[problem.name] = problem.refused
-            continue
-        ref = moveit_reference(robot, padding_m, problem.name, folder)
-        remember(ref, problem.scenario)
-        refs.append(ref)
-        if problem.notes:
-            notes[problem.name] = problem.notes
-    return refs, skipped, notes
-
-
 def reference_name(ref: str) -> str:
     """The table name of a scenario reference (a file's stem, row<seed>-<fruit>-<leg>, or a MoveIt
     problem's FOLDER-NNNN)."""
@@ -148,64 +120,106 @@ def reference_name(ref: str) -> str:
     return Path(ref).stem if reference is None else reference.name
 
 
-def greenhouse_row_family(seed: int, length_m: float = 1.6, legs: tuple[str, ...] = DEFAULT_LEGS) -> list[str]:
-    """References of every problem of a generated row: each pickable fruit, each leg asked for."""
-    for leg in legs:
-        if leg not in LEGS:
-            raise HarvestBenchError(f"greenhouse_row family: leg '{leg}' is not one of {', '.join(LEGS)}")
-    from ..harvest import generate_row
+class ScenarioResolver:
+    """The scenarios of references: scenario files and shipped names loaded as they are asked for,
+    family members built once and kept (with why a fruit gives no problem, or a MoveIt problem does
+    not import). A benchmark spec owns one (`BenchSpec.resolver`); a trial process gets one holding
+    the scenario its parent sent. `scenarios`: references already resolved, {reference: scenario}."""
 
-    refs = []
-    for item in generate_row(seed, length_m).fruits:
+    def __init__(self, scenarios: dict[str, Scenario] | None = None) -> None:
+        self._resolved: dict[str, Scenario | None] = dict(scenarios or {})
+        self._skipped: dict[tuple[int, float, str], str] = {}
+        self._refused: dict[str, str] = {}
+
+    def resolve(self, ref: str) -> Scenario:
+        """The scenario of a file path / shipped name, or of a family reference (an error says why a
+        family member has none)."""
+        if not is_family_reference(ref):
+            return load_scenario(ref)
+        scenario = self.resolved(ref)
+        if scenario is None and ref.startswith(MOVEIT_PREFIX):
+            raise HarvestBenchError(f"{ref}: this MoveIt problem does not import: {self._refused.get(ref, '')}")
+        if scenario is None:
+            row = parse_reference(ref)
+            why = self._skipped.get((row.seed, row.length_m, row.fruit), "")
+            raise HarvestBenchError(f"{ref}: this fruit cannot be picked: {why}")
+        return scenario
+
+    def resolved(self, ref: str) -> Scenario | None:
+        """The scenario of a family reference (built once), or None if its fruit cannot be picked or its
+        MoveIt problem does not import."""
+        if ref not in self._resolved:
+            if ref.startswith(MOVEIT_PREFIX):
+                self._resolved[ref] = self._moveit_problem(ref)
+            else:
+                self._resolved[ref] = self._row_problem(ref)
+        return self._resolved[ref]
+
+    def greenhouse_row_family(self, seed: int, length_m: float = 1.6,
+                              legs: tuple[str, ...] = DEFAULT_LEGS) -> list[str]:
+        """References of every problem of a generated row: each pickable fruit, each leg asked for."""
         for leg in legs:
-            ref = row_reference(seed, length_m, item.fruit.name, leg)
-            if resolved(ref) is not None:
-                refs.append(ref)
-    return refs
+            if leg not in LEGS:
+                raise HarvestBenchError(f"greenhouse_row family: leg '{leg}' is not one of {', '.join(LEGS)}")
+        from ..harvest import generate_row
+
+        refs = []
+        for item in generate_row(seed, length_m).fruits:
+            for leg in legs:
+                ref = row_reference(seed, length_m, item.fruit.name, leg)
+                if self.resolved(ref) is not None:
+                    refs.append(ref)
+        return refs
+
+    def skipped_fruits(self, seed: int, length_m: float) -> dict[str, str]:
+        """{fruit: why it gives no problem} for the fruits of a row that `greenhouse_row_family` skipped."""
+        return {fruit: why for (s, l, fruit), why in self._skipped.items() if s == seed and l == length_m}
+
+    def moveit_family(self, folder: Path, robot: str, padding_m: float = 0.0,
+                      count: int | None = None) -> tuple[list[str], dict[str, str], dict[str, list[str]]]:
+        """(references of the problems of a MoveIt folder that import, {problem: why refused},
+        {problem: notes}) for `robot` (a shipped name or a path); the first `count` problems where given."""
+        from .._moveit import moveit_folder
+        from .._robot import load_robot
+
+        refs, skipped, notes = [], {}, {}
+        for problem in moveit_folder(folder, load_robot(robot), padding_m, count):
+            if problem.scenario is None:
+                skipped[problem.name] = problem.refused
+                continue
+            ref = moveit_reference(robot, padding_m, problem.name, folder)
+            self._resolved[ref] = problem.scenario
+            refs.append(ref)
+            if problem.notes:
+                notes[problem.name] = problem.notes
+        return refs, skipped, notes
 
 
-def family_report(seed: int, length_m: float) -> dict[str, str]:
-    """{fruit: why it gives no problem} for the fruits of a row that `greenhouse_row_family` skipped."""
-    return {fruit: why for (s, l, fruit), why in _SKIPPED.items() if s == seed and l == length_m}
+    def _moveit_problem(self, ref: str) -> Scenario | None:
+        from .._moveit import import_moveit
+        from .._robot import load_robot
 
+        r = parse_reference(ref)
+        found = import_moveit(r.folder / f"scene{r.number}.yaml", r.folder / f"request{r.number}.yaml",
+                              load_robot(r.robot), r.problem, r.padding_m)
+        if found.scenario is None:
+            self._refused[ref] = found.refused
+        return found.scenario
 
-def resolve_scenario(ref: str) -> Scenario:
-    """A scenario from a file path / shipped name, or a family reference."""
-    if not is_family_reference(ref):
-        return load_scenario(ref)
-    scenario = resolved(ref)
-    if scenario is None and ref.startswith(MOVEIT_PREFIX):
-        raise HarvestBenchError(f"{ref}: this MoveIt problem does not import: {_REFUSED.get(ref, '')}")
-    if scenario is None:
-        row = parse_reference(ref)
-        why = _SKIPPED.get((row.seed, row.length_m, row.fruit), "")
-        raise HarvestBenchError(f"{ref}: this fruit cannot be picked: {why}")
-    return scenario
-
-
-def remember(ref: str, scenario: Scenario) -> None:
-    """Use `scenario` for the family reference `ref` in this process (a trial process gets it from its parent)."""
-    _RESOLVED[ref] = scenario
-
-
-def resolved(ref: str) -> Scenario | None:
-    """The scenario of a family reference (built once per process), or None if its fruit cannot be picked
-    or its MoveIt problem does not import."""
-    if ref not in _RESOLVED:
-        _RESOLVED[ref] = _moveit_problem(ref) if ref.startswith(MOVEIT_PREFIX) else _row_problem(ref)
-    return _RESOLVED[ref]
-
-
-def _moveit_problem(ref: str) -> Scenario | None:
-    from .._moveit import import_moveit
-    from .._robot import load_robot
-
-    r = parse_reference(ref)
-    found = import_moveit(r.folder / f"scene{r.number}.yaml", r.folder / f"request{r.number}.yaml",
-                          load_robot(r.robot), r.problem, r.padding_m)
-    if found.scenario is None:
-        _REFUSED[ref] = found.refused
-    return found.scenario
+    def _row_problem(self, ref: str) -> Scenario | None:
+        r = parse_reference(ref)
+        seed, length_m, fruit_name, leg_name = r.seed, r.length_m, r.fruit, r.leg
+        problem = _pick_problem(seed, length_m, fruit_name)
+        if problem is None:
+            raise HarvestBenchError(f"{ref}: row {seed} has no fruit '{fruit_name}'")
+        if not problem.ready:
+            self._skipped[(seed, length_m, fruit_name)] = f"{problem.outcome}: {problem.reason}"
+            return None
+        leg = problem.leg(leg_name)
+        c = leg.context
+        return Scenario(name=r.name, path=None, robot=c.robot, scene=c.scene, start=leg.start,
+                        goal=leg.goal, attached=c.attached, resolution=c.resolution, padding_m=c.padding_m,
+                        speed_scale=c.speed_scale, description=f"generated: row {seed}, {fruit_name}, {leg_name}")
 
 
 @lru_cache(maxsize=32)
@@ -218,18 +232,3 @@ def _pick_problem(seed: int, length_m: float, fruit_name: str):
     item = next((f for f in row.fruits if f.fruit.name == fruit_name), None)
     return None if item is None else prepare_pick(load_robot(ROW_ROBOT), row, item, CycleSettings(seed=seed))
 
-
-def _row_problem(ref: str) -> Scenario | None:
-    r = parse_reference(ref)
-    seed, length_m, fruit_name, leg_name = r.seed, r.length_m, r.fruit, r.leg
-    problem = _pick_problem(seed, length_m, fruit_name)
-    if problem is None:
-        raise HarvestBenchError(f"{ref}: row {seed} has no fruit '{fruit_name}'")
-    if not problem.ready:
-        _SKIPPED[(seed, length_m, fruit_name)] = f"{problem.outcome}: {problem.reason}"
-        return None
-    leg = problem.leg(leg_name)
-    c = leg.context
-    return Scenario(name=r.name, path=None, robot=c.robot, scene=c.scene, start=leg.start,
-                    goal=leg.goal, attached=c.attached, resolution=c.resolution, padding_m=c.padding_m,
-                    speed_scale=c.speed_scale, description=f"generated: row {seed}, {fruit_name}, {leg_name}")

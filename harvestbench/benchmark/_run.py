@@ -114,10 +114,10 @@ def _run_started(spec: BenchSpec, store: RunStore, done: set[str], workers: int 
         from ._dask import run_trials_dask
 
         run_trials_dask(todo, on_row, scheduler=scheduler, workers=workers or spec.workers, grace_s=grace_s,
-                        trial_fn=trial_fn, imports=spec.imports)
+                        trial_fn=trial_fn, imports=spec.imports, resolver=spec.resolver)
     else:
         run_trials(todo, on_row, workers=workers or spec.workers, grace_s=grace_s, trial_fn=trial_fn,
-                   imports=spec.imports)
+                   imports=spec.imports, resolver=spec.resolver)
     if store.unwritten:
         rescued = store.rescue()
         raise HarvestBenchError(f"{store.trials_path}: {len(store.unwritten)} row(s) could not be written there; "

@@ -37,12 +37,13 @@ from .._errors import HarvestBenchError, InputError
 from .._limits import MAX_WORKERS
 from ..planners import PlanStatus
 from ..planners._registry import planner_entry, restore_entry
-from ._families import is_family_reference, remember, resolved
+from ._families import ScenarioResolver, is_family_reference
 from ._trial import TrialSpec, base_row, run_trial
 
 log = logging.getLogger(__name__)
 
-TrialFunction = Callable[[TrialSpec], dict]
+#: a trial: its spec and the resolver that holds its scenario -> its row
+TrialFunction = Callable[[TrialSpec, ScenarioResolver], dict]
 #: what the trial server imports once, before it forks any trial
 SERVER_PRELOAD = ["harvestbench.benchmark._server"]
 
@@ -57,16 +58,16 @@ class TrialJob:
     planners: tuple[bytes, ...] = ()
     scenario: Any = None
 
-    def prepare(self) -> None:
-        """Import the plugins, register the caller's own planners and remember a generated scenario."""
+    def prepare(self) -> ScenarioResolver:
+        """Import the plugins, register the caller's own planners; the resolver of the trial's scenario
+        (holding the generated scenario its parent sent)."""
         if self.imports:
             from ._spec import import_plugins
 
             import_plugins(list(self.imports))
         for blob in self.planners:
             restore_entry(pickle.loads(blob))
-        if self.scenario is not None:
-            remember(self.spec.scenario, self.scenario)
+        return ScenarioResolver({self.spec.scenario: self.scenario} if self.scenario is not None else None)
 
 
 def limit_memory(megabytes: int) -> None:
@@ -106,8 +107,7 @@ def _child(conn, payload: bytes, lifeline=None) -> None:
         job: TrialJob = pickle.loads(payload)
         memory = job.spec.memory_limit_mb
         limit_memory(memory)
-        job.prepare()
-        row = job.trial_fn(job.spec)
+        row = job.trial_fn(job.spec, job.prepare())
     except MemoryError:
         row = {"status": PlanStatus.MEMORY_LIMIT.value,
                "message": f"the trial ran out of memory (its limit: {memory} MB, the spec's memory_limit_mb)"}
@@ -184,22 +184,26 @@ def user_planners(names: Iterable[str]) -> tuple[bytes, ...]:
     return tuple(blobs)
 
 
-def trial_jobs(specs: Sequence[TrialSpec], trial_fn: TrialFunction = run_trial,
-               imports: Sequence[str] = ()) -> list[TrialJob]:
-    """The jobs of `specs`: each trial with the planners, plugins and generated scenario it needs."""
+def trial_jobs(specs: Sequence[TrialSpec], trial_fn: TrialFunction = run_trial, imports: Sequence[str] = (),
+               resolver: ScenarioResolver | None = None) -> list[TrialJob]:
+    """The jobs of `specs`: each trial with the planners, plugins and generated scenario it needs (from
+    `resolver`, the spec's: its family members are built already; None: a new one builds them)."""
     planners = user_planners(s.planner for s in specs)
+    resolver = ScenarioResolver() if resolver is None else resolver
     return [TrialJob(spec, trial_fn, tuple(imports), planners,
-                     resolved(spec.scenario) if is_family_reference(spec.scenario) else None)
+                     resolver.resolved(spec.scenario) if is_family_reference(spec.scenario) else None)
             for spec in specs]
 
 
 def run_trials(specs: Iterable[TrialSpec], on_row: Callable[[dict], None], workers: int = 1,
-               grace_s: float = 10.0, trial_fn: TrialFunction = run_trial, imports: Sequence[str] = ()) -> int:
+               grace_s: float = 10.0, trial_fn: TrialFunction = run_trial, imports: Sequence[str] = (),
+               resolver: ScenarioResolver | None = None) -> int:
     """Run every trial, at most `workers` at a time, each in a fresh process; returns the rows produced.
 
     imports : modules or .py files each trial process imports first (those that register planners).
+    resolver : the scenarios of family references (the spec's; None: built here).
     """
-    return run_jobs(trial_jobs(list(specs), trial_fn, imports), on_row, workers, grace_s)
+    return run_jobs(trial_jobs(list(specs), trial_fn, imports, resolver), on_row, workers, grace_s)
 
 
 def check_workers(what: str, workers: Any) -> int:

@@ -16,7 +16,8 @@ import hashlib
 import json
 import logging
 import re
-from dataclasses import asdict, dataclass, field
+import copy
+from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
 from typing import Any
 
@@ -28,7 +29,7 @@ from ..collision import BACKENDS, DEFAULT_BACKEND
 from ..planners._options import build_options
 from ..planners._registry import planner_entry
 from .._scenario import load_scenario, resolve_scenario_path
-from ._families import DEFAULT_LEGS, family_report, greenhouse_row_family, moveit_family, reference_name
+from ._families import DEFAULT_LEGS, ScenarioResolver, reference_name
 from ._trial import TrialSpec
 
 
@@ -67,6 +68,8 @@ class BenchSpec:
     backend: str = DEFAULT_BACKEND
     imports: tuple[str, ...] = ()
     memory_limit_mb: int = DEFAULT_MEMORY_MB
+    #: the scenarios of its references (family members built once, while the spec is read)
+    resolver: ScenarioResolver = field(default_factory=ScenarioResolver, compare=False, repr=False)
 
     def trials(self) -> list[TrialSpec]:
         """Every trial, scenario-major, in a fixed order."""
@@ -77,7 +80,7 @@ class BenchSpec:
                 for sc in self.scenarios for p in self.planners for k in range(self.runs)]
 
     def to_dict(self) -> dict[str, Any]:
-        d = asdict(self)
+        d = {f.name: copy.deepcopy(getattr(self, f.name)) for f in fields(self) if f.name != "resolver"}
         d["planners"] = [asdict(p) for p in self.planners]
         return d
 
@@ -126,7 +129,7 @@ class BenchSpec:
         if unknown:
             raise BenchSpecError(f"{source}: unknown setting(s) {', '.join(unknown)}")
         data.update({k: v for k, v in settings.items() if v is not None})
-        return spec_from_mapping(data, source)
+        return spec_from_mapping(data, source, resolver=self.resolver)
 
     def fingerprint(self) -> str:
         """A hash of what determines the trials (not `workers`): resuming needs the same one."""
@@ -225,13 +228,13 @@ def _refuse_repeats(scenarios: list[str], families: tuple[dict, ...], source: st
         named[name] = ref
 
 
-def _families(items: list[Any], where: Fields) -> tuple[list[str], tuple[dict, ...]]:
+def _families(items: list[Any], where: Fields, resolver: ScenarioResolver) -> tuple[list[str], tuple[dict, ...]]:
     refs, described, total_length = [], [], 0.0
     for i, item in enumerate(items):
         ff = Fields(item, where.source, where.path(f"families[{i}]"), BenchSpecError)
         kind = ff.string("type", choices=("greenhouse_row", "moveit"))
         if kind == "moveit":
-            members, entry = _moveit_family(ff, where)
+            members, entry = _moveit_family(ff, where, resolver)
             refs += members
             described.append(entry)
             continue
@@ -248,16 +251,16 @@ def _families(items: list[Any], where: Fields) -> tuple[list[str], tuple[dict, .
                                  f"most {MAX_ROW_LENGTH_M:g} m of generated rows (each fruit is a pick problem "
                                  "to build)")
         try:
-            members = greenhouse_row_family(seed, length, legs)
+            members = resolver.greenhouse_row_family(seed, length, legs)
         except HarvestBenchError as exc:
             raise BenchSpecError(f"{where.source}: field '{ff.where}': {exc}") from None
         refs += members
         described.append({"type": kind, "seed": seed, "length_m": length, "legs": list(legs), "members": members,
-                          "skipped": family_report(seed, length)})
+                          "skipped": resolver.skipped_fruits(seed, length)})
     return refs, tuple(described)
 
 
-def _moveit_family(ff: Fields, where: Fields) -> tuple[list[str], dict[str, Any]]:
+def _moveit_family(ff: Fields, where: Fields, resolver: ScenarioResolver) -> tuple[list[str], dict[str, Any]]:
     """`{type: moveit, dir: FOLDER, robot: panda, padding_m: 0, count: N}`: the problems of a MoveIt
     folder (relative to the spec file; the first `count` of them where given), those that do not
     import listed with their reasons."""
@@ -270,7 +273,7 @@ def _moveit_family(ff: Fields, where: Fields) -> tuple[list[str], dict[str, Any]
     if not folder.is_absolute() and Path(where.source).is_file():
         folder = Path(where.source).parent / folder
     try:
-        members, skipped, notes = moveit_family(folder.resolve(), robot, padding, count)
+        members, skipped, notes = resolver.moveit_family(folder.resolve(), robot, padding, count)
     except HarvestBenchError as exc:
         raise BenchSpecError(f"{where.source}: field '{ff.where}': {exc}") from None
     if skipped:
@@ -314,8 +317,10 @@ def import_plugins(names: list[str], base: Path | None = None, source: str = "<f
                                  f"({type(exc).__name__}: {short(str(exc), 200)})") from None
 
 
-def spec_from_mapping(data: dict[str, Any], source: str = "<flags>", base: Path | None = None) -> BenchSpec:
-    """Validate a spec given as a mapping (from YAML or flags).
+def spec_from_mapping(data: dict[str, Any], source: str = "<flags>", base: Path | None = None,
+                      resolver: ScenarioResolver | None = None) -> BenchSpec:
+    """Validate a spec given as a mapping (from YAML or flags); its family members are built into
+    `resolver` (a new one by default; `with_overrides` passes its spec's, so nothing is built twice).
 
     `imports` (modules or .py files) are imported first, so that the planners they register can be named.
     """
@@ -350,7 +355,8 @@ def spec_from_mapping(data: dict[str, Any], source: str = "<flags>", base: Path 
         raise BenchSpecError(f"{source}: fields 'scenarios', 'planners', 'runs': {len(scenario_items)} x "
                              f"{len(planners)} x {runs} trials; a run holds at most {MAX_TRIALS:,}")
     scenarios = _scenarios(scenario_items, base, f)
-    family_refs, families = _families(family_items, f)
+    resolver = ScenarioResolver() if resolver is None else resolver
+    family_refs, families = _families(family_items, f, resolver)
     _refuse_repeats(scenarios, families, source)
     if not scenarios and not family_refs:
         raise BenchSpecError(f"{source}: fields 'scenarios' / 'families': expected at least one scenario")
@@ -360,7 +366,7 @@ def spec_from_mapping(data: dict[str, Any], source: str = "<flags>", base: Path 
                              f"holds at most {MAX_TRIALS:,}")
     return BenchSpec(name=name, scenarios=tuple(scenarios + family_refs), planners=planners, runs=runs, seed=seed,
                      time_limit_s=time_limit, simplify_s=simplify, trajectory=trajectory, smooth=smooth,
-                     workers=workers, families=families, backend=backend, memory_limit_mb=memory,
+                     workers=workers, families=families, backend=backend, memory_limit_mb=memory, resolver=resolver,
                      imports=tuple(str((base / i) if base is not None and (base / i).is_file() else i) for i in imports))
 
 

@@ -14,7 +14,7 @@ from typing import Any
 
 from ..collision import DEFAULT_BACKEND
 from .._limits import DEFAULT_MEMORY_MB
-from ._families import reference_name, resolve_scenario
+from ._families import ScenarioResolver, reference_name
 from ..pipeline import Problem, post_planning_steps, solve
 
 
@@ -85,12 +85,13 @@ def base_row(spec: TrialSpec) -> dict[str, Any]:
     }
 
 
-def run_trial(spec: TrialSpec) -> dict[str, Any]:
+def run_trial(spec: TrialSpec, resolver: ScenarioResolver | None = None) -> dict[str, Any]:
     """Run one trial in this process and return its row (planning outcomes are statuses, not exceptions):
-    the spec's columns, then the solution's (`Solution.record`)."""
+    the spec's columns, then the solution's (`Solution.record`). resolver : where its scenario comes
+    from (a trial process's holds the scenario its parent sent; None: resolved here)."""
     t0 = time.perf_counter()
     row = base_row(spec)
-    scenario = resolve_scenario(spec.scenario)
+    scenario = (ScenarioResolver() if resolver is None else resolver).resolve(spec.scenario)
     problem = Problem.of_scenario(scenario, spec.backend, spec.time_limit_s, spec.seed)
     steps = post_planning_steps(spec.simplify_s, spec.smooth, spec.trajectory)
     row.update(solve(problem, spec.planner, steps, options=spec.options).record())

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+import warnings
 from pathlib import Path
 
 
@@ -63,6 +64,15 @@ def add_harvest_row(sub) -> None:
     p.set_defaults(func=cmd_harvest_row)
 
 
+def shared_seed_expected() -> None:
+    """This command plans many legs in one process on purpose: an OMPL planner's seed takes effect for
+    the first plan and later plans continue its random stream (said in the output), so the library's
+    `SeedWarning` about it is not shown."""
+    from ..planners import SeedWarning
+
+    warnings.filterwarnings("ignore", category=SeedWarning)
+
+
 def cmd_cycle(args: argparse.Namespace) -> int:
     from .._context import same_robot
     from ..harvest import LegsCycle, plan_leg
@@ -76,9 +86,7 @@ def cmd_cycle(args: argparse.Namespace) -> int:
     if args.plot_dir:
         writable_folder(args.plot_dir, "--plot-dir")
     planners = names(args.planner, "--planner") or ["rrt_connect"]
-    from ..planners._base import expect_shared_seed
-
-    expect_shared_seed()  # the legs share one process: the first uses the seed, later ones continue its stream
+    shared_seed_expected()
     retreat_scale = args.retreat_scale if args.retreat_scale is not None else retreat.speed_scale
     from ..harvest import CYCLE_BUDGET_S as budget
 
@@ -122,7 +130,6 @@ def cmd_harvest_row(args: argparse.Namespace) -> int:
                           generate_row, simulate_row)
     from ..harvest._figures import draw_breakdown, draw_pick_cycle, draw_row
     from ..planners import planner_entry
-    from ..planners._base import expect_shared_seed
     from ..planners._options import build_options
     from .._robot import load_robot
 
@@ -137,7 +144,7 @@ def cmd_harvest_row(args: argparse.Namespace) -> int:
         from ..harvest import all_options
 
         settings = all_options(settings)
-    expect_shared_seed()
+    shared_seed_expected()
     if args.speed_sweep and args.seeds is None:
         raise HarvestBenchError("--speed-sweep: give the rows with --seeds (e.g. --seeds 0-9)")
     if args.seeds is not None or args.waterfall:
@@ -179,8 +186,11 @@ def cmd_harvest_row(args: argparse.Namespace) -> int:
               f"{m['compute_s']:.2f} s | | |")
         print(f"| motion + cut+release alone (what a faster computer cannot shrink) | {m['motion_s'] + m['fixed_s']:.1f} s "
               f"| | {CYCLE_BUDGET_S:.0f} s |")
-    print("(OMPL's seed takes effect once per process: the first planned leg uses it, later legs continue its "
-          "random stream)")
+    from ..planners import OMPL_PLANNERS
+
+    if args.planner in {p.name for p in OMPL_PLANNERS}:
+        print("(OMPL's seed takes effect once per process: the first planned leg uses it, later legs continue its "
+              "random stream)")
     if args.out:
         out = Path(args.out)
         out.mkdir(parents=True, exist_ok=True)

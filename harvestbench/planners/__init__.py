@@ -4,7 +4,7 @@ from ._astar import AStarOptions, ConfigurationGrid, GridAStar
 from ._base import BasePlanner, Planner, SolveOutcome
 from ._native_astar import NativeAStarOptions, NativeGridAStar
 from ._native_rrt import NativeRRTConnect, NativeRRTConnectOptions, PortfolioOptions, PortfolioRRTConnect
-from ._ompl import OMPL_PLANNERS, OmplPlanner, ompl_factory
+from ._ompl import OMPL_PLANNERS, OmplPlanner, SeedWarning, ompl_factory
 from ._options import PlannerOptionError
 from ._registry import (available_planners, make_planner, mark_builtin, planner_entry, register_planner,
                         unregister_planner)
@@ -21,6 +21,6 @@ mark_builtin()
 
 __all__ = [
     "AStarOptions", "BasePlanner", "NativeAStarOptions", "NativeGridAStar", "NativeRRTConnect", "NativeRRTConnectOptions", "PortfolioOptions", "PortfolioRRTConnect", "OMPL_PLANNERS", "OmplPlanner", "ConfigurationGrid", "GridAStar", "PlanResult", "PlanStatus", "Planner",
-    "PlannerOptionError", "SolveOutcome", "available_planners", "make_planner", "path_length", "planner_entry",
+    "PlannerOptionError", "SeedWarning", "SolveOutcome", "available_planners", "make_planner", "path_length", "planner_entry",
     "register_planner", "unregister_planner", "SimplifiedPath", "simplify_path",
 ]

@@ -21,31 +21,9 @@ from .._errors import InputError
 from .._fields import short
 from .._limits import MAX_TIME_LIMIT_S
 from .._robot import Robot
-from ._ompl_adapter import random_source_state, seed_took_effect
 from ._result import PlanResult, PlanStatus
 
 log = logging.getLogger(__name__)
-
-
-_seed_warned = False
-
-
-def expect_shared_seed() -> None:
-    """Say that this process plans many problems on purpose (a harvest row, a cycle): OMPL's seed
-    takes effect for the first plan and later plans continue its random stream, so the warning of
-    `_warn_seed_once` goes to DEBUG."""
-    global _seed_warned
-    _seed_warned = True
-
-
-def _warn_seed_once(planner: str, seed: int) -> None:
-    """Say once per process (at WARNING; later at DEBUG) that a seed could not take effect."""
-    global _seed_warned
-    level = logging.DEBUG if _seed_warned else logging.WARNING
-    _seed_warned = True
-    log.log(level, "planner %s: OMPL's random source was used before in this process, so seed %s did not take "
-            "effect (result.seed_took_effect is False); run each seed in a fresh process, as the benchmark does, "
-            "to reproduce a path from its seed", planner, seed)
 
 
 def _own_check_s(outcome: Any) -> float:
@@ -147,7 +125,7 @@ class BasePlanner:
         checker = self.checker
         ctx.validation  # the re-validation checker is built once per context, outside the timings
         states_before = checker.states_checked
-        random_before = random_source_state()
+        random_before = self._random_source_state()
         solved_at, kept_check_s = None, 0.0  # when the last path came back; its own re-validation there
         t0 = time.perf_counter()
         if not checker.is_valid_trusted(start):  # (start and goal checked as configurations above)
@@ -186,9 +164,7 @@ class BasePlanner:
         # every planner's re-validation, reported apart), also where the planner ran it itself
         planning_time = (time.perf_counter() if solved_at is None else max(t0, solved_at - kept_check_s)) - t0
         states = checker.states_checked - states_before
-        took_effect = seed_took_effect(random_before, seed)
-        if not took_effect:
-            _warn_seed_once(self.name, seed)
+        took_effect = self._seed_took_effect(random_before, seed)
         outcome, path = self._checked_outcome(outcome)
         status, message, revalidated = outcome.status, outcome.message, None
         details = dict(outcome.details)
@@ -206,6 +182,15 @@ class BasePlanner:
                             reproducible=self.is_reproducible)
         log.debug("%s", result)
         return result
+
+    def _random_source_state(self) -> Any:
+        """The state of a process-wide random source the planner draws from, before a plan (None: it
+        draws only from its seed); `_seed_took_effect` compares it after the plan."""
+        return None
+
+    def _seed_took_effect(self, before: Any, seed: int) -> bool:
+        """Whether the plan that began at random-source state `before` ran from `seed` alone."""
+        return True
 
     def _solve_checked(self, start: np.ndarray, goal: np.ndarray, deadline: float, seed: int) -> SolveOutcome:
         """`_solve`, its failures as outcomes (out of memory, an exception) rather than exceptions."""

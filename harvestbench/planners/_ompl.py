@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import math
 import time
+import warnings
 from dataclasses import dataclass, fields
 
 import numpy as np
@@ -28,7 +29,7 @@ from .._context import PlanningContext
 from .._fields import short
 from ._base import BasePlanner, SolveOutcome
 from ._ompl_adapter import (OmplProblem, forward_ompl_log, note_random_use, ompl_modules, process_seed_info,
-                            seed_process)
+                            random_source_state, seed_process, seed_took_effect)
 from ._result import PlanStatus
 
 
@@ -233,6 +234,10 @@ OMPL_PLANNERS = (
 )
 
 
+class SeedWarning(UserWarning):
+    """An OMPL plan whose seed could not take effect (its process had used OMPL's random source before)."""
+
+
 class OmplPlanner(BasePlanner):
     """One OMPL geometric planner on the shared checker (see `OMPL_PLANNERS`)."""
 
@@ -242,6 +247,20 @@ class OmplPlanner(BasePlanner):
         self.Options = spec.options  # type: ignore[misc]
         super().__init__(context, options)
         ompl_modules()  # import OMPL (about 20 ms) when the planner is made, not inside its first plan
+
+    def _random_source_state(self) -> tuple[int | None, int]:
+        return random_source_state()
+
+    def _seed_took_effect(self, before: tuple[int | None, int], seed: int) -> bool:
+        """OMPL has one random source per process, seeded once: a plan after other OMPL use continues
+        its stream (`SeedWarning`, shown once per process by Python's default warning filter)."""
+        took_effect = seed_took_effect(before, seed)
+        if not took_effect:
+            warnings.warn(SeedWarning("OMPL's random source was used before in this process, so a plan's seed did "
+                                      "not take effect (result.seed_took_effect is False); run each seed in a fresh "
+                                      "process, as the benchmark does, to reproduce a path from its seed"),
+                          stacklevel=3)
+        return took_effect
 
     @property
     def is_reproducible(self) -> bool:

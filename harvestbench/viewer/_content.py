@@ -163,7 +163,7 @@ def trial_content(run_dir: str | Path, trial_id: str | None = None) -> ViewConte
     followed (the row's `trajectory_path` where the trial smoothed, else its `path`). `trial_id` is
     'SCENARIO|PLANNER_LABEL|SEED' (None: the run's only trial, or an error that lists the ids). A path
     of an unsolved trial (approximate, failing re-validation) is shown, and said to be no solution."""
-    from ..benchmark._families import reference_name, resolve_scenario
+    from ..benchmark._families import ScenarioResolver, reference_name
     from ..benchmark._store import META_FILE, RunStore
     from ..benchmark._summary import measured
     from ..trajectory import time_parametrize
@@ -179,7 +179,7 @@ def trial_content(run_dir: str | Path, trial_id: str | None = None) -> ViewConte
     refs = [ref for ref in meta.get("spec", {}).get("scenarios", []) if reference_name(ref) == row["scenario"]]
     ref = refs[0] if refs else row["scenario"]
     try:
-        scenario = resolve_scenario(ref)
+        scenario = ScenarioResolver().resolve(ref)
     except HarvestBenchError as exc:
         raise HarvestBenchError(f"{run_dir}: the run's scenario '{ref}' ({META_FILE}, spec.scenarios; a relative "
                                 f"file is read from the current folder) cannot be loaded: {exc}") from None
