@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import math
 import re
 import reprlib
 from pathlib import Path
@@ -12,7 +11,7 @@ import numpy as np
 import yaml
 
 from ._errors import HarvestBenchError
-from ._limits import MAX_FILE_BYTES, MAX_NESTING, MAX_TEXT_CHARS, MAX_YAML_NODES
+from ._limits import MAX_FILE_BYTES, MAX_NESTING, MAX_TEXT_CHARS, MAX_YAML_NODES, number_problem
 
 _MISSING = object()
 
@@ -281,36 +280,19 @@ class Fields:
         return self.check_integer(value, self.path(key), low, high)
 
     def check_integer(self, value: Any, field: str, low: int | None = None, high: int | None = None) -> int:
-        if isinstance(value, float) and math.isfinite(value) and value.is_integer():
-            value = int(value)
-        if isinstance(value, bool) or not isinstance(value, int):
-            self.fail(field, f"expected an integer, got {describe(value)}")
-        if low is not None and value < low:
-            self.fail(field, f"expected an integer of at least {low}, got {short(value)}")
-        if high is not None and value > high:
-            self.fail(field, f"expected an integer of at most {high:,}, got {short(value)}")
-        return value
+        """An integer within [low, high] (a float with a fractional part is refused, never truncated)."""
+        problem = number_problem(value, low, high, integer=True)
+        if problem:
+            self.fail(field, f"{problem}, got {describe(value)}")
+        return int(value)
 
     def check_number(self, value: Any, field: str, positive: bool = False, low: float | None = None,
                      high: float | None = None, unit: str = "") -> float:
         """A finite number within [low, high] (and > 0 when `positive`), as a float."""
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
-            self.fail(field, f"expected a number, got {describe(value)}")
-        unit = f" {unit}" if unit else ""
-        try:
-            number = float(value)
-        except OverflowError:
-            self.fail(field, f"expected a number{' of at most ' + format(high, 'g') + unit if high is not None else ''}"
-                             f", got an integer of {len(str(abs(value)))} digits")
-        if not math.isfinite(number):
-            self.fail(field, f"expected a finite number, got {number}")
-        if positive and number <= 0:
-            self.fail(field, f"expected a positive number, got {number:g}")
-        if low is not None and number < low:
-            self.fail(field, f"expected at least {low:g}{unit}, got {number:g}")
-        if high is not None and number > high:
-            self.fail(field, f"expected at most {high:g}{unit}, got {number:g}")
-        return number
+        problem = number_problem(value, low, high, positive=positive, unit=unit)
+        if problem:
+            self.fail(field, f"{problem}, got {describe(value)}")
+        return float(value)
 
     def vector(self, key: str, length: int | None = None, default: Any = _MISSING, positive: bool = False,
                low: float | None = None, high: float | None = None, unit: str = "") -> np.ndarray:

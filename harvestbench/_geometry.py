@@ -12,7 +12,8 @@ from typing import Union
 import numpy as np
 
 from ._errors import InputError
-from ._limits import MAX_COORDINATE_M, MAX_MESH_TRIANGLES, MAX_MESH_VERTICES, MAX_SHAPE_M, MIN_SIZE_M
+from ._limits import (MAX_ANGLE_RAD, MAX_COORDINATE_M, MAX_MESH_TRIANGLES, MAX_MESH_VERTICES, MAX_SIZE_M,
+                      MIN_SIZE_M, require)
 
 
 @dataclass(frozen=True)
@@ -81,8 +82,8 @@ class Mesh:
                              f"at most {MAX_MESH_VERTICES:,} and {MAX_MESH_TRIANGLES:,} (simplify it)")
         if not len(v) or not len(t) or not np.all(np.isfinite(v)) or t.min() < 0 or t.max() >= len(v):
             raise InputError(f"Mesh {self.source!r}: expected finite vertices and triangles that index them")
-        if np.max(np.abs(v)) > MAX_SHAPE_M:
-            raise InputError(f"Mesh {self.source!r}: a vertex lies more than {MAX_SHAPE_M:g} m from the shape's origin")
+        if np.max(np.abs(v)) > MAX_SIZE_M:
+            raise InputError(f"Mesh {self.source!r}: a vertex lies more than {MAX_SIZE_M:g} m from the shape's origin")
         v.setflags(write=False)
         t.setflags(write=False)
         object.__setattr__(self, "vertices", v)
@@ -100,13 +101,10 @@ SHAPE_NAMES = ("box", "cylinder", "capsule", "sphere")
 
 
 def _check_size(what: str, *values: float) -> None:
-    """Every dimension finite and within [MIN_SIZE_M, MAX_SHAPE_M] metres, else an `InputError`."""
+    """Every dimension a number in [MIN_SIZE_M, MAX_SIZE_M] metres (the limits of a scenario file), else
+    an `InputError`."""
     for v in values:
-        if isinstance(v, bool) or not isinstance(v, (int, float, np.floating, np.integer)):
-            raise InputError(f"{what}: dimensions are numbers of metres, got {type(v).__name__}")
-        if not (np.isfinite(float(v)) and MIN_SIZE_M <= v <= MAX_SHAPE_M):
-            raise InputError(f"{what}: dimensions must be finite, at least {MIN_SIZE_M:g} m and at most "
-                             f"{MAX_SHAPE_M:g} m, got {float(v):g}")
+        require(what, float(v) if isinstance(v, (np.floating, np.integer)) else v, MIN_SIZE_M, MAX_SIZE_M, unit="m")
 
 
 def rotation_rpy(rpy: np.ndarray | tuple[float, float, float]) -> np.ndarray:
@@ -121,7 +119,14 @@ def rotation_rpy(rpy: np.ndarray | tuple[float, float, float]) -> np.ndarray:
 
 
 def pose(xyz=(0.0, 0.0, 0.0), rpy=(0.0, 0.0, 0.0)) -> np.ndarray:
-    """Homogeneous transform (4, 4) from a translation `xyz` (m) and URDF roll-pitch-yaw `rpy` (rad)."""
+    """Homogeneous transform (4, 4) from a translation `xyz` (m, each within `MAX_COORDINATE_M`) and URDF
+    roll-pitch-yaw `rpy` (rad, each within `MAX_ANGLE_RAD`): the limits of a scenario file."""
+    for name, values, limit, unit in (("xyz", xyz, MAX_COORDINATE_M, "m"), ("rpy", rpy, MAX_ANGLE_RAD, "rad")):
+        if np.ndim(values) != 1 or len(values) != 3:
+            raise InputError(f"pose: {name}: expected 3 numbers, got {values!r}"[:160])
+        for v in values:
+            require(f"pose: {name}", float(v) if isinstance(v, (np.floating, np.integer)) else v, -limit, limit,
+                    unit=unit)
     T = np.eye(4)
     T[:3, :3] = rotation_rpy(rpy)
     T[:3, 3] = np.asarray(xyz, dtype=float)

@@ -7,10 +7,10 @@ sees them (`scenarios/README.md` and the README's "What harvestbench refuses" li
 import math
 
 # ------------------------------------------------------------------ geometry [m, rad]
-#: Smallest and largest dimension of a shape (box side, radius, length) in an input file [m]; shapes
-#: built in code (grown by padding, the pipes of a generated row) may reach `MAX_SHAPE_M`.
-MIN_SIZE_M, MAX_SIZE_M = 1e-4, 100.0
-MAX_SHAPE_M = 1000.0
+#: Smallest and largest dimension of a shape (box side, radius, length) [m]: the same in an input file
+#: and in code (`Box`, `Sphere`, `Cylinder`, `Capsule`; the pipes of a generated 100 m row, grown by
+#: padding, are just over 100 m).
+MIN_SIZE_M, MAX_SIZE_M = 1e-4, 1000.0
 #: Largest |x|, |y|, |z| of a position (an obstacle, a base pose, a fruit) [m].
 MAX_COORDINATE_M = 1000.0
 #: Largest |roll|, |pitch|, |yaw| of a pose [rad] (two turns).
@@ -71,21 +71,39 @@ MAX_ROW_LENGTH_M = 100.0
 MIN_MEMORY_MB, MAX_MEMORY_MB, DEFAULT_MEMORY_MB = 1024, 2 ** 20, 8192
 
 
+def number_problem(value, low: float | None = None, high: float | None = None, *, positive: bool = False,
+                   integer: bool = False, unit: str = "") -> str:
+    """What is wrong with `value` as a number in its range, '' where nothing is: the one check of every
+    number, whether it comes from the Python API (`require`), a YAML field (`_fields.Fields`) or a
+    planner option (`planners._options.Declared`)."""
+    u = f" {unit}" if unit else ""
+    kind = "an integer" if integer else "a number"
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or (
+            integer and isinstance(value, float) and not (math.isfinite(value) and value.is_integer())):
+        return f"expected {kind}"
+    try:
+        number = float(value)
+    except OverflowError:  # an integer beyond any float
+        return f"expected {kind}" + (f" of at most {high:g}{u}" if high is not None else "")
+    if not math.isfinite(number):
+        return "expected a finite number"
+    if positive and number <= 0:
+        return "expected a positive number"
+    if low is not None and number < low:
+        return f"expected at least {low:g}{u}"
+    if high is not None and number > high:
+        return f"expected at most {high:g}{u}"
+    return ""
+
+
 def require(name: str, value, low: float | None = None, high: float | None = None, *, positive: bool = False,
-            integer: bool = False, unit: str = "") -> float:
-    """`value` if it is a finite number (an integer when `integer`) within [low, high] (and > 0 when
-    `positive`), else an `InputError` that names `name` and the range. For arguments of the Python API."""
+            integer: bool = False, unit: str = "", error: type | None = None) -> float:
+    """`value` if it is a finite number (an integer when `integer`, returned as an int) within [low, high]
+    (and > 0 when `positive`), else an `error` (`InputError` or a subclass) that names `name` and the
+    range (`number_problem`). For arguments of the Python API."""
     from ._errors import InputError
 
-    unit = f" {unit}" if unit else ""
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or (integer and not float(value).is_integer()):
-        raise InputError(f"{name}: expected {'an integer' if integer else 'a number'}{unit}, got {value!r}"[:200])
-    if not math.isfinite(value):
-        raise InputError(f"{name}: expected a finite number{unit}, got {value!r}")
-    if positive and value <= 0:
-        raise InputError(f"{name}: expected a positive number{unit}, got {value!r}")
-    if low is not None and value < low:
-        raise InputError(f"{name}: expected at least {low:g}{unit}, got {value!r}")
-    if high is not None and value > high:
-        raise InputError(f"{name}: expected at most {high:g}{unit}, got {value!r}")
-    return value
+    problem = number_problem(value, low, high, positive=positive, integer=integer, unit=unit)
+    if problem:
+        raise (error or InputError)(f"{name}: {problem}, got {value!r}"[:200])
+    return int(value) if integer else value

@@ -1,11 +1,13 @@
 """numba's disk cache, made safe. A module's cache is keyed on that module's own file: code it
 compiled in from another module (the collision kernels) is not checked, so `drop_stale_cache` removes
-a module's cached machine code when a module it calls into is newer. `ensure_numba_cache` gives numba
+a module's cached machine code when a module it calls into is newer (`drop_stale_cache_once`: before
+that module's first compile in a process, never at import). `ensure_numba_cache` gives numba
 a folder where it would have none (an unwritable install and home)."""
 
 from __future__ import annotations
 
 import atexit
+import functools
 import logging
 import os
 import shutil
@@ -47,6 +49,13 @@ def drop_stale_cache(module_file: str, *dependencies: str) -> None:
                     log.debug("removed stale numba cache %s", path)
             except OSError:  # another process removed it, or the folder is read-only: numba copes
                 pass
+
+
+@functools.cache
+def drop_stale_cache_once(module_file: str, *dependencies: str) -> None:
+    """`drop_stale_cache`, once per process: a compiled planner calls it before it first compiles or
+    loads its kernels (importing the package deletes nothing)."""
+    drop_stale_cache(module_file, *dependencies)
 
 
 def _writable(folder: Path) -> bool:

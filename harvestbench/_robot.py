@@ -20,7 +20,8 @@ from ._fields import Fields, load_yaml_mapping, read_text, real_array, short
 from ._errors import InputError, RobotModelError
 from ._geometry import Box, Capsule, Cylinder, Mesh, Shape, Sphere, checked_pose
 from ._limits import (MAX_ACCELERATION, MAX_DOF, MAX_GEOMETRIES, MAX_NAME_CHARS, MAX_PRISMATIC_LIMIT_M,
-                      MAX_REVOLUTE_LIMIT_RAD, MAX_SIZE_M, MAX_VELOCITY, MIN_ACCELERATION, MIN_SIZE_M, MIN_VELOCITY)
+                      MAX_REVOLUTE_LIMIT_RAD, MAX_SIZE_M, MAX_VELOCITY, MIN_ACCELERATION, MIN_SIZE_M, MIN_VELOCITY,
+                      require)
 from ._resources import cmeel_share_dirs, resolve_package_url, robots_dir
 from ._robot_spheres import (SphereModel, check_sphere_links, parse_urdf, read_sphere_model, urdf_link_poses,
                              urdf_numbers as _urdf_numbers)
@@ -675,9 +676,7 @@ def _load_robot(name_or_path: str | Path, base_pose: np.ndarray | None, override
         if joint not in locked:
             raise RobotModelError(f"{config_path}: locked_joints: '{short(joint, 80)}' is not a joint this robot locks "
                                   f"(it locks {', '.join(sorted(locked)) or 'none'})")
-        if not (isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)):
-            raise RobotModelError(f"{config_path}: locked_joints.{joint}: expected a number, got {short(value)!r}")
-        locked[joint] = float(value)
+        locked[joint] = float(require(f"{config_path}: locked_joints.{joint}", value, error=RobotModelError))
     locked = mimic_locks(urdf, locked)
     robot = _build(urdf, f, locked, allowed, name=name, base_pose=base_pose, source=str(config_path))
     robot.locked_joints = dict(locked)

@@ -269,7 +269,12 @@ def planar_context():
     (lambda c: hb.MotionResolution(angle_rad=1e-9), r"angle_rad.*at least"),
     (lambda c: hb.MotionResolution(angle_rad=10.0), r"angle_rad.*at most"),
     (lambda c: hb.Box((1e300, 1.0, 1.0)), r"Box.*at most"),
-    (lambda c: hb.Obstacle("far", "post", hb.Sphere(0.1), hb.pose([1e300, 0, 0])), r"far.*position.*at most"),
+    (lambda c: hb.Obstacle("far", "post", hb.Sphere(0.1), hb.pose([1e300, 0, 0])), r"pose: xyz: expected at most"),
+    (lambda c: hb.Obstacle("far", "post", hb.Sphere(0.1), np.diag([1.0, 1, 1, 1]) + np.eye(4, k=3) * 1e300),
+     r"far.*position.*at most"),
+    # the library takes the limits of a scenario file (issue 27)
+    (lambda c: hb.Cylinder(0.1, 5000.0), r"Cylinder.*expected at most 1000 m"),
+    (lambda c: hb.pose([0, 0, 0], [90.0, 0, 0]), r"pose: rpy: expected at most 12.5664 rad"),
     (lambda c: hb.simplify_path(c, np.zeros((3, 5))), r"shape \(N, 2\)"),
     (lambda c: hb.make_planner("astar", c).plan([0.0, 0.0], [1.0, 1.0], time_limit_s=float("nan")), r"time_limit_s"),
     # numbers only: a numeric string, a boolean or a complex number is not a joint value (round 3)
@@ -333,7 +338,7 @@ def test_bad_flags_are_errors_not_tracebacks(argv, message, capsys):
 
 @pytest.mark.parametrize("argv, message", [
     (["bench", "--planner", "rrt_connect", "--option", "range=abc"], r"range: expected a number, got 'abc'"),
-    (["plan", "paper_2dof", "--planner", "rrt_connect", "--option", "range=-1"], r"range must be positive"),
+    (["plan", "paper_2dof", "--planner", "rrt_connect", "--option", "range=-1"], r"range: expected a positive number"),
     (["plan", "paper_2dof", "--planner", "bit_star", "--option", "stop_at_first_solution=maybe"],
      r"stop_at_first_solution: expected true or false, got 'maybe'"),
     (["plan", "paper_2dof", "--option", "resolution_deg=[unclosed"], r"resolution_deg: expected a number"),

@@ -1,5 +1,7 @@
 """The fast backend against python-fcl: same kinematics, never a missed contact, same planning outcomes."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -37,7 +39,13 @@ def test_the_backends_agree_on_every_shipped_scenario(name):
 
 
 def test_a_gripper_above_a_can_is_free_on_both_backends_and_was_not_on_the_first_kernels():
-    from harvestbench.collision._kernels_v1 import FirstKernelWorld
+    import importlib.util
+
+    path = Path(__file__).parents[1] / "docs" / "history" / "kernels_v1.py"  # history, outside the package
+    module_spec = importlib.util.spec_from_file_location("kernels_v1", path)
+    kernels_v1 = importlib.util.module_from_spec(module_spec)
+    module_spec.loader.exec_module(kernels_v1)
+    FirstKernelWorld = kernels_v1.FirstKernelWorld
 
     s = hb.load_scenario("cans_top_grasp")
     fcl, fast = s.checker(backend="fcl"), s.checker(backend="fast")

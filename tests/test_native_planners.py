@@ -3,6 +3,7 @@
 import heapq
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -98,6 +99,33 @@ def test_a_compiled_planner_compiles_or_loads_nothing_inside_plan(name, limit_s)
     out = subprocess.run([sys.executable, "-c", _NO_FIRST_USE_IN_PLAN, name, str(limit_s)], capture_output=True,
                          text=True, check=True).stdout.split(None, 1)
     assert out[1].strip() == "[]", out
+
+
+_STALE_CACHE = """
+import os, sys
+from pathlib import Path
+stale = Path(sys.argv[1])
+stale.write_bytes(b"")
+os.utime(stale, (0, 0))  # older than every collision kernel: stale by `drop_stale_cache`'s measure
+import harvestbench as hb
+import harvestbench.planners
+kept_at_import = stale.exists()
+s = hb.load_scenario("paper_2dof")
+hb.make_planner("rrt_connect_native", s.context())
+print(kept_at_import, stale.exists())
+"""
+
+
+def test_a_stale_compiled_planner_cache_goes_before_its_first_compile_not_at_import():
+    cache = Path(hb.planners.__file__).parent / "__pycache__"
+    cache.mkdir(exist_ok=True)
+    stale = cache / "_native_rrt.test_stale-0.py311.nbi"
+    try:
+        out = subprocess.run([sys.executable, "-c", _STALE_CACHE, str(stale)], capture_output=True, text=True,
+                             check=True).stdout.split()
+    finally:
+        stale.unlink(missing_ok=True)
+    assert out == ["True", "False"]
 
 
 def test_native_planners_refuse_the_python_fcl_backend():

@@ -142,7 +142,7 @@ def test_options_are_validated(planar):
     checker = hb.CollisionChecker(planar, hb.Scene())
     with pytest.raises(hb.PlannerOptionError, match="unknown option.*goal_bias"):
         hb.make_planner("rrt_connect", planar, checker, goal_bias=0.1)
-    with pytest.raises(hb.PlannerOptionError, match="range must be positive"):
+    with pytest.raises(hb.PlannerOptionError, match="range: expected a positive number"):
         hb.make_planner("rrt_connect", planar, checker, range=-1.0)
     with pytest.raises(hb.PlannerOptionError, match="goal_bias"):
         hb.make_planner("rrt", planar, checker, goal_bias=1.5)

@@ -1,7 +1,8 @@
 """`harvestbench speed`: the checker backends side by side, on the targets of the speed issues.
 
-1. batched checking throughput per scenario: the fast backend's kernels, the first kernels they
-   replaced, and python-fcl (one state per call, as planners call it), medians of repeats;
+1. batched checking throughput per scenario: the fast backend's kernels and python-fcl (one state per
+   call, as planners call it), medians of repeats (the first kernels, before issue 15, are measured
+   by `docs/history/kernels_v1.py` in a checkout);
 2. RRT-Connect (OMPL) on harvest_approach, one fresh process per seed, per backend: planning time,
    re-validation time and their sum (solve time);
 3. grid A* on paper_6dof: nodes expanded per second per backend, and whether it solves in the budget.
@@ -10,12 +11,10 @@
 from __future__ import annotations
 
 import tempfile
-import time
 from typing import Any
 
 import numpy as np
 
-from ..collision._kernels_v1 import FirstKernelWorld
 from ._mbm import MOTION_LENGTH, BlockSpeed, block_speed, mbm_block_speeds
 from ..collision._throughput import measure_throughput
 from ..planners import make_planner
@@ -27,27 +26,15 @@ from ._spec import spec_from_mapping
 THROUGHPUT_SCENARIOS = ("harvest_approach", "harvest_retreat", "paper_6dof", "panda_shelf", "cans_top_grasp")
 
 
-def _first_kernel_rate(checker, Q: np.ndarray, repeats: int) -> float:
-    world = FirstKernelWorld(checker)
-    times = []
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        world.check(Q)
-        times.append(time.perf_counter() - t0)
-    return len(Q) / float(np.median(times))
-
-
 def throughput_table(samples: int = 20000, repeats: int = 5, scenarios=THROUGHPUT_SCENARIOS) -> list[dict[str, Any]]:
-    """Per scenario: states/s of the fast kernels (batched), the first kernels (batched) and python-fcl
-    (one per call), on the same seeded uniform configurations."""
+    """Per scenario: states/s of the fast kernels (batched) and python-fcl (one per call), on the same
+    seeded uniform configurations."""
     rows = []
     for name in scenarios:
         s = load_scenario(name)
         fast = measure_throughput(s.checker(backend="fast"), samples=samples, seed=0, repeats=repeats)
         fcl = measure_throughput(s.checker(backend="fcl"), samples=max(500, samples // 20), seed=0, repeats=1)
-        Q = s.robot.random_configurations(samples, np.random.default_rng(0))
         rows.append({"scenario": name, "obstacles": len(s.scene), "fast_states_per_s": fast["states_per_s_batch"],
-                     "first_kernel_states_per_s": _first_kernel_rate(s.checker(backend="fcl"), Q, repeats),
                      "fcl_states_per_s": fcl["states_per_s_single"], "invalid_fraction": fast["collision_fraction"]})
     return rows
 
@@ -79,13 +66,11 @@ def speed_report(runs: int = 20, samples: int = 20000, astar_limit_s: float = 10
 
 def format_speed(r: dict[str, Any]) -> str:
     """The figures as Markdown tables with the ratios."""
-    lines = ["| scenario | obstacles | fast kernels [states/s] | first kernels [states/s] | python-fcl [states/s] "
-             "| fast / first | fast / fcl |", "|---|---|---|---|---|---|---|"]
+    lines = ["| scenario | obstacles | fast kernels [states/s] | python-fcl [states/s] | fast / fcl |",
+             "|---|---|---|---|---|"]
     for t in r["throughput"]:
         lines.append(f"| {t['scenario']} | {t['obstacles']} | {t['fast_states_per_s']:,.0f} | "
-                     f"{t['first_kernel_states_per_s']:,.0f} | {t['fcl_states_per_s']:,.0f} | "
-                     f"{t['fast_states_per_s'] / t['first_kernel_states_per_s']:.1f}x | "
-                     f"{t['fast_states_per_s'] / t['fcl_states_per_s']:.0f}x |")
+                     f"{t['fcl_states_per_s']:,.0f} | {t['fast_states_per_s'] / t['fcl_states_per_s']:.0f}x |")
     rq, rf = r["rrt_connect_fast"], r["rrt_connect_fcl"]
     aq, af = r["astar_fast"], r["astar_fcl"]
     lines += ["", "| measure | fast | fcl | ratio |", "|---|---|---|---|"]

@@ -35,7 +35,7 @@ def add_harvest_row(sub) -> None:
     p.add_argument("--seed", type=SEED, default=0, help="row and planner seed")
     p.add_argument("--length", type=number(float, 0.0, MAX_ROW_LENGTH_M, low_open=True,
                                             what="a positive length in metres"), default=3.2, help="row length [m]")
-    p.add_argument("--planner", default="rrt_connect", help="planner of every planned leg")
+    p.add_argument("--planner", default="rrt_connect_native", help="planner of every planned leg")
     p.add_argument("--option", action="append", default=[], metavar="KEY=VALUE", help="planner option (repeatable)")
     p.add_argument("--time-limit", type=SECONDS, default=5.0, help="planning budget per leg [s]")
     p.add_argument("--no-smooth", dest="smooth", action="store_false",

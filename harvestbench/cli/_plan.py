@@ -96,7 +96,8 @@ def cmd_planners(args: argparse.Namespace) -> int:
     for name, info in available_planners().items():
         print(f"{name}: {info['description']}")
         for key, default in info["options"].items():
-            print(f"    {key} = {default!r}")
+            takes = info["takes"].get(key)
+            print(f"    {key} = {default!r}" + (f"  ({takes})" if takes else ""))
     return 0
 
 

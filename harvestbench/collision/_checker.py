@@ -17,7 +17,7 @@ import numpy as np
 from .._errors import InputError
 from .._fields import real_array
 from .._limits import (MAX_ANGLE_STEP_RAD, MAX_DISTANCE_STEP_M, MAX_MOTION_STEPS, MAX_PADDING_M, MAX_REFINEMENT,
-                       MIN_ANGLE_STEP_RAD, MIN_DISTANCE_STEP_M)
+                       MIN_ANGLE_STEP_RAD, MIN_DISTANCE_STEP_M, require)
 from .._robot import JOINT_LIMIT_TOLERANCE, Robot
 from .._scene import AttachedObject, Scene
 from ._contact import Contact
@@ -46,12 +46,7 @@ class MotionResolution:
         for name, value, low, high, unit in (
                 ("angle_rad", self.angle_rad, MIN_ANGLE_STEP_RAD / MAX_REFINEMENT, MAX_ANGLE_STEP_RAD, "rad"),
                 ("distance_m", self.distance_m, MIN_DISTANCE_STEP_M / MAX_REFINEMENT, MAX_DISTANCE_STEP_M, "m")):
-            if isinstance(value, bool) or not isinstance(value, (int, float)) or not np.isfinite(value):
-                raise InputError(f"MotionResolution: {name} must be a finite number of {unit}, got {value!r}")
-            if value < low:
-                raise InputError(f"MotionResolution: {name} must be at least {low:g} {unit}, got {value:g}")
-            if value > high:
-                raise InputError(f"MotionResolution: {name} must be at most {high:g} {unit}, got {value:g}")
+            require(f"MotionResolution: {name}", value, low, high, unit=unit)
 
     def joint_steps(self, robot: Robot) -> np.ndarray:
         """Per-joint step (dof,) in the joints' own units."""

@@ -725,17 +725,93 @@ def _groups_touch(ga, a, gb, b, joints, g_joint, g_hull, V, m_kind, poses, m_dim
     return True
 
 
+@njit(cache=True, inline="always")
+def _groups_valid(m_kind, m_dims, m_joint, m_local, m_pure, s_kind, s_dims, s_pose, s_lo, s_hi, grid, grid_dims,
+                  cell_start, cell_items, pairs, group_start, g_joint, g_center, g_radius, g_hull, h_vertices,
+                  joints, poses, m_lo, m_hi, g_lo, g_hi, placed, near_a, near_b):
+    """Whether a state whose joint frames are in `joints` is free, its links groups of shapes (mesh
+    links as spheres): each group's bounding sphere as a box first, against the statics of its grid
+    cell and the paired groups; only a group whose box meets something gets its shapes placed, and
+    only their boxes that meet go to the exact test (a mesh link's convex hull decides where one of
+    its spheres touches)."""
+    per_cell = 1.0 / grid[3]
+    n_groups = group_start.shape[0] - 1
+    for g in range(n_groups):
+        j, r = g_joint[g], g_radius[g]
+        for i in range(3):
+            c = (joints[j, i, 0] * g_center[g, 0] + joints[j, i, 1] * g_center[g, 1]
+                 + joints[j, i, 2] * g_center[g, 2] + joints[j, i, 3])
+            g_lo[g, i], g_hi[g, i] = c - r, c + r
+        placed[g] = False
+    for g in range(n_groups):
+        fx = (0.5 * (g_lo[g, 0] + g_hi[g, 0]) - grid[0]) * per_cell
+        fy = (0.5 * (g_lo[g, 1] + g_hi[g, 1]) - grid[1]) * per_cell
+        fz = (0.5 * (g_lo[g, 2] + g_hi[g, 2]) - grid[2]) * per_cell
+        if not (0.0 <= fx < grid_dims[0] and 0.0 <= fy < grid_dims[1] and 0.0 <= fz < grid_dims[2]):
+            continue  # out of every static's reach
+        cell = (int(fx) * grid_dims[1] + int(fy)) * grid_dims[2] + int(fz)
+        for e in range(cell_start[cell], cell_start[cell + 1]):
+            s = cell_items[e]
+            if (g_lo[g, 0] > s_hi[s, 0] or g_hi[g, 0] < s_lo[s, 0] or g_lo[g, 1] > s_hi[s, 1]
+                    or g_hi[g, 1] < s_lo[s, 1] or g_lo[g, 2] > s_hi[s, 2] or g_hi[g, 2] < s_lo[s, 2]):
+                continue
+            if not placed[g]:
+                _place_group(g, group_start, joints, m_joint, m_local, m_pure, m_kind, m_dims, poses, m_lo, m_hi)
+                placed[g] = True
+            for m in range(group_start[g], group_start[g + 1]):
+                if (m_lo[m, 0] > s_hi[s, 0] or m_hi[m, 0] < s_lo[s, 0] or m_lo[m, 1] > s_hi[s, 1]
+                        or m_hi[m, 1] < s_lo[s, 1] or m_lo[m, 2] > s_hi[s, 2] or m_hi[m, 2] < s_lo[s, 2]):
+                    continue
+                if shapes_touch(m_kind[m], pose_of(poses, m), dims_of(m_dims, m), s_kind[s], pose_of(s_pose, s),
+                                dims_of(s_dims, s)):
+                    if g_hull[g + 1] <= g_hull[g] or _hull_touch(joints, g_joint[g], h_vertices, g_hull[g],
+                                                                  g_hull[g + 1], s_kind[s], pose_of(s_pose, s),
+                                                                  dims_of(s_dims, s)):
+                        return False
+                    break  # the link's hull is clear of this static: its other spheres need not be tried
+    for k in range(pairs.shape[0]):
+        ga, gb = pairs[k, 0], pairs[k, 1]
+        if (g_lo[ga, 0] > g_hi[gb, 0] or g_hi[ga, 0] < g_lo[gb, 0] or g_lo[ga, 1] > g_hi[gb, 1]
+                or g_hi[ga, 1] < g_lo[gb, 1] or g_lo[ga, 2] > g_hi[gb, 2] or g_hi[ga, 2] < g_lo[gb, 2]):
+            continue
+        for g in (ga, gb):
+            if not placed[g]:
+                _place_group(g, group_start, joints, m_joint, m_local, m_pure, m_kind, m_dims, poses, m_lo, m_hi)
+                placed[g] = True
+        # only the shapes of each group whose boxes meet the other group's box
+        na = _members_meeting(group_start, ga, gb, m_lo, m_hi, g_lo, g_hi, near_a)
+        nb = _members_meeting(group_start, gb, ga, m_lo, m_hi, g_lo, g_hi, near_b)
+        decided = False
+        for ka in range(na):
+            if decided:
+                break
+            a = near_a[ka]
+            for kb in range(nb):
+                b = near_b[kb]
+                if (m_lo[a, 0] > m_hi[b, 0] or m_hi[a, 0] < m_lo[b, 0] or m_lo[a, 1] > m_hi[b, 1]
+                        or m_hi[a, 1] < m_lo[b, 1] or m_lo[a, 2] > m_hi[b, 2] or m_hi[a, 2] < m_lo[b, 2]):
+                    continue
+                if shapes_touch(m_kind[a], pose_of(poses, a), dims_of(m_dims, a), m_kind[b], pose_of(poses, b),
+                                dims_of(m_dims, b)):
+                    # two shapes touch; where a group is a mesh link, its convex hull decides the pair
+                    if _groups_touch(ga, a, gb, b, joints, g_joint, g_hull, h_vertices, m_kind, poses, m_dims):
+                        return False
+                    decided = True  # this pair of groups is clear
+                    break
+    return True
+
+
 @njit(cache=True)
 def validity_into(Q, stop_at_first, out, world, work):
     """`_validity` with its work arrays (`work_arrays`) given: compiled planners that check many
     small batches allocate them once.
 
-    Each state: forward kinematics; where every group is one shape, each shape's box against the
-    statics listed in the grid cell of its centre and the checked pairs, then the exact tests (the
-    flat loop: fastest for primitive robots). Otherwise each group's bounding sphere (one link's
-    shapes, or the carried object) as a box first: against the statics of its grid cell and the
-    paired groups; only a group whose box meets something gets its shapes placed, and only their
-    boxes that meet go to the exact test."""
+    Each state: its joint limits, forward kinematics; where every group is one shape, each shape's box
+    against the statics listed in the grid cell of its centre and the checked pairs, then the exact
+    tests (the flat loop: fastest for primitive robots; written out here, with its box tests, because
+    as a function of its own, or with an overlap helper, it measured 5-60 % slower in numba 0.68: the
+    array arguments of a call cost reference counting in every state, inlined or not); otherwise
+    `_groups_valid`, the two-level loop."""
     (lower, upper, parents, placements, placement_pure, kinds, axes, qidx, base, m_kind, m_dims, m_joint, m_local,
      m_pure, s_kind, s_dims, s_pose, s_lo, s_hi, grid, grid_dims, cell_start, cell_items, pairs, group_start,
      g_joint, g_center, g_radius, g_hull, h_vertices, q_scale, q_offset) = world
@@ -786,77 +862,9 @@ def validity_into(Q, stop_at_first, out, world, work):
         elif valid:  # groups of shapes (mesh links as spheres): the two-level loop
             forward_kinematics(Q, n, parents, placements, placement_pure, kinds, axes, qidx, q_scale, q_offset, base,
                                joints)
-            for g in range(n_groups):
-                j, r = g_joint[g], g_radius[g]
-                for i in range(3):
-                    c = (joints[j, i, 0] * g_center[g, 0] + joints[j, i, 1] * g_center[g, 1]
-                         + joints[j, i, 2] * g_center[g, 2] + joints[j, i, 3])
-                    g_lo[g, i], g_hi[g, i] = c - r, c + r
-                placed[g] = False
-            # each group against the statics listed in the grid cell of its centre (every static whose
-            # box a box of the group's size there can overlap is listed in that cell)
-            for g in range(n_groups):
-                if not valid:
-                    break
-                fx = (0.5 * (g_lo[g, 0] + g_hi[g, 0]) - gx) * per_cell
-                fy = (0.5 * (g_lo[g, 1] + g_hi[g, 1]) - gy) * per_cell
-                fz = (0.5 * (g_lo[g, 2] + g_hi[g, 2]) - gz) * per_cell
-                if not (0.0 <= fx < nx and 0.0 <= fy < ny and 0.0 <= fz < nz):
-                    continue  # out of every static's reach
-                cell = (int(fx) * ny + int(fy)) * nz + int(fz)
-                for e in range(cell_start[cell], cell_start[cell + 1]):
-                    s = cell_items[e]
-                    if (g_lo[g, 0] > s_hi[s, 0] or g_hi[g, 0] < s_lo[s, 0] or g_lo[g, 1] > s_hi[s, 1]
-                            or g_hi[g, 1] < s_lo[s, 1] or g_lo[g, 2] > s_hi[s, 2] or g_hi[g, 2] < s_lo[s, 2]):
-                        continue
-                    if not placed[g]:
-                        _place_group(g, group_start, joints, m_joint, m_local, m_pure, m_kind, m_dims, poses, m_lo, m_hi)
-                        placed[g] = True
-                    for m in range(group_start[g], group_start[g + 1]):
-                        if (m_lo[m, 0] > s_hi[s, 0] or m_hi[m, 0] < s_lo[s, 0] or m_lo[m, 1] > s_hi[s, 1]
-                                or m_hi[m, 1] < s_lo[s, 1] or m_lo[m, 2] > s_hi[s, 2] or m_hi[m, 2] < s_lo[s, 2]):
-                            continue
-                        if shapes_touch(m_kind[m], pose_of(poses, m), dims_of(m_dims, m), s_kind[s],
-                                        pose_of(s_pose, s), dims_of(s_dims, s)):
-                            # a sphere of a mesh link touches: the link's convex hull decides
-                            valid = g_hull[g + 1] > g_hull[g] and not _hull_touch(
-                                joints, g_joint[g], h_vertices, g_hull[g], g_hull[g + 1], s_kind[s],
-                                pose_of(s_pose, s), dims_of(s_dims, s))
-                            break
-                    if not valid:
-                        break
-            # the checked pairs of groups: their boxes, then their shapes' boxes, then the shapes
-            for k in range(pairs.shape[0]):
-                if not valid:
-                    break
-                ga, gb = pairs[k, 0], pairs[k, 1]
-                if (g_lo[ga, 0] > g_hi[gb, 0] or g_hi[ga, 0] < g_lo[gb, 0] or g_lo[ga, 1] > g_hi[gb, 1]
-                        or g_hi[ga, 1] < g_lo[gb, 1] or g_lo[ga, 2] > g_hi[gb, 2] or g_hi[ga, 2] < g_lo[gb, 2]):
-                    continue
-                for g in (ga, gb):
-                    if not placed[g]:
-                        _place_group(g, group_start, joints, m_joint, m_local, m_pure, m_kind, m_dims, poses, m_lo, m_hi)
-                        placed[g] = True
-                # only the shapes of each group whose boxes meet the other group's box
-                na = _members_meeting(group_start, ga, gb, m_lo, m_hi, g_lo, g_hi, near_a)
-                nb = _members_meeting(group_start, gb, ga, m_lo, m_hi, g_lo, g_hi, near_b)
-                decided = False
-                for ka in range(na):
-                    a = near_a[ka]
-                    if decided:
-                        break
-                    for kb in range(nb):
-                        b = near_b[kb]
-                        if (m_lo[a, 0] > m_hi[b, 0] or m_hi[a, 0] < m_lo[b, 0] or m_lo[a, 1] > m_hi[b, 1]
-                                or m_hi[a, 1] < m_lo[b, 1] or m_lo[a, 2] > m_hi[b, 2] or m_hi[a, 2] < m_lo[b, 2]):
-                            continue
-                        if shapes_touch(m_kind[a], pose_of(poses, a), dims_of(m_dims, a), m_kind[b],
-                                        pose_of(poses, b), dims_of(m_dims, b)):
-                            # two shapes touch; where a group is a mesh link, its convex hull decides
-                            valid = not _groups_touch(ga, a, gb, b, joints, g_joint, g_hull, h_vertices, m_kind,
-                                                      poses, m_dims)
-                            decided = True
-                            break
+            valid = _groups_valid(m_kind, m_dims, m_joint, m_local, m_pure, s_kind, s_dims, s_pose, s_lo, s_hi, grid,
+                                  grid_dims, cell_start, cell_items, pairs, group_start, g_joint, g_center, g_radius,
+                                  g_hull, h_vertices, joints, poses, m_lo, m_hi, g_lo, g_hi, placed, near_a, near_b)
         out[n] = valid
         if stop_at_first and not valid:
             return n + 1

@@ -58,7 +58,9 @@ class CycleSettings:
     """How a pick cycle is planned and timed.
 
     planner, options, time_limit_s, seed : the planner of every planned leg and its budget per leg [s];
-    `seed` also seeds the IK's random starts.
+    `seed` also seeds the IK's random starts. The default, the compiled RRT-Connect on the fast
+    backend, plans each leg from its own seed, so a row gives the same legs in any process (OMPL's
+    planners share one random stream per process: a row's later legs would depend on its earlier ones).
     smooth : shortcut planned paths before parametrisation (on by default: it shortens the row's median
     cycle from 13.5 to 8.2 s, README). carry_scale : speed/acceleration scale with
     the fruit. cut_time_s, release_time_s : fixed task times [s] (assumptions: the paper gives none).
@@ -75,7 +77,7 @@ class CycleSettings:
     where it outlasts that motion; the motions are the same).
     """
 
-    planner: str = "rrt_connect"
+    planner: str = "rrt_connect_native"
     options: dict[str, Any] = field(default_factory=dict)
     time_limit_s: float = 5.0
     seed: int = 0

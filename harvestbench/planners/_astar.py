@@ -30,14 +30,14 @@ import numpy as np
 from .._context import PlanningContext
 from .._robot import JOINT_LIMIT_TOLERANCE
 from ._base import BasePlanner, SolveOutcome
-from ._options import PlannerOptionError
+from ._options import Options, PlannerOptionError, option
 from ._result import PlanStatus
 
 Node = tuple[int, ...]
 
 
 @dataclass(frozen=True)
-class AStarOptions:
+class AStarOptions(Options):
     """Options of grid A*.
 
     resolution_deg : grid step of revolute joints, in degrees.
@@ -49,30 +49,13 @@ class AStarOptions:
     record_nodes : keep the expanded and rejected nodes in `result.details` (for figures).
     """
 
-    resolution_deg: float = 5.0
-    slide_step_m: float = 0.05
-    direction: str = "forward"
-    grid_lower: tuple[float, ...] | None = None
-    grid_upper: tuple[float, ...] | None = None
-    max_iterations: int | None = None
-    record_nodes: bool = True
-
-    def __post_init__(self) -> None:
-        if not (0 < self.resolution_deg <= 90):
-            raise ValueError(f"resolution_deg must be in (0, 90] degrees, got {self.resolution_deg!r}")
-        if not (0 < self.slide_step_m <= 1):
-            raise ValueError(f"slide_step_m must be in (0, 1] m, got {self.slide_step_m!r}")
-        if self.direction not in ("forward", "backward"):
-            raise ValueError(f"direction must be 'forward' or 'backward', got '{self.direction}'")
-        if self.max_iterations is not None and not (isinstance(self.max_iterations, int) and self.max_iterations > 0):
-            raise ValueError(f"max_iterations must be a positive integer or None, got {self.max_iterations}")
-        for name in ("grid_lower", "grid_upper"):
-            value = getattr(self, name)
-            if value is not None:
-                if isinstance(value, (str, bytes)) or not all(
-                        isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) for v in value):
-                    raise ValueError(f"{name} must be a list of finite joint values, got {value!r}"[:200])
-                object.__setattr__(self, name, tuple(float(v) for v in value))
+    resolution_deg: float = option(5.0, "float", low=0.0, high=90.0, low_open=True, unit="deg")
+    slide_step_m: float = option(0.05, "float", low=0.0, high=1.0, low_open=True, unit="m")
+    direction: str = option("forward", "text", choices=("forward", "backward"))
+    grid_lower: tuple[float, ...] | None = option(None, "floats")
+    grid_upper: tuple[float, ...] | None = option(None, "floats")
+    max_iterations: int | None = option(None, "int", low=1)
+    record_nodes: bool = option(True, "bool")
 
 
 class ConfigurationGrid:

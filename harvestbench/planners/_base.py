@@ -17,9 +17,8 @@ import numpy as np
 
 from ..collision import CollisionChecker
 from .._context import ContextError, PathCheck, PlanningContext, check_seed
-from .._errors import InputError
 from .._fields import short
-from .._limits import MAX_TIME_LIMIT_S
+from .._limits import MAX_TIME_LIMIT_S, require
 from .._robot import Robot
 from ._result import PlanResult, PlanStatus
 
@@ -117,11 +116,7 @@ class BasePlanner:
         start = ctx.configuration(start, f"planner '{self.name}': start")
         goal = ctx.configuration(goal, f"planner '{self.name}': goal")
         seed = check_seed(seed)
-        if not (isinstance(time_limit_s, (int, float)) and not isinstance(time_limit_s, bool)
-                and np.isfinite(time_limit_s)
-                and 0 < time_limit_s <= MAX_TIME_LIMIT_S):
-            raise InputError(f"planner '{self.name}': time_limit_s must be a positive number of seconds of at most "
-                             f"{MAX_TIME_LIMIT_S:g}, got {time_limit_s!r}")
+        require(f"planner '{self.name}': time_limit_s", time_limit_s, high=MAX_TIME_LIMIT_S, positive=True, unit="s")
         checker = self.checker
         ctx.validation  # the re-validation checker is built once per context, outside the timings
         states_before = checker.states_checked

@@ -27,14 +27,20 @@ import numpy as np
 from numba import njit
 
 from ..collision import _kernels as K
-from .._numba_cache import drop_stale_cache
+from .._numba_cache import drop_stale_cache_once
 from ._astar import AStarOptions, GridAStar
 from ._compiled import next_batch, require_compiled_world
 from ._base import SolveOutcome
-from ._options import PlannerOptionError
+from ._options import PlannerOptionError, option
 from ._result import PlanStatus
 
-drop_stale_cache(__file__, K.__file__)  # this module's kernels are compiled with _kernels' code
+
+
+def fresh_cache() -> None:
+    """Before this module's first compile in a process: its cached kernels go where the collision
+    kernels they are compiled with are newer (numba checks only this file)."""
+    drop_stale_cache_once(__file__, K.__file__)
+
 
 RAN_OUT, SOLVED, NO_SOLUTION, GROW_TABLE, GROW_HEAP, GROW_LOG = 0, 1, 2, 3, 4, 5
 UNKNOWN, VALID, INVALID = 0, 1, 2
@@ -51,19 +57,9 @@ class NativeAStarOptions(AStarOptions):
     the paper's, or 'manhattan'), weight (>= 1: weighted A*, cost within weight x optimum),
     bidirectional (a search from each end)."""
 
-    heuristic: str = "euclidean"
-    weight: float = 1.0
-    bidirectional: bool = False
-
-    def __post_init__(self) -> None:
-        super().__post_init__()
-        if self.heuristic not in HEURISTICS:
-            raise ValueError(f"heuristic must be one of {', '.join(HEURISTICS)}, got {self.heuristic!r}"[:160])
-        if not (isinstance(self.weight, (int, float)) and not isinstance(self.weight, bool)
-                and math.isfinite(self.weight) and 1.0 <= self.weight <= 100.0):
-            raise ValueError(f"weight must be a number in [1, 100], got {self.weight!r}"[:160])
-        if not isinstance(self.bidirectional, bool):
-            raise ValueError(f"bidirectional: expected true or false, got {self.bidirectional!r}"[:160])
+    heuristic: str = option("euclidean", "text", choices=tuple(HEURISTICS))
+    weight: float = option(1.0, "float", low=1.0, high=100.0)
+    bidirectional: bool = option(False, "bool")
 
     @property
     def faithful(self) -> bool:
@@ -382,6 +378,7 @@ class NativeGridAStar(GridAStar):
     def __init__(self, context, options=None):
         super().__init__(context, options)
         require_compiled_world(self)
+        fresh_cache()
         if self.grid.size >= MAX_GRID_NODES:
             raise PlannerOptionError(f"planner '{self.name}': a grid of {self.grid.size:.3g} nodes is more than "
                                      f"node ids can address ({MAX_GRID_NODES:.3g}); coarsen resolution_deg")

@@ -33,13 +33,19 @@ from numba import njit
 from ..collision import _block as B
 from ..collision import _kernels as K
 from ..collision import _rake as R
-from .._limits import require
-from .._numba_cache import drop_stale_cache
+from .._numba_cache import drop_stale_cache_once
 from ._base import BasePlanner, SolveOutcome
 from ._compiled import c_world, next_batch, require_compiled_world
+from ._options import Options, option
 from ._result import PlanStatus
 
-drop_stale_cache(__file__, K.__file__, B.__file__, R.__file__)  # this module's kernels are compiled with _kernels' code
+
+
+def fresh_cache() -> None:
+    """Before this module's first compile in a process: its cached kernels go where a collision kernel
+    they are compiled with is newer (numba checks only this file)."""
+    drop_stale_cache_once(__file__, K.__file__, B.__file__, R.__file__)
+
 
 #: tree capacity of a first batch (doubled whenever a tree fills)
 INITIAL_NODES = 256
@@ -50,7 +56,7 @@ SOLVED, RAN_OUT, TREE_FULL = 1, 0, 2
 
 
 @dataclass(frozen=True)
-class NativeRRTConnectOptions:
+class NativeRRTConnectOptions(Options):
     """Compiled RRT-Connect. The defaults are VAMP's, settled on MotionBenchMaker's 700 Panda problems
     (README, Results). range : longest motion added to a tree, joint-space units (default 1.0; None:
     OMPL's 20 % of the joint space's extent, which doubled the 95th percentile of planning time there);
@@ -63,32 +69,14 @@ class NativeRRTConnectOptions:
     (median 0.52 -> 0.35 ms and 95th percentile 11.4 -> 3.7 ms on that set, with the dynamic domain;
     False: OMPL's turns)."""
 
-    range: float | None = 1.0
-    max_iterations: int | None = None
-    sampler: str = "uniform"
-    dynamic_domain_radius: float | None = 4.0
-    dynamic_domain_alpha: float = 1e-4
-    dynamic_domain_min_radius: float = 1.0
-    balance: bool = True
-    tree_ratio: float = 1.0
-
-    def __post_init__(self) -> None:
-        if self.range is not None:
-            require("range", self.range, positive=True)
-        if self.dynamic_domain_radius is not None:
-            require("dynamic_domain_radius", self.dynamic_domain_radius, positive=True)
-        require("dynamic_domain_min_radius", self.dynamic_domain_min_radius, positive=True)
-        require("dynamic_domain_alpha", self.dynamic_domain_alpha, 0.0, 0.999)
-        require("tree_ratio", self.tree_ratio, positive=True)
-        if not isinstance(self.balance, bool):
-            raise ValueError(f"balance must be true or false, got {self.balance!r}")
-        if self.sampler not in ("uniform", "halton"):
-            raise ValueError(f"sampler must be 'uniform' or 'halton', got {self.sampler!r}")
-        if self.max_iterations is not None and not (isinstance(self.max_iterations, int)
-                                                    and not isinstance(self.max_iterations, bool)
-                                                    and 0 < self.max_iterations <= 10**9):
-            raise ValueError(f"max_iterations must be a positive integer of at most 1e9 or None, got "
-                             f"{self.max_iterations!r}")
+    range: float | None = option(1.0, "float", low=0.0, low_open=True, optional=True)
+    max_iterations: int | None = option(None, "int", low=1, high=10**9)
+    sampler: str = option("uniform", "text", choices=("uniform", "halton"))
+    dynamic_domain_radius: float | None = option(4.0, "float", low=0.0, low_open=True, optional=True)
+    dynamic_domain_alpha: float = option(1e-4, "float", low=0.0, high=0.999)
+    dynamic_domain_min_radius: float = option(1.0, "float", low=0.0, low_open=True)
+    balance: bool = option(True, "bool")
+    tree_ratio: float = option(1.0, "float", low=0.0, low_open=True)
 
 
 # --------------------------------------------------------------------------- compiled parts
@@ -384,6 +372,7 @@ class NativeRRTConnect(BasePlanner):
     def __init__(self, context, options=None):
         super().__init__(context, options)
         require_compiled_world(self)
+        fresh_cache()
         self._lower = np.ascontiguousarray(self.robot.lower, dtype=float)
         self._upper = np.ascontiguousarray(self.robot.upper, dtype=float)
         extent = float(np.linalg.norm(self._upper - self._lower))
@@ -479,12 +468,7 @@ class PortfolioOptions(NativeRRTConnectOptions):
     """`rrt_connect_native` in `threads` threads at once, each with its own seed (derived from the
     plan's seed and the thread's index); the first solution wins and stops the others."""
 
-    threads: int = 2
-
-    def __post_init__(self) -> None:
-        super().__post_init__()
-        if not (isinstance(self.threads, int) and not isinstance(self.threads, bool) and 1 <= self.threads <= 64):
-            raise ValueError(f"threads must be an integer in [1, 64], got {self.threads!r}")
+    threads: int = option(2, "int", low=1, high=64)
 
 
 def thread_seed(seed: int, thread: int) -> int:

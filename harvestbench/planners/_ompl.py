@@ -18,173 +18,125 @@ Distances (`range`) are in joint-space units: the Euclidean norm over radians an
 
 from __future__ import annotations
 
-import math
 import time
 import warnings
 from dataclasses import dataclass, fields
+from typing import Any
 
 import numpy as np
 
 from .._context import PlanningContext
-from .._fields import short
 from ._base import BasePlanner, SolveOutcome
+from ._options import Options, option
 from ._ompl_adapter import (OmplProblem, forward_ompl_log, note_random_use, ompl_modules, process_seed_info,
                             random_source_state, seed_process, seed_took_effect)
 from ._result import PlanStatus
 
 
 #: The largest value each numeric option takes (OMPL stores counts as 32-bit integers; beyond these a
-#: planner would not end within any sensible time limit).
+#: planner would not end within any sensible time limit), declared on the options below.
 OPTION_MAXIMA = {"range": 1e3, "rewire_factor": 100.0, "radius_multiplier": 100.0, "max_nearest_neighbors": 10_000,
                  "samples_per_batch": 1_000_000, "num_samples": 1_000_000}
 
 
-def _positive(name: str, value, integer: bool = False) -> None:
-    if value is None:
-        return
-    if integer and not (isinstance(value, int) and not isinstance(value, bool)):
-        raise ValueError(f"{name}: expected a positive integer, got {short(value)!r}")
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ValueError(f"{name}: expected a number, got {short(value)!r}")
-    if not (math.isfinite(value) and value > 0):
-        raise ValueError(f"{name} must be positive and finite, got {short(value)!r}")
-    if value > OPTION_MAXIMA[name]:
-        raise ValueError(f"{name} must be at most {OPTION_MAXIMA[name]:g}, got {short(value)!r}")
+def _positive(name: str, kind: str = "float") -> Any:
+    """An optional positive option (None: OMPL's default) up to its `OPTION_MAXIMA`."""
+    return option(None, kind, low=0.0, high=OPTION_MAXIMA[name], low_open=True)
 
 
-def _fraction(name: str, value) -> None:
-    if value is None:
-        return
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ValueError(f"{name}: expected a number in [0, 1], got {short(value)!r}")
-    if not 0.0 <= value <= 1.0:
-        raise ValueError(f"{name} must be in [0, 1], got {value!r}")
+def _fraction() -> Any:
+    """An optional option in [0, 1] (None: OMPL's default)."""
+    return option(None, "float", low=0.0, high=1.0)
 
 
-def _flag(name: str, value) -> None:
-    if value is not None and not isinstance(value, bool):
-        raise ValueError(f"{name}: expected true or false, got {short(value)!r}")
+def _flag(default: bool | None = None) -> Any:
+    return option(default, "bool")
 
 
 @dataclass(frozen=True)
-class RRTConnectOptions:
+class RRTConnectOptions(Options):
     """RRT-Connect. range : longest motion added to a tree, joint-space units (None: OMPL's 20 % of the space's extent)."""
 
-    range: float | None = None
-
-    def __post_init__(self) -> None:
-        _positive("range", self.range)
+    range: float | None = _positive("range")
 
 
 @dataclass(frozen=True)
-class RRTOptions:
+class RRTOptions(Options):
     """RRT. range : longest tree motion (joint-space units); goal_bias : probability of sampling the goal."""
 
-    range: float | None = None
-    goal_bias: float | None = None
-
-    def __post_init__(self) -> None:
-        _positive("range", self.range)
-        _fraction("goal_bias", self.goal_bias)
+    range: float | None = _positive("range")
+    goal_bias: float | None = _fraction()
 
 
 @dataclass(frozen=True)
-class RRTStarOptions:
+class RRTStarOptions(Options):
     """RRT* family. range, goal_bias as RRT; rewire_factor : scales the rewiring radius;
     stop_at_first_solution : stop at the first solution (True) or keep improving until the time limit."""
 
-    range: float | None = None
-    goal_bias: float | None = None
-    rewire_factor: float | None = None
-    stop_at_first_solution: bool = True
-
-    def __post_init__(self) -> None:
-        _positive("range", self.range)
-        _fraction("goal_bias", self.goal_bias)
-        _positive("rewire_factor", self.rewire_factor)
+    range: float | None = _positive("range")
+    goal_bias: float | None = _fraction()
+    rewire_factor: float | None = _positive("rewire_factor")
+    stop_at_first_solution: bool = _flag(True)
 
 
 @dataclass(frozen=True)
-class PRMOptions:
+class PRMOptions(Options):
     """PRM. max_nearest_neighbors : roadmap connections tried per new milestone (OMPL default 10)."""
 
-    max_nearest_neighbors: int | None = None
-
-    def __post_init__(self) -> None:
-        _positive("max_nearest_neighbors", self.max_nearest_neighbors, integer=True)
+    max_nearest_neighbors: int | None = _positive("max_nearest_neighbors", "int")
 
 
 @dataclass(frozen=True)
-class PRMStarOptions:
+class PRMStarOptions(Options):
     """PRM*. stop_at_first_solution : stop at the first solution or keep improving until the time limit."""
 
-    stop_at_first_solution: bool = True
+    stop_at_first_solution: bool = _flag(True)
 
 
 @dataclass(frozen=True)
-class BITStarOptions:
+class BITStarOptions(Options):
     """BIT*. samples_per_batch (OMPL 100); rewire_factor (1.1); use_k_nearest (True);
     stop_at_first_solution : stop at the first solution or keep improving until the time limit."""
 
-    samples_per_batch: int | None = None
-    rewire_factor: float | None = None
-    use_k_nearest: bool | None = None
-    stop_at_first_solution: bool = True
-
-    def __post_init__(self) -> None:
-        _positive("samples_per_batch", self.samples_per_batch, integer=True)
-        _positive("rewire_factor", self.rewire_factor)
+    samples_per_batch: int | None = _positive("samples_per_batch", "int")
+    rewire_factor: float | None = _positive("rewire_factor")
+    use_k_nearest: bool | None = _flag()
+    stop_at_first_solution: bool = _flag(True)
 
 
 @dataclass(frozen=True)
-class AORRTCOptions:
+class AORRTCOptions(Options):
     """AORRTC (asymptotically optimal RRT-Connect). range as RRT-Connect; stop_at_first_solution as BIT*."""
 
-    range: float | None = None
-    stop_at_first_solution: bool = True
-
-    def __post_init__(self) -> None:
-        _positive("range", self.range)
+    range: float | None = _positive("range")
+    stop_at_first_solution: bool = _flag(True)
 
 
 @dataclass(frozen=True)
-class KPIECEOptions:
+class KPIECEOptions(Options):
     """KPIECE1. range (joint-space units), goal_bias, border_fraction : share of expansions from border cells."""
 
-    range: float | None = None
-    goal_bias: float | None = None
-    border_fraction: float | None = None
-
-    def __post_init__(self) -> None:
-        _positive("range", self.range)
-        _fraction("goal_bias", self.goal_bias)
-        _fraction("border_fraction", self.border_fraction)
+    range: float | None = _positive("range")
+    goal_bias: float | None = _fraction()
+    border_fraction: float | None = _fraction()
 
 
 @dataclass(frozen=True)
-class BKPIECEOptions:
+class BKPIECEOptions(Options):
     """Bi-directional KPIECE variants. range (joint-space units), border_fraction."""
 
-    range: float | None = None
-    border_fraction: float | None = None
-
-    def __post_init__(self) -> None:
-        _positive("range", self.range)
-        _fraction("border_fraction", self.border_fraction)
+    range: float | None = _positive("range")
+    border_fraction: float | None = _fraction()
 
 
 @dataclass(frozen=True)
-class FMTOptions:
+class FMTOptions(Options):
     """FMT* / BFMT*. num_samples (OMPL 1000); nearest_k : k-nearest instead of radius (True);
     radius_multiplier (1.1)."""
 
-    num_samples: int | None = None
-    nearest_k: bool | None = None
-    radius_multiplier: float | None = None
-
-    def __post_init__(self) -> None:
-        _positive("num_samples", self.num_samples, integer=True)
-        _positive("radius_multiplier", self.radius_multiplier)
+    num_samples: int | None = _positive("num_samples", "int")
+    nearest_k: bool | None = _flag()
+    radius_multiplier: float | None = _positive("radius_multiplier")
 
 
 #: calls an anytime run (an optimising planner with its whole budget) is split into, for its cost over time

@@ -11,7 +11,7 @@ from ..collision import CollisionChecker
 from .._context import PlanningContext, as_context
 from .._robot import Robot
 from ._base import Planner
-from ._options import PlannerOptionError, build_options, describe_options
+from ._options import PlannerOptionError, build_options, declarations, describe_options
 
 PlannerFactory = Callable[[PlanningContext, Any], Planner]
 
@@ -86,6 +86,8 @@ def make_planner(name: str, context: PlanningContext | Robot, checker: Collision
 
 
 def available_planners() -> dict[str, dict[str, Any]]:
-    """{name: {'description': str, 'options': {option: default}}} for every registered planner."""
-    return {name: {"description": e.description, "options": describe_options(e.options)}
+    """{name: {'description': str, 'options': {option: default}, 'takes': {option: what it takes, in
+    words}}} for every registered planner."""
+    return {name: {"description": e.description, "options": describe_options(e.options),
+                   "takes": {k: d.describe() for k, d in declarations(e.options).items()}}
             for name, e in sorted(_REGISTRY.items())}

@@ -94,12 +94,13 @@ NATIVE_SHORTCUT_ATTEMPTS = 20
 def _native_shortcuts(ctx: PlanningContext, path: np.ndarray, raw: float, seed: int, t0: float) -> SimplifiedPath:
     """`simplify_path` with compiled random vertex shortcuts checked by `ctx.shortcut`."""
     from ._compiled import c_world
-    from ._native_rrt import shortcut_vertices
+    from ._native_rrt import fresh_cache, shortcut_vertices
 
     shortcut = ctx.shortcut
     if shortcut.compiled_world is None:
         raise InputError("simplify_path: method 'native' runs on the fast backend's kernels; this context uses "
                          f"backend '{shortcut.backend}'")
+    fresh_cache()
     counts = np.zeros(3, dtype=np.int64)
     rng = np.array([seed], dtype=np.uint64)
     t_kernel = time.perf_counter()

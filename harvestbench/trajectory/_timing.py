@@ -30,7 +30,7 @@ from ..collision import CollisionChecker
 from .._context import PlanningContext, as_context
 from .._errors import InputError
 from .._fields import real_array
-from .._limits import MAX_TIME_LIMIT_S, MIN_SPEED_SCALE
+from .._limits import MAX_TIME_LIMIT_S, MIN_SPEED_SCALE, require
 from ..planners._result import path_length
 from .._robot import Robot
 from ._trajectory import Trajectory, TrajectoryStatus
@@ -177,13 +177,11 @@ def time_parametrize(context: PlanningContext | Robot, path: np.ndarray, checker
     velocity_scale = default_scale if velocity_scale is None else velocity_scale
     acceleration_scale = default_scale if acceleration_scale is None else acceleration_scale
     for name, value in (("velocity_scale", velocity_scale), ("acceleration_scale", acceleration_scale)):
-        if isinstance(value, bool) or not (isinstance(value, (int, float)) and MIN_SPEED_SCALE <= value <= 1.0):
-            raise TrajectoryError(f"time_parametrize: {name} must be in [{MIN_SPEED_SCALE:g}, 1], got {value!r}")
+        require(f"time_parametrize: {name}", value, MIN_SPEED_SCALE, 1.0, error=TrajectoryError)
     if method not in ("auto", "spline", "polyline"):
         raise TrajectoryError(f"time_parametrize: method must be auto, spline or polyline, got {method!r}"[:120])
-    for name, value, low, high in (("sample_dt", sample_dt, 1e-4, 10.0), ("densify_step", densify_step, 1e-4, 10.0)):
-        if isinstance(value, bool) or not isinstance(value, (int, float)) or not low <= value <= high:
-            raise TrajectoryError(f"time_parametrize: {name} must be a number in [{low:g}, {high:g}], got {value!r}")
+    for name, value, unit in (("sample_dt", sample_dt, "s"), ("densify_step", densify_step, "")):
+        require(f"time_parametrize: {name}", value, 1e-4, 10.0, unit=unit, error=TrajectoryError)
     path = _clean_path(robot, path)
     vlim = robot.velocity * velocity_scale
     alim = robot.acceleration * acceleration_scale

@@ -1,5 +1,6 @@
-"""The first kernels of the fast backend, kept only so that `harvestbench speed` can measure the
-current kernels against them in one run (`_kernels` is what the checker uses).
+"""The first kernels of the fast backend (before issue 15), kept outside the package as history:
+`python docs/history/kernels_v1.py` measures the current kernels against them in one run
+(`harvestbench.collision._kernels` is what the checker uses).
 
 Shapes are boxes (exact oriented-box test, separating axes) and capsules (a capsule, or a sphere as
 a capsule of zero length, exactly; a cylinder as the capsule of the same radius and axis, which
@@ -257,7 +258,7 @@ def check_states(Q, stop_at_first, lower, upper, parents, placements, kinds, axe
 def _v1_shape(shape, padding: float = 0.0) -> tuple[int, np.ndarray]:
     """(kind, dims) as the first kernels took them: a box, or a capsule (a sphere, and a cylinder as the
     capsule around it)."""
-    from .._geometry import Box, Capsule, Cylinder, Sphere
+    from harvestbench._geometry import Box, Capsule, Cylinder, Sphere
 
     if isinstance(shape, Box):
         return BOX, np.asarray(shape.size, dtype=float) / 2 + padding
@@ -274,13 +275,13 @@ class FirstKernelWorld:
     """The first kernels' view of a checker's problem: `check(Q)` -> validity (N,), for comparisons."""
 
     def __init__(self, checker) -> None:
-        from .._robot import JOINT_LIMIT_TOLERANCE
-        from ._fcl import moving_shapes
+        from harvestbench._robot import JOINT_LIMIT_TOLERANCE
+        from harvestbench.collision._fcl import moving_shapes
 
         robot, attached = checker.robot, checker.attached
         tree = robot.kinematic_tree()
         if robot.mimic_joints:
-            raise ValueError(f"robot '{robot.name}': the first kernels (kept for `speed`'s history column) do "
+            raise ValueError(f"robot '{robot.name}': the first kernels (kept as history) do "
                              "not follow mimic joints")
         _, shapes, pairs = moving_shapes(robot, attached)
         m = [_v1_shape(s) for s in shapes]
@@ -308,3 +309,35 @@ class FirstKernelWorld:
         out = np.zeros(len(Q), dtype=np.bool_)
         check_states(Q, False, *self.args, out)
         return out
+
+
+def main() -> None:
+    """Print batched throughput [states/s] of the current fast kernels and of these first ones on the
+    throughput scenarios (the same seeded uniform configurations, medians of 5 batches, one thread)."""
+    import os
+    import platform
+    import time
+
+    from harvestbench import load_scenario
+    from harvestbench.benchmark._speed import THROUGHPUT_SCENARIOS
+    from harvestbench.collision._throughput import measure_throughput
+
+    print(f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores, load {os.getloadavg()[0]:.1f}; "
+          "20,000 seeded uniform configurations, medians of 5 batches")
+    print("| scenario | obstacles | fast kernels [states/s] | first kernels [states/s] | fast / first |")
+    print("|---|---|---|---|---|")
+    for name in THROUGHPUT_SCENARIOS:
+        s = load_scenario(name)
+        fast = measure_throughput(s.checker(backend="fast"), samples=20_000, seed=0, repeats=5)["states_per_s_batch"]
+        Q = s.robot.random_configurations(20_000, np.random.default_rng(0))
+        world, times = FirstKernelWorld(s.checker(backend="fcl")), []
+        for _ in range(5):
+            t0 = time.perf_counter()
+            world.check(Q)
+            times.append(time.perf_counter() - t0)
+        first = len(Q) / float(np.median(times))
+        print(f"| {name} | {len(s.scene)} | {fast:,.0f} | {first:,.0f} | {fast / first:.1f}x |")
+
+
+if __name__ == "__main__":
+    main()
