@@ -44,11 +44,12 @@ logging.getLogger(__name__).addHandler(logging.NullHandler())
 __version__ = "0.1.0"
 
 __all__ = [
-    "AttachedObject", "BasePlanner", "Box", "Capsule", "Mesh", "CollisionChecker", "Contact", "ContextError", "Cylinder",
-    "HarvestBenchError", "InputError", "LinkGeometry", "MotionResolution", "OBSTACLE_KINDS", "Obstacle", "PathCheck", "PlanResult",
-    "PlanStatus", "PlanningContext", "Planner", "PlannerOptionError", "Problem", "Simplify", "Smooth", "Solution",
-    "Step", "StepRecord", "TimeParametrize", "solve", "Robot", "RobotModelError", "Scenario", "ScenarioError", "Scene",
-    "SimplifiedPath", "SolveOutcome", "Sphere", "Trajectory", "TrajectoryError", "TrajectoryStatus",
-    "available_planners", "load_robot", "load_scenario", "make_planner", "pose", "register_planner",
-    "simplify_path", "time_parametrize", "unregister_planner", "view", "__version__",
+    "AttachedObject", "available_planners", "BasePlanner", "Box", "Capsule", "CollisionChecker", "Contact",
+    "ContextError", "Cylinder", "HarvestBenchError", "InputError", "LinkGeometry", "load_robot",
+    "load_scenario", "make_planner", "Mesh", "MotionResolution", "Obstacle", "OBSTACLE_KINDS", "PathCheck",
+    "Planner", "PlannerOptionError", "PlanningContext", "PlanResult", "PlanStatus", "pose", "Problem",
+    "register_planner", "Robot", "RobotModelError", "Scenario", "ScenarioError", "Scene", "SimplifiedPath",
+    "Simplify", "simplify_path", "Smooth", "Solution", "solve", "SolveOutcome", "Sphere", "Step",
+    "StepRecord", "time_parametrize", "TimeParametrize", "Trajectory", "TrajectoryError",
+    "TrajectoryStatus", "unregister_planner", "view", "__version__"
 ]

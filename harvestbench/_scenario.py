@@ -60,9 +60,9 @@ class Scenario:
                                resolution=self.resolution, padding_m=self.padding_m, backend=backend,
                                speed_scale=self.speed_scale)
 
-    def checker(self, with_attached: bool = True, backend: str = DEFAULT_BACKEND) -> CollisionChecker:
-        """A fresh planning checker of this scenario: `context(backend, with_attached).planning` (obstacles
-        grown by `padding_m`, motions at `resolution`)."""
+    def checker(self, backend: str = DEFAULT_BACKEND, *, with_attached: bool = True) -> CollisionChecker:
+        """A fresh planning checker of this scenario: `context(backend, with_attached=...).planning`
+        (obstacles grown by `padding_m`, motions at `resolution`); the same arguments as `context`."""
         return self.context(backend, with_attached=with_attached).planning
 
     def configuration(self, name: str) -> np.ndarray:

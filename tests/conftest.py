@@ -1,10 +1,16 @@
 """Shared fixtures: the shipped robots are loaded once per test session. Fitted sphere models are
-cached in a folder of the test session, not in the user's cache."""
+cached in a folder of the test session, not in the user's cache. Before any test, the compiled
+kernels (collision, and the compiled planners') are compiled or loaded once, in this process, and the
+time a fresh process takes to load them is measured: `_limits.subprocess_timeout_s()` derives the
+bound of every test's subprocess from it (a cold compile under load is no failure)."""
 
 import atexit
 import os
 import shutil
+import subprocess
+import sys
 import tempfile
+import time
 
 import numpy as np
 import pytest
@@ -21,6 +27,23 @@ def pytest_sessionfinish(session, exitstatus):
         shutil.rmtree(_CACHE, ignore_errors=True)
 
 import harvestbench as hb
+
+
+_LOAD_KERNELS = ("from harvestbench.benchmark._run import load_compiled_planners; "
+                 "load_compiled_planners(['rrt_connect_native', 'rrt_connect_portfolio', 'astar_native'])")
+
+
+@pytest.fixture(scope="session", autouse=True)
+def compiled_kernels():
+    """Compile (a fresh install) or load every compiled kernel once, before the first test, so that no
+    test is charged with it; then measure a fresh process loading them (what every subprocess of a
+    test pays first) for `_limits.subprocess_timeout_s`."""
+    import _limits
+
+    exec(_LOAD_KERNELS, {})
+    t0 = time.perf_counter()
+    subprocess.run([sys.executable, "-c", _LOAD_KERNELS], check=True, capture_output=True)
+    _limits.measured_start_s = time.perf_counter() - t0
 
 
 @pytest.fixture(scope="session")

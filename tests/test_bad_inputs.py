@@ -16,6 +16,7 @@ import pytest
 import yaml
 
 import harvestbench as hb
+from _limits import subprocess_timeout_s
 from harvestbench.benchmark import BenchSpecError, load_spec
 from harvestbench.cli import main
 
@@ -160,7 +161,7 @@ def test_bad_specs_are_named_errors_before_anything_runs(tmp_path, case):
 def test_two_scenarios_of_one_name_are_refused_and_trial_ids_are_unique(tmp_path):
     """Two files of one name in two folders would share trial ids (the report and --resume would keep
     one): refused before any trial. A '|' in a label cannot make two trials' ids collide."""
-    from harvestbench.benchmark._trial import TrialSpec
+    from harvestbench.benchmark import TrialSpec
 
     from harvestbench._resources import scenarios_dir
 
@@ -408,7 +409,7 @@ def isolated(tmp_path_factory):
             cases.append({"id": f"{kind}: {name}", "kind": kind, "path": str(path)})
     try:
         done = subprocess.run([sys.executable, "-X", "faulthandler", "-c", _ISOLATED], input=json.dumps(cases),
-                              capture_output=True, text=True, timeout=120)
+                              capture_output=True, text=True, timeout=subprocess_timeout_s())
         stdout, stderr = done.stdout, done.stderr
     except subprocess.TimeoutExpired as exc:
         stdout, stderr = (exc.stdout or b"").decode(), "timed out (a hang)"
@@ -426,6 +427,7 @@ ISOLATED_IDS = ([f"scenario: {k}" for k, v in SCENARIO_CASES.items() if v[0] in 
                 + [f"spec: {k}" for k, v in SPEC_CASES.items() if v[0] in ("huge", "resources", "big_int")])
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("case", ISOLATED_IDS)
 def test_crash_and_hang_prone_inputs_are_named_errors(isolated, case):
     reports, stderr = isolated
@@ -508,6 +510,7 @@ INCONSISTENT_ROWS = {
 }
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("case", sorted(INCONSISTENT_ROWS))
 def test_the_report_names_excludes_and_counts_an_inconsistent_row(tmp_path, case):
     from harvestbench.benchmark import RunStore, build_report, spec_from_mapping

@@ -23,6 +23,7 @@ TINY = {"name": "tiny", "scenarios": ["paper_2dof", "paper_6dof"], "planners": [
         "runs": 2, "time_limit_s": 2.0}
 
 
+@pytest.mark.slow
 def test_tiny_spec_end_to_end(tmp_path):
     spec = spec_from_mapping(dict(TINY))
     trials = run_benchmark(spec, tmp_path / "run", workers=2)
@@ -95,6 +96,7 @@ def misbehaving_planners():
     unregister_planner("test_crash")
 
 
+@pytest.mark.slow
 def test_hanging_and_crashing_planners_are_recorded_and_the_sweep_goes_on(tmp_path, misbehaving_planners):
     spec = spec_from_mapping({"scenarios": ["paper_2dof"], "planners": ["test_hang", "test_crash", "astar"],
                               "runs": 1, "time_limit_s": 0.5, "trajectory": False})
@@ -119,6 +121,7 @@ def _spec_file(tmp_path):
     return path
 
 
+@pytest.mark.slow
 def test_an_interrupted_sweep_resumes_to_the_same_table(tmp_path):
     spec_path = _spec_file(tmp_path)
     cmd = [sys.executable, "-m", "harvestbench.cli", "bench", str(spec_path), "--workers", "1", "--no-report"]
@@ -143,6 +146,7 @@ def test_an_interrupted_sweep_resumes_to_the_same_table(tmp_path):
         assert (a[key]["status"], a[key]["path"]) == (b[key]["status"], b[key]["path"])
 
 
+@pytest.mark.slow
 def test_a_new_run_never_overwrites_a_finished_one(tmp_path):
     spec = spec_from_mapping({"scenarios": ["paper_2dof"], "planners": ["astar"], "runs": 1, "trajectory": False})
     run_benchmark(spec, tmp_path / "run")
@@ -172,6 +176,7 @@ def test_bad_specs_fail_before_any_trial_runs(tmp_path, change, message):
     assert not (tmp_path / "never").exists()
 
 
+@pytest.mark.slow
 def test_spec_file_with_a_generated_row_family(tmp_path):
     path = tmp_path / "rows.yaml"
     path.write_text("planners: [rrt_connect]\nfamilies: [{type: greenhouse_row, seed: 5, length_m: 1.6}]\n"
@@ -238,6 +243,7 @@ def crash_on_seed_1(spec, resolver=None):
     return run_trial(spec, resolver)
 
 
+@pytest.mark.slow
 def test_a_resume_runs_exactly_the_crashed_trial_again(tmp_path, capsys):
     spec = spec_from_mapping({"scenarios": ["paper_2dof"], "planners": ["astar"], "runs": 3, "trajectory": False})
     first = run_benchmark(spec, tmp_path / "run", trial_fn=crash_on_seed_1)
@@ -264,6 +270,7 @@ def test_a_row_holds_the_plan_calls_cpu_time_and_a_portfolios_winning_seed():
     assert rows["rrt_connect_portfolio"]["winner_seed"] in {thread_seed(4, k) for k in range(2)}
 
 
+@pytest.mark.slow
 def test_a_run_loads_its_compiled_planners_kernels_before_its_trials_and_says_so(tmp_path):
     """The compiled kernels are compiled (or loaded) once in the caller before any trial process starts,
     saying so, so that no trial compiles them inside its watchdog; a run of OMPL planners only makes no

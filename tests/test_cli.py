@@ -8,6 +8,7 @@ from harvestbench.cli import main
 from harvestbench._render import shape_mesh
 
 
+@pytest.mark.slow
 def test_show_writes_a_png(tmp_path, capsys):
     out = tmp_path / "scene.png"
     assert main(["show", "harvest_retreat", "--config", "start,goal", "--out", str(out)]) == 0

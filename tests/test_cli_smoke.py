@@ -4,9 +4,12 @@
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 import pytest
 
+import harvestbench as hb
 from harvestbench.cli import main
+from harvestbench._resources import scenarios_dir
 
 
 def assert_figure(path: Path, min_width: int = 400, min_height: int = 250) -> None:
@@ -22,12 +25,14 @@ def assert_figure(path: Path, min_width: int = 400, min_height: int = 250) -> No
     assert (np.abs(rgb - 1.0).sum(axis=-1) > 0.1).mean() > 0.02, f"{path} is almost empty"
 
 
+@pytest.mark.slow
 def test_show(tmp_path, capsys):
     assert main(["show", "harvest_approach", "--out", str(tmp_path / "s.png")]) == 0
     assert_figure(tmp_path / "s.png", 1200, 600)
     assert "start:" in capsys.readouterr().out
 
 
+@pytest.mark.slow
 def test_show_writes_under_reports_runs_by_default(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     assert main(["show", "paper_2dof"]) == 0
@@ -35,13 +40,16 @@ def test_show_writes_under_reports_runs_by_default(tmp_path, monkeypatch):
     assert not (tmp_path / "reports" / "paper_2dof.png").exists()
 
 
+@pytest.mark.slow
 def test_plan(tmp_path, capsys):
     assert main(["plan", "harvest_retreat", "--planner", "rrt_connect", "--out", str(tmp_path / "p.png")]) == 0
     assert_figure(tmp_path / "p.png", 1200, 600)
-    out = capsys.readouterr().out
-    assert "solved" in out and "wrote" in out
+    lines = dict(line.split(" : ", 1) for line in capsys.readouterr().out.splitlines() if " : " in line)
+    assert lines["status         "] == "solved" and lines["re-validated   "].startswith("passed")
+    assert int(lines["path           "].split()[0]) >= 2  # waypoints
 
 
+@pytest.mark.slow
 def test_cycle(tmp_path, capsys):
     assert main(["cycle", "--time-limit", "5", "--plot-dir", str(tmp_path)]) == 0
     out = capsys.readouterr().out
@@ -53,15 +61,20 @@ def test_cycle(tmp_path, capsys):
         assert_figure(f, 1200, 400)
 
 
+@pytest.mark.slow
 def test_harvest_row(tmp_path, capsys):
     assert main(["harvest-row", "--length", "1.6", "--out", str(tmp_path)]) == 0
     out = capsys.readouterr().out
-    assert "| harvest success |" in out and "motion + cut+release alone" in out
-    assert (tmp_path / "fruits.csv").read_text().count("\n") == 1 + 2
+    fruits = pd.read_csv(tmp_path / "fruits.csv")
+    assert len(fruits) == 2
+    success = next(line for line in out.splitlines() if line.startswith("| harvest success |"))
+    harvested = int((fruits["outcome"] == "harvested").sum())
+    assert f"({harvested}/2)" in success and "motion + cut+release alone" in out
     assert_figure(tmp_path / "row.png", 600, 500)
     assert_figure(tmp_path / "pick_cycle.png", 1000, 700)
 
 
+@pytest.mark.slow
 def test_paper_fig7(tmp_path, capsys):
     assert main(["paper", "fig7", "--out", str(tmp_path)]) == 0
     assert "forward" in capsys.readouterr().out
@@ -69,24 +82,41 @@ def test_paper_fig7(tmp_path, capsys):
         assert_figure(tmp_path / name, 1000, 300)
 
 
+@pytest.mark.slow
 def test_paper_example2(capsys):
     assert main(["paper", "example2", "--time-limit", "0.2"]) == 0
     out = capsys.readouterr().out
     assert "paper's A* (compiled)" in out and "Manhattan" in out
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("argv, expect", [
     (["speed", "--runs", "1", "--astar-limit", "0.2"], "RRT-Connect"),
     (["check-agreement", "--samples", "50", "--mbm-problems", "0"], "| harvest_approach |"),
     (["check-speed", "paper_2dof", "--samples", "200", "--repeats", "1"], "agreement"),
-    (["scenarios"], "harvest_approach"),
-    (["planners"], "rrt_connect"),
 ])
 def test_printing_commands(argv, expect, capsys):
     assert main(argv) == 0
     assert expect in capsys.readouterr().out
 
 
+def test_scenarios_lists_every_shipped_scenario_with_valid_start_and_goal(capsys):
+    assert main(["scenarios"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    shipped = sorted(p.stem for p in scenarios_dir().glob("*.yaml"))
+    assert [line.split()[0] for line in lines] == shipped
+    assert all("start valid" in line and "goal valid" in line for line in lines)
+
+
+def test_planners_lists_every_registered_planner_with_its_options(capsys):
+    assert main(["planners"]) == 0
+    out = capsys.readouterr().out
+    listed = [line.split(":")[0] for line in out.splitlines() if not line.startswith(" ")]
+    assert listed == sorted(hb.available_planners())
+    assert "    range = 1.0  (a number, positive, or null)" in out  # rrt_connect_native's, with what it takes
+
+
+@pytest.mark.slow
 def test_check_agreement_reports_the_mbm_scenes_sphere_model_against_their_meshes(capsys):
     assert main(["check-agreement", "--samples", "40", "--mbm-problems", "2"]) == 0
     out = capsys.readouterr().out
@@ -98,6 +128,7 @@ def test_check_agreement_reports_the_mbm_scenes_sphere_model_against_their_meshe
             assert int(agree.split("/")[0]) + int(misses) + int(false_positives) == int(agree.split("/")[1]) == 40
 
 
+@pytest.mark.slow
 def test_bench_and_report(tmp_path, capsys):
     run = tmp_path / "run"
     assert main(["bench", "--scenario", "paper_2dof", "--planner", "rrt_connect,prm", "--runs", "2",

@@ -132,8 +132,8 @@ def test_padding_keeps_a_clearance(planar):
     assert hb.CollisionChecker(planar, near).is_valid(q)
     padded = hb.CollisionChecker(planar, near, padding_m=0.005)
     assert not padded.is_valid(q)
-    assert padded.with_padding(0.0).is_valid(q)
-    assert padded.with_resolution(hb.MotionResolution(0.001)).padding_m == 0.005
+    assert padded.variant(padding_m=0.0).is_valid(q)
+    assert padded.variant(resolution=hb.MotionResolution(0.001)).padding_m == 0.005
     with pytest.raises(ValueError, match="padding_m"):
         hb.CollisionChecker(planar, near, padding_m=-1.0)
 

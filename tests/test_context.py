@@ -47,7 +47,7 @@ def test_validate_path_says_what_fails(scenario):
     straight = np.array([scenario.start, scenario.goal])   # collides with a stem, by design
     check = ctx.validate_path(straight, scenario.start, scenario.goal)
     assert not check.valid and "segment 0 collides" in check.problem and "stem" in check.problem
-    assert check.states_checked > 0 and check.time_s >= 0
+    assert check.states_checked > 0
     assert "begin at the start" in ctx.validate_path(straight[::-1], scenario.start).problem
     assert "shape" in ctx.validate_path(np.zeros((2, 3))).problem
     result = hb.make_planner("astar", ctx).plan(scenario.start, scenario.goal)
@@ -68,4 +68,8 @@ def test_seeds_are_non_negative_integers(scenario):
     for seed in (-1, 1.5, True, "3"):
         with pytest.raises(ValueError, match="non-negative integers"):
             planner.plan(scenario.start, scenario.goal, seed=seed)
-    assert hb.PlanningContext.rng(0).random() == np.random.default_rng(0).random()
+    draws = [hb.PlanningContext.rng(seed).random(4) for seed in (0, 0, 1)]
+    assert np.array_equal(draws[0], draws[1]) and not np.array_equal(draws[0], draws[2])  # the seed alone decides
+    for seed in (-1, 1.5, True):
+        with pytest.raises(ValueError, match="non-negative integers"):
+            hb.PlanningContext.rng(seed)

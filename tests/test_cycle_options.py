@@ -31,6 +31,7 @@ def _settings(**changes):
     return CycleSettings(**{"planner": "rrt_connect_native", "seed": 3, "smooth": True, **changes})
 
 
+@pytest.mark.slow
 def test_chaining_goes_from_the_crate_to_the_next_fruit_and_home_before_the_vehicle_moves():
     robot = hb.load_robot(ROBOT)
     row = generate_row(*CHAINED_ROW)
@@ -48,6 +49,7 @@ def test_chaining_goes_from_the_crate_to_the_next_fruit_and_home_before_the_vehi
     assert sum(p.trajectory_duration_s for p in result.picks) < sum(p.trajectory_duration_s for p in plain.picks)
 
 
+@pytest.mark.slow
 def test_pipelined_and_sequential_cycles_move_the_same():
     """Without smoothing (OMPL's simplifier draws from OMPL's process-wide random source, so two
     smoothed runs in one process differ whatever the pipelining): the same plans, trajectories and
@@ -79,6 +81,7 @@ def test_pipelined_and_sequential_cycles_move_the_same():
         assert faster <= pick.cycle_time_s - pick.trajectory_duration_s / 2 + pick.hidden_compute_time_s + pick.ik_hidden_s + 1e-12
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("seed, length", [(2, 3.2), (7, 1.6), (8, 3.2)])
 def test_the_time_aware_ik_choice_is_valid_and_never_slower_than_the_margin_choice(seed, length):
     robot = hb.load_robot(ROBOT)
@@ -104,6 +107,7 @@ def test_the_time_aware_ik_choice_is_valid_and_never_slower_than_the_margin_choi
     assert compared >= 2
 
 
+@pytest.mark.slow
 def test_a_summary_across_rows_counts_the_reachable_fruits():
     from harvestbench.harvest import simulate_rows
 
@@ -133,6 +137,7 @@ def test_an_arm_k_times_as_fast_moves_a_path_in_1_over_k_of_the_time():
     assert half.duration == pytest.approx(2 * full.duration, rel=0.02)
 
 
+@pytest.mark.slow
 def test_harvest_row_over_seeds_with_the_waterfall_and_the_speed_sweep(tmp_path, capsys):
     from harvestbench.cli import main
 

@@ -11,6 +11,9 @@ distributed = pytest.importorskip("dask.distributed")
 dask = pytest.importorskip("dask")
 
 # outcomes that do not depend on machine speed: every trial solves well within its limit
+pytestmark = pytest.mark.slow  # the fast tier leaves it out
+
+
 TINY = {"name": "tiny-dask", "scenarios": ["paper_2dof"], "planners": ["astar", "rrt_connect", "kpiece"],
         "runs": 2, "time_limit_s": 20.0, "trajectory": False}
 

@@ -15,6 +15,7 @@ from _limits import GENEROUS_LIMIT_S
 SCENARIOS = sorted(p.stem for p in scenarios_dir().glob("*.yaml"))
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", ["rv_e2_slide", "rv_e2", "planar_2r", "panda_spheres", "panda"])
 def test_compiled_kinematics_match_pinocchio(name, rng):
     robot = hb.load_robot(name, base_pose=hb.pose([0.3, -0.2, 0.1], [0.1, 0.0, 0.7]))
@@ -25,6 +26,7 @@ def test_compiled_kinematics_match_pinocchio(name, rng):
         assert np.abs(out - robot.joint_poses(q)[:, :3]).max() < 1e-12
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", SCENARIOS)
 def test_the_backends_agree_on_every_shipped_scenario(name):
     """Uniform samples, and samples around the goal (where the gripper is near the obstacles: the
@@ -38,6 +40,7 @@ def test_the_backends_agree_on_every_shipped_scenario(name):
         assert result["false_positive_rate"] <= (0.03 if meshes else 0.0005), result
 
 
+@pytest.mark.slow
 def test_a_gripper_above_a_can_is_free_on_both_backends_and_was_not_on_the_first_kernels():
     import importlib.util
 
@@ -167,6 +170,7 @@ def test_motion_checks_and_counters_match(planar):
     assert fast.is_motion_valid(q1, free) and fast.is_path_valid(np.array([q1, free]))
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name, planners", [
     ("paper_2dof", ["astar", "rrt_connect", "prm", "bit_star"]),
     ("no_path", ["astar", "rrt_connect"]),
@@ -242,6 +246,7 @@ def test_a_cylinder_capped_by_two_spheres_becomes_one_capsule_and_nothing_else_m
     assert list(unchanged[0]) == list(kinds) and list(unchanged[5]) == list(range(6))
 
 
+@pytest.mark.slow
 def test_the_panda_s_capped_cylinders_are_capsules_with_the_same_verdicts(rng):
     """example-robot-data's sphere-and-cylinder Panda, merged (fewer shapes and pairs), against python-fcl."""
     robot = hb.load_robot("panda_spheres")
@@ -312,6 +317,7 @@ def test_nan_and_strided_configurations_on_the_trusted_and_public_paths(planar):
     assert fast.is_valid(Q[0]) and fast.is_valid_trusted(Q[1])
 
 
+@pytest.mark.slow
 def test_fitted_spheres_cover_every_vertex_and_surface_point_of_the_panda_meshes():
     from harvestbench.collision._spheres import coverage_margin, fit_spheres
 
@@ -325,6 +331,7 @@ def test_fitted_spheres_cover_every_vertex_and_surface_point_of_the_panda_meshes
         assert np.all((d <= radii[None]).any(axis=1))  # every vertex inside a sphere
 
 
+@pytest.mark.slow
 def test_the_sphere_model_never_misses_a_contact_of_the_mesh_panda():
     """Seeded samples around a shelf of cans, against python-fcl's triangle meshes."""
     robot = hb.load_robot("panda")
@@ -349,6 +356,7 @@ def test_the_sphere_model_never_misses_a_contact_of_the_mesh_panda():
     assert (fcl_valid & ~fast_valid).sum() <= 0.01 * fcl_valid.sum() < (fcl_valid & ~spheres_valid).sum()
 
 
+@pytest.mark.slow
 def test_fitted_spheres_cover_a_test_mesh_of_long_thin_and_small_triangles():
     """A 40 cm sliver, a tetrahedron and a tiny triangle in one mesh: every vertex and surface point covered."""
     from harvestbench.collision._spheres import coverage_margin, fit_spheres
@@ -381,6 +389,7 @@ def _cube_mesh_files(folder, half=(0.1, 0.05, 0.03)):
     (folder / "cube.stl").write_text("solid cube\n" + "".join(facets) + "endsolid cube\n")
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("ext", ["stl", "obj"])
 def test_a_convex_mesh_link_from_stl_or_obj_gets_python_fcl_s_verdicts_on_the_fast_backend(tmp_path, ext):
     """A box-shaped mesh link swept through boxes, spheres and cylinders: the fitted spheres, then the

@@ -14,6 +14,7 @@ import numpy as np
 import pytest
 
 import harvestbench as hb
+from _limits import subprocess_timeout_s
 from harvestbench.benchmark import RunStore, build_report, run_benchmark, spec_from_mapping
 from harvestbench.benchmark import _store
 from harvestbench.cli import main
@@ -117,6 +118,7 @@ class _Greedy(hb.BasePlanner):
         return hb.SolveOutcome(hb.PlanStatus.SOLVED, np.array([start, goal]) + hog[:1], 1, "")
 
 
+@pytest.mark.slow
 def test_a_trial_over_its_memory_limit_is_recorded_as_such(tmp_path):
     hb.register_planner("test_greedy", _Greedy)
     try:
@@ -129,6 +131,7 @@ def test_a_trial_over_its_memory_limit_is_recorded_as_such(tmp_path):
     assert trials.loc["astar", "status"] == "solved"  # the limit leaves a real planner its room
 
 
+@pytest.mark.slow
 def test_trial_processes_leave_nothing_in_the_temporary_folder(tmp_path):
     """A command-line sweep whose trials plan, simplify and time-parametrise with OMPL, and which ends
     as the command line always does: no OMPL log files, no multiprocessing folders left behind."""
@@ -150,6 +153,7 @@ def _box_mesh(size=(0.1, 0.06, 0.04)):
     return hb.Mesh(corners, np.array(faces), source="box")
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("poison", ["radii shrunk", "radii shrunk, checksum redone", "wrong shapes", "garbage",
                                     "another mesh's fit"])
 def test_a_poisoned_sphere_fit_cache_is_detected_and_fitted_again(tmp_path, monkeypatch, caplog, poison):
@@ -188,6 +192,7 @@ def test_a_poisoned_sphere_fit_cache_is_detected_and_fitted_again(tmp_path, monk
     assert caplog.text == "" and np.array_equal(third[1], radii)
 
 
+@pytest.mark.slow
 # ----------------------------------------------------------------------------- round 3: one run per folder
 def test_a_second_run_into_a_folder_in_use_is_refused_and_a_dead_runs_lock_is_free(tmp_path):
     spec = spec_from_mapping({"scenarios": ["paper_2dof"], "planners": ["astar"], "runs": 1, "trajectory": False})
@@ -205,7 +210,7 @@ def test_a_second_run_into_a_folder_in_use_is_refused_and_a_dead_runs_lock_is_fr
     # a run killed while it held the lock: the kernel released it with the process; its text is left
     code = (f"from harvestbench.benchmark import RunStore\nimport os\ns = RunStore({str(tmp_path / 'run')!r})\n"
             "s.lock()\nos._exit(9)\n")
-    assert subprocess.run([sys.executable, "-c", code], timeout=120).returncode == 9
+    assert subprocess.run([sys.executable, "-c", code], timeout=subprocess_timeout_s()).returncode == 9
     assert '"pid"' in (tmp_path / "run" / _store.LOCK_FILE).read_text()
     rows = run_benchmark(spec, tmp_path / "run")
     assert len(rows) == 1
@@ -250,6 +255,7 @@ def _gone(pid: int) -> bool:
         return True
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="PR_SET_PDEATHSIG is Linux's")
 @pytest.mark.parametrize("signal_name", ["SIGTERM", "SIGKILL"])
 def test_killing_the_cli_leaves_no_trial_process(tmp_path, signal_name):
@@ -285,13 +291,14 @@ def test_killing_the_cli_leaves_no_trial_process(tmp_path, signal_name):
             os.kill(int(mark.read_text()), signal.SIGKILL)
 
 
+@pytest.mark.slow
 # ----------------------------------------------------------------------------- round 3: no hang, no traceback
 def test_the_report_of_a_run_whose_rows_are_a_fifo_is_an_error_not_a_hang(finished_run):
     _, folder = finished_run
     (folder / "trials.jsonl").unlink()
     os.mkfifo(folder / "trials.jsonl")
     done = subprocess.run([sys.executable, "-m", "harvestbench.cli", "report", str(folder)], capture_output=True,
-                          text=True, timeout=120)
+                          text=True, timeout=subprocess_timeout_s())
     assert done.returncode == 2 and "trials.jsonl: not a regular file" in done.stderr, done.stderr
 
 
@@ -307,6 +314,7 @@ def test_view_of_a_row_with_a_path_edited_into_text_is_a_one_line_error(finished
     assert f"trial {solved['trial_id']}: its path must be real numbers, got str 'a'" in err, err
 
 
+@pytest.mark.slow
 def test_without_a_writable_cache_folder_compiled_code_still_imports(tmp_path):
     """An install whose __pycache__ cannot be written and no writable home (user `nobody`): numba's
     `cache=True` fails at import ('no locator available') unless harvestbench gives it a folder."""
@@ -329,6 +337,7 @@ def test_without_a_writable_cache_folder_compiled_code_still_imports(tmp_path):
     assert "numba can cache compiled kernels neither" in done.stderr  # said once
 
 
+@pytest.mark.slow
 def test_a_corrupted_numba_cache_of_a_kernel_is_compiled_again_not_a_traceback():
     run = lambda code: subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
     first = run("from harvestbench.planners._native_rrt import halton01\nprint(halton01(3, 2.0, 0.1))\n"

@@ -12,6 +12,7 @@ from harvestbench.harvest import (CycleSettings, Fruit, HarvestOutcome, IKStatus
                                   pick_fruit, solve_ik)
 from harvestbench.harvest._ik import ORIENTATION_TOLERANCE_RAD, POSITION_TOLERANCE_M
 from harvestbench.harvest._row import FRUIT_ZONE_M
+from _limits import GENEROUS_LIMIT_S, subprocess_timeout_s
 
 
 def test_grasp_and_pregrasp_poses():
@@ -40,6 +41,7 @@ def test_ik_reaches_the_pose_within_tolerance_limits_and_free_of_collision():
     assert all(checker.is_valid(q) for q in result.solutions)
 
 
+@pytest.mark.slow
 def test_ik_says_why_it_fails():
     s = hb.load_scenario("harvest_approach")
     far = solve_ik(s.robot, s.checker(), hb.pose([0.3, 1.8, 1.2]), s.robot.home)
@@ -64,6 +66,7 @@ def _same_problem(scenario, context, start, goal):
     assert (c.resolution, c.padding_m, c.speed_scale) == (context.resolution, context.padding_m, context.speed_scale)
 
 
+@pytest.mark.slow
 def test_a_pick_cycle_completes_and_every_leg_is_checked():
     from harvestbench.benchmark import ScenarioResolver
     from harvestbench.benchmark._families import row_reference
@@ -77,7 +80,7 @@ def test_a_pick_cycle_completes_and_every_leg_is_checked():
     for leg in pick.legs:
         assert leg.success and leg.trajectory.collision_free
         exact = leg.context.validation
-        assert exact.with_resolution(exact.resolution.finer(1.25)).is_path_valid(leg.trajectory.positions), leg.name
+        assert exact.variant(resolution=exact.resolution.finer(1.25)).is_path_valid(leg.trajectory.positions), leg.name
     retreat = pick.legs[2]
     assert retreat.context.attached is not None and retreat.context.attached.name == item.fruit.name
     assert retreat.context.speed_scale == CycleSettings().carry_scale
@@ -132,6 +135,7 @@ def test_row_generation_is_seeded():
     assert abs(a.stops[0] - 0.4) < 1e-9
 
 
+@pytest.mark.slow
 def test_generated_fruits_hang_in_the_fruit_zone():
     low, high = FRUIT_ZONE_M
     for seed in range(200):
@@ -155,6 +159,28 @@ print(json.dumps({"rows": len(table), "fruits": [p.fruit for p in result.picks],
 """
 
 
+def _row_summary() -> dict:
+    namespace: dict = {}
+    exec(_CHILD.replace("print(json.dumps(", "out = (("), namespace)
+    return json.loads(json.dumps(namespace["out"]))
+
+
+@pytest.mark.slow
+def test_a_rows_legs_depend_on_its_own_seed_in_any_process():
+    """The harvest task's default planner (the compiled RRT-Connect) plans each leg from its own seed:
+    a row gives the same motions in a fresh process and in this one after other planning (OMPL's
+    planners share one random stream per process, so a row's legs would depend on everything before)."""
+    s = hb.load_scenario("harvest_approach")
+    for seed in (5, 6):  # other planning first, in this process
+        hb.make_planner("rrt_connect_native", s.context()).plan(s.start, s.goal, time_limit_s=GENEROUS_LIMIT_S,
+                                                                seed=seed)
+    assert CycleSettings().planner == "rrt_connect_native"
+    fresh = json.loads(subprocess.run([sys.executable, "-c", _CHILD], capture_output=True, text=True, check=True,
+                                      timeout=subprocess_timeout_s()).stdout.strip().splitlines()[-1])
+    assert _row_summary() == fresh
+
+
+@pytest.mark.slow
 def test_row_simulation_is_reproducible_with_one_row_per_fruit():
     runs = [json.loads(subprocess.run([sys.executable, "-c", _CHILD], capture_output=True, text=True, check=True,
                                       timeout=300).stdout.strip().splitlines()[-1]) for _ in range(2)]

@@ -40,6 +40,7 @@ def straight_line():
     hb.unregister_planner("test_straight_line")
 
 
+@pytest.mark.slow
 def test_a_planner_from_a_test_file_runs_in_the_benchmark(tmp_path, straight_line):
     assert "test_straight_line" in hb.available_planners()
     spec = spec_from_mapping({"scenarios": ["paper_2dof", "paper_6dof"],
@@ -54,6 +55,7 @@ def test_a_planner_from_a_test_file_runs_in_the_benchmark(tmp_path, straight_lin
         hb.register_planner("test_straight_line", _StraightLine)
 
 
+@pytest.mark.slow
 def test_a_user_planner_runs_in_the_harvest_task(straight_line):
     from harvestbench.harvest import CycleSettings, generate_row, pick_fruit
 
@@ -147,6 +149,7 @@ def test_the_public_api_is_typed_and_explicit():
         assert hasattr(hb, name), name
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("example", EXAMPLES, ids=lambda p: p.name)
 def test_every_documented_example_runs_as_written(example):
     done = subprocess.run([sys.executable, str(example)], capture_output=True, text=True, timeout=300)

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import harvestbench as hb
-from harvestbench._errors import RobotModelError
+from harvestbench import RobotModelError
 from harvestbench.benchmark._mbm import endpoint_counts, load_mbm, mbm_scenes
 from harvestbench.collision import CollisionChecker
 from harvestbench.collision import _block as B
@@ -37,6 +37,7 @@ def c_variants():
         R.use_vector_lanes(0)
 
 
+@pytest.mark.slow
 def test_the_shipped_set_loads_and_its_endpoints_are_counted_per_backend(capsys):
     assert tuple(mbm_scenes()) == SCENES
     counts = endpoint_counts()
@@ -56,6 +57,7 @@ def test_the_shipped_set_loads_and_its_endpoints_are_counted_per_backend(capsys)
     assert sum(c.valid_meshes for c in counts) == 1400
 
 
+@pytest.mark.slow
 def test_the_block_kernel_gives_the_one_at_a_time_verdict_on_100000_states_per_scene(first_problems):
     for scene, scenario in first_problems.items():
         F, I = scenario.context(backend="fast").planning.compiled_world
@@ -184,6 +186,7 @@ def test_block_motions_match_the_checker_on_the_sphere_model(first_problems):
     assert 0.1 < np.mean(verdicts) < 0.9
 
 
+@pytest.mark.slow
 def test_the_sphere_model_is_measured_against_the_meshes(first_problems, capsys):
     for scene, scenario in first_problems.items():
         agreement = compare_backends(scenario.checker(backend="fast"), samples=300, seed=1)

@@ -62,6 +62,7 @@ def test_rotations_convert_both_ways_near_every_pitch():
         assert np.abs(hb.pose(rpy=matrix_rpy(R))[:3, :3] - R).max() < 1e-9
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("folder", FOLDERS)
 def test_the_motionbenchmaker_folders_import_with_valid_starts_and_goals(folder):
     """Our own MBM-format problems (tests/data/mbm/make_mbm_folders.py, postures with 1-100 mm of mesh
@@ -75,7 +76,7 @@ def test_the_motionbenchmaker_folders_import_with_valid_starts_and_goals(folder)
     for p in problems:
         assert any("panda_finger_joint1" in n for n in p.notes)
         fast = p.scenario.checker(backend="fast")
-        reference = fast.with_backend("fcl")
+        reference = fast.variant(backend="fcl")
         assert reference.is_valid(p.scenario.start) and reference.is_valid(p.scenario.goal), p.name
         valid_fast += fast.is_valid(p.scenario.start) + fast.is_valid(p.scenario.goal)
     assert valid_fast == 2 * len(problems)
@@ -164,6 +165,7 @@ def test_a_cone_becomes_its_cylinder_and_is_noted(tmp_path):
     assert isinstance(can.shape, hb.Cylinder) and can.shape.length == 0.12 and can.shape.radius == 0.03
 
 
+@pytest.mark.slow
 def test_a_moveit_family_in_a_spec_runs_and_lists_the_problems_it_skipped(tmp_path):
     folder = tmp_path / "mini"
     folder.mkdir()
@@ -182,6 +184,7 @@ def test_a_moveit_family_in_a_spec_runs_and_lists_the_problems_it_skipped(tmp_pa
     assert len(trials) == 4 and trials["success"].all() and set(trials["scenario"]) == {"mini-0001", "mini-0002"}
 
 
+@pytest.mark.slow
 def test_the_check_moveit_command_tables_imports_validity_and_agreement(capsys):
     from harvestbench.benchmark._moveit_check import check_moveit_folder
 
@@ -229,6 +232,7 @@ def test_motionbenchmaker_s_list_vectors_zero_quaternions_and_octomaps(tmp_path)
     assert octo.scenario is None and "octomap" in octo.refused
 
 
+@pytest.mark.slow
 def test_family_members_keep_their_padding(tmp_path):
     from harvestbench.benchmark import ScenarioResolver
 
@@ -268,6 +272,7 @@ def test_locked_joints_are_a_setting_of_robots_and_scenarios(tmp_path):
         hb.load_scenario(path)
 
 
+@pytest.mark.slow
 def test_the_readme_s_mbm_spec_loads_every_problem():
     """tests/data/mbm/spec.yaml (README "MotionBenchMaker-format problems"): 60 problems x 4 planners x 3."""
     spec = load_spec(MBM / "spec.yaml")

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import harvestbench as hb
-from harvestbench._errors import InputError
+from harvestbench import InputError
 
 SOLVABLE = ["paper_2dof", "paper_6dof", "harvest_approach", "harvest_retreat", "panda_shelf", "cans_top_grasp"]
 
@@ -28,6 +28,7 @@ def test_native_rrt_connect_solves_with_paths_that_pass_the_fine_recheck(name):
         assert r.states_checked > 0 and (r.iterations >= 1 or r.details["direct"])  # direct: start -> goal is free
 
 
+@pytest.mark.slow
 def test_native_rrt_connect_has_the_outcome_class_of_ompl_rrt_connect():
     for name in SOLVABLE + ["no_path"]:
         s = hb.load_scenario(name)
@@ -54,6 +55,7 @@ def _native_paths(name: str, seeds) -> list[list[list[float]]]:
     return [planner.plan(s.start, s.goal, time_limit_s=10, seed=seed).path.tolist() for seed in seeds]
 
 
+@pytest.mark.slow
 def test_native_rrt_connect_is_reproducible_from_its_seed_in_any_process():
     here = _native_paths("harvest_approach", [0, 1, 2, 0])
     assert here[0] == here[3] and here[0] != here[1] != here[2]
@@ -90,6 +92,7 @@ print(result.status.value, sorted(k for k in after if after[k] != before.get(k, 
 """
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name, limit_s", [("rrt_connect_native", 5.0), ("rrt_connect_portfolio", 5.0),
                                            ("astar_native", 0.5)])
 def test_a_compiled_planner_compiles_or_loads_nothing_inside_plan(name, limit_s):
@@ -116,6 +119,7 @@ print(kept_at_import, stale.exists())
 """
 
 
+@pytest.mark.slow
 def test_a_stale_compiled_planner_cache_goes_before_its_first_compile_not_at_import():
     cache = Path(hb.planners.__file__).parent / "__pycache__"
     cache.mkdir(exist_ok=True)

@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 
 import harvestbench as hb
-from harvestbench.benchmark._trial import ROW_COLUMNS, TrialSpec, base_row
+from harvestbench.benchmark import ROW_COLUMNS, TrialSpec
+from harvestbench.benchmark._trial import base_row
 
 
 def _problem(seed: int = 0, time_limit_s: float = 5.0) -> hb.Problem:

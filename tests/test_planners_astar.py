@@ -71,7 +71,7 @@ def test_paper_2dof_forward_and_backward_as_in_the_paper():
     s = hb.load_scenario("paper_2dof")
     results = {d: hb.make_planner("astar", s.robot, s.checker(), direction=d).plan(s.start, s.goal)
                for d in ("forward", "backward")}
-    fine = s.checker().with_resolution(s.resolution.finer(10)).with_padding(0.0)
+    fine = s.checker().variant(resolution=s.resolution.finer(10), padding_m=0.0)
     for r in results.values():
         assert r.success and r.revalidated
         assert r.path[0] == pytest.approx(s.start) and r.path[-1] == pytest.approx(s.goal)

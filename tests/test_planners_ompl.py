@@ -13,7 +13,7 @@ import pytest
 import harvestbench as hb
 from harvestbench.planners import OMPL_PLANNERS, PlanStatus
 from harvestbench.planners._ompl import classify_ompl_outcome
-from _limits import GENEROUS_LIMIT_S
+from _limits import GENEROUS_LIMIT_S, subprocess_timeout_s
 
 SCENARIOS = ("harvest_approach", "harvest_retreat", "paper_6dof")
 
@@ -33,12 +33,13 @@ def test_main_planners_solve_the_harvest_and_paper_problems(scenarios, planner, 
     assert result.path[0] == pytest.approx(s.start) and result.path[-1] == pytest.approx(s.goal)
     assert result.revalidated is True
     # an independent re-check, five times finer than planning, with the fruit when it is carried
-    assert s.checker().with_resolution(s.resolution.finer(5)).with_padding(0.0).is_path_valid(result.path)
+    assert s.checker().variant(resolution=s.resolution.finer(5), padding_m=0.0).is_path_valid(result.path)
     assert result.states_checked > 0
     if name == "harvest_retreat":
         assert checker.attached is not None and checker.attached.name == "fruit_target"
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("planner", ["rrt_connect", "prm", "bit_star"])
 def test_sampling_planners_time_out_on_no_path(planner):
     s = hb.load_scenario("no_path")
@@ -48,6 +49,7 @@ def test_sampling_planners_time_out_on_no_path(planner):
     assert "cannot prove" in result.message
 
 
+@pytest.mark.slow
 def test_every_ompl_planner_solves_and_the_reproducible_ones_repeat_their_paths(tmp_path):
     """Each registered OMPL planner, seed 0, in fresh trial processes, twice: every one solves the 2-DOF
     problem (the limit is far above what any needs), and every planner marked reproducible gives
@@ -103,11 +105,13 @@ print(json.dumps(counts))
 """
 
 
+@pytest.mark.slow
 def test_kpiece_keeps_partial_motions_with_ompls_discrete_validator():
     """The wheel never calls a Python `checkMotion(s1, s2, lastValid)`, so with the delegating motion
     validator KPIECE never keeps the valid part of a blocked motion; with OMPL's own discrete
     validator (what the kpiece planners use) it does. Seeded, in a fresh process."""
-    out = subprocess.run([sys.executable, "-c", _KPIECE_TREE, "0"], capture_output=True, text=True, timeout=120,
+    out = subprocess.run([sys.executable, "-c", _KPIECE_TREE, "0"], capture_output=True, text=True,
+                         timeout=subprocess_timeout_s(),
                          check=True).stdout
     counts = json.loads(out.strip().splitlines()[-1])
     near, total = counts["discrete"]
@@ -127,6 +131,7 @@ def test_approximate_is_never_success():
     assert classify_ompl_outcome(False, False, "CRASH", False) is PlanStatus.ERROR
 
 
+@pytest.mark.slow
 def test_optimising_planner_can_keep_improving_until_the_limit():
     s = hb.load_scenario("paper_2dof")
     first = hb.make_planner("bit_star", s.robot, s.checker()).plan(s.start, s.goal, time_limit_s=GENEROUS_LIMIT_S)
@@ -182,7 +187,7 @@ def test_simplification_is_a_separate_reported_step():
     assert simplified.length <= simplified.raw_length == pytest.approx(result.path_length)
     assert simplified.path[0] == pytest.approx(s.start) and simplified.path[-1] == pytest.approx(s.goal)
     assert simplified.time_s > 0 and simplified.states_checked > 0
-    assert checker.with_resolution(s.resolution.finer(10)).with_padding(0.0).is_path_valid(simplified.path)
+    assert checker.variant(resolution=s.resolution.finer(10), padding_m=0.0).is_path_valid(simplified.path)
 
 
 _CHILD = """
@@ -194,11 +199,13 @@ print(json.dumps({"status": r.status.value, "path": r.path.tolist(), "seed_ok": 
 
 
 def _plan_in_fresh_process(seed):
-    out = subprocess.run([sys.executable, "-c", _CHILD, str(seed)], capture_output=True, text=True, timeout=120,
+    out = subprocess.run([sys.executable, "-c", _CHILD, str(seed)], capture_output=True, text=True,
+                         timeout=subprocess_timeout_s(),
                          check=True).stdout
     return json.loads(out.strip().splitlines()[-1])
 
 
+@pytest.mark.slow
 def test_same_seed_in_a_fresh_process_gives_the_same_path():
     a, b, c = _plan_in_fresh_process(11), _plan_in_fresh_process(11), _plan_in_fresh_process(12)
     assert a["status"] == b["status"] == "solved" and a["seed_ok"]

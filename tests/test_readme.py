@@ -3,6 +3,8 @@
 import re
 from pathlib import Path
 
+import pytest
+
 README = Path(__file__).resolve().parents[1] / "README.md"
 
 
@@ -14,6 +16,7 @@ def test_the_readme_has_python_blocks():
     assert len(python_blocks()) >= 4
 
 
+@pytest.mark.slow
 def test_every_python_block_of_the_readme_runs_in_order(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)  # whatever a block writes lands here
     namespace: dict = {"__name__": "readme"}

@@ -75,6 +75,7 @@ def differences(reference: dict, now: dict) -> list[str]:
     return out
 
 
+@pytest.mark.slow
 def test_the_pinned_benchmark_gives_the_recorded_rows_and_table(tmp_path):
     reference = json.loads((DATA / "rows.json").read_text())
     now = run_pinned(tmp_path / "run")

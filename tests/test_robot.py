@@ -8,8 +8,8 @@ import pinocchio as pin
 import pytest
 
 import harvestbench as hb
+from harvestbench import RobotModelError
 from harvestbench._limits import MAX_VELOCITY
-from harvestbench._errors import RobotModelError
 
 D = math.radians
 
@@ -69,6 +69,7 @@ def test_panda_from_example_robot_data(name, shapes):
     assert panda.acceleration == pytest.approx([15, 7.5, 10, 12.5, 15, 20, 20])
 
 
+@pytest.mark.slow
 def test_the_sphere_fit_of_mesh_links_is_a_robot_setting(tmp_path):
     from harvestbench.collision._fast import FastWorld
 
@@ -169,7 +170,7 @@ def test_a_continuous_joint_is_planned_as_a_revolute_joint_over_one_turn(tmp_pat
     fast = CollisionChecker(robot, hb.Scene([]), backend="fast")
     assert np.allclose(K.joint_frames(q[None], *fast.compiled_world)[0], robot.joint_poses(q)[:, :3, :])
     Q = robot.random_configurations(200, np.random.default_rng(0))
-    assert np.array_equal(fast.is_valid_batch(Q), fast.with_backend("fcl").is_valid_batch(Q))
+    assert np.array_equal(fast.is_valid_batch(Q), fast.variant(backend="fcl").is_valid_batch(Q))
 
 
 def test_a_urdf_velocity_limit_beyond_reason_is_clipped_and_noted(tmp_path):
@@ -201,6 +202,7 @@ def test_robot_survives_pickling(rv_e2_slide):
     assert clone.tcp_pose(q) == pytest.approx(rv_e2_slide.tcp_pose(q))
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("urdf, dof, notes", [
     ("ur_description/urdf/ur5_robot.urdf", 6, ()),
     ("xarm_description/urdf/xarm7.urdf", 7, ()),

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import harvestbench as hb
-from harvestbench._errors import ScenarioError
+from harvestbench import ScenarioError
 from harvestbench._resources import scenarios_dir
 
 SHIPPED = sorted(p.stem for p in scenarios_dir().glob("*.yaml"))

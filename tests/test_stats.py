@@ -86,6 +86,7 @@ def test_the_default_table_fits_120_columns_and_marks_unsolved_cells():
     assert "counted at its time limit" in text and "harvest_approach / astar: timeout 3" in text
 
 
+@pytest.mark.slow
 def test_an_anytime_run_records_its_best_cost_over_time():
     import harvestbench as hb
     from harvestbench.benchmark._report import best_cost_curve

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import harvestbench as hb
-from harvestbench.planners._result import path_length
+from harvestbench.planners import path_length
 from harvestbench.trajectory import (LIMIT_TOLERANCE, TrajectoryError, TrajectoryStatus, plot_trajectory,
                                      time_parametrize)
 
@@ -23,7 +23,7 @@ def _assert_executable(robot, checker, traj, start, goal):
     assert np.all(np.abs(traj.velocities) <= robot.velocity * (1 + LIMIT_TOLERANCE))
     assert np.all(traj.positions >= robot.lower - 1e-9) and np.all(traj.positions <= robot.upper + 1e-9)
     assert traj.collision_free is True
-    assert checker.with_resolution(checker.resolution.finer(5)).with_padding(0.0).is_path_valid(traj.positions)
+    assert checker.variant(resolution=checker.resolution.finer(5), padding_m=0.0).is_path_valid(traj.positions)
     assert np.all(np.diff(traj.times) > 0) and traj.duration == pytest.approx(traj.times[-1])
 
 
@@ -54,7 +54,7 @@ def test_smoothing_never_lengthens_or_invalidates(seed):
     result, traj = solution.plan, solution.trajectory
     assert np.array_equal(traj.path, solution.smoothing.path) and solution.smoothing.revalidated
     assert path_length(traj.path) <= result.path_length + 1e-9
-    assert checker.with_resolution(checker.resolution.finer(8)).with_padding(0.0).is_path_valid(traj.path)
+    assert checker.variant(resolution=checker.resolution.finer(8), padding_m=0.0).is_path_valid(traj.path)
     _assert_executable(s.robot, checker, traj, s.start, s.goal)
     plain = time_parametrize(s.robot, result.path, checker)
     assert traj.duration <= plain.duration + 1e-6

@@ -48,6 +48,7 @@ def test_an_invalid_start_is_shown_with_its_contacts_and_not_planned():
     assert any(note.startswith("not planned") and "stem_x" in note for note in content.notes)
 
 
+@pytest.mark.slow
 def test_a_trial_of_a_run_replays_the_trajectory_the_trial_computed(tmp_path):
     spec = spec_from_mapping({"scenarios": ["paper_2dof"], "planners": ["astar"], "runs": 1,
                               "time_limit_s": GENEROUS_LIMIT_S, "trajectory": True})
@@ -74,6 +75,7 @@ def test_a_trial_of_a_run_replays_the_trajectory_the_trial_computed(tmp_path):
         content_of(tmp_path)
 
 
+@pytest.mark.slow
 def test_a_harvest_row_gives_a_clip_per_pick_with_fruits_coloured_by_outcome():
     robot = hb.load_robot("rv_e2_slide")
     row = generate_row(3, 1.6)
@@ -98,6 +100,7 @@ def test_a_harvest_row_gives_a_clip_per_pick_with_fruits_coloured_by_outcome():
     assert np.allclose(clip.segments[0].robot.base_pose, row.vehicle_pose(stop))
 
 
+@pytest.mark.slow
 def test_a_gif_shows_the_motion_frame_by_frame(tmp_path):
     from PIL import Image
 
@@ -142,6 +145,7 @@ def test_the_view_command_refuses_bad_input(argv, expect, capsys, tmp_path, monk
     assert not list(tmp_path.iterdir())  # nothing written
 
 
+@pytest.mark.slow
 def test_the_view_command_exports_a_page_and_a_gif(tmp_path, capsys):
     page, gif = tmp_path / "p.html", tmp_path / "p.gif"
     assert main(["view", "paper_2dof", "--export", str(page), "--gif", str(gif)]) == 0
@@ -150,6 +154,7 @@ def test_the_view_command_exports_a_page_and_a_gif(tmp_path, capsys):
     assert page.stat().st_size > 100_000 and "__VISER_EMBED_DATA__" in page.read_text()
 
 
+@pytest.mark.slow
 def test_the_viewer_switches_clips_seeks_and_plays_then_stops(monkeypatch, capsys):
     """The live viewer without a browser: a harvest row's clips, the slider's range, the joint values,
     the playback thread; the commands `harvest-row --view` and `view` serve it until it is stopped."""
@@ -199,6 +204,7 @@ def test_the_viewer_switches_clips_seeks_and_plays_then_stops(monkeypatch, capsy
     assert f"port {busy.port} is taken; serving on" in capsys.readouterr().out
 
 
+@pytest.mark.slow
 def test_the_urdfs_visual_meshes_are_drawn_where_it_has_them():
     from harvestbench.viewer import Clip, Segment, ViewContent, Viewer
 
@@ -219,6 +225,7 @@ def test_the_urdfs_visual_meshes_are_drawn_where_it_has_them():
         assert viewer.view.visual_nodes == [] and viewer.show_visual.disabled
 
 
+@pytest.mark.slow
 def test_hb_view_serves_or_writes_what_it_is_given(tmp_path):
     from harvestbench.viewer import Viewer
 

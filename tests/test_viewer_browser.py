@@ -14,6 +14,9 @@ from harvestbench._render import KIND_COLOURS, ROBOT_COLOUR
 from harvestbench.viewer import Viewer, export_html, scenario_content
 
 #: at least this many pixels of a colour: the robot or the crop is really drawn, not a stray pixel
+pytestmark = pytest.mark.slow  # the fast tier leaves it out
+
+
 MIN_PIXELS = 300
 
 

@@ -1,6 +1,7 @@
 """The first kernels of the fast backend (before issue 15), kept outside the package as history:
 `python docs/history/kernels_v1.py` measures the current kernels against them in one run
-(`harvestbench.collision._kernels` is what the checker uses).
+(`harvestbench.collision._kernels` is what the checker uses). Compiled when loaded, never cached
+(numba's cache cannot reload a module loaded from a file path).
 
 Shapes are boxes (exact oriented-box test, separating axes) and capsules (a capsule, or a sphere as
 a capsule of zero length, exactly; a cylinder as the capsule of the same radius and axis, which
@@ -18,7 +19,7 @@ _GOLDEN_STEPS = 40
 _GOLDEN = 0.6180339887498949
 
 
-@njit(cache=True)
+@njit
 def _mul44(a, b, out):
     for i in range(4):
         for j in range(4):
@@ -28,7 +29,7 @@ def _mul44(a, b, out):
             out[i, j] = s
 
 
-@njit(cache=True)
+@njit
 def _joint_motion(kind, axis, value, out):
     """The joint's own motion (4, 4): rotation about `axis` by `value` or translation along it."""
     for i in range(4):
@@ -45,7 +46,7 @@ def _joint_motion(kind, axis, value, out):
         out[0, 3], out[1, 3], out[2, 3] = axis[0] * value, axis[1] * value, axis[2] * value
 
 
-@njit(cache=True)
+@njit
 def forward_kinematics(q, parents, placements, kinds, axes, qidx, base, out):
     """World poses (njoints, 4, 4) of the joint frames; index 0 is the URDF root at `base`."""
     local = np.empty((4, 4))
@@ -57,7 +58,7 @@ def forward_kinematics(q, parents, placements, kinds, axes, qidx, base, out):
         _mul44(out[parents[j]], local, out[j])
 
 
-@njit(cache=True)
+@njit
 def _point_box_distance(p, T, h):
     d2 = 0.0
     for i in range(3):
@@ -68,7 +69,7 @@ def _point_box_distance(p, T, h):
     return np.sqrt(d2)
 
 
-@njit(cache=True)
+@njit
 def _segment_box_distance(a, b, T, h):
     """Distance from segment a-b to an oriented box (convex in the segment parameter: golden section)."""
     p = np.empty(3)
@@ -101,7 +102,7 @@ def _segment_box_distance(a, b, T, h):
     return min(min(f1, f2), min(da, db))
 
 
-@njit(cache=True)
+@njit
 def _segment_segment_distance(p1, q1, p2, q2):
     """Closest distance between segments p1-q1 and p2-q2 (Ericson, Real-Time Collision Detection 5.1.9)."""
     d1 = q1 - p1
@@ -134,7 +135,7 @@ def _segment_segment_distance(p1, q1, p2, q2):
     return np.sqrt(w @ w)
 
 
-@njit(cache=True)
+@njit
 def _boxes_overlap(TA, ha, TB, hb):
     """Separating-axis test of two oriented boxes (15 axes), exact up to 1e-12."""
     R = np.empty((3, 3))
@@ -165,14 +166,14 @@ def _boxes_overlap(TA, ha, TB, hb):
     return True
 
 
-@njit(cache=True)
+@njit
 def _capsule_segment(T, half, a, b):
     for i in range(3):
         a[i] = T[i, 3] - T[i, 2] * half
         b[i] = T[i, 3] + T[i, 2] * half
 
 
-@njit(cache=True)
+@njit
 def shapes_overlap(kind_a, dims_a, TA, kind_b, dims_b, TB):
     """Whether two shapes (BOX: half extents; CAPSULE: radius, half length) at poses TA, TB overlap."""
     if kind_a == BOX and kind_b == BOX:
@@ -192,7 +193,7 @@ def shapes_overlap(kind_a, dims_a, TA, kind_b, dims_b, TB):
     return _segment_box_distance(a1, b1, box_T, box_d) <= cap_d[0] + tol
 
 
-@njit(cache=True)
+@njit
 def _aabb(kind, dims, T, lo, hi):
     for i in range(3):
         if kind == BOX:
@@ -203,7 +204,7 @@ def _aabb(kind, dims, T, lo, hi):
         hi[i] = T[i, 3] + r
 
 
-@njit(cache=True)
+@njit
 def _config_valid(q, lower, upper, parents, placements, kinds, axes, qidx, base,
                   m_kind, m_dims, m_joint, m_local, tcp_joint, tcp_local,
                   s_kind, s_dims, s_pose, s_lo, s_hi, pairs, joints, poses, m_lo, m_hi):
@@ -236,7 +237,7 @@ def _config_valid(q, lower, upper, parents, placements, kinds, axes, qidx, base,
     return True
 
 
-@njit(cache=True)
+@njit
 def check_states(Q, stop_at_first, lower, upper, parents, placements, kinds, axes, qidx, base,
                  m_kind, m_dims, m_joint, m_local, tcp_joint, tcp_local,
                  s_kind, s_dims, s_pose, s_lo, s_hi, pairs, out):

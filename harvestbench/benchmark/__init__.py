@@ -12,6 +12,8 @@ from ._store import RunStore
 from ._summary import format_table, harvest_cycle_table, rows_frame, summarize
 from ._trial import ROW_COLUMNS, TrialSpec, run_trial
 
-__all__ = ["BenchSpec", "BenchSpecError", "PlannerConfig", "ROW_COLUMNS", "Report",
-           "RunStore", "ScenarioResolver", "TrialSpec", "build_report", "default_spec", "format_table", "harvest_cycle_table",
-           "load_spec", "rows_frame", "run_benchmark", "run_trial", "run_trials", "spec_from_mapping", "summarize"]
+__all__ = [
+    "BenchSpec", "BenchSpecError", "build_report", "default_spec", "format_table", "harvest_cycle_table",
+    "load_spec", "PlannerConfig", "Report", "ROW_COLUMNS", "rows_frame", "run_benchmark", "run_trial",
+    "run_trials", "RunStore", "ScenarioResolver", "spec_from_mapping", "summarize", "TrialSpec"
+]

@@ -31,7 +31,7 @@ def check_moveit_folder(folder: str | Path, robot: Robot, samples: int = 100, se
             continue
         out["imported"] += 1
         fast = p.scenario.checker(backend="fast")
-        reference = fast.with_backend("fcl")
+        reference = fast.variant(backend="fcl")
         for q in (p.scenario.start, p.scenario.goal):
             ok_ref, ok_fast = reference.is_valid(q), fast.is_valid(q)
             out["postures"] += 1

@@ -353,23 +353,12 @@ class CollisionChecker:
 
     def variant(self, *, resolution: MotionResolution | None = None, padding_m: float | None = None,
                 backend: str | None = None) -> "CollisionChecker":
-        """A new checker for the same robot, scene and attached object, changing only what is given."""
+        """A new checker for the same robot, scene and attached object, changing only what is given
+        (the one way to derive a checker: another resolution, padding or backend)."""
         return CollisionChecker(self.robot, self.scene, self.attached,
                                 self.resolution if resolution is None else resolution,
                                 self.backend if backend is None else backend,
                                 self.padding_m if padding_m is None else padding_m)
-
-    def with_backend(self, backend: str) -> "CollisionChecker":
-        """A new checker like this one on another backend."""
-        return self.variant(backend=backend)
-
-    def with_resolution(self, resolution: MotionResolution) -> "CollisionChecker":
-        """A new checker like this one at another motion resolution."""
-        return self.variant(resolution=resolution)
-
-    def with_padding(self, padding_m: float) -> "CollisionChecker":
-        """A new checker like this one whose obstacles are grown by `padding_m` metres."""
-        return self.variant(padding_m=padding_m)
 
     def is_path_valid(self, path: np.ndarray, resolution: MotionResolution | None = None) -> bool:
         """True when the first waypoint and every segment of `path` (N, dof) are valid.
@@ -382,7 +371,7 @@ class CollisionChecker:
         if not len(path):
             raise InputError("path: expected at least one waypoint")
         if resolution is not None:
-            return self.with_resolution(resolution).is_path_valid(path)
+            return self.variant(resolution=resolution).is_path_valid(path)
         return self.first_invalid_segment(path) == -1
 
     def first_invalid_segment(self, path: np.ndarray) -> int:

@@ -58,7 +58,7 @@ def compare_backends(checker: CollisionChecker, samples: int = 10000, seed: int 
     reference_valid : configurations python-fcl finds free. `checker` itself checks on its backend.
     """
     Q = sample_configurations(checker.robot, samples, seed, around, spread)
-    of = {b: checker if checker.backend == b else checker.with_backend(b) for b in ("fcl", "fast")}
+    of = {b: checker if checker.backend == b else checker.variant(backend=b) for b in ("fcl", "fast")}
     reference = of["fcl"].is_valid_batch(Q)
     fast = of["fast"].is_valid_batch(Q)
     return {"samples": samples, "agree": int(np.sum(reference == fast)), "reference_valid": int(reference.sum()),

@@ -10,9 +10,11 @@ from ._problem import (FRUIT_CARRY_SCALE, GRASP_SPEED_SCALE, LEGS, PLANNED_LEGS,
 from ._row import GreenhouseRow, RowFruit, generate_row
 from ._rows import CYCLE_OPTIONS, RowsSummary, all_options, cycle_parts, simulate_rows, summarize_rows, waterfall
 
-__all__ = ["CYCLE_BUDGET_S", "CycleSettings", "FRUIT_CARRY_SCALE", "Fruit", "GRASP_SPEED_SCALE", "GreenhouseRow",
-           "HarvestOutcome", "IKResult", "IKStatus", "LEGS", "Leg", "LegProblem", "PLANNED_LEGS",
-           "PAPER_FIELD_CYCLE_S", "PAPER_FIELD_SUCCESS",
-           "PickProblem", "PickResult", "ROW_ROBOT", "RowFruit", "RowResult", "generate_row", "holding_links",
-           "LegsCycle", "pick_fruit", "plan_leg", "prepare_pick", "run_pick", "simulate_row", "solve_ik", "CYCLE_OPTIONS",
-           "RowsSummary", "all_options", "cycle_parts", "simulate_rows", "summarize_rows", "waterfall"]
+__all__ = [
+    "all_options", "CYCLE_BUDGET_S", "CYCLE_OPTIONS", "cycle_parts", "CycleSettings", "Fruit",
+    "FRUIT_CARRY_SCALE", "generate_row", "GRASP_SPEED_SCALE", "GreenhouseRow", "HarvestOutcome",
+    "holding_links", "IKResult", "IKStatus", "Leg", "LegProblem", "LEGS", "LegsCycle",
+    "PAPER_FIELD_CYCLE_S", "PAPER_FIELD_SUCCESS", "pick_fruit", "PickProblem", "PickResult", "plan_leg",
+    "PLANNED_LEGS", "prepare_pick", "ROW_ROBOT", "RowFruit", "RowResult", "RowsSummary", "run_pick",
+    "simulate_row", "simulate_rows", "solve_ik", "summarize_rows", "waterfall"
+]

@@ -179,7 +179,7 @@ def _plan(problem: PickProblem, name: str) -> Leg:
     """Plan, parametrise and check the leg `name` of `problem` with its settings."""
     s, leg = problem.settings, problem.leg(name)
     return plan_leg(name, Problem(leg.context, leg.start, leg.goal, s.time_limit_s, s.seed), s.planner,
-                    options=s.options, smooth=s.smooth)
+                    options=s.options, smooth=s.smooth, smooth_method=s.smooth_method)
 
 
 def _failure(leg: Leg) -> HarvestOutcome:

@@ -99,10 +99,13 @@ class LegsCycle:
         return self.compute_s / self.total_s if self.total_s > 0 else 0.0
 
 
-def plan_leg(name: str, problem: Problem, planner: str, *, options: dict | None = None, smooth: bool = True) -> Leg:
-    """Solve `problem` with `planner` (`options`), then (if solved) smooth (`smooth`) and
-    time-parametrise the path at the context's `speed_scale` of the limits."""
-    solution = solve(problem, planner, post_planning_steps(smooth=smooth), options=options)
+def plan_leg(name: str, problem: Problem, planner: str, *, options: dict | None = None, smooth: bool = True,
+             smooth_method: str = "shortcut") -> Leg:
+    """Solve `problem` with `planner` (`options`), then (if solved) smooth (`smooth`, with
+    `simplify_path`'s `smooth_method`) and time-parametrise the path at the context's `speed_scale` of
+    the limits."""
+    solution = solve(problem, planner, post_planning_steps(smooth=smooth, smooth_method=smooth_method),
+                     options=options)
     result, trajectory = solution.plan, solution.trajectory
     if not result.success:
         return Leg(name, result, None, f"{name}: {result.status.value}: {result.message}", problem.context, solution)

@@ -61,6 +61,9 @@ class CycleSettings:
     `seed` also seeds the IK's random starts. The default, the compiled RRT-Connect on the fast
     backend, plans each leg from its own seed, so a row gives the same legs in any process (OMPL's
     planners share one random stream per process: a row's later legs would depend on its earlier ones).
+    smooth_method : how (`simplify_path`'s method): 'native' (seeded compiled shortcuts on the fast
+    backend, the default: a leg's smoothing depends on its seed alone) or 'shortcut' (OMPL's
+    simplifier, which draws from OMPL's one random stream per process).
     smooth : shortcut planned paths before parametrisation (on by default: it shortens the row's median
     cycle from 13.5 to 8.2 s, README). carry_scale : speed/acceleration scale with
     the fruit. cut_time_s, release_time_s : fixed task times [s] (assumptions: the paper gives none).
@@ -82,6 +85,7 @@ class CycleSettings:
     time_limit_s: float = 5.0
     seed: int = 0
     smooth: bool = True
+    smooth_method: str = "native"
     carry_scale: float = FRUIT_CARRY_SCALE
     cut_time_s: float = 1.0
     release_time_s: float = 0.5
@@ -109,6 +113,12 @@ class CycleSettings:
         if self.ik_choice not in IK_CHOICES:
             raise InputError(f"CycleSettings.ik_choice: expected one of {', '.join(IK_CHOICES)}, got "
                              f"{self.ik_choice!r}"[:160])
+        if self.smooth_method not in ("native", "shortcut", "full"):
+            raise InputError(f"CycleSettings.smooth_method: expected native, shortcut or full, got "
+                             f"{self.smooth_method!r}"[:160])
+        if self.smooth_method == "native" and self.backend != "fast":
+            raise InputError("CycleSettings.smooth_method: 'native' shortcuts run on the fast backend; with backend "
+                             f"'{self.backend}' use 'shortcut'")
         if self.backend not in BACKENDS:
             raise InputError(f"CycleSettings.backend: expected one of {', '.join(BACKENDS)}, got {self.backend!r}"[:160])
         if not isinstance(self.resolution, MotionResolution):

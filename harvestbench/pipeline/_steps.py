@@ -82,14 +82,16 @@ class TimeParametrize:
         return solution.then(StepRecord(self.name, trajectory.compute_time_s, None, trajectory))
 
 
-def post_planning_steps(simplify_s: float = 0.0, smooth: bool = False, trajectory: bool = True) -> list[Step]:
+def post_planning_steps(simplify_s: float = 0.0, smooth: bool = False, trajectory: bool = True,
+                        smooth_method: str = "shortcut") -> list[Step]:
     """The steps a benchmark trial or a harvest leg runs: simplification (`simplify_s` > 0: its budget
-    [s]), smoothing (1 s budget), then the trajectory; in this order."""
+    [s]), smoothing (1 s budget, `smooth_method`: `simplify_path`'s method), then the trajectory; in
+    this order."""
     steps: list[Step] = []
     if simplify_s > 0:
         steps.append(Simplify(simplify_s))
     if smooth and trajectory:
-        steps.append(Smooth())
+        steps.append(Smooth(method=smooth_method))
     if trajectory:
         steps.append(TimeParametrize())
     return steps

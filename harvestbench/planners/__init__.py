@@ -20,7 +20,9 @@ for _spec in OMPL_PLANNERS:
 mark_builtin()
 
 __all__ = [
-    "AStarOptions", "BasePlanner", "NativeAStarOptions", "NativeGridAStar", "NativeRRTConnect", "NativeRRTConnectOptions", "PortfolioOptions", "PortfolioRRTConnect", "OMPL_PLANNERS", "OmplPlanner", "ConfigurationGrid", "GridAStar", "PlanResult", "PlanStatus", "Planner",
-    "PlannerOptionError", "SeedWarning", "SolveOutcome", "available_planners", "make_planner", "path_length", "planner_entry",
-    "register_planner", "unregister_planner", "SimplifiedPath", "simplify_path",
+    "AStarOptions", "available_planners", "BasePlanner", "ConfigurationGrid", "GridAStar", "make_planner",
+    "NativeAStarOptions", "NativeGridAStar", "NativeRRTConnect", "NativeRRTConnectOptions", "OMPL_PLANNERS",
+    "OmplPlanner", "path_length", "Planner", "planner_entry", "PlannerOptionError", "PlanResult",
+    "PlanStatus", "PortfolioOptions", "PortfolioRRTConnect", "register_planner", "SeedWarning",
+    "SimplifiedPath", "simplify_path", "SolveOutcome", "unregister_planner"
 ]

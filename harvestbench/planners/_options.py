@@ -106,7 +106,8 @@ def option(default: Any, kind: str, *, low: float | None = None, high: float | N
            choices: tuple[str, ...] = (), unit: str = "", optional: bool | None = None) -> Any:
     """A declared option field: its default and what it takes (`Declared`; None is allowed where the
     default is None unless `optional` says otherwise)."""
-    declared = Declared(kind, low, high, low_open, tuple(choices), default is None if optional is None else optional, unit)
+    optional = default is None if optional is None else optional
+    declared = Declared(kind, low, high, low_open, tuple(choices), optional, unit)
     return dataclasses.field(default=default, metadata={"declared": declared})
 
 

@@ -158,8 +158,8 @@ def time_parametrize(context: PlanningContext | Robot, path: np.ndarray, checker
     Parameters
     ----------
     context : the problem's `PlanningContext`: limits come from its robot, the sampled motion is
-        re-checked with `context.validation` (exact geometry, fine resolution). A bare `Robot` (with or without the `checker` built for
-        it) also works; without a checker `collision_free` is None.
+        re-checked with `context.validation` (exact geometry, fine resolution). A bare `Robot` (with
+        or without the `checker` built for it) also works; without a checker `collision_free` is None.
     path : waypoints (N, dof), rad / m; repeated waypoints are dropped; one distinct waypoint gives a
         zero-duration trajectory at rest.
     velocity_scale, acceleration_scale : fractions (0, 1] of the limits (default: the context's
