@@ -87,12 +87,18 @@ def number_problem(value, low: float | None = None, high: float | None = None, *
         return f"expected {kind}" + (f" of at most {high:g}{u}" if high is not None else "")
     if not math.isfinite(number):
         return "expected a finite number"
+    def bound(x: float) -> str:  # integer bounds in full (4,294,967,294), others as %g
+        return f"{int(x):,}" if float(x).is_integer() and abs(x) >= 1e4 else f"{x:g}"
+
+    out_of_range = (low is not None and number < low) or (high is not None and number > high)
     if positive and number <= 0:
-        return "expected a positive number"
-    if low is not None and number < low:
-        return f"expected at least {low:g}{u}"
-    if high is not None and number > high:
-        return f"expected at most {high:g}{u}"
+        return "expected a positive number" + (f" of at most {bound(high)}{u}" if high is not None else "")
+    if out_of_range and low is not None and high is not None:
+        return f"expected at least {bound(low)}{u} and at most {bound(high)}{u}"  # the whole range
+    if out_of_range and low is not None:
+        return f"expected at least {bound(low)}{u}"
+    if out_of_range:
+        return f"expected at most {bound(high)}{u}"
     return ""
 
 

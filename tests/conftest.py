@@ -42,7 +42,7 @@ def compiled_kernels():
 
     exec(_LOAD_KERNELS, {})
     t0 = time.perf_counter()
-    subprocess.run([sys.executable, "-c", _LOAD_KERNELS], check=True, capture_output=True)
+    subprocess.run([sys.executable, "-c", _LOAD_KERNELS], check=True, capture_output=True, timeout=3600)
     _limits.measured_start_s = time.perf_counter() - t0
 
 

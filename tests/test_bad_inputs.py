@@ -270,12 +270,12 @@ def planar_context():
     (lambda c: hb.MotionResolution(angle_rad=1e-9), r"angle_rad.*at least"),
     (lambda c: hb.MotionResolution(angle_rad=10.0), r"angle_rad.*at most"),
     (lambda c: hb.Box((1e300, 1.0, 1.0)), r"Box.*at most"),
-    (lambda c: hb.Obstacle("far", "post", hb.Sphere(0.1), hb.pose([1e300, 0, 0])), r"pose: xyz: expected at most"),
+    (lambda c: hb.Obstacle("far", "post", hb.Sphere(0.1), hb.pose([1e300, 0, 0])), r"pose: xyz: expected at least -1000 m and at most 1000 m"),
     (lambda c: hb.Obstacle("far", "post", hb.Sphere(0.1), np.diag([1.0, 1, 1, 1]) + np.eye(4, k=3) * 1e300),
      r"far.*position.*at most"),
     # the library takes the limits of a scenario file (issue 27)
-    (lambda c: hb.Cylinder(0.1, 5000.0), r"Cylinder.*expected at most 1000 m"),
-    (lambda c: hb.pose([0, 0, 0], [90.0, 0, 0]), r"pose: rpy: expected at most 12.5664 rad"),
+    (lambda c: hb.Cylinder(0.1, 5000.0), r"Cylinder.*expected at least 0.0001 m and at most 1000 m"),
+    (lambda c: hb.pose([0, 0, 0], [90.0, 0, 0]), r"pose: rpy: expected at least -12.5664 rad and at most 12.5664 rad"),
     (lambda c: hb.simplify_path(c, np.zeros((3, 5))), r"shape \(N, 2\)"),
     (lambda c: hb.make_planner("astar", c).plan([0.0, 0.0], [1.0, 1.0], time_limit_s=float("nan")), r"time_limit_s"),
     # numbers only: a numeric string, a boolean or a complex number is not a joint value (round 3)
@@ -605,7 +605,7 @@ def test_numbers_without_a_dot_are_numbers(tmp_path):
     (["bench", "/dev/zero"], r"not a file"),
     (["bench", "--scheduler", "not a url", "--scenario", "paper_2dof", "--planner", "astar", "--runs", "1"],
      r"--scheduler 'not a url': cannot reach"),
-    (["plan", "paper_2dof", "--planner", "bit_star", "--option", "samples_per_batch=4294967297"], r"at most 1e\+06"),
+    (["plan", "paper_2dof", "--planner", "bit_star", "--option", "samples_per_batch=4294967297"], r"at most 1,000,000"),
 ])
 def test_more_command_lines_that_must_be_errors(argv, message, capsys, tmp_path):
     if argv[0] == "bench" and "--out" not in argv:

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import pytest
 
 import harvestbench as hb
+from _limits import subprocess_timeout_s
 from harvestbench.benchmark import (BenchSpecError, RunStore, build_report, load_spec, run_benchmark,
                                     spec_from_mapping)
 from harvestbench.benchmark._trial import TrialSpec, base_row, run_trial
@@ -136,7 +137,7 @@ def test_an_interrupted_sweep_resumes_to_the_same_table(tmp_path):
     proc.wait()
     interrupted = RunStore(cut).rows()
     assert 2 <= len(interrupted) < 6
-    resumed = subprocess.run(cmd + ["--out", str(cut), "--resume"], capture_output=True, text=True, timeout=300)
+    resumed = subprocess.run(cmd + ["--out", str(cut), "--resume"], capture_output=True, text=True, timeout=subprocess_timeout_s())
     assert resumed.returncode == 0, resumed.stderr
     a = {r["trial_id"]: r for r in RunStore(tmp_path / "full").rows()}
     b_rows = RunStore(cut).rows()

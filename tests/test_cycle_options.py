@@ -51,13 +51,12 @@ def test_chaining_goes_from_the_crate_to_the_next_fruit_and_home_before_the_vehi
 
 @pytest.mark.slow
 def test_pipelined_and_sequential_cycles_move_the_same():
-    """Without smoothing (OMPL's simplifier draws from OMPL's process-wide random source, so two
-    smoothed runs in one process differ whatever the pipelining): the same plans, trajectories and
+    """Smoothed with the seeded compiled shortcuts (the default): the same plans, trajectories and
     motions; only the accounting of the computation differs."""
     robot = hb.load_robot(ROBOT)
     row = generate_row(*CHAINED_ROW)
-    sequential = simulate_row(robot, row, _settings(chain_fruits=True, smooth=False))
-    pipelined = simulate_row(robot, row, _settings(chain_fruits=True, smooth=False, pipeline=True))
+    sequential = simulate_row(robot, row, _settings(chain_fruits=True))
+    pipelined = simulate_row(robot, row, _settings(chain_fruits=True, pipeline=True))
     for a, b in zip(sequential.picks, pipelined.picks):
         assert (a.fruit, a.outcome, [leg.name for leg in a.legs]) == (b.fruit, b.outcome, [leg.name for leg in b.legs])
         for la, lb in zip(a.legs, b.legs):

@@ -139,7 +139,7 @@ def test_trial_processes_leave_nothing_in_the_temporary_folder(tmp_path):
     scratch.mkdir()
     cli = subprocess.run([sys.executable, "-m", "harvestbench.cli", "bench", "--scenario", "paper_2dof", "--planner",
                           "rrt_connect,kpiece", "--runs", "1", "--simplify", "0.2", "--workers", "2", "--out", "run"],
-                         cwd=tmp_path, timeout=300, capture_output=True, text=True, env=dict(os.environ, TMPDIR=str(scratch)))
+                         cwd=tmp_path, timeout=subprocess_timeout_s(), capture_output=True, text=True, env=dict(os.environ, TMPDIR=str(scratch)))
     assert cli.returncode == 0 and "Traceback" not in cli.stderr, cli.stderr
     assert len(RunStore(tmp_path / "run").rows()) == 2
     assert sorted(os.listdir(scratch)) == []  # no OMPL logs, no multiprocessing folders
@@ -330,7 +330,7 @@ def test_without_a_writable_cache_folder_compiled_code_still_imports(tmp_path):
             "print(ensure_numba_cache(Path(sys.argv[1])))\nsys.path.insert(0, sys.argv[1])\nimport kern\nprint(kern.f(21))\n")
     env = {k: v for k, v in os.environ.items() if k != "NUMBA_CACHE_DIR"}
     env.update(XDG_CACHE_HOME=str(blocked / "cache"), HOME=str(blocked / "home"), TMPDIR=str(tmp_path))  # its folder here
-    done = subprocess.run([sys.executable, "-c", code, str(pkg)], env=env, capture_output=True, text=True, timeout=300)
+    done = subprocess.run([sys.executable, "-c", code, str(pkg)], env=env, capture_output=True, text=True, timeout=subprocess_timeout_s())
     assert done.returncode == 0, done.stderr[-2000:]
     folder, answer = done.stdout.split()
     assert answer == "42" and folder.startswith(str(tmp_path / "harvestbench-numba-"))
@@ -339,7 +339,7 @@ def test_without_a_writable_cache_folder_compiled_code_still_imports(tmp_path):
 
 @pytest.mark.slow
 def test_a_corrupted_numba_cache_of_a_kernel_is_compiled_again_not_a_traceback():
-    run = lambda code: subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+    run = lambda code: subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=subprocess_timeout_s())
     first = run("from harvestbench.planners._native_rrt import halton01\nprint(halton01(3, 2.0, 0.1))\n"
                 "print(halton01._cache._cache_path)")
     assert first.returncode == 0, first.stderr[-2000:]

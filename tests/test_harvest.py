@@ -171,9 +171,10 @@ def test_a_rows_legs_depend_on_its_own_seed_in_any_process():
     a row gives the same motions in a fresh process and in this one after other planning (OMPL's
     planners share one random stream per process, so a row's legs would depend on everything before)."""
     s = hb.load_scenario("harvest_approach")
-    for seed in (5, 6):  # other planning first, in this process
-        hb.make_planner("rrt_connect_native", s.context()).plan(s.start, s.goal, time_limit_s=GENEROUS_LIMIT_S,
-                                                                seed=seed)
+    for seed in (5, 6):  # other planning first, in this process, OMPL's random stream moved on
+        ctx = s.context()
+        result = hb.make_planner("rrt_connect", ctx).plan(s.start, s.goal, time_limit_s=GENEROUS_LIMIT_S, seed=seed)
+        hb.simplify_path(ctx, result.path, seed=seed)
     assert CycleSettings().planner == "rrt_connect_native"
     fresh = json.loads(subprocess.run([sys.executable, "-c", _CHILD], capture_output=True, text=True, check=True,
                                       timeout=subprocess_timeout_s()).stdout.strip().splitlines()[-1])
@@ -183,7 +184,7 @@ def test_a_rows_legs_depend_on_its_own_seed_in_any_process():
 @pytest.mark.slow
 def test_row_simulation_is_reproducible_with_one_row_per_fruit():
     runs = [json.loads(subprocess.run([sys.executable, "-c", _CHILD], capture_output=True, text=True, check=True,
-                                      timeout=300).stdout.strip().splitlines()[-1]) for _ in range(2)]
+                                      timeout=subprocess_timeout_s()).stdout.strip().splitlines()[-1]) for _ in range(2)]
     assert runs[0] == runs[1]
     row = generate_row(2, 1.6)
     assert runs[0]["rows"] == len(row.fruits) == runs[0]["summary"]["fruits"]

@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 import harvestbench as hb
+from _limits import subprocess_timeout_s
 from harvestbench.benchmark import run_benchmark, spec_from_mapping, summarize
 
 EXAMPLES = sorted((Path(__file__).resolve().parents[1] / "docs" / "examples").glob("*.py"))
@@ -152,7 +153,7 @@ def test_the_public_api_is_typed_and_explicit():
 @pytest.mark.slow
 @pytest.mark.parametrize("example", EXAMPLES, ids=lambda p: p.name)
 def test_every_documented_example_runs_as_written(example):
-    done = subprocess.run([sys.executable, str(example)], capture_output=True, text=True, timeout=300)
+    done = subprocess.run([sys.executable, str(example)], capture_output=True, text=True, timeout=subprocess_timeout_s())
     assert done.returncode == 0, done.stderr[-2000:]
     assert done.stdout.strip()
 

@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 import harvestbench as hb
+from _limits import subprocess_timeout_s
 from harvestbench import InputError
 
 SOLVABLE = ["paper_2dof", "paper_6dof", "harvest_approach", "harvest_retreat", "panda_shelf", "cans_top_grasp"]
@@ -61,7 +62,8 @@ def test_native_rrt_connect_is_reproducible_from_its_seed_in_any_process():
     assert here[0] == here[3] and here[0] != here[1] != here[2]
     code = ("import json, sys; sys.path.insert(0, %r); from test_native_planners import _native_paths; "
             "print(json.dumps(_native_paths('harvest_approach', [2, 1, 0])))") % str(__import__('pathlib').Path(__file__).parent)
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
+                         timeout=subprocess_timeout_s()).stdout
     import json
     assert json.loads(out.strip().splitlines()[-1]) == here[2::-1]
 
@@ -100,7 +102,7 @@ def test_a_compiled_planner_compiles_or_loads_nothing_inside_plan(name, limit_s)
     planner does it when it is made, never inside the timed `plan` (in a fresh process, as a benchmark
     trial runs; a function first used inside `plan` once made every trial's median 7 ms instead of 0.6)."""
     out = subprocess.run([sys.executable, "-c", _NO_FIRST_USE_IN_PLAN, name, str(limit_s)], capture_output=True,
-                         text=True, check=True).stdout.split(None, 1)
+                         text=True, check=True, timeout=subprocess_timeout_s()).stdout.split(None, 1)
     assert out[1].strip() == "[]", out
 
 
@@ -126,7 +128,7 @@ def test_a_stale_compiled_planner_cache_goes_before_its_first_compile_not_at_imp
     stale = cache / "_native_rrt.test_stale-0.py311.nbi"
     try:
         out = subprocess.run([sys.executable, "-c", _STALE_CACHE, str(stale)], capture_output=True, text=True,
-                             check=True).stdout.split()
+                             check=True, timeout=subprocess_timeout_s()).stdout.split()
     finally:
         stale.unlink(missing_ok=True)
     assert out == ["True", "False"]

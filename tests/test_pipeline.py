@@ -67,6 +67,26 @@ def test_time_parametrize_only_parametrises():
 def test_step_budgets_are_checked_when_made():
     with pytest.raises(hb.InputError, match="Smooth: time_limit_s"):
         hb.Smooth(0.0)
-    with pytest.raises(TypeError, match="options go with a planner name"):
+    with pytest.raises(hb.InputError, match="options go with a planner name"):
         problem = _problem()
         hb.solve(problem, hb.make_planner("rrt_connect_native", problem.context), options={"range": 1.0})
+
+
+def test_a_reused_context_counts_each_plans_own_check_time_and_a_short_path_is_not_shortcut():
+    problem = _problem()
+    problem.context.planning.is_valid(problem.start)  # earlier checks on the same context
+    first = hb.solve(problem, "rrt_connect_native")
+    second = hb.solve(problem, "rrt_connect_native")
+    assert 0 <= second.check_time_s < problem.context.planning.check_time_s
+    assert first.check_time_s + second.check_time_s <= problem.context.planning.check_time_s
+    straight = hb.Problem(problem.context, problem.start, problem.start + 0.01, 5.0, 0)  # a direct motion
+    solution = hb.solve(straight, "rrt_connect_native", [hb.Smooth(), hb.TimeParametrize()])
+    assert len(solution.plan.path) == 2 and solution.smoothing is None and solution.steps[0].time_s == 0.0
+    assert solution.record()["trajectory_path"] == solution.plan.path.tolist()
+
+
+def test_a_planner_made_for_another_context_is_refused():
+    problem = _problem()
+    other = hb.make_planner("rrt_connect_native", _problem().context)
+    with pytest.raises(hb.InputError, match="another context"):
+        hb.solve(problem, other)

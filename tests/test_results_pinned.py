@@ -5,8 +5,8 @@ status or a column fails here.
 The run (`tests/data/pinned/spec.yaml`) is the default suite's scenarios with its reproducible
 planners (OMPL's RRT-Connect and BIT*, the compiled RRT-Connect), one seed, simplification, smoothing
 and trajectories on; trials run in the benchmark's trial processes, as every run does. Times are not
-compared (they are measurements); everything else in a row and in the table is, floats to a relative
-1e-9 (the paths come from double arithmetic; the last bits may differ between CPUs).
+compared (they are measurements; only whether a row has one); everything else in a row and in the table
+is, floats to a relative 1e-9 (the paths come from double arithmetic; the last bits may differ between CPUs).
 
 After a change that is meant to change results, re-record with
 `python tests/test_results_pinned.py --write` and say why in the commit.
@@ -40,7 +40,9 @@ def run_pinned(out: Path) -> dict:
     build_report(out, figures=False, arena=False)
     with open(out / "trials.jsonl") as f:
         raw = [json.loads(line) for line in f]
-    rows = {r["trial_id"]: {k: v for k, v in r.items() if k not in MEASURED} for r in raw}
+    # a measurement's value is not pinned, whether the row has one is
+    rows = {r["trial_id"]: {k: (v if k not in MEASURED else v is not None) for k, v in r.items() if k != "host"}
+            for r in raw}
     with open(out / "summary.csv") as f:
         table = {f"{r['scenario']}|{r['planner_label']}": {k: v for k, v in r.items() if not _measured_table_column(k)}
                  for r in csv.DictReader(f)}

@@ -8,7 +8,8 @@ crate, carrying the fruit at the carry speed scale) or 'home' (crate -> home). T
 harvest task's own (`harvestbench.harvest.prepare_pick` with the cycle's default settings and the
 row's seed as the cycle's seed), so a family benchmarks exactly what `harvestbench harvest-row
 --seed SEED` moves through with its default settings. Fruits that cannot be picked (out of reach,
-every posture colliding) give no problem; `family_report` says why (the spec records it).
+every posture colliding) give no problem; `ScenarioResolver.skipped_fruits` says why (the spec records
+it).
 
 A MoveIt family member is ``moveit:ROBOT:PADDING_M:PROBLEM:FOLDER``: the sceneNNNN.yaml /
 requestNNNN.yaml pair of PROBLEM (FOLDER-NNNN) in FOLDER, imported for ROBOT with that padding
@@ -194,7 +195,6 @@ class ScenarioResolver:
                 notes[problem.name] = problem.notes
         return refs, skipped, notes
 
-
     def _moveit_problem(self, ref: str) -> Scenario | None:
         from .._moveit import import_moveit
         from .._robot import load_robot
@@ -231,4 +231,3 @@ def _pick_problem(seed: int, length_m: float, fruit_name: str):
     row = generate_row(seed, length_m)
     item = next((f for f in row.fruits if f.fruit.name == fruit_name), None)
     return None if item is None else prepare_pick(load_robot(ROW_ROBOT), row, item, CycleSettings(seed=seed))
-

@@ -49,7 +49,9 @@ def run_benchmark(spec: BenchSpec, out_dir: str | Path, workers: int | None = No
     workers : trials in parallel (default: the spec's). progress : a stream for the progress line
     (None: quiet). executor : 'local' (child processes of this one) or 'dask' (a Dask cluster at
     `scheduler`, or a LocalCluster of `workers` processes when None). Each row is on disk the moment
-    its trial ends, whichever executor ran it.
+    its trial ends, whichever executor ran it. trial_fn : what a trial process runs,
+    `trial_fn(trial_spec, resolver) -> row` (`run_trial`; the `ScenarioResolver` holds the trial's
+    scenario).
     """
     if executor not in ("local", "dask"):
         raise InputError(f"run_benchmark: executor must be 'local' or 'dask', got '{executor}'")

@@ -12,11 +12,11 @@ Everything is checked before any trial runs; an unknown key is an error that nam
 
 from __future__ import annotations
 
+import copy
 import hashlib
 import json
 import logging
 import re
-import copy
 from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
 from typing import Any

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import functools
 import sys
 import warnings
 from pathlib import Path
@@ -64,15 +65,21 @@ def add_harvest_row(sub) -> None:
     p.set_defaults(func=cmd_harvest_row)
 
 
-def shared_seed_expected() -> None:
-    """This command plans many legs in one process on purpose: an OMPL planner's seed takes effect for
-    the first plan and later plans continue its random stream (said in the output), so the library's
-    `SeedWarning` about it is not shown."""
-    from ..planners import SeedWarning
+def shared_seed_expected(command):
+    """A command that plans many legs in one process on purpose: an OMPL planner's seed takes effect
+    for the first plan and later plans continue its random stream (said in the output), so the
+    library's `SeedWarning` about it is not shown while the command runs."""
+    @functools.wraps(command)
+    def run(args: argparse.Namespace) -> int:
+        from ..planners import SeedWarning
 
-    warnings.filterwarnings("ignore", category=SeedWarning)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", SeedWarning)
+            return command(args)
+    return run
 
 
+@shared_seed_expected
 def cmd_cycle(args: argparse.Namespace) -> int:
     from .._context import same_robot
     from ..harvest import LegsCycle, plan_leg
@@ -86,7 +93,6 @@ def cmd_cycle(args: argparse.Namespace) -> int:
     if args.plot_dir:
         writable_folder(args.plot_dir, "--plot-dir")
     planners = names(args.planner, "--planner") or ["rrt_connect"]
-    shared_seed_expected()
     retreat_scale = args.retreat_scale if args.retreat_scale is not None else retreat.speed_scale
     from ..harvest import CYCLE_BUDGET_S as budget
 
@@ -125,6 +131,7 @@ def cmd_cycle(args: argparse.Namespace) -> int:
     return 0
 
 
+@shared_seed_expected
 def cmd_harvest_row(args: argparse.Namespace) -> int:
     from ..harvest import (CYCLE_BUDGET_S, PAPER_FIELD_CYCLE_S, PAPER_FIELD_SUCCESS, ROW_ROBOT, CycleSettings,
                           generate_row, simulate_row)
@@ -144,7 +151,6 @@ def cmd_harvest_row(args: argparse.Namespace) -> int:
         from ..harvest import all_options
 
         settings = all_options(settings)
-    shared_seed_expected()
     if args.speed_sweep and args.seeds is None:
         raise HarvestBenchError("--speed-sweep: give the rows with --seeds (e.g. --seeds 0-9)")
     if args.seeds is not None or args.waterfall:

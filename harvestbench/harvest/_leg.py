@@ -5,7 +5,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
-
 from .._context import PlanningContext
 from ..collision import CollisionChecker
 from ..planners import PlanResult

@@ -59,10 +59,10 @@ class CycleSettings:
 
     planner, options, time_limit_s, seed : the planner of every planned leg and its budget per leg [s];
     `seed` also seeds the IK's random starts. The default, the compiled RRT-Connect on the fast
-    backend, plans each leg from its own seed, so a row gives the same legs in any process (OMPL's
+    backend, plans each leg from the seed alone, so a row gives the same legs in any process (OMPL's
     planners share one random stream per process: a row's later legs would depend on its earlier ones).
     smooth_method : how (`simplify_path`'s method): 'native' (seeded compiled shortcuts on the fast
-    backend, the default: a leg's smoothing depends on its seed alone) or 'shortcut' (OMPL's
+    backend, the default: a leg's smoothing depends on the seed alone) or 'shortcut' (OMPL's
     simplifier, which draws from OMPL's one random stream per process).
     smooth : shortcut planned paths before parametrisation (on by default: it shortens the row's median
     cycle from 13.5 to 8.2 s, README). carry_scale : speed/acceleration scale with
@@ -113,14 +113,14 @@ class CycleSettings:
         if self.ik_choice not in IK_CHOICES:
             raise InputError(f"CycleSettings.ik_choice: expected one of {', '.join(IK_CHOICES)}, got "
                              f"{self.ik_choice!r}"[:160])
+        if self.backend not in BACKENDS:
+            raise InputError(f"CycleSettings.backend: expected one of {', '.join(BACKENDS)}, got {self.backend!r}"[:160])
         if self.smooth_method not in ("native", "shortcut", "full"):
             raise InputError(f"CycleSettings.smooth_method: expected native, shortcut or full, got "
                              f"{self.smooth_method!r}"[:160])
-        if self.smooth_method == "native" and self.backend != "fast":
+        if self.smooth and self.smooth_method == "native" and self.backend != "fast":
             raise InputError("CycleSettings.smooth_method: 'native' shortcuts run on the fast backend; with backend "
                              f"'{self.backend}' use 'shortcut'")
-        if self.backend not in BACKENDS:
-            raise InputError(f"CycleSettings.backend: expected one of {', '.join(BACKENDS)}, got {self.backend!r}"[:160])
         if not isinstance(self.resolution, MotionResolution):
             raise InputError(f"CycleSettings.resolution: expected a MotionResolution, got {type(self.resolution).__name__}")
         planner_entry(self.planner)  # an unknown planner is an error that lists the known ones

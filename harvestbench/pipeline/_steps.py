@@ -17,6 +17,9 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import ClassVar, Protocol, runtime_checkable
 
+import numpy as np
+
+from .._errors import InputError
 from .._limits import MAX_TIME_LIMIT_S, require
 from ..planners import Planner, make_planner, simplify_path
 from ..trajectory import time_parametrize
@@ -58,9 +61,20 @@ class Simplify:
 class Smooth(Simplify):
     """The same shortcutter as `Simplify`, as the trajectory stage's smoothing: recorded as part of the
     trajectory's computation (the rows' `trajectory_compute_time_s`, `trajectory_path`), not as
-    simplification. Both in one list shortcut the path twice, as asked."""
+    simplification. Both in one list shortcut the path twice, as asked. Repeated waypoints are dropped
+    first; a path of fewer than 3 waypoints has nothing to shortcut and is handed on as it is."""
 
     name: ClassVar[str] = SMOOTH
+
+    def __call__(self, solution: Solution) -> Solution:
+        path = np.asarray(solution.path, dtype=float)
+        keep = [0] + [i for i in range(1, len(path)) if np.linalg.norm(path[i] - path[i - 1]) > 1e-9]
+        path = path[keep]
+        if len(path) < 3:
+            return solution.then(StepRecord(self.name, 0.0, path, None))
+        p = solution.problem
+        result = simplify_path(p.context, path, time_limit_s=self.time_limit_s, seed=p.seed, method=self.method)
+        return solution.then(StepRecord(self.name, result.time_s, result.path, result))
 
 
 @dataclass(frozen=True)
@@ -105,12 +119,16 @@ def solve(problem: Problem, planner: str | Planner, steps: Sequence[Step] = (), 
     if isinstance(planner, str):
         planner = make_planner(planner, problem.context, **(options or {}))
     elif options:
-        raise TypeError("solve: options go with a planner name; a planner object has its own")
+        raise InputError("solve: options go with a planner name; a planner object has its own")
+    elif getattr(planner, "context", problem.context) is not problem.context:
+        raise InputError("solve: the planner was made for another context than the problem's; make it with "
+                         "make_planner(name, problem.context) or pass its name")
     context = problem.context
     context.validation  # built before the clocks, as `plan` itself does
+    checks0 = context.planning.check_time_s  # a reused context has counted earlier checks
     cpu0 = time.process_time()  # every thread of this process: a portfolio's threads count
     result = planner.plan(problem.start, problem.goal, time_limit_s=problem.time_limit_s, seed=problem.seed)
-    solution = Solution(problem, result, time.process_time() - cpu0, context.planning.check_time_s)
+    solution = Solution(problem, result, time.process_time() - cpu0, context.planning.check_time_s - checks0)
     if result.success:
         for step in steps:
             solution = step(solution)

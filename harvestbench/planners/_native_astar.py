@@ -35,7 +35,6 @@ from ._options import PlannerOptionError, option
 from ._result import PlanStatus
 
 
-
 def fresh_cache() -> None:
     """Before this module's first compile in a process: its cached kernels go where the collision
     kernels they are compiled with are newer (numba checks only this file)."""

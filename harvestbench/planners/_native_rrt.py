@@ -40,7 +40,6 @@ from ._options import Options, option
 from ._result import PlanStatus
 
 
-
 def fresh_cache() -> None:
     """Before this module's first compile in a process: its cached kernels go where a collision kernel
     they are compiled with is newer (numba checks only this file)."""

@@ -205,13 +205,14 @@ class OmplPlanner(BasePlanner):
 
     def _seed_took_effect(self, before: tuple[int | None, int], seed: int) -> bool:
         """OMPL has one random source per process, seeded once: a plan after other OMPL use continues
-        its stream (`SeedWarning`, shown once per process by Python's default warning filter)."""
+        its stream (`SeedWarning`, which Python's default filter shows once per planner and call site;
+        the seed is in the result, not in the text, so that the filter can tell repeats)."""
         took_effect = seed_took_effect(before, seed)
         if not took_effect:
-            warnings.warn(SeedWarning("OMPL's random source was used before in this process, so a plan's seed did "
-                                      "not take effect (result.seed_took_effect is False); run each seed in a fresh "
-                                      "process, as the benchmark does, to reproduce a path from its seed"),
-                          stacklevel=3)
+            warnings.warn(SeedWarning(f"planner {self.name}: OMPL's random source was used before in this process, so "
+                                      "a plan's seed did not take effect (result.seed_took_effect is False); run each "
+                                      "seed in a fresh process, as the benchmark does, to reproduce a path from its "
+                                      "seed"), stacklevel=3)
         return took_effect
 
     @property

@@ -106,6 +106,8 @@ def option(default: Any, kind: str, *, low: float | None = None, high: float | N
            choices: tuple[str, ...] = (), unit: str = "", optional: bool | None = None) -> Any:
     """A declared option field: its default and what it takes (`Declared`; None is allowed where the
     default is None unless `optional` says otherwise)."""
+    if low_open and low != 0:
+        raise ValueError("option: an open lower bound is declared only at 0 (positive numbers)")
     optional = default is None if optional is None else optional
     declared = Declared(kind, low, high, low_open, tuple(choices), optional, unit)
     return dataclasses.field(default=default, metadata={"declared": declared})
@@ -114,7 +116,10 @@ def option(default: Any, kind: str, *, low: float | None = None, high: float | N
 def declarations(cls: type) -> dict[str, Declared]:
     """{field: its declaration} of an options dataclass: declared with `option`, or implied by a plain
     annotation (a user's dataclass); fields with neither are not listed."""
-    hints = typing.get_type_hints(cls)
+    try:
+        hints = typing.get_type_hints(cls)
+    except Exception:  # a user's annotation that names a type only imported for type checkers: not checked
+        hints = {}
     out = {}
     for f in dataclasses.fields(cls):
         declared = f.metadata.get("declared") or Declared.of_annotation(hints.get(f.name))

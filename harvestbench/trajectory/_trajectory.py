@@ -37,13 +37,14 @@ class Trajectory:
     times : (T,) seconds from 0 to `duration`, the sampling grid.
     positions, velocities, accelerations : (T, dof) in rad, rad/s, rad/s^2 (m, m/s, m/s^2 for
         prismatic joints) at `times`.
-    path : (N, dof) the geometric path that was parametrised (after smoothing, if any).
+    path : (N, dof) the geometric path that was parametrised (repeated waypoints dropped).
     velocity_limit, acceleration_limit : (dof,) the limits it was parametrised against (scaled).
     max_velocity_fraction, max_acceleration_fraction : the largest |velocity| / limit and
         |acceleration| / limit over all joints on a fine check grid.
     collision_free : result of the fine collision re-check of the sampled motion (None: no checker).
     status : `TrajectoryStatus`; method : 'toppra_spline', 'polyline' or 'rest'; message : for people.
-    compute_time_s : time spent smoothing, parametrising and checking.
+    compute_time_s : time spent parametrising and checking (smoothing is a step of its own before it,
+        `harvestbench.pipeline.Smooth`).
     """
 
     times: np.ndarray
