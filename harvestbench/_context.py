@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import dataclasses
 import time
+import warnings
 from dataclasses import dataclass, field
 from functools import cached_property
 from typing import Any
@@ -219,7 +220,10 @@ def check_seed(seed: Any) -> int:
 
 def as_context(target: "PlanningContext | Robot | CollisionChecker", checker: CollisionChecker | None = None,
                what: str = "") -> PlanningContext:
-    """The planning context of `target`: a context as it is, a checker's, or a robot's with its checker.
+    """The planning context of `target`. The one argument shape of the entry points (`make_planner`,
+    `simplify_path`, `time_parametrize`) is a `PlanningContext`; a checker (its context) or a robot and
+    its checker still work for now, with a `DeprecationWarning` (`PlanningContext.from_checker(checker)`
+    is the context they stand for).
 
     A robot and a checker must belong together (same model, same base pose); otherwise a
     `ContextError` says which robot the checker was built for.
@@ -230,6 +234,7 @@ def as_context(target: "PlanningContext | Robot | CollisionChecker", checker: Co
             raise ContextError(f"{prefix}give a PlanningContext or a robot and its checker, not both")
         return target
     if isinstance(target, CollisionChecker):
+        _deprecated_shape(prefix, "a CollisionChecker")
         return PlanningContext.from_checker(target)
     if isinstance(target, Robot):
         if checker is None:
@@ -238,5 +243,11 @@ def as_context(target: "PlanningContext | Robot | CollisionChecker", checker: Co
             raise ContextError(f"{prefix}the checker was built for robot '{checker.robot.name}' "
                                f"({checker.robot.source}), not for robot '{target.name}' ({target.source})"
                                + (" at another base pose" if target.source == checker.robot.source else ""))
+        _deprecated_shape(prefix, "a robot and its checker")
         return PlanningContext.from_checker(checker)
     raise ContextError(f"{prefix}expected a PlanningContext, a CollisionChecker or a Robot, got {type(target).__name__}")
+
+
+def _deprecated_shape(prefix: str, given: str) -> None:
+    warnings.warn(f"{prefix}{given} in place of a PlanningContext is deprecated: pass "
+                  "PlanningContext.from_checker(checker) (or scenario.context())", DeprecationWarning, stacklevel=4)

@@ -1,6 +1,8 @@
 """The planning context: one policy (padding, shortcut margin, fine re-validation), built once, shared
 by planners, simplification and the trajectory stage."""
 
+import warnings
+
 import numpy as np
 import pytest
 
@@ -73,3 +75,14 @@ def test_seeds_are_non_negative_integers(scenario):
     for seed in (-1, 1.5, True):
         with pytest.raises(ValueError, match="non-negative integers"):
             hb.PlanningContext.rng(seed)
+
+
+def test_a_planning_context_is_the_one_argument_shape_and_the_old_ones_are_deprecated(scenario):
+    checker = scenario.checker()
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # the context form warns of nothing
+        hb.make_planner("astar", scenario.context())
+    with pytest.warns(DeprecationWarning, match="a robot and its checker in place of a PlanningContext"):
+        hb.make_planner("astar", scenario.robot, checker)
+    with pytest.warns(DeprecationWarning, match="a CollisionChecker in place of a PlanningContext"):
+        hb.simplify_path(checker, np.array([scenario.start, scenario.start]))

@@ -37,10 +37,10 @@ with tempfile.TemporaryDirectory() as folder:
 print(robot, robot.joint_names, "tool at", np.round(robot.tcp_pose(robot.home)[:3, 3], 3))
 
 scene = hb.Scene([hb.Obstacle("post", "post", hb.Box((0.05, 0.05, 1.0)), hb.pose([0.35, 0.0, 0.5]))])
-checker = hb.CollisionChecker(robot, scene)
+context = hb.PlanningContext(robot, scene)
 start, goal = robot.home, np.array([2.5, 0.5, 0.5])
-result = hb.make_planner("rrt_connect", robot, checker).plan(start, goal, time_limit_s=5.0, seed=1)
+result = hb.make_planner("rrt_connect", context).plan(start, goal, time_limit_s=5.0, seed=1)
 print(result.status.value, len(result.path), "waypoints, re-validated:", result.revalidated)
-astar = hb.make_planner("astar", robot, checker, resolution_deg=10.0).plan(start, goal, time_limit_s=20.0)
+astar = hb.make_planner("astar", context, resolution_deg=10.0).plan(start, goal, time_limit_s=20.0)
 print("grid A*:", astar.status.value, astar.iterations, "iterations")
 assert result.success and astar.success

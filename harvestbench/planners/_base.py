@@ -82,7 +82,7 @@ class BasePlanner:
 
     def __init__(self, context: PlanningContext, options: Any = None):
         if not isinstance(context, PlanningContext):
-            hint = (" (use make_planner(name, robot, checker) or PlanningContext.from_checker(checker))"
+            hint = (" (make it with make_planner(name, context); PlanningContext.from_checker(checker) is a checker's)"
                     if isinstance(context, (Robot, CollisionChecker)) else "")
             raise ContextError(f"planner '{self.name}': expected a PlanningContext, got "
                                f"{type(context).__name__}{hint}")

@@ -75,10 +75,8 @@ def restore_entry(entry: PlannerEntry) -> None:
 
 def make_planner(name: str, context: PlanningContext | Robot, checker: CollisionChecker | None = None,
                  **options: Any) -> Planner:
-    """Build the planner registered as `name` with validated `options`.
-
-    For a `PlanningContext`, or for a robot and the checker built for it (the context is made from
-    the checker: the planner then counts on that checker).
+    """Build the planner registered as `name` for the `PlanningContext` `context`, with validated
+    `options`. (A robot and the checker built for it still work, deprecated: `as_context`.)
     """
     entry = planner_entry(name)
     built = build_options(entry.options, name, options)
