@@ -350,6 +350,13 @@ def test_bad_planner_options_are_errors_that_name_them(argv, message, capsys, tm
     assert code == 2 and __import__("re").search(message, err), err
 
 
+def test_a_resume_without_its_run_folder_says_so_and_makes_no_folder(capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    code, _, err = _cli(["bench", "--resume"], capsys)
+    assert code == 2 and "--resume continues a run: give its folder with --out RUN_DIR" in err
+    assert list(tmp_path.iterdir()) == []
+
+
 @pytest.mark.parametrize("command", ["bench", "harvest-row", "show", "paper"])
 def test_an_output_path_that_cannot_be_written_is_an_error(tmp_path, capsys, command):
     existing = tmp_path / "a_file"

@@ -40,6 +40,13 @@ def test_tiny_spec_end_to_end(tmp_path):
 
     report = build_report(tmp_path / "run")
     assert len(report.summary) == 4
+    spec_order = [("paper_2dof", "astar"), ("paper_2dof", "rrt_connect"), ("paper_6dof", "astar"),
+                  ("paper_6dof", "rrt_connect")]
+    assert list(zip(report.summary["scenario"], report.summary["planner_label"])) == spec_order
+    lines = (tmp_path / "run" / "trials.jsonl").read_text().splitlines()  # trials finished in another order
+    (tmp_path / "run" / "trials.jsonl").write_text("\n".join(reversed(lines)) + "\n")
+    again = build_report(tmp_path / "run", figures=False, arena=False)
+    assert list(zip(again.summary["scenario"], again.summary["planner_label"])) == spec_order  # the spec's order
     assert {"success_rate", "planning_time_median_s", "planning_time_p95_s", "censored"} <= set(report.summary)
     assert report.summary.set_index(["scenario", "planner_label"]).loc[("paper_6dof", "astar"), "censored"] == 2
     for name in ("summary.md", "summary.csv", "summary.tex", "planning_time.png", "success_rate.png",
@@ -212,6 +219,19 @@ def test_the_report_flags_trials_whose_seed_did_not_take_effect(tmp_path):
     report = build_report(tmp_path / "run", figures=False, arena=False)
     assert "in 2 of 3 trials the seed did not take effect" in report.warning
     assert report.markdown.startswith("**WARNING") and report.summary["seed_not_effective"].iloc[0] == 2
+
+
+def test_the_failures_list_names_the_failed_runs_only(tmp_path):
+    spec = spec_from_mapping({"scenarios": ["paper_2dof"], "planners": ["rrt_connect"], "runs": 3})
+    store = RunStore(tmp_path / "run")
+    store.start(spec, resume=False)
+    for k, trial in enumerate(spec.trials()):
+        row = base_row(trial)
+        solved = k == 0
+        row.update(status="solved" if solved else "timeout", success=solved, planning_time_s=0.1 if solved else 1.0)
+        store.append(row)
+    markdown = build_report(tmp_path / "run", figures=False, arena=False).markdown
+    assert "- paper_2dof / rrt_connect: timeout 2\n" in markdown + "\n" and "solved 1" not in markdown
 
 
 def test_a_misspelt_option_fails_before_any_trial(tmp_path, capsys):

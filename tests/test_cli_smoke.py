@@ -136,6 +136,8 @@ def test_bench_and_report(tmp_path, capsys):
     out = capsys.readouterr().out
     rows = [line for line in out.splitlines() if line.startswith("| paper_2dof")]
     assert len(rows) == 2 and all("2/2 [" in r for r in rows)
+    assert "1 scenario x 2 planners x 2 runs = 4 trials" in out  # counted in words, singular where one
+    assert "4 trials: " in out and "the whole command" in out  # the trials' time and the whole command's
     for name in ("summary.md", "summary.csv", "pairwise.md", "trials.jsonl", "meta.json", "arena/benchmark.db"):
         assert (run / name).is_file(), name
     for name in ("planning_time.png", "success_rate.png", "time_to_solution.png"):
@@ -143,3 +145,14 @@ def test_bench_and_report(tmp_path, capsys):
     (run / "summary.md").unlink()
     assert main(["report", str(run)]) == 0
     assert (run / "summary.md").read_text().startswith("# Benchmark bench")
+
+
+@pytest.mark.slow
+def test_more_workers_than_cores_is_a_warning(tmp_path, capsys, monkeypatch):
+    import harvestbench.cli._bench as bench
+
+    monkeypatch.setattr(bench.os, "cpu_count", lambda: 1)
+    assert main(["bench", "--scenario", "paper_2dof", "--planner", "rrt_connect_native", "--runs", "2", "--workers",
+                 "2", "--no-report", "--out", str(tmp_path / "run")]) == 0
+    err = capsys.readouterr().err
+    assert "warning: 2 workers on 1 core: the trials compete for the cores" in err

@@ -1,6 +1,7 @@
 """Scenario files: every shipped one loads as designed; bad input names the file and the field."""
 
 import textwrap
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -129,3 +130,11 @@ def test_degrees_and_named_configurations(tmp_path):
     assert s.goal == pytest.approx(np.radians([90, -45]))
     assert s.start == pytest.approx(np.radians([10, 20]))
     assert s.configuration("park") == pytest.approx(s.start)
+
+
+def test_the_scenario_format_lists_every_shipped_scenario_and_every_field():
+    readme = (Path(__file__).resolve().parents[1] / "scenarios" / "README.md").read_text()
+    for path in scenarios_dir().glob("*.yaml"):
+        assert f"| `{path.name}` |" in readme, path.name
+    for field in ("padding_m", "speed_scale", "resolution", "attached", "locked_joints", "base_pose"):
+        assert f"| `{field}` | " in readme, field

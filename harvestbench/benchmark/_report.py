@@ -69,10 +69,11 @@ def seconds_label(value: float, _position=None) -> str:
     return f"{value:.3g} s"
 
 
-def _plain_time_axis(axis) -> None:
+def _plain_time_axis(axis, subs: tuple[float, ...] = (1.0, 2.0, 5.0)) -> None:
+    """A log time axis labelled in plain units (ms, s) at `subs` of every decade."""
     from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
 
-    axis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
+    axis.set_major_locator(LogLocator(base=10, subs=subs))
     axis.set_major_formatter(FuncFormatter(seconds_label))
     axis.set_minor_formatter(NullFormatter())
 
@@ -159,7 +160,7 @@ def _figures(trials: pd.DataFrame, folder: Path) -> list[Path]:
             solved = np.sort(pd.to_numeric(d[d["success"].astype(bool)]["planning_time_s"], errors="coerce").dropna())
             ax.plot(grid, [np.searchsorted(solved, t, side="right") / len(d) for t in grid], label=label)
         ax.set_xscale("log")
-        _plain_time_axis(ax.xaxis)
+        _plain_time_axis(ax.xaxis, subs=(1.0,))  # decades only: 1, 2, 5 ran together over 4+ decades
         ax.set_ylim(0, 1.02)
         ax.set_xlabel("planning time")
         ax.set_ylabel("fraction of runs solved")

@@ -319,11 +319,17 @@ class RunStore:
 
     def expected_trials(self) -> set[str] | None:
         """The trial ids of the run's spec (from `meta.json`, read once), or None where it cannot be read."""
-        if getattr(self, "_expected", None) is None and is_regular_file(self.meta_path):
-            self._expected = self._spec_trial_ids()
-        return getattr(self, "_expected", None)
+        order = self.spec_order()
+        return None if order is None else set(order)
 
-    def _spec_trial_ids(self) -> set[str] | None:
+    def spec_order(self) -> list[str] | None:
+        """The trial ids of the run's spec in its order (scenario, then planner, then seed), from
+        `meta.json` (read once); None where it cannot be read."""
+        if getattr(self, "_order", None) is None and is_regular_file(self.meta_path):
+            self._order = self._spec_trial_ids()
+        return getattr(self, "_order", None)
+
+    def _spec_trial_ids(self) -> list[str] | None:
         try:
             spec = self.meta().get("spec")
             names = [reference_name(ref) for ref in spec["scenarios"]]
@@ -331,14 +337,17 @@ class RunStore:
             seeds = range(int(spec["seed"]), int(spec["seed"]) + int(spec["runs"]))
         except (HarvestBenchError, AttributeError, KeyError, TypeError, ValueError):
             return None
-        return {trial_key(n, label, seed) for n in names for label in labels for seed in seeds}
+        return [trial_key(n, label, seed) for n in names for label in labels for seed in seeds]
 
     def rows(self) -> list[dict[str, Any]]:
-        """The row that counts for each trial (its latest), in the order the trials first finished."""
+        """The row that counts for each trial (its latest), in the spec's order (tables list scenarios
+        and planners as the spec does, whatever order the trials finished in); rows of trials the spec
+        does not list follow, in the order they first finished."""
         latest: dict[str, dict[str, Any]] = {}
         for row in self.all_rows():
             latest[row["trial_id"]] = row
-        return list(latest.values())
+        rank = {trial_id: k for k, trial_id in enumerate(self.spec_order() or [])}
+        return sorted(latest.values(), key=lambda row: rank.get(row["trial_id"], len(rank)))
 
     def crashed_ids(self) -> set[str]:
         """Trials whose latest row is a crash (run again by a resume)."""

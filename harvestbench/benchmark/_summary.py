@@ -179,8 +179,9 @@ def format_table(summary: pd.DataFrame) -> str:
     if view["motion [s]"].eq("-").all():
         view = view.drop(columns=["motion [s]"])
     table = markdown_table(view)
-    failures = [f"- {sc} / {pl}: {st}" for sc, pl, st, ok, n in zip(summary["scenario"], summary["planner_label"],
-                summary["statuses"], summary["solved"], summary["runs"]) if ok < n]
+    failures = [f"- {sc} / {pl}: " + ", ".join(p for p in st.split(", ") if not p.startswith("solved "))
+                for sc, pl, st, ok, n in zip(summary["scenario"], summary["planner_label"], summary["statuses"],
+                                             summary["solved"], summary["runs"]) if ok < n]  # the failed runs only
     notes = TABLE_NOTES + (" best cost, first -> final: anytime runs (an optimising planner with its whole budget), "
                            "median path length at its first and its last record (best_cost.png)"
                            if "best_cost_final_median" in summary else "")

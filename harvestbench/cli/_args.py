@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from pathlib import Path
 
@@ -142,3 +143,21 @@ OUTPUT_DIR = Path("reports") / "runs"
 def viewer_flags(p: argparse.ArgumentParser) -> None:
     p.add_argument("--port", type=port, default=8080, help="viewer port (the next free one if it is taken)")
     p.add_argument("--host", default="127.0.0.1", help="viewer address (0.0.0.0: reachable from other machines)")
+
+
+def plural(count: int, noun: str) -> str:
+    """'1 trial', '48 trials'."""
+    return f"{count:,} {noun}{'' if count == 1 else 's'}"
+
+
+def process_age_s() -> float | None:
+    """Seconds since this process started (interpreter start-up and imports included; from Linux's
+    /proc), None where that cannot be read."""
+    try:
+        with open("/proc/self/stat") as f:
+            start_ticks = int(f.read().rsplit(")", 1)[1].split()[19])  # field 22, starttime
+        with open("/proc/uptime") as f:
+            uptime = float(f.read().split()[0])
+        return max(0.0, uptime - start_ticks / os.sysconf("SC_CLK_TCK"))
+    except (OSError, ValueError, IndexError, AttributeError):
+        return None

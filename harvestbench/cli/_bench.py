@@ -3,14 +3,16 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from pathlib import Path
 
 
+from .._errors import HarvestBenchError
 from .._paths import writable_folder
 from .._limits import DEFAULT_MEMORY_MB, MAX_MEMORY_MB, MAX_RUNS, MAX_WORKERS, MIN_MEMORY_MB
 from ..collision import BACKENDS, DEFAULT_BACKEND
-from ._args import SECONDS, SECONDS_OR_ZERO, SEED, names, number, parse_options
+from ._args import SECONDS, SECONDS_OR_ZERO, SEED, names, number, parse_options, plural, process_age_s
 
 
 def add_bench(sub) -> None:
@@ -66,6 +68,8 @@ def cmd_bench(args: argparse.Namespace) -> int:
         from ..benchmark._spec import import_plugins
 
         import_plugins(args.import_)
+    if args.resume and not args.out:  # before anything is loaded or made: no empty run folder
+        raise HarvestBenchError("--resume continues a run: give its folder with --out RUN_DIR")
     spec = load_spec(args.spec) if args.spec else default_spec()
     flagged = not args.spec and (args.scenario or args.planner or args.option)
     spec = spec.with_overrides(
@@ -77,9 +81,13 @@ def cmd_bench(args: argparse.Namespace) -> int:
         memory_limit_mb=args.memory_limit, source=args.spec or "<flags>")
     out = writable_folder(args.out or default_out_dir(spec), "--out")
     trials = spec.trials()
-    print(f"benchmark '{spec.name}': {len(spec.scenarios)} scenarios x {len(spec.planners)} planners x "
-          f"{spec.runs} runs = {len(trials)} trials, {spec.time_limit_s:g} s limit, "
-          f"{args.workers or spec.workers} worker(s) -> {out}")
+    workers = args.workers or spec.workers
+    if workers > (os.cpu_count() or 1):
+        print(f"warning: {plural(workers, 'worker')} on {plural(os.cpu_count() or 1, 'core')}: the trials compete for "
+              "the cores, so their measured times grow with the load", file=sys.stderr)
+    print(f"benchmark '{spec.name}': {plural(len(spec.scenarios), 'scenario')} x {plural(len(spec.planners), 'planner')} "
+          f"x {plural(spec.runs, 'run')} = {plural(len(trials), 'trial')}, {spec.time_limit_s:g} s limit, "
+          f"{plural(workers, 'worker')} -> {out}")
     started = time.perf_counter()
     run_benchmark(spec, out, workers=args.workers, resume=args.resume, progress=sys.stderr,
                   executor="dask" if args.scheduler else args.executor, scheduler=args.scheduler)
@@ -88,7 +96,9 @@ def cmd_bench(args: argparse.Namespace) -> int:
         report = build_report(out)
         _print_report(report)
         print(f"report: {', '.join(str(f) for f in report.files if f.suffix in ('.md', '.png', '.db'))}")
-    print(f"{len(trials)} trials, {wall:.1f} s wall time with {args.workers or spec.workers} worker(s)")
+    age = process_age_s()
+    whole = f"; the whole command {age:.1f} s (start-up and report included)" if age is not None else ""
+    print(f"{plural(len(trials), 'trial')}: {wall:.1f} s of trials with {plural(workers, 'worker')}{whole}")
     return 0
 
 

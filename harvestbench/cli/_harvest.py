@@ -54,7 +54,7 @@ def add_harvest_row(sub) -> None:
     p.add_argument("--seeds", type=seed_list, help="several rows, e.g. 0-9: a summary across them (default: the "
                    "one row of --seed)")
     p.add_argument("--speed-sweep", type=speed_list, metavar="K,K,...",
-                   help="with --seeds: the cycle were the arm K times as fast, e.g. 0.5,1,1.5,2")
+                   help="with --seeds: the cycle if the arm were K times as fast, e.g. 0.5,1,1.5,2")
     p.add_argument("--waterfall", action="store_true", help="the rows once per option added in turn, from the "
                    "options given to all of them")
     p.add_argument("--out", type=Path, help="folder for fruits.csv, row.png, breakdown.png and pick_cycle.png (with --seeds: "
@@ -234,7 +234,7 @@ def _harvest_rows(args: argparse.Namespace, settings) -> int:
         raise HarvestBenchError("--speed-sweep and --waterfall: one at a time")
     if args.waterfall:
         steps = waterfall(robot, seeds, args.length, settings,
-                          lambda label: print(f"  {label} done", file=sys.stderr) if sys.stderr.isatty() else None)
+                          lambda label: print(f"  {label}: done", file=sys.stderr, flush=True))
         print("| cycle | harvested / reachable | median cycle [s] | 90th percentile [s] | change of the median [s] |")
         print("|---|---|---|---|---|")
         for k, (label, summary) in enumerate(steps):
@@ -245,10 +245,14 @@ def _harvest_rows(args: argparse.Namespace, settings) -> int:
             print(f"wrote {draw_waterfall(steps, out / 'waterfall.png')}")
         return 0
 
-    def progress(k, n, result):
+    def progress(k, n, result):  # all of a row's fruits here; the summary below counts the reachable ones
+        from ..harvest import HarvestOutcome
+
         s = result.summary()
-        print(f"  row {result.row.seed}: {s['harvested']}/{s['fruits']} harvested, median cycle "
-              f"{s['cycle_time_median_s']:.1f} s", file=sys.stderr if not args.verbose else sys.stdout)
+        reachable = sum(p.outcome is not HarvestOutcome.UNREACHABLE for p in result.picks)
+        print(f"  row {result.row.seed} ({k}/{n}): {s['harvested']}/{s['fruits']} fruits harvested "
+              f"({s['harvested']}/{reachable} reachable), median cycle {s['cycle_time_median_s']:.1f} s",
+              file=sys.stderr if not args.verbose else sys.stdout)
 
     results = simulate_rows(robot, seeds, args.length, settings, progress)
     summary = summarize_rows(results)

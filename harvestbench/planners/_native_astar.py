@@ -480,8 +480,11 @@ class NativeGridAStar(GridAStar):
         if o.record_nodes:
             log = search.log[:int(search.log_count[0])]
             for kind, name in ((0, "expanded"), (1, "rejected")):
-                keys = search.keys[log[log[:, 1] == kind, 0]]
-                details[name] = np.array([grid.configuration(self._node(int(k))) for k in keys]).reshape(-1, grid.dof)
+                # node ids -> grid indices -> configurations, vectorised (a Python loop over millions of
+                # nodes once made a 3 s search take 4.6 s)
+                keys = search.keys[log[log[:, 1] == kind, 0]].astype(np.int64)
+                nodes = (keys[:, None] // self._strides[None, :]) % self._shape[None, :]
+                details[name] = (grid.lower[None, :] + nodes * grid.step[None, :]).reshape(-1, grid.dof)
         if code == NO_SOLUTION:
             return SolveOutcome(PlanStatus.NO_SOLUTION, None, iterations,
                                 f"no solution at this grid resolution: OPEN is empty after {iterations} iterations "
