@@ -7,7 +7,6 @@ import os
 import sys
 from pathlib import Path
 
-
 from .._errors import HarvestBenchError
 from .._paths import writable_folder
 from .._limits import DEFAULT_MEMORY_MB, MAX_MEMORY_MB, MAX_RUNS, MAX_WORKERS, MIN_MEMORY_MB

@@ -8,7 +8,6 @@ import sys
 import warnings
 from pathlib import Path
 
-
 from .._errors import HarvestBenchError
 from .._paths import writable_folder
 from .._limits import MAX_ROW_LENGTH_M, MIN_SPEED_SCALE

@@ -7,7 +7,6 @@ import dataclasses
 import sys
 from pathlib import Path
 
-
 from .._paths import writable_file, writable_folder
 from .._limits import MAX_PADDING_M
 from ._args import COUNT, OUTPUT_DIR, SEED, number

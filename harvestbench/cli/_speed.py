@@ -7,7 +7,6 @@ import os
 import platform
 from pathlib import Path
 
-
 from .._limits import MAX_RUNS
 from .._resources import scenarios_dir
 from ._args import COUNT, SECONDS, SEED, number, progress_printer
