@@ -71,15 +71,22 @@ MAX_ROW_LENGTH_M = 100.0
 MIN_MEMORY_MB, MAX_MEMORY_MB, DEFAULT_MEMORY_MB = 1024, 2 ** 20, 8192
 
 
+def _bound_text(x: float) -> str:
+    """A range bound in a message: an integer one in full (4,294,967,294), others as %g."""
+    return f"{int(x):,}" if float(x).is_integer() and abs(x) >= 1e4 else f"{x:g}"
+
+
 def number_problem(value, low: float | None = None, high: float | None = None, *, positive: bool = False,
-                   integer: bool = False, unit: str = "") -> str:
+                   integer: bool = False, unit: str = "", whole_floats: bool = True) -> str:
     """What is wrong with `value` as a number in its range, '' where nothing is: the one check of every
     number, whether it comes from the Python API (`require`), a YAML field (`_fields.Fields`) or a
-    planner option (`planners._options.Declared`)."""
+    planner option (`planners._options.Declared`). An `integer` may be a whole float (3.0, as YAML
+    writes it) unless `whole_floats` is False (a count given as 2.0 is then refused)."""
     u = f" {unit}" if unit else ""
     kind = "an integer" if integer else "a number"
     if isinstance(value, bool) or not isinstance(value, (int, float)) or (
-            integer and isinstance(value, float) and not (math.isfinite(value) and value.is_integer())):
+            integer and isinstance(value, float)
+            and not (whole_floats and math.isfinite(value) and value.is_integer())):
         return f"expected {kind}"
     try:
         number = float(value)
@@ -87,29 +94,27 @@ def number_problem(value, low: float | None = None, high: float | None = None, *
         return f"expected {kind}" + (f" of at most {high:g}{u}" if high is not None else "")
     if not math.isfinite(number):
         return "expected a finite number"
-    def bound(x: float) -> str:  # integer bounds in full (4,294,967,294), others as %g
-        return f"{int(x):,}" if float(x).is_integer() and abs(x) >= 1e4 else f"{x:g}"
-
     out_of_range = (low is not None and number < low) or (high is not None and number > high)
     if positive and number <= 0:
-        return "expected a positive number" + (f" of at most {bound(high)}{u}" if high is not None else "")
+        return "expected a positive number" + (f" of at most {_bound_text(high)}{u}" if high is not None else "")
     if out_of_range and low is not None and high is not None:
-        return f"expected at least {bound(low)}{u} and at most {bound(high)}{u}"  # the whole range
+        return f"expected at least {_bound_text(low)}{u} and at most {_bound_text(high)}{u}"  # the whole range
     if out_of_range and low is not None:
-        return f"expected at least {bound(low)}{u}"
+        return f"expected at least {_bound_text(low)}{u}"
     if out_of_range:
-        return f"expected at most {bound(high)}{u}"
+        return f"expected at most {_bound_text(high)}{u}"
     return ""
 
 
 def require(name: str, value, low: float | None = None, high: float | None = None, *, positive: bool = False,
-            integer: bool = False, unit: str = "", error: type | None = None) -> float:
+            integer: bool = False, unit: str = "", error: type | None = None, whole_floats: bool = True) -> float:
     """`value` if it is a finite number (an integer when `integer`, returned as an int) within [low, high]
     (and > 0 when `positive`), else an `error` (`InputError` or a subclass) that names `name` and the
     range (`number_problem`). For arguments of the Python API."""
     from ._errors import InputError
 
-    problem = number_problem(value, low, high, positive=positive, integer=integer, unit=unit)
+    problem = number_problem(value, low, high, positive=positive, integer=integer, unit=unit,
+                             whole_floats=whole_floats)
     if problem:
         raise (error or InputError)(f"{name}: {problem}, got {value!r}"[:200])
     return int(value) if integer else value

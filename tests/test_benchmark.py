@@ -208,28 +208,27 @@ def test_seeds_take_effect_after_the_caller_used_ompl(tmp_path):
     assert build_report(tmp_path / "run", figures=False, arena=False).warning == ""
 
 
-def test_the_report_flags_trials_whose_seed_did_not_take_effect(tmp_path):
+def _written_run(folder, outcome) -> None:
+    """A run of paper_2dof x rrt_connect x 3 seeds in `folder` whose rows are written by hand:
+    `outcome(k)` gives the columns of trial k."""
     spec = spec_from_mapping({"scenarios": ["paper_2dof"], "planners": ["rrt_connect"], "runs": 3})
-    store = RunStore(tmp_path / "run")
+    store = RunStore(folder)
     store.start(spec, resume=False)
     for k, trial in enumerate(spec.trials()):
-        row = base_row(trial)
-        row.update(status="solved", success=True, planning_time_s=0.1, seed_took_effect=k == 0, reproducible=True)
-        store.append(row)
+        store.append(base_row(trial) | outcome(k))
+
+
+def test_the_report_flags_trials_whose_seed_did_not_take_effect(tmp_path):
+    _written_run(tmp_path / "run", lambda k: dict(status="solved", success=True, planning_time_s=0.1,
+                                                  seed_took_effect=k == 0, reproducible=True))
     report = build_report(tmp_path / "run", figures=False, arena=False)
     assert "in 2 of 3 trials the seed did not take effect" in report.warning
     assert report.markdown.startswith("**WARNING") and report.summary["seed_not_effective"].iloc[0] == 2
 
 
 def test_the_failures_list_names_the_failed_runs_only(tmp_path):
-    spec = spec_from_mapping({"scenarios": ["paper_2dof"], "planners": ["rrt_connect"], "runs": 3})
-    store = RunStore(tmp_path / "run")
-    store.start(spec, resume=False)
-    for k, trial in enumerate(spec.trials()):
-        row = base_row(trial)
-        solved = k == 0
-        row.update(status="solved" if solved else "timeout", success=solved, planning_time_s=0.1 if solved else 1.0)
-        store.append(row)
+    _written_run(tmp_path / "run", lambda k: dict(status="solved" if k == 0 else "timeout", success=k == 0,
+                                                  planning_time_s=0.1 if k == 0 else 1.0))
     markdown = build_report(tmp_path / "run", figures=False, arena=False).markdown
     assert "- paper_2dof / rrt_connect: timeout 2\n" in markdown + "\n" and "solved 1" not in markdown
 

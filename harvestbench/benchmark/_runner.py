@@ -33,7 +33,7 @@ from typing import Any, Callable, Iterable, Sequence
 
 import cloudpickle
 
-from .._errors import HarvestBenchError, InputError
+from .._errors import HarvestBenchError
 from .._limits import MAX_WORKERS, require
 from ..planners import PlanStatus
 from ..planners._registry import planner_entry, restore_entry
@@ -209,10 +209,8 @@ def run_trials(specs: Iterable[TrialSpec], on_row: Callable[[dict], None], worke
 def check_workers(what: str, workers: Any) -> int:
     """`workers` if it is an integer in [1, MAX_WORKERS], else an `InputError` naming `what` (0 is not
     quietly 1)."""
-    if isinstance(workers, float):  # 2.0 workers is a slip, not a count
-        raise InputError(f"{what}: workers must be an integer from 1 to {MAX_WORKERS}, got {workers!r}")
     return require(f"{what}: workers must be an integer from 1 to {MAX_WORKERS}", workers, 1, MAX_WORKERS,
-                   integer=True)
+                   integer=True, whole_floats=False)  # 2.0 workers is a slip, not a count
 
 
 def run_jobs(jobs: Iterable[TrialJob], on_row: Callable[[dict], None], workers: int = 1,

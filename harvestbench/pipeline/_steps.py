@@ -22,6 +22,7 @@ import numpy as np
 from .._errors import InputError
 from .._limits import MAX_TIME_LIMIT_S, require
 from ..planners import Planner, make_planner, simplify_path
+from ..planners._result import distinct_waypoints
 from ..trajectory import time_parametrize
 from ._problem import Problem
 from ._solution import SIMPLIFY, SMOOTH, TRAJECTORY, Solution, StepRecord
@@ -51,9 +52,11 @@ class Simplify:
                 unit="s")
 
     def __call__(self, solution: Solution) -> Solution:
+        return self._shortcut(solution, solution.path)
+
+    def _shortcut(self, solution: Solution, path: np.ndarray) -> Solution:
         p = solution.problem
-        result = simplify_path(p.context, solution.path, time_limit_s=self.time_limit_s, seed=p.seed,
-                               method=self.method)
+        result = simplify_path(p.context, path, time_limit_s=self.time_limit_s, seed=p.seed, method=self.method)
         return solution.then(StepRecord(self.name, result.time_s, result.path, result))
 
 
@@ -67,14 +70,10 @@ class Smooth(Simplify):
     name: ClassVar[str] = SMOOTH
 
     def __call__(self, solution: Solution) -> Solution:
-        path = np.asarray(solution.path, dtype=float)
-        keep = [0] + [i for i in range(1, len(path)) if np.linalg.norm(path[i] - path[i - 1]) > 1e-9]
-        path = path[keep]
+        path = distinct_waypoints(np.asarray(solution.path, dtype=float))
         if len(path) < 3:
             return solution.then(StepRecord(self.name, 0.0, path, None))
-        p = solution.problem
-        result = simplify_path(p.context, path, time_limit_s=self.time_limit_s, seed=p.seed, method=self.method)
-        return solution.then(StepRecord(self.name, result.time_s, result.path, result))
+        return self._shortcut(solution, path)
 
 
 @dataclass(frozen=True)

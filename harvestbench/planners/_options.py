@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 import types
 import typing
@@ -50,11 +51,9 @@ class Declared:
                     _is_number(v) and math.isfinite(v) for v in value):
                 return "expected a list of finite numbers"
             return ""
-        if self.kind == "int" and isinstance(value, float):
-            return "expected an integer"
         positive = self.low == 0 and self.low_open
         return number_problem(value, None if positive else self.low, self.high, positive=positive,
-                              integer=self.kind == "int", unit=self.unit)
+                              integer=self.kind == "int", unit=self.unit, whole_floats=False)
 
     def range_text(self) -> str:
         """The range in words: 'positive and at most 1000 rad', 'in [0, 1]', ... (a `low_open` range
@@ -113,9 +112,11 @@ def option(default: Any, kind: str, *, low: float | None = None, high: float | N
     return dataclasses.field(default=default, metadata={"declared": declared})
 
 
+@functools.cache
 def declarations(cls: type) -> dict[str, Declared]:
     """{field: its declaration} of an options dataclass: declared with `option`, or implied by a plain
-    annotation (a user's dataclass); fields with neither are not listed."""
+    annotation (a user's dataclass); fields with neither are not listed. Read once per class (every
+    `make_planner` asks twice: the options' check and `build_options`')."""
     try:
         hints = typing.get_type_hints(cls)
     except Exception:  # a user's annotation that names a type only imported for type checkers: not checked

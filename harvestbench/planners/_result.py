@@ -43,6 +43,12 @@ def path_length(path: np.ndarray) -> float:
     return float(np.linalg.norm(np.diff(path, axis=0), axis=1).sum())
 
 
+def distinct_waypoints(path: np.ndarray) -> np.ndarray:
+    """`path` (N, dof) without waypoints repeating the one before them (within 1e-9)."""
+    keep = [0] + [i for i in range(1, len(path)) if np.linalg.norm(path[i] - path[i - 1]) > 1e-9]
+    return path[keep]
+
+
 @dataclass(frozen=True, eq=False)
 class PlanResult:
     """The outcome of one `plan` call.

@@ -31,7 +31,7 @@ from .._context import PlanningContext, as_context
 from .._errors import InputError
 from .._fields import real_array
 from .._limits import MAX_TIME_LIMIT_S, MIN_SPEED_SCALE, require
-from ..planners._result import path_length
+from ..planners._result import distinct_waypoints, path_length
 from .._robot import Robot
 from ._trajectory import Trajectory, TrajectoryStatus
 
@@ -56,8 +56,7 @@ def _clean_path(robot: Robot, path: np.ndarray) -> np.ndarray:
                               f"got {path.shape}")
     if not np.all(np.isfinite(path)):
         raise TrajectoryError("time_parametrize: the path contains NaN or infinite values")
-    keep = [0] + [i for i in range(1, len(path)) if np.linalg.norm(path[i] - path[i - 1]) > 1e-9]
-    return path[keep]
+    return distinct_waypoints(path)
 
 
 def densify(path: np.ndarray, step: float) -> np.ndarray:
