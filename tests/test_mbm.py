@@ -448,3 +448,23 @@ def test_every_c_variant_gives_the_exact_verdict_of_a_sphere_grazing_a_box_face(
         R.use_vector_lanes(0)
         if abs(gap) >= 1e-9:  # (nearer, the rounding of the wall's pose decides; the kernels agree on it)
             assert one.all() == (gap > 0) and (one.any() == (gap > 0)), gap
+
+
+@pytest.mark.skipif(not R.AVAILABLE, reason="the C block kernel is not built")
+def test_a_second_copy_of_the_c_kernel_chooses_its_own_variant(tmp_path):
+    """The library is loaded globally (numba resolves its symbols); another copy loaded beside it (a second
+    build, a user's) must set its own variant when it loads, not call the first copy's entry point."""
+    import ctypes
+    import shutil
+
+    copy = tmp_path / "copy_of_rake_c.so"
+    shutil.copy(R._library_path(), copy)
+    widest = R.use_vector_lanes(0)
+    try:
+        R.use_vector_lanes(2)  # the first copy now answers 2: a copy that called it would stay at its default
+        library = ctypes.CDLL(str(copy))
+        library.hb_vector_lanes.restype = ctypes.c_int64
+        assert library.hb_vector_lanes() == widest
+        assert R.vector_lanes() == 2
+    finally:
+        R.use_vector_lanes(0)

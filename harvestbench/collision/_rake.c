@@ -116,7 +116,7 @@ static int64_t lanes_impl = 2;
 /* Use the variant of `lanes` lanes (8, 4 or 2) where this machine runs it, else the widest it runs
  * (lanes <= 0: the widest); returns the lanes of the variant now in use. Not thread-safe: called when
  * the library loads, and by tests that compare the variants. */
-int64_t hb_use_lanes(int64_t lanes) {
+static int64_t use_lanes(int64_t lanes) {
     int64_t widest = 2;
 #ifdef X86_VARIANTS
     __builtin_cpu_init();
@@ -136,7 +136,10 @@ int64_t hb_use_lanes(int64_t lanes) {
     return chosen;
 }
 
-__attribute__((constructor)) static void choose_variant(void) { hb_use_lanes(0); }
+int64_t hb_use_lanes(int64_t lanes) { return use_lanes(lanes); }
+
+/* (the library's own use_lanes, not a global symbol that another loaded copy of it would answer) */
+__attribute__((constructor)) static void choose_variant(void) { use_lanes(0); }
 
 /* the lanes of one vector in the variant in use (8: AVX-512, 4: AVX2, 2: the rest) */
 int64_t hb_vector_lanes(void) { return lanes_impl; }
@@ -158,8 +161,8 @@ int64_t hb_states(const double *F, const int64_t *I, const double *Q, int64_t n,
  * dealt into LANES stripes from the end backward, block k checking the k-th state of every stripe, to
  * the first block with a contact (the order of `_block.motion_valid_block`; within a block, to its
  * first contact). counts[0] += states evaluated (whole blocks), counts[1] += 1. */
-int64_t hb_motion_steps(const double *F, const int64_t *I, const double *a, const double *b, int64_t n,
-                        int64_t skip_end, int64_t *counts, double *work) {
+static int64_t motion_steps(const double *F, const int64_t *I, const double *a, const double *b, int64_t n,
+                            int64_t skip_end, int64_t *counts, double *work) {
     World w;
     unpack(F, I, &w);
     const int64_t m = skip_end ? n - 1 : n;
@@ -180,6 +183,11 @@ int64_t hb_motion_steps(const double *F, const int64_t *I, const double *a, cons
     return 1;
 }
 
+int64_t hb_motion_steps(const double *F, const int64_t *I, const double *a, const double *b, int64_t n,
+                        int64_t skip_end, int64_t *counts, double *work) {
+    return motion_steps(F, I, a, b, n, skip_end, counts, work);
+}
+
 /* The motion a -> b at joint steps `step`: n = max(1, ceil(max_i |b_i - a_i| / step_i - 1e-9)) steps
  * (`_kernels.motion_steps`), checked as hb_motion_steps. */
 int64_t hb_motion(const double *F, const int64_t *I, const double *a, const double *b, const double *step,
@@ -192,7 +200,7 @@ int64_t hb_motion(const double *F, const int64_t *I, const double *a, const doub
     }
     int64_t n = (int64_t)ceil(ratio - 1e-9);
     if (n < 1) n = 1;
-    return hb_motion_steps(F, I, a, b, n, skip_end, counts, work);
+    return motion_steps(F, I, a, b, n, skip_end, counts, work);
 }
 
 /* the layout this library reads (`_rake.LAYOUT_VERSION`) */

@@ -13,16 +13,42 @@ typedef double K(vdu) __attribute__((vector_size(VW * sizeof(double)), aligned(s
 #define vl K(vl)
 #define vdu K(vdu)
 
+/* A mask of lanes: AVX-512's mask register (bit l: lane l), else a vector of all-ones or all-zeros
+ * lanes. Made by comparisons (`vle`, `vge`: false where a side is NaN), combined with & and `vmandnot`. */
+#if defined(X86_VARIANTS) && VW == 8
+typedef __mmask8 K(vm);
+#define vm K(vm)
+INLINE vm K(vle)(vd a, vd b) { return _mm512_cmp_pd_mask((__m512d)a, (__m512d)b, _CMP_LE_OQ); }
+INLINE vm K(vge)(vd a, vd b) { return _mm512_cmp_pd_mask((__m512d)a, (__m512d)b, _CMP_GE_OQ); }
+/* the lanes of `live` where a <= b (one masked comparison) */
+INLINE vm K(vle_in)(vm live, vd a, vd b) { return _mm512_mask_cmp_pd_mask(live, (__m512d)a, (__m512d)b, _CMP_LE_OQ); }
+INLINE vm K(vmandnot)(vm a, vm b) { return a & (vm)~b; }  /* a and not b */
+INLINE vm K(vfirst)(int64_t lanes) { return (vm)((1u << lanes) - 1u); }  /* lanes 0 .. lanes - 1 */
+INLINE int K(vlane)(vm m, int l) { return (m >> l) & 1; }
+INLINE vd K(vselect)(vm m, vd a, vd b) { return (vd)_mm512_mask_blend_pd(m, (__m512d)b, (__m512d)a); }
+#else
+typedef vl K(vm);
+#define vm K(vm)
+INLINE vm K(vle)(vd a, vd b) { return a <= b; }
+INLINE vm K(vge)(vd a, vd b) { return a >= b; }
+INLINE vm K(vle_in)(vm live, vd a, vd b) { return live & (a <= b); }
+INLINE vm K(vmandnot)(vm a, vm b) { return a & ~b; }
+INLINE vm K(vfirst)(int64_t lanes) {
+    vm m;
+    for (int l = 0; l < VW; l++) m[l] = l < lanes ? -1 : 0;
+    return m;
+}
+INLINE int K(vlane)(vm m, int l) { return m[l] != 0; }
+INLINE vd K(vselect)(vm m, vd a, vd b) { return (vd)(((vl)a & m) | ((vl)b & ~m)); }
+#endif
+
 INLINE vd K(vabs)(vd x) { return (vd)((vl)x & INT64_C(0x7fffffffffffffff)); }
-/* max(x, 0) lane by lane (+0 where x <= 0, as the scalar `x > 0 ? x : 0`) */
-INLINE vd K(vpos)(vd x) { return (vd)((vl)x & (x > 0.0)); }
-INLINE vd K(vselect)(vl m, vd a, vd b) { return (vd)(((vl)a & m) | ((vl)b & ~m)); }
 /* the lanes set in the mask m (lanes all ones or all zeros), whether any is, the minimum and maximum of
  * x over its lanes: one instruction (or AVX-512's short reduction) where the instruction set has one,
  * else a loop over the lanes (min and max on AVX2 and SSE2) */
-INLINE unsigned K(vbits)(vl m) {  /* bit l: lane l set */
+INLINE unsigned K(vbits)(vm m) {  /* bit l: lane l set */
 #if defined(X86_VARIANTS) && VW == 8
-    return _mm512_test_epi64_mask((__m512i)m, (__m512i)m);
+    return m;
 #elif defined(X86_VARIANTS) && VW == 4
     return (unsigned)_mm256_movemask_pd((__m256d)m);
 #elif defined(__SSE2__) && VW == 2
@@ -33,7 +59,7 @@ INLINE unsigned K(vbits)(vl m) {  /* bit l: lane l set */
     return bits;
 #endif
 }
-INLINE int K(vany)(vl m) {
+INLINE int K(vany)(vm m) {
 #if defined(X86_VARIANTS) && VW == 4
     return !_mm256_testz_si256((__m256i)m, (__m256i)m);
 #else
@@ -68,9 +94,13 @@ INLINE vd K(vmax2)(vd a, vd b) {
 #elif defined(__SSE2__) && VW == 2
     return (vd)_mm_max_pd((__m128d)a, (__m128d)b);
 #else
-    return K(vselect)(a > b, a, b);
+    return K(vselect)(K(vge)(a, b), a, b);
 #endif
 }
+
+/* max(x, 0) lane by lane: +0 where x <= 0 or NaN, as the scalar `x > 0 ? x : 0` (the instruction's max
+ * answers its second operand, +0, where both are zeros or one is NaN) */
+INLINE vd K(vpos)(vd x) { return K(vmax2)(x, (vd){0}); }
 
 /* the square root of every lane, correctly rounded (IEEE 754), as the scalar sqrt */
 INLINE vd K(vsqrt)(vd x) {
@@ -134,19 +164,19 @@ INLINE void K(block_fk)(const World *w, const vd *restrict Qv, vd *restrict T) {
         const double *restrict B = w->placements + 12 * j;
         const vd *restrict A = T + 12 * w->parents[j];   /* the parent's frame: never joint j's own */
         vd *restrict C = T + 12 * j;
-        for (int i = 0; i < 3; i++)
-            for (int col = 0; col < 4; col++) {
-                vd acc = {0};
-                for (int k = 0; k < 3; k++) {
-                    const double b = B[4 * k + col];
-                    if (b == 0.0) continue;
-                    if (b == 1.0) acc += A[4 * i + k];
-                    else if (b == -1.0) acc -= A[4 * i + k];
-                    else acc += A[4 * i + k] * b;
-                }
-                if (col == 3) acc += A[4 * i + 3];
-                C[4 * i + col] = acc;
+        /* column by column, each entry of B read once for the three rows */
+        for (int col = 0; col < 4; col++) {
+            vd acc0 = {0}, acc1 = {0}, acc2 = {0};
+            for (int k = 0; k < 3; k++) {
+                const double b = B[4 * k + col];
+                if (b == 0.0) continue;
+                if (b == 1.0) { acc0 += A[k]; acc1 += A[4 + k]; acc2 += A[8 + k]; }
+                else if (b == -1.0) { acc0 -= A[k]; acc1 -= A[4 + k]; acc2 -= A[8 + k]; }
+                else { acc0 += A[k] * b; acc1 += A[4 + k] * b; acc2 += A[8 + k] * b; }
             }
+            if (col == 3) { acc0 += A[3]; acc1 += A[7]; acc2 += A[11]; }
+            C[col] = acc0; C[4 + col] = acc1; C[8 + col] = acc2;
+        }
         const vd value = w->q_offset[j] + w->q_scale[j] * Qv[w->qidx[j]];
         const double ax = w->axes[3 * j], ay = w->axes[3 * j + 1], az = w->axes[3 * j + 2];
         if (w->kinds[j] == PRISMATIC) {
@@ -191,7 +221,7 @@ INLINE void K(place_point)(const vd *restrict T, int64_t j, const double *restri
 }
 
 /* the lanes of `live` where the sphere (X, r) touches static s */
-INLINE vl K(sphere_touches_static)(const World *w, int64_t s, const vd *restrict X, double r, vl live) {
+INLINE vm K(sphere_touches_static)(const World *w, int64_t s, const vd *restrict X, double r, vm live) {
     const double *P = w->s_pose + 12 * s, *D = w->s_dims + 3 * s;
     const int64_t kind = w->s_kind[s];
     const vd dx = X[0] - P[3], dy = X[1] - P[7], dz = X[2] - P[11];
@@ -218,7 +248,7 @@ INLINE vl K(sphere_touches_static)(const World *w, int64_t s, const vd *restrict
         d2 = er * er + ez * ez;
         lim = r * r;
     }
-    return live & (d2 <= lim);
+    return K(vle_in)(live, d2, (vd){0} + lim);
 }
 
 /* the spheres of group g placed in every lane (once per vector of lanes) */
@@ -230,16 +260,16 @@ INLINE void K(place_group)(const World *w, const vd *T, vd *SC, unsigned char *p
 }
 
 /* the lanes of `live` where sphere (X, r) and sphere (Y, q) overlap */
-INLINE vl K(spheres_meet)(const vd *restrict X, double r, const vd *restrict Y, double q, vl live) {
+INLINE vm K(spheres_meet)(const vd *restrict X, double r, const vd *restrict Y, double q, vm live) {
     const vd dx = X[0] - Y[0], dy = X[1] - Y[1], dz = X[2] - Y[2];
-    return live & (dx * dx + dy * dy + dz * dz <= (r + q) * (r + q));
+    return K(vle_in)(live, dx * dx + dy * dy + dz * dz, (vd){0} + (r + q) * (r + q));
 }
 
 /* Validity of VW states Qv (Qv[i]: joint i of every lane; lanes past `lanes` are ignored) into `alive`
  * (-1 valid, 0 not); returns 1 when every one of the `lanes` states is valid. With `first_contact`,
  * returns 0 at the first contact found in any lane, `alive` then incomplete (a motion's verdict needs
  * no more). work: at least hb_work_size doubles. */
-INLINE int64_t K(lanes_validity)(const World *wp, vd *restrict Qv, int64_t lanes, vl *alive_out, double *work,
+INLINE int64_t K(lanes_validity)(const World *wp, vd *restrict Qv, int64_t lanes, vm *alive_out, double *work,
                                  int first_contact) {
     const World w = *wp;
     vd *T = (vd *)aligned_work(work);                  /* J x 12: each joint's frame */
@@ -248,9 +278,9 @@ INLINE int64_t K(lanes_validity)(const World *wp, vd *restrict Qv, int64_t lanes
     unsigned char *placed = (unsigned char *)(SC + w.M * 3);        /* G */
     int64_t *list_a = (int64_t *)(placed + ((w.G + 7) / 8) * 8);   /* the largest group */
     int64_t *list_b = list_a + w.M;
-    vl alive;
-    for (int l = 0; l < VW; l++) alive[l] = l < lanes ? -1 : 0;
-    for (int64_t i = 0; i < w.dof; i++) alive &= (Qv[i] >= w.lower[i]) & (Qv[i] <= w.upper[i]);  /* NaN: outside */
+    vm alive = K(vfirst)(lanes);
+    for (int64_t i = 0; i < w.dof; i++)  /* NaN: outside */
+        alive &= K(vge)(Qv[i], (vd){0} + w.lower[i]) & K(vle)(Qv[i], (vd){0} + w.upper[i]);
     if (K(vany)(alive)) {
         /* lanes out of their limits (or unused) get valid values so that their arithmetic is harmless */
         for (int64_t i = 0; i < w.dof; i++) Qv[i] = K(vselect)(alive, Qv[i], (vd){0} + w.lower[i]);
@@ -272,10 +302,10 @@ INLINE int64_t K(lanes_validity)(const World *wp, vd *restrict Qv, int64_t lanes
                 box_hi[i] = (vd){0} + (K(vmax)(K(vselect)(alive, X[i], (vd){0} - INFINITY)) + rg);
             }
             for (int64_t s0 = 0; s0 < w.S; s0 += VW) {
-                vl overlap = (vl){0} - 1;
+                vm overlap = K(vfirst)(VW);
                 for (int i = 0; i < 3; i++)
-                    overlap &= (box_lo[i] <= *(const vdu *)(w.s_hi + i * w.S8 + s0))
-                               & (box_hi[i] >= *(const vdu *)(w.s_lo + i * w.S8 + s0));
+                    overlap &= K(vle)(box_lo[i], *(const vdu *)(w.s_hi + i * w.S8 + s0))
+                               & K(vge)(box_hi[i], *(const vdu *)(w.s_lo + i * w.S8 + s0));
                 for (unsigned bits = K(vbits)(overlap); bits; bits &= bits - 1) {
                     const int64_t s = s0 + __builtin_ctz(bits);
                     /* the lanes whose group sphere meets the static's box (its half sizes widened by
@@ -284,16 +314,16 @@ INLINE int64_t K(lanes_validity)(const World *wp, vd *restrict Qv, int64_t lanes
                     const vd beyond = K(vmax2)(K(vmax2)(K(vabs)(X[0] - mid[0]) - half[0],
                                                         K(vabs)(X[1] - mid[1]) - half[1]),
                                                K(vabs)(X[2] - mid[2]) - half[2]);
-                    vl near = alive & (beyond <= rg);
+                    vm near = K(vle_in)(alive, beyond, (vd){0} + rg);
                     if (!K(vany)(near)) continue;
                     near = K(sphere_touches_static)(&w, s, X, rg, near);
                     if (!K(vany)(near)) continue;
                     K(place_group)(&w, T, SC, placed, g);
                     for (int64_t m = w.group_start[g]; m < w.group_start[g + 1]; m++) {
-                        const vl hit = K(sphere_touches_static)(&w, s, SC + 3 * m, w.m_radius[m], near);
+                        const vm hit = K(sphere_touches_static)(&w, s, SC + 3 * m, w.m_radius[m], near);
                         if (first_contact && K(vany)(hit)) return 0;
-                        alive &= ~hit;
-                        near &= ~hit;
+                        alive = K(vmandnot)(alive, hit);
+                        near = K(vmandnot)(near, hit);
                     }
                 }
             }
@@ -303,7 +333,7 @@ INLINE int64_t K(lanes_validity)(const World *wp, vd *restrict Qv, int64_t lanes
         for (int64_t k = 0; k < w.P && K(vany)(alive); k++) {
             const int64_t ga = w.pairs[2 * k], gb = w.pairs[2 * k + 1];
             const vd *A = GC + 3 * ga, *B = GC + 3 * gb;
-            vl meet = K(spheres_meet)(A, w.g_radius[ga], B, w.g_radius[gb], alive);
+            vm meet = K(spheres_meet)(A, w.g_radius[ga], B, w.g_radius[gb], alive);
             if (!K(vany)(meet)) continue;
             K(place_group)(&w, T, SC, placed, ga);
             int64_t na = 0, nb = 0;
@@ -317,17 +347,17 @@ INLINE int64_t K(lanes_validity)(const World *wp, vd *restrict Qv, int64_t lanes
                 const int64_t a = list_a[ka];
                 for (int64_t kb = 0; kb < nb; kb++) {
                     const int64_t b = list_b[kb];
-                    const vl hit = K(spheres_meet)(SC + 3 * a, w.m_radius[a], SC + 3 * b, w.m_radius[b], meet);
+                    const vm hit = K(spheres_meet)(SC + 3 * a, w.m_radius[a], SC + 3 * b, w.m_radius[b], meet);
                     if (first_contact && K(vany)(hit)) return 0;
-                    alive &= ~hit;
-                    meet &= ~hit;
+                    alive = K(vmandnot)(alive, hit);
+                    meet = K(vmandnot)(meet, hit);
                 }
             }
         }
     }
     *alive_out = alive;
     int64_t every = 1;
-    for (int l = 0; l < lanes; l++) every &= alive[l] != 0;
+    for (int l = 0; l < lanes; l++) every &= K(vlane)(alive, l);
     return every;
 }
 
@@ -337,14 +367,14 @@ static int64_t K(states)(const World *w, const double *Q, int64_t n, unsigned ch
     const int64_t dof = w->dof;
     int64_t valid = 0;
     vd Qv[MAX_DOF];
-    vl alive;
+    vm alive;
     for (int64_t b = 0; b < n; b += VW) {
         const int64_t lanes = n - b < VW ? n - b : VW;
         for (int64_t i = 0; i < dof; i++)
             for (int l = 0; l < VW; l++) Qv[i][l] = Q[(b + (l < lanes ? l : 0)) * dof + i];
         K(lanes_validity)(w, Qv, lanes, &alive, work, 0);
         for (int64_t l = 0; l < lanes; l++) {
-            out[b + l] = alive[l] != 0;
+            out[b + l] = (unsigned char)K(vlane)(alive, (int)l);
             valid += out[b + l];
         }
     }
@@ -356,7 +386,7 @@ static int64_t K(states)(const World *w, const double *Q, int64_t n, unsigned ch
 static int64_t K(interpolated_valid)(const World *w, const double *a, const double *b, const double *t,
                                      int64_t lanes, double *work) {
     vd Qv[MAX_DOF];
-    vl alive;
+    vm alive;
     for (int64_t first = 0; first < lanes; first += VW) {
         const int64_t used = lanes - first < VW ? lanes - first : VW;
         vd tv;
@@ -369,4 +399,5 @@ static int64_t K(interpolated_valid)(const World *w, const double *a, const doub
 
 #undef vd
 #undef vl
+#undef vm
 #undef vdu
