@@ -51,11 +51,23 @@ def drop_stale_cache(module_file: str, *dependencies: str) -> None:
                 pass
 
 
+def has_cache(module_file: str) -> bool:
+    """Whether numba keeps compiled code of `module_file` anywhere (else its first use compiles it)."""
+    stem = Path(module_file).stem
+    return any(folder.is_dir() and any(folder.glob(f"{stem}.*.nbi")) for folder in _cache_folders(module_file))
+
+
 @functools.cache
-def drop_stale_cache_once(module_file: str, *dependencies: str) -> None:
+def drop_stale_cache_once(module_file: str, *dependencies: str, what: str = "") -> None:
     """`drop_stale_cache`, once per process: a compiled planner calls it before it first compiles or
-    loads its kernels (importing the package deletes nothing)."""
+    loads its kernels (importing the package deletes nothing). Where nothing is cached then, a note on
+    the progress logger says that `what` (its kernels) is being compiled."""
     drop_stale_cache(module_file, *dependencies)
+    if what and not has_cache(module_file):
+        from ._warm import progress
+
+        progress.info("compiling %s (the first run after an install or an update: a minute or more; cached on "
+                      "disk afterwards)", what)
 
 
 def _writable(folder: Path) -> bool:

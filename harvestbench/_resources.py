@@ -39,6 +39,33 @@ def cmeel_share_dirs() -> list[Path]:
     return found
 
 
+#: the prefix of an example-robot-data robot's name (`load_robot("erd:ur5")`)
+ERD_PREFIX = "erd:"
+
+
+def erd_robots() -> dict[str, tuple[Path, Path | None]]:
+    """example-robot-data's robots by name: {name: (URDF, its SRDF or None)}, from the installed
+    package's `share/example-robot-data/robots/*/` (the package ships files only, no Python module to
+    import). Each URDF is named `FOLDER/STEM` (anymal_c_simple_description/anymal) and by its stem
+    alone, which names the first such folder's where two share it. A URDF's SRDF is the one of its stem
+    in its folder's `srdf/`, else that of its stem without `_robot` (ur5_robot.urdf: ur5.srdf)."""
+    found: dict[str, tuple[Path, Path | None]] = {}
+    for share in cmeel_share_dirs():
+        for urdf in sorted((share / "example-robot-data" / "robots").glob("*/*/*.urdf")):
+            srdfs = [urdf.parents[1] / "srdf" / f"{stem}.srdf" for stem in (urdf.stem, urdf.stem.removesuffix("_robot"))]
+            entry = (urdf, next((s for s in srdfs if s.is_file()), None))
+            found.setdefault(f"{urdf.parents[1].name}/{urdf.stem}", entry)
+            found.setdefault(urdf.stem, entry)
+    return found
+
+
+def erd_robot(name: str) -> tuple[Path, Path | None] | None:
+    """(URDF, SRDF or None) of example-robot-data's robot `name` (`erd_robots`), or of that name with
+    `_robot` ('ur5' is ur5_robot.urdf); None where no installed robot has that name."""
+    robots = erd_robots()
+    return robots.get(name) or robots.get(f"{name}_robot")
+
+
 def resolve_package_url(url: str) -> Path | None:
     """Resolve `package://PKG/rest` to a file of an installed cmeel package (`share/PKG/rest`).
 

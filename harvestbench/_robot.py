@@ -22,7 +22,7 @@ from ._geometry import Box, Capsule, Cylinder, Mesh, Shape, Sphere, checked_pose
 from ._limits import (MAX_ACCELERATION, MAX_DOF, MAX_GEOMETRIES, MAX_NAME_CHARS, MAX_PRISMATIC_LIMIT_M,
                       MAX_REVOLUTE_LIMIT_RAD, MAX_SIZE_M, MAX_VELOCITY, MIN_ACCELERATION, MIN_SIZE_M, MIN_VELOCITY,
                       require)
-from ._resources import cmeel_share_dirs, resolve_package_url, robots_dir
+from ._resources import ERD_PREFIX, cmeel_share_dirs, erd_robot, erd_robots, resolve_package_url, robots_dir
 from ._robot_spheres import (SphereModel, check_sphere_links, parse_urdf, read_sphere_model, urdf_link_poses,
                              urdf_numbers as _urdf_numbers)
 
@@ -598,10 +598,17 @@ def _is_dir(path: Path) -> bool:
 
 
 def _locate_config(name_or_path: str | Path) -> tuple[Path | None, Path | None]:
-    """(config.yaml, urdf) for a robot name, a folder, a config file or a bare URDF file."""
-    path = Path(name_or_path)
+    """(config.yaml, urdf) for a robot name, a folder, a config file, a bare URDF file or a
+    `package://` URL of one."""
     if len(str(name_or_path)) > 4096:
         raise RobotModelError(f"robot {short(str(name_or_path))!r}: the path is longer than 4096 characters")
+    if isinstance(name_or_path, str) and name_or_path.startswith("package://"):
+        found = resolve_package_url(name_or_path)  # (a Path would fold its '//' into '/')
+        if found is None:
+            raise RobotModelError(f"{short(name_or_path, 300)}: not a file of any installed package (the installed "
+                                  f"packages' files are under {', '.join(map(str, cmeel_share_dirs())) or 'no share folder'})")
+        name_or_path = found
+    path = Path(name_or_path)
     if path.suffix.lower() == ".urdf":
         if not _is_file(path):
             raise RobotModelError(f"{short(str(path), 300)}: URDF file does not exist")
@@ -648,7 +655,28 @@ def load_robot(name_or_path: str | Path, base_pose: np.ndarray | None = None,
     return robot
 
 
+def _erd_robot(name: str, base_pose: np.ndarray | None, overrides: dict[str, float]) -> Robot:
+    """example-robot-data's robot `name` (after `erd:`): its URDF, with its SRDF's disabled collision
+    pairs where it has one; the TCP, home and accelerations as for a bare URDF."""
+    found = erd_robot(name)
+    if found is None:
+        known = sorted(n for n in erd_robots() if "/" not in n)
+        raise RobotModelError(f"robot '{ERD_PREFIX}{short(name, 100)}': example-robot-data has no robot of that name "
+                              f"({'its robots: ' + ', '.join(known) if known else 'is example-robot-data installed?'})")
+    if overrides:
+        raise RobotModelError(f"robot '{ERD_PREFIX}{name}': locked_joints {sorted(overrides)}: a robot without a config "
+                              "locks no joint (write a config.yaml that names the URDF, see the README)")
+    urdf, srdf = found
+    allowed = _srdf_disabled_pairs(srdf) if srdf is not None else set()
+    robot = _build(urdf, None, {}, allowed, name=urdf.stem, base_pose=base_pose, source=str(urdf))
+    robot.assumptions.setdefault("source", f"example-robot-data's {urdf.name}" + (
+        f" with {srdf.name}'s disabled collision pairs" if srdf is not None else " (no SRDF)"))
+    return robot
+
+
 def _load_robot(name_or_path: str | Path, base_pose: np.ndarray | None, overrides: dict[str, float]) -> Robot:
+    if isinstance(name_or_path, str) and name_or_path.startswith(ERD_PREFIX):
+        return _erd_robot(name_or_path[len(ERD_PREFIX):], base_pose, overrides)
     config_path, urdf_path = _locate_config(name_or_path)
     if config_path is None:
         if overrides:

@@ -342,7 +342,8 @@ def test_bad_flags_are_errors_not_tracebacks(argv, message, capsys):
     (["plan", "paper_2dof", "--planner", "rrt_connect", "--option", "range=-1"], r"range: expected a positive number"),
     (["plan", "paper_2dof", "--planner", "bit_star", "--option", "stop_at_first_solution=maybe"],
      r"stop_at_first_solution: expected true or false, got 'maybe'"),
-    (["plan", "paper_2dof", "--option", "resolution_deg=[unclosed"], r"resolution_deg: expected a number"),
+    (["plan", "paper_2dof", "--planner", "astar", "--option", "resolution_deg=[unclosed"],
+     r"resolution_deg: expected a number"),
     (["bench", "--planner", "astar", "--option", "novel=1"], r"novel fit none of the selected planners"),
 ])
 def test_bad_planner_options_are_errors_that_name_them(argv, message, capsys, tmp_path):

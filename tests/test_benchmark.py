@@ -1,8 +1,10 @@
 """The benchmark: end to end on a tiny spec, a watchdog for hanging and crashing planners, resume,
 and bad specs rejected before any trial runs."""
 
+import io
 import json
 import os
+import re
 import signal
 import sqlite3
 import subprocess
@@ -10,6 +12,7 @@ import sys
 import textwrap
 import time
 from dataclasses import dataclass
+from pathlib import Path
 
 import pytest
 
@@ -336,3 +339,124 @@ def test_a_malformed_family_reference_names_the_form_it_expected(text, message):
 
     with pytest.raises(hb.HarvestBenchError, match=message):
         parse_reference(text)
+
+
+def test_the_time_left_leaves_out_the_start_up_that_only_the_first_trial_paid(monkeypatch):
+    """The first trial's time holds the trial processes' start (imports, kernels: seconds, minutes on a
+    first run): the estimate comes from the trials after it, and there is none before a second ends."""
+    from harvestbench.benchmark import _run
+
+    clock = iter([0.0, 100.0, 101.0, 102.0])
+    monkeypatch.setattr(_run.time, "perf_counter", lambda: next(clock))
+    out = io.StringIO()
+    bar = _run.Progress(5, out)
+    rows = [{"success": True, "scenario": "s", "planner_label": "p", "status": "solved"}] * 3
+    for row in rows:
+        bar(row)
+    assert bar.remaining_s(102.0) == pytest.approx(2.0)  # 1 s a trial since the first, 2 to go (not 68)
+    lines = out.getvalue().splitlines()
+    assert "estimating" in lines[0] and "~   2 s left" in lines[2]
+
+
+def test_a_run_stores_its_scenario_files_resolved_and_notices_an_edited_one(tmp_path, monkeypatch):
+    """A spec's relative scenario file is stored as an absolute path with its file's fingerprint: `view`
+    finds it from any folder and says when the file changed since; resuming over an edited file is
+    refused (its rows would mix two versions of the scenario)."""
+    from harvestbench.viewer._content import trial_content
+
+    shipped = Path(hb.__file__).resolve().parents[1] / "scenarios" / "paper_2dof.yaml"
+    (tmp_path / "specs").mkdir()
+    scenario = tmp_path / "specs" / "arm.yaml"
+    scenario.write_text(shipped.read_text().replace("name: paper_2dof", "name: arm"))
+    (tmp_path / "specs" / "spec.yaml").write_text("name: mine\nscenarios: [arm.yaml]\nplanners: [rrt_connect_native]\n"
+                                                  "runs: 1\ntime_limit_s: 300\ntrajectory: false\n")
+    monkeypatch.chdir(tmp_path / "specs")
+    spec = load_spec("spec.yaml")
+    written = {"status": "solved", "success": True, "planning_time_s": 0.1, "path": [[0.35, -0.17], [0.65, 1.25]]}
+    store = RunStore(tmp_path / "run")
+    store.start(spec, resume=False)
+    store.append(base_row(spec.trials()[0]) | written)
+    store.unlock()
+    meta = json.loads((tmp_path / "run" / "meta.json").read_text())
+    assert meta["spec"]["scenarios"] == [str(scenario)] and list(meta["scenario_files"]) == [str(scenario)]
+    monkeypatch.chdir(tmp_path)  # another folder: the relative name would not be found here
+    assert not any("changed since" in n for n in trial_content(tmp_path / "run").notes)
+    scenario.write_text(scenario.read_text() + "\n# edited\n")
+    assert "arm.yaml has changed since the run" in trial_content(tmp_path / "run").notes[0]
+    with pytest.raises(hb.HarvestBenchError, match=r"scenario file\(s\) changed since the run started.*arm.yaml"):
+        RunStore(tmp_path / "run").start(spec, resume=True)
+
+
+def _many_scenario_run(folder, names: list[str]) -> None:
+    """A run of scenario files `names` (copies of paper_2dof) x two planners x two seeds whose rows are
+    written by hand."""
+    shipped = (Path(hb.__file__).resolve().parents[1] / "scenarios" / "paper_2dof.yaml").read_text()
+    (folder / "scenarios").mkdir(parents=True)
+    for name in names:
+        (folder / "scenarios" / f"{name}.yaml").write_text(shipped.replace("name: paper_2dof", f"name: {name}"))
+    spec = spec_from_mapping({"scenarios": [str(folder / "scenarios" / f"{n}.yaml") for n in names],
+                              "planners": ["rrt_connect", "prm"], "runs": 2})
+    store = RunStore(folder / "run")
+    store.start(spec, resume=False)
+    for k, trial in enumerate(spec.trials()):
+        solved = k % 7 != 0
+        store.append(base_row(trial) | {"status": "solved" if solved else "timeout", "success": solved,
+                                        "planning_time_s": 0.001 * (1 + k % 5) if solved else 1.0})
+    store.unlock()
+
+
+def _overlapping_texts(fig) -> list[tuple[str, str]]:
+    """Pairs of visible text boxes of `fig` that overlap: the title, the panels' titles, axis labels and
+    tick labels (each panel's own against the others' and the title)."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    canvas = FigureCanvasAgg(fig)
+    canvas.draw()
+    renderer = canvas.get_renderer()
+    boxes = [("suptitle", fig._suptitle.get_window_extent(renderer))] if fig._suptitle else []
+    for i, ax in enumerate(a for a in fig.axes if a.get_visible()):
+        texts = [ax.title, ax.xaxis.label, ax.yaxis.label]
+        for axis, limits in ((ax.xaxis, ax.get_xlim()), (ax.yaxis, ax.get_ylim())):  # the drawn ticks' labels
+            texts += [t.label1 for t in axis.get_major_ticks() if min(limits) <= t.get_loc() <= max(limits)]
+        boxes += [(f"panel {i}: {t.get_text()}", t.get_window_extent(renderer)) for t in texts
+                  if t.get_visible() and t.get_text()]
+    return [(a, b) for k, (a, box_a) in enumerate(boxes) for b, box_b in boxes[k + 1:]
+            if a.split(":")[0] != b.split(":")[0] and box_a.overlaps(box_b)]
+
+
+@pytest.mark.parametrize("names, panels", [
+    ([f"{scene}-{k:04d}" for scene in ("bookshelf_small_panda", "cage_panda", "table_under_pick_panda")
+      for k in range(20)], 3),                                      # a MoveIt family of 3 folders: one panel each
+    ([f"scene_{k:02d}" for k in range(60)], 16),                    # 60 scenarios of their own: the first 16
+])
+def test_a_sixty_scenario_runs_report_is_readable(tmp_path, monkeypatch, names, panels):
+    """60 scenarios drew 60 overlapping panels in one 3600 x 396 px strip and printed a 240-row table:
+    families are pooled into a panel each (and a table per family leads the report), panels sit in a
+    grid of at most 4 columns and 16 panels, and no text box of a figure overlaps another panel's."""
+    from harvestbench.benchmark import _report
+
+    _many_scenario_run(tmp_path, names)
+    drawn = {}
+    original = _report.save_figure
+
+    def keep(fig, out, *args, **kwargs):
+        path = original(fig, out, *args, **kwargs)
+        drawn[Path(out).name] = fig
+        return path
+
+    monkeypatch.setattr(_report, "save_figure", keep)
+    report = build_report(tmp_path / "run", arena=False)
+    for name in ("planning_time.png", "success_rate.png", "time_to_solution.png"):
+        fig = drawn[name]
+        visible = [a for a in fig.axes if a.get_visible()]
+        width, height = fig.get_size_inches() * 90
+        assert len(visible) == panels and width <= 4 * 4.5 * 90 and height <= 4 * 4.4 * 90 + 60, name
+        assert not _overlapping_texts(fig), (name, _overlapping_texts(fig)[:3])
+    if panels == 3:
+        assert report.brief.startswith("Per family:")
+        assert re.search(r"\| cage_panda +\| rrt_connect +\| 20 +\| 35/40 .*\| timeout 5 +\|", report.brief), report.brief
+        assert "Per problem:" in report.markdown and "Per problem:" not in report.brief
+        assert report.brief.count("\n|") == 2 + 3 * 2  # header, rule, 3 families x 2 planners
+    else:
+        assert "(the first 16 of 60 panels)" in drawn["success_rate.png"]._suptitle.get_text()
+        assert report.brief == report.markdown

@@ -46,3 +46,11 @@ def test_meshes_enclose_their_shapes():
         verts, faces = shape_mesh(shape, T)
         assert np.abs(verts - [1.0, 2.0, 3.0]).max(axis=0) == pytest.approx(extent, abs=1e-9)
         assert all(max(f) < len(verts) for f in faces)
+
+
+def test_plan_defaults_to_the_compiled_rrt_connect(capsys):
+    """A 6-DOF `plan` with grid A* as the default timed out after 10 s: the default is the compiled
+    RRT-Connect."""
+    assert main(["plan", "paper_6dof", "--time-limit", "300"]) == 0
+    out = capsys.readouterr().out
+    assert out.startswith("rrt_connect_native on paper_6dof") and "status          : solved" in out

@@ -244,3 +244,26 @@ def test_a_planner_the_caller_replaced_is_the_one_its_trials_run(tmp_path):
     finally:
         restore_entry(builtin)
     assert planner_entry("astar").builtin
+
+
+def test_a_first_compile_is_announced_on_the_progress_logger(tmp_path, caplog, monkeypatch):
+    """Before a compiled module's first compile in a process, a note says that it compiles where numba
+    has nothing cached for it (the CLI shows these notes at every verbosity), and none where it has."""
+    import logging
+
+    from harvestbench._numba_cache import drop_stale_cache_once, has_cache
+    from harvestbench._warm import progress
+
+    monkeypatch.setattr(progress, "propagate", True)  # (the CLI's main, run by earlier tests, has its own handler)
+    module = tmp_path / "kernels_of_mine.py"
+    module.write_text("x = 1\n")
+    assert not has_cache(str(module))
+    with caplog.at_level(logging.INFO, logger="harvestbench.progress"):
+        drop_stale_cache_once(str(module), str(module), what="my kernels")
+    assert {r.getMessage().split(" (")[0] for r in caplog.records} == {"compiling my kernels"}
+    (tmp_path / "__pycache__").mkdir()
+    (tmp_path / "__pycache__" / "kernels_of_mine.f-1.py311.nbi").write_bytes(b"")
+    caplog.clear()
+    with caplog.at_level(logging.INFO, logger="harvestbench.progress"):
+        drop_stale_cache_once(str(module), str(module), what="my kernels, cached")
+    assert has_cache(str(module)) and not caplog.records

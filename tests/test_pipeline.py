@@ -90,3 +90,44 @@ def test_a_planner_made_for_another_context_is_refused():
     other = hb.make_planner("rrt_connect_native", _problem().context)
     with pytest.raises(hb.InputError, match="another context"):
         hb.solve(problem, other)
+
+
+_FIRST_AND_SECOND = """
+import json, time, warnings
+warnings.simplefilter("ignore")
+import harvestbench as hb
+from harvestbench.harvest import CycleSettings, ROW_ROBOT, generate_row, prepare_pick
+
+out = {}
+problem = hb.Problem.of_scenario(hb.load_scenario("harvest_approach"), "fast", 300.0, 1)
+for planner in ("rrt_connect", "rrt_connect_native"):
+    for k in range(2):
+        s = hb.solve(problem, planner, [hb.Simplify(0.5), hb.TimeParametrize()])
+        out.setdefault(planner + " planning", []).append(s.plan.planning_time_s)
+        for step in s.steps:
+            out.setdefault(planner + " " + step.name, []).append(step.time_s)
+row = generate_row(seed=0)
+robot = hb.load_robot(ROW_ROBOT)
+for k in range(2):
+    out.setdefault("ik", []).append(prepare_pick(robot, row, row.fruits[2], CycleSettings()).ik_time_s)
+print(json.dumps(out))
+"""
+
+
+def test_a_stages_first_timing_in_a_fresh_process_is_its_second_within_a_small_factor():
+    """One-time costs of a process (importing toppra: 1-3 s, OMPL, loading the compiled kernels) are paid
+    before any clock runs (`harvestbench._warm.warm_up`): planning, simplification, the trajectory and the
+    pick's IK time the same the first time as the second, within 3x and 50 ms (the cold import alone was
+    28x the trajectory's own 40 ms)."""
+    import json
+    import subprocess
+    import sys
+
+    from _limits import subprocess_timeout_s
+
+    done = subprocess.run([sys.executable, "-c", _FIRST_AND_SECOND], capture_output=True, text=True, check=True,
+                          timeout=subprocess_timeout_s(120.0))
+    timings = json.loads(done.stdout.strip().splitlines()[-1])
+    assert {"rrt_connect trajectory", "rrt_connect simplify", "rrt_connect_native planning", "ik"} <= set(timings)
+    for stage, (first, second) in timings.items():
+        assert first <= 3.0 * second + 0.05, (stage, first, second)

@@ -229,3 +229,21 @@ def test_the_field_s_robots_from_example_robot_data_load(urdf, dof, notes):
                          tree["axes"], tree["qidx"], tree["q_scale"], tree["q_offset"],
                          np.ascontiguousarray(robot.base_pose[None, :3, :]), frames)
     assert np.allclose(frames, robot.joint_poses(q)[:, :3, :], atol=1e-9)
+
+
+def test_an_example_robot_data_robot_loads_by_name_with_its_srdf():
+    """`erd:NAME` names example-robot-data's robots (it ships URDFs and SRDFs, no module to import): the
+    UR5 with ur5.srdf's disabled pairs; a `package://` URL of the same URDF keeps its '//' and loads it
+    without them; an unknown name lists the known ones."""
+    ur5 = hb.load_robot("erd:ur5")
+    bare = hb.load_robot("package://example-robot-data/robots/ur_description/urdf/ur5_robot.urdf")
+    assert ur5.dof == bare.dof == 6 and ur5.joint_names == bare.joint_names
+    assert set(map(tuple, ur5.self_collision_pairs.tolist())) < set(map(tuple, bare.self_collision_pairs.tolist()))
+    assert "ur5.srdf" in ur5.assumptions["source"]
+    assert hb.load_robot("erd:anymal_c_simple_description/anymal").source.endswith("anymal_c_simple_description/urdf/anymal.urdf")
+    with pytest.raises(RobotModelError, match=r"erd:ur6'.*no robot of that name.*ur5_robot"):
+        hb.load_robot("erd:ur6")
+    with pytest.raises(RobotModelError, match=r"package://nowhere/arm.urdf: not a file of any installed package"):
+        hb.load_robot("package://nowhere/arm.urdf")
+    with pytest.raises(RobotModelError, match="locks no joint"):
+        hb.load_robot("erd:ur5", locked_joints={"shoulder_pan_joint": 0.0})

@@ -103,3 +103,42 @@ def test_an_anytime_run_records_its_best_cost_over_time():
     assert np.isnan(curve[0]) and curve[1] == costs[0] and curve[2] == costs[-1]
     first_only = hb.make_planner("rrt_star", s.context()).plan(s.start, s.goal, time_limit_s=GENEROUS_LIMIT_S, seed=0)
     assert "cost_progress" not in first_only.details  # stopping at the first solution records none
+
+
+def _cycle_trials(computations: dict[str, list[float]], motion_s: float = 4.0) -> pd.DataFrame:
+    """Approach and retreat rows per seed: each leg `motion_s` of motion plus its seed's computation / 2."""
+    rows = []
+    for label, compute in computations.items():
+        for seed, c in enumerate(compute):
+            for scenario in ("harvest_approach", "harvest_retreat"):
+                rows.append({"scenario": scenario, "planner_label": label, "planner": label, "seed": seed,
+                             "success": True, "status": "solved", "time_limit_s": 10.0, "planning_time_s": c / 4,
+                             "trajectory_duration_s": motion_s, "cycle_time_s": motion_s + c / 2})
+    return pd.DataFrame(rows)
+
+
+def test_the_cycle_verdict_is_its_intervals_not_a_bit_the_noise_flips():
+    """A cycle whose seeds straddle 10 s is undecided; within and over only where the median's interval
+    over the seeds is all on one side (the motion here 8 s, cut and release 1.5 s)."""
+    from harvestbench.benchmark._summary import cycle_verdict, harvest_cycle_table, normalized
+
+    trials = normalized(_cycle_trials({"steady": [0.1, 0.12, 0.11, 0.1, 0.13], "noisy": [0.3, 0.6, 0.45, 0.7, 0.35],
+                                       "slow": [1.0, 1.2, 1.1, 1.3, 1.05]}))
+    table = harvest_cycle_table(summarize(trials), trials=trials).set_index("planner")
+    assert list(table["vs 10 s"]) == ["within", "undecided", "over"]
+    assert table.loc["noisy", "cycle [s]"] == sig3(8.0 + 1.5 + 0.45)  # the medians' sum, as before
+    low, high = (float(x) for x in table.loc["noisy", "cycle 95 % interval [s]"].split("-"))
+    assert low < 10.0 < high
+    assert harvest_cycle_table(summarize(trials)).set_index("planner").loc["noisy", "vs 10 s"] == "within"  # the median alone
+    assert cycle_verdict(float("nan"), 1.0) == "-"
+
+
+def test_the_notes_explain_the_motion_column_only_where_the_table_has_it():
+    """Without trajectories (`--no-trajectory`) the motion column is left out, and its note with it."""
+    rows = pd.DataFrame({"scenario": ["s"] * 2, "planner_label": ["a"] * 2, "planner": ["a"] * 2, "seed": [0, 1],
+                         "success": [True] * 2, "status": ["solved"] * 2, "time_limit_s": [1.0] * 2,
+                         "planning_time_s": [0.1, 0.2]})
+    without = format_table(summarize(rows))
+    assert "motion" not in without
+    with_motion = format_table(summarize(rows.assign(trajectory_duration_s=[2.0, 3.0])))
+    assert "| motion [s] |" in with_motion and "motion [s]: median trajectory duration" in with_motion

@@ -13,8 +13,8 @@ from .._render import new_figure, save_figure
 from ._arena import build_database, write_logs
 from ._store import RunStore
 from ._stats import ALPHA, pairwise_comparisons, wilson_interval
-from ._summary import (CYCLE_NOTES, format_table, harvest_cycle_table, markdown_table, normalized, seed_warning, sig3,
-                       summarize, with_censored_times)
+from ._summary import (CYCLE_NOTES, FAMILY_NOTES, family_table, format_table, harvest_cycle_table, has_families,
+                       markdown_table, normalized, scenario_family, seed_warning, sig3, summarize, with_censored_times)
 
 log = logging.getLogger(__name__)
 
@@ -29,6 +29,9 @@ class Report:
     markdown: str
     files: list[Path]
     warning: str = ""
+    #: what a terminal shows: the markdown, or where families make it long, the per-family table with its
+    #: notes (and the warning)
+    brief: str = ""
 
 
 def unreadable_warning(store: RunStore) -> str:
@@ -78,18 +81,52 @@ def _plain_time_axis(axis, subs: tuple[float, ...] = (1.0, 2.0, 5.0)) -> None:
     axis.set_minor_formatter(NullFormatter())
 
 
-def _figures(trials: pd.DataFrame, folder: Path) -> list[Path]:
-    """The report's figures of `trials` (normalized, with `time_at_limit_s`)."""
-    files = []
-    scenarios = list(dict.fromkeys(trials["scenario"]))
-    labels = list(dict.fromkeys(trials["planner_label"]))
-    n = len(scenarios)
-    width = min(4.5 * n, 40.0)
+#: panels of a figure at most (the first ones in the spec's order; the title says how many there were)
+MAX_PANELS = 16
+#: panels in a row of a figure at most
+PANEL_COLUMNS = 4
 
-    fig = new_figure(figsize=(width, 4.4))
-    axes = fig.subplots(1, n, squeeze=False)
-    for ax, scenario in zip(axes[0], scenarios):
-        data = trials[trials["scenario"] == scenario]
+
+def figure_panels(trials: pd.DataFrame) -> list[tuple[str, pd.DataFrame]]:
+    """(title, trials) of each panel: a scenario, or where families hold several (`has_families`) a
+    family's problems pooled, in the trials' order; at most `MAX_PANELS`."""
+    key = trials["scenario"].map(scenario_family) if has_families(trials) else trials["scenario"]
+    groups = list(dict.fromkeys(key))
+    titles = [f"{g} ({trials.loc[key == g, 'scenario'].nunique()} problems)" if has_families(trials) else g
+              for g in groups[:MAX_PANELS]]
+    return [(title, trials[key == g]) for title, g in zip(titles, groups[:MAX_PANELS])]
+
+
+def _panel_grid(trials: pd.DataFrame, panels: list, height: float, title: str):
+    """A figure of len(panels) axes, `PANEL_COLUMNS` a row, each 4.5 in wide and `height` tall; the
+    unused axes hidden; the title says where panels were left out."""
+    n = len(panels)
+    columns = min(n, PANEL_COLUMNS)
+    rows = -(-n // columns)
+    fig = new_figure(figsize=(4.5 * columns, height * rows + 0.6))
+    axes = fig.subplots(rows, columns, squeeze=False).ravel()
+    for ax in axes[n:]:
+        ax.set_visible(False)
+    groups = trials["scenario"].map(scenario_family).nunique() if has_families(trials) else trials["scenario"].nunique()
+    left_out = f" (the first {n} of {groups} panels)" if groups > n else ""
+    fig.suptitle(title + left_out)
+    return fig, axes[:n]
+
+
+def _below_title(fig) -> tuple[float, float, float, float]:
+    """The layout rectangle (figure fractions) of a grid's panels: all but the title's 0.45 in at the top."""
+    return 0.0, 0.0, 1.0, 1.0 - 0.45 / float(fig.get_size_inches()[1])
+
+
+def _figures(trials: pd.DataFrame, folder: Path) -> list[Path]:
+    """The report's figures of `trials` (normalized, with `time_at_limit_s`): a panel per scenario or
+    family (`figure_panels`), in a grid."""
+    files = []
+    labels = list(dict.fromkeys(trials["planner_label"]))
+    panels = figure_panels(trials)
+
+    fig, axes = _panel_grid(trials, panels, 4.4, "planning time per planner and scenario (log scale; box: solved runs)")
+    for ax, (scenario, data) in zip(axes, panels):
         for k, label in enumerate(labels):
             d = data[data["planner_label"] == label]
             if d.empty:
@@ -116,13 +153,11 @@ def _figures(trials: pd.DataFrame, folder: Path) -> list[Path]:
         ax.grid(alpha=0.3, which="major")
         if ax.get_legend_handles_labels()[1]:
             ax.legend(fontsize=7, loc="center right")
-    fig.suptitle("planning time per planner and scenario (log scale; box: solved runs)")
-    files.append(save_figure(fig, folder / "planning_time.png"))
+    files.append(save_figure(fig, folder / "planning_time.png", rect=_below_title(fig)))
 
-    fig = new_figure(figsize=(width, 4.0))
-    axes = fig.subplots(1, n, squeeze=False)
-    for ax, scenario in zip(axes[0], scenarios):
-        data = trials[trials["scenario"] == scenario]
+    fig, axes = _panel_grid(trials, panels, 4.0, "success rate per planner and scenario (solved/runs on each bar; "
+                            "whiskers: 95 % Wilson interval)")
+    for ax, (scenario, data) in zip(axes, panels):
         for k, label in enumerate(labels):
             d = data[data["planner_label"] == label]
             if d.empty:
@@ -144,13 +179,10 @@ def _figures(trials: pd.DataFrame, folder: Path) -> list[Path]:
         ax.set_ylabel("success [%]")
         ax.set_title(scenario, fontsize=10)
         ax.grid(alpha=0.3, axis="y")
-    fig.suptitle("success rate per planner and scenario (solved/runs on each bar; whiskers: 95 % Wilson interval)")
-    files.append(save_figure(fig, folder / "success_rate.png"))
+    files.append(save_figure(fig, folder / "success_rate.png", rect=_below_title(fig)))
 
-    fig = new_figure(figsize=(width, 4.0))
-    axes = fig.subplots(1, n, squeeze=False)
-    for ax, scenario in zip(axes[0], scenarios):
-        data = trials[trials["scenario"] == scenario]
+    fig, axes = _panel_grid(trials, panels, 4.0, "runs solved within a planning time")
+    for ax, (scenario, data) in zip(axes, panels):
         tmax = float(data["time_limit_s"].max())
         grid = np.logspace(-4, np.log10(tmax), 300)
         for label in labels:
@@ -160,15 +192,15 @@ def _figures(trials: pd.DataFrame, folder: Path) -> list[Path]:
             solved = np.sort(pd.to_numeric(d[d["success"].astype(bool)]["planning_time_s"], errors="coerce").dropna())
             ax.plot(grid, [np.searchsorted(solved, t, side="right") / len(d) for t in grid], label=label)
         ax.set_xscale("log")
+        ax.set_xlim(grid[0] / 1.6, tmax * 1.6)  # the end decades' labels inside the panel, not in its neighbour's
         _plain_time_axis(ax.xaxis, subs=(1.0,))  # decades only: 1, 2, 5 ran together over 4+ decades
         ax.set_ylim(0, 1.02)
         ax.set_xlabel("planning time")
         ax.set_ylabel("fraction of runs solved")
         ax.set_title(scenario, fontsize=10)
         ax.grid(alpha=0.3)
-    axes[0][0].legend(fontsize=8)
-    fig.suptitle("runs solved within a planning time")
-    files.append(save_figure(fig, folder / "time_to_solution.png"))
+    axes[0].legend(fontsize=8)
+    files.append(save_figure(fig, folder / "time_to_solution.png", rect=_below_title(fig)))
     if "best_cost_progress" in trials:
         anytime = trials[trials["best_cost_progress"].notna()]
         if not anytime.empty:
@@ -252,10 +284,14 @@ def build_report(run_dir: str | Path, figures: bool = True, arena: bool = True) 
     warning = " ".join(warnings)
     folder = store.folder
     markdown = format_table(summary)
+    grouped = has_families(trials)
+    if grouped:
+        families = (f"Per family:\n\n{markdown_table(family_table(trials))}\n\n{FAMILY_NOTES}")
+        markdown = f"{families}\n\nPer problem:\n\n{markdown}"
     if warning:
         markdown = f"**{warning}**\n\n{markdown}"
         log.warning("%s: %s", store.folder, warning)
-    cycle = harvest_cycle_table(summary)
+    cycle = harvest_cycle_table(summary, trials=trials)
     if not cycle.empty:
         markdown += ("\n\nHarvest cycle (approach + retreat, medians of the solved trials):\n\n"
                      + markdown_table(cycle) + "\n\n" + CYCLE_NOTES)
@@ -284,4 +320,5 @@ def build_report(run_dir: str | Path, figures: bool = True, arena: bool = True) 
         logs = write_logs(trials, meta, folder / "arena")
         files += logs + [build_database(logs, folder / "arena" / "benchmark.db")]
     log.info("report of %s: %d trials", folder, len(trials))
-    return Report(trials, summary, markdown, files, warning)
+    brief = markdown.split("\n\nPer problem:\n\n")[0] if grouped else markdown
+    return Report(trials, summary, markdown, files, warning, brief)

@@ -19,21 +19,36 @@ log = logging.getLogger(__name__)
 
 
 class Progress:
-    """One self-overwriting status line: trials done, successes, elapsed and remaining time."""
+    """One self-overwriting status line: trials done, successes, elapsed and remaining time. The
+    remaining time is estimated from the trials after the first: the first one's time holds the start of
+    the trial processes (imports, loading the kernels), which the others do not pay."""
 
     def __init__(self, total: int, stream: TextIO | None = None):
         self.total, self.done, self.solved = total, 0, 0
         self.started = time.perf_counter()
+        self.first_done: float | None = None
         self.stream = stream
+
+    def remaining_s(self, now: float) -> float | None:
+        """The estimated seconds left (None: not known before a second trial ends)."""
+        if self.done >= self.total:
+            return 0.0
+        if self.first_done is None or self.done < 2:
+            return None
+        return (now - self.first_done) / (self.done - 1) * (self.total - self.done)
 
     def __call__(self, row: dict) -> None:
         self.done += 1
         self.solved += bool(row.get("success"))
+        now = time.perf_counter()
+        if self.first_done is None:
+            self.first_done = now
         if self.stream is None:
             return
-        elapsed = time.perf_counter() - self.started
-        remaining = elapsed / self.done * (self.total - self.done)
-        line = (f"[{self.done}/{self.total}] {self.solved} solved, {elapsed:5.0f} s elapsed, ~{remaining:4.0f} s left"
+        elapsed = now - self.started
+        remaining = self.remaining_s(now)
+        left = "   estimating" if remaining is None else f"~{remaining:4.0f} s left"
+        line = (f"[{self.done}/{self.total}] {self.solved} solved, {elapsed:5.0f} s elapsed, {left}"
                 f"  {row['scenario'][:22]:22s} {row['planner_label'][:16]:16s} {row.get('status') or ''}")
         tty = getattr(self.stream, "isatty", lambda: False)()
         self.stream.write(("\r" + line + ("\n" if self.done == self.total else "")) if tty else line + "\n")

@@ -203,7 +203,7 @@ def _scenarios(items: list[Any], base: Path | None, where: Fields) -> list[str]:
                 loaded.add(path.resolve())
         except HarvestBenchError as exc:
             raise BenchSpecError(f"{where.source}: field '{where.path(f'scenarios[{i}]')}': {exc}") from None
-        out.append(str(path))
+        out.append(str(path.resolve()))  # (a run's meta.json names it wherever it is read from)
     return out
 
 

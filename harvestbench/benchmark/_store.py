@@ -7,6 +7,7 @@ old one, and the latest row of each trial is the one that counts (`rows`); `all_
 
 from __future__ import annotations
 
+import hashlib
 import json
 import logging
 import math
@@ -23,7 +24,7 @@ from .._errors import HarvestBenchError
 from .._fields import is_regular_file, short
 from .._paths import writable_folder
 from ..planners import PlanStatus
-from ._families import reference_name
+from ._families import parse_reference, reference_name
 from ._spec import BenchSpec
 from ._trial import trial_key
 
@@ -106,9 +107,40 @@ def _cpu() -> str:
     return platform.processor() or platform.machine()
 
 
+def file_fingerprint(path: str | Path) -> str | None:
+    """The first 16 hex digits of the SHA-256 of a file's bytes; None where it cannot be read."""
+    try:
+        return hashlib.sha256(Path(path).read_bytes()).hexdigest()[:16]
+    except OSError:
+        return None
+
+
+def scenario_fingerprints(spec: BenchSpec) -> dict[str, str]:
+    """{scenario file: `file_fingerprint`} of the spec's scenarios that are files (family members are
+    made from the spec's own fields, which its fingerprint covers)."""
+    out = {}
+    for ref in spec.scenarios:
+        if parse_reference(ref) is None and is_regular_file(Path(ref)):
+            found = file_fingerprint(ref)
+            if found is not None:
+                out[ref] = found
+    return out
+
+
+def changed_scenarios(meta: dict[str, Any]) -> list[str]:
+    """The scenario files of a run (`meta.json`'s `scenario_files`) whose bytes are not those the run
+    read: edited, replaced or gone since."""
+    recorded = meta.get("scenario_files")
+    if not isinstance(recorded, dict):
+        return []
+    return [ref for ref, digest in recorded.items() if file_fingerprint(ref) != digest]
+
+
 def provenance(spec: BenchSpec) -> dict[str, Any]:
-    """What `meta.json` records: the spec and its fingerprint, versions, git commit, host, CPU, time."""
-    return {"spec": spec.to_dict(), "fingerprint": spec.fingerprint(), "versions": _versions(),
+    """What `meta.json` records: the spec and its fingerprint, the fingerprint of each scenario file,
+    versions, git commit, host, CPU, time."""
+    return {"spec": spec.to_dict(), "fingerprint": spec.fingerprint(), "scenario_files": scenario_fingerprints(spec),
+            "versions": _versions(),
             "git_commit": _git_commit(), "host": socket.gethostname(), "cpu": _cpu(), "cpu_count": os.cpu_count(),
             "python": platform.python_version(), "platform": platform.platform(),
             "started": time.strftime("%Y-%m-%d %H:%M:%S %z")}
@@ -221,6 +253,11 @@ class RunStore:
                 raise HarvestBenchError(f"{self.folder}: the run was started with another spec "
                                         f"(fingerprint {meta.get('fingerprint')}, now {spec.fingerprint()}); "
                                         "resume it with the same spec or use a new folder")
+            edited = changed_scenarios(meta)
+            if edited:
+                raise HarvestBenchError(f"{self.folder}: scenario file(s) changed since the run started (their bytes are not "
+                                        f"those it read): {', '.join(short(e, 200) for e in edited[:5])}; the rows would "
+                                        "mix two versions of a scenario. Restore them or use a new folder")
             self.torn = self.repair_torn_line()
             meta.setdefault("resumed", []).append(time.strftime("%Y-%m-%d %H:%M:%S %z"))
             self._write_meta(meta)

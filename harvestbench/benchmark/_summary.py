@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 import pandas as pd
 
@@ -155,6 +157,9 @@ TABLE_NOTES = (
     "checked. path [rad, m]: median joint-space length of the solved paths (rad for revolute, m for prismatic joints). "
     "motion [s]: median trajectory duration of the solved runs. -: no solved run. Details (statuses, quartiles, "
     "solve, re-validation and leg times) are in summary.csv.")
+#: the notes' sentence on the motion column (left out with the column, where no run has a trajectory)
+_MOTION_NOTE = "motion [s]: median trajectory duration of the solved runs. "
+assert _MOTION_NOTE in TABLE_NOTES
 
 
 def format_table(summary: pd.DataFrame) -> str:
@@ -182,9 +187,10 @@ def format_table(summary: pd.DataFrame) -> str:
     failures = [f"- {sc} / {pl}: " + ", ".join(p for p in st.split(", ") if not p.startswith("solved "))
                 for sc, pl, st, ok, n in zip(summary["scenario"], summary["planner_label"], summary["statuses"],
                                              summary["solved"], summary["runs"]) if ok < n]  # the failed runs only
-    notes = TABLE_NOTES + (" best cost, first -> final: anytime runs (an optimising planner with its whole budget), "
-                           "median path length at its first and its last record (best_cost.png)"
-                           if "best_cost_final_median" in summary else "")
+    notes = TABLE_NOTES if "motion [s]" in view else TABLE_NOTES.replace(_MOTION_NOTE, "")
+    notes += (" best cost, first -> final: anytime runs (an optimising planner with its whole budget), "
+              "median path length at its first and its last record (best_cost.png)" if "best_cost_final_median" in summary
+              else "")
     notes += ("\n\nFailures:\n" + "\n".join(failures) if failures else "")
     return f"{table}\n\n{notes}"
 
@@ -202,8 +208,25 @@ def seed_warning(trials: pd.DataFrame) -> str:
             "fresh process).")
 
 
+def cycle_verdict(low: float, high: float, budget_s: float = CYCLE_BUDGET_S) -> str:
+    """'within' where the whole interval [low, high] of a cycle [s] is within the budget, 'over' where
+    all of it is over, 'undecided' where it straddles the budget ('-': no interval)."""
+    if pd.isna(low) or pd.isna(high):
+        return "-"
+    return "within" if high <= budget_s else "over" if low > budget_s else "undecided"
+
+
+def seed_cycles(trials: pd.DataFrame, label: str, approach: str, retreat: str, fixed_s: float) -> np.ndarray:
+    """The cycles [s] (approach + retreat + `fixed_s`) of the seeds whose approach and retreat trials
+    of planner `label` both have one (solved, with a trajectory)."""
+    mine = trials[(trials["planner_label"] == label) & trials["cycle_time_s"].notna()]
+    legs = [mine[mine["scenario"] == name].groupby("seed")["cycle_time_s"].first() for name in (approach, retreat)]
+    both = legs[0].index.intersection(legs[1].index)
+    return (legs[0][both] + legs[1][both]).to_numpy(dtype=float) + fixed_s
+
+
 def harvest_cycle_table(summary: pd.DataFrame, approach: str = "harvest_approach",
-                        retreat: str = "harvest_retreat") -> pd.DataFrame:
+                        retreat: str = "harvest_retreat", trials: pd.DataFrame | None = None) -> pd.DataFrame:
     """Per planner label: the approach + retreat against the paper's cycle budget (`CYCLE_BUDGET_S`),
     split into what does not depend on the computer and what does.
 
@@ -211,7 +234,10 @@ def harvest_cycle_table(summary: pd.DataFrame, approach: str = "harvest_approach
     cut + release : the fixed task times (`CycleSettings`, assumed);
     computation : planning, simplification and trajectory computation as measured on this machine
     (the robot waits for them); the cycle is their sum. Medians over the solved trials; empty when
-    the summary lacks either scenario or has no trajectories.
+    the summary lacks either scenario or has no trajectories. With `trials` (the rows), each seed's
+    cycle (its approach + retreat) gives the median cycle's bootstrap interval (`LEVEL`), and the
+    verdict against the budget is that interval's (`cycle_verdict`: within, over or undecided), not a
+    bit that the machine's noise in the computation flips; without them, the median's side of it.
     """
     if summary.empty or not {approach, retreat} <= set(summary["scenario"]) \
             or summary["cycle_time_median_s"].isna().all():
@@ -226,18 +252,75 @@ def harvest_cycle_table(summary: pd.DataFrame, approach: str = "harvest_approach
         motion = a["cycle_motion_median_s"] + r["cycle_motion_median_s"]
         computation = a["cycle_compute_median_s"] + r["cycle_compute_median_s"]
         total = motion + fixed + computation
-        rows.append({
-            "planner": label, "solved (a, r)": f"{a['solved']}/{a['runs']}, {r['solved']}/{r['runs']}",
-            "motion [s]": sig3(motion), "cut+release [s]": sig3(fixed), "compute [s]": sig3(computation),
-            "cycle [s]": sig3(total),
-            f"vs {CYCLE_BUDGET_S:g} s": "-" if pd.isna(total) else ("within" if total <= CYCLE_BUDGET_S else "over"),
-            "compute share": "-" if pd.isna(total) else f"{100 * computation / total:.0f} %",
-        })
+        row = {"planner": label, "solved (a, r)": f"{a['solved']}/{a['runs']}, {r['solved']}/{r['runs']}",
+               "motion [s]": sig3(motion), "cut+release [s]": sig3(fixed), "compute [s]": sig3(computation),
+               "cycle [s]": sig3(total)}
+        verdict = cycle_verdict(total, total)
+        if trials is not None:
+            low, high = bootstrap_median_interval(seed_cycles(trials, label, approach, retreat, fixed))
+            row[f"cycle {100 * LEVEL:.0f} % interval [s]"] = "-" if pd.isna(low) else f"{sig3(low)}-{sig3(high)}"
+            verdict = cycle_verdict(low, high)
+        row[f"vs {CYCLE_BUDGET_S:g} s"] = verdict
+        row["compute share"] = "-" if pd.isna(total) else f"{100 * computation / total:.0f} %"
+        rows.append(row)
     return pd.DataFrame(rows)
 
 
 #: how the cycle table counts (printed under it)
 CYCLE_NOTES = (f"cycle = motion + cut + release + compute (planning, simplification, trajectory computation as "
-               f"measured on this machine: the robot waits for them), judged against {CYCLE_BUDGET_S:g} s. Motion is "
+               f"measured on this machine: the robot waits for them), judged against {CYCLE_BUDGET_S:g} s by the "
+               f"median cycle's {100 * LEVEL:.0f} % interval over the seeds (bootstrap): within or over where all of "
+               "it is, undecided where it holds the budget (more seeds, or a quieter machine, decide it). Motion is "
                "what the computer does not change; the compute share is what a faster computer would shrink. "
                "-: no solved run.")
+
+
+_MEMBER = re.compile(r"^(?P<family>.+)-\d{4}$")          # a MoveIt problem: FOLDER-NNNN
+_ROW_MEMBER = re.compile(r"^row\d+-.+-(?P<leg>[a-z]+)$")  # a row's problem: row<seed>-<fruit>-<leg>
+
+
+def scenario_family(name: str) -> str:
+    """The family a scenario's table name belongs to: FOLDER for a MoveIt problem FOLDER-NNNN,
+    'rows: LEG' for a generated row's problems, else the scenario itself."""
+    row = _ROW_MEMBER.match(name)
+    if row:
+        return f"rows: {row.group('leg')}"
+    member = _MEMBER.match(name)
+    return member.group("family") if member else name
+
+
+def has_families(trials: pd.DataFrame) -> bool:
+    """Whether some family holds more than one of the trials' scenarios (a table per problem then
+    outgrows a screen: the report leads with `family_table`)."""
+    if trials.empty:
+        return False
+    names = pd.Series(trials["scenario"].unique())
+    return bool(names.map(scenario_family).value_counts().max() > 1)
+
+
+def family_table(trials: pd.DataFrame) -> pd.DataFrame:
+    """Per family (`scenario_family`) and planner label, in the trials' order: problems, solved/runs
+    [Wilson interval], median and 95th percentile of the solved runs' planning time, and the failures
+    by status, as the README's MotionBenchMaker table."""
+    if trials.empty:
+        return pd.DataFrame()
+    df = trials.assign(family=trials["scenario"].map(scenario_family))
+    rows = []
+    for (family, label), d in df.groupby(["family", "planner_label"], sort=False):
+        ok = d["success"].astype(bool)
+        solved, runs = int(ok.sum()), len(d)
+        low, high = wilson_interval(solved, runs)
+        times = pd.to_numeric(d.loc[ok, "planning_time_s"], errors="coerce").dropna()
+        failures = d.loc[~ok, "status"].fillna("unknown").value_counts()
+        rows.append({"family": family, "planner": label, "problems": d["scenario"].nunique(),
+                     "success": f"{solved}/{runs} ({100 * solved / runs:.1f} %) [{100 * low:.0f}-{100 * high:.0f}%]",
+                     "median planning [ms]": sig3(times.median(), 1e3) if len(times) else "-",
+                     "p95 [ms]": sig3(times.quantile(0.95), 1e3) if len(times) else "-",
+                     "failures": ", ".join(f"{s} {n}" for s, n in failures.items()) or "-"})
+    return pd.DataFrame(rows)
+
+
+#: how the family table counts (printed under it)
+FAMILY_NOTES = (f"A family: a MoveIt folder's problems (FOLDER-NNNN) or a row's legs; a scenario of its own is its own "
+                f"family. success: solved/runs [{LEVEL:.0%} Wilson interval]; planning: wall time of the solved runs. "
+                "Every problem's own row is in summary.md and summary.csv.")

@@ -84,9 +84,11 @@ def cmd_bench(args: argparse.Namespace) -> int:
     if workers > (os.cpu_count() or 1):
         print(f"warning: {plural(workers, 'worker')} on {plural(os.cpu_count() or 1, 'core')}: the trials compete for "
               "the cores, so their measured times grow with the load", file=sys.stderr)
+    runs_on = (f"the workers of the Dask cluster at {args.scheduler}" if args.scheduler else
+               f"{plural(workers, 'Dask worker' if args.executor == 'dask' else 'worker')}")
     print(f"benchmark '{spec.name}': {plural(len(spec.scenarios), 'scenario')} x {plural(len(spec.planners), 'planner')} "
           f"x {plural(spec.runs, 'run')} = {plural(len(trials), 'trial')}, {spec.time_limit_s:g} s limit, "
-          f"{plural(workers, 'worker')} -> {out}")
+          f"{runs_on} -> {out}")
     started = time.perf_counter()
     run_benchmark(spec, out, workers=args.workers, resume=args.resume, progress=sys.stderr,
                   executor="dask" if args.scheduler else args.executor, scheduler=args.scheduler)
@@ -97,13 +99,13 @@ def cmd_bench(args: argparse.Namespace) -> int:
         print(f"report: {', '.join(str(f) for f in report.files if f.suffix in ('.md', '.png', '.db'))}")
     age = process_age_s()
     whole = f"; the whole command {age:.1f} s (start-up and report included)" if age is not None else ""
-    print(f"{plural(len(trials), 'trial')}: {wall:.1f} s of trials with {plural(workers, 'worker')}{whole}")
+    print(f"{plural(len(trials), 'trial')}: {wall:.1f} s of trials on {runs_on}{whole}")
     return 0
 
 
 def _print_report(report) -> None:
     """The report's tables, its warning (if any) first and in red on a terminal."""
-    text = report.markdown
+    text = report.brief or report.markdown
     if report.warning:
         text = text.split("\n\n", 1)[1]
         print(f"\033[1;31m{report.warning}\033[0m" if sys.stdout.isatty() else report.warning)

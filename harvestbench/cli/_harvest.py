@@ -12,16 +12,21 @@ from .._errors import HarvestBenchError
 from .._paths import writable_folder
 from .._limits import MAX_ROW_LENGTH_M, MIN_SPEED_SCALE
 from ._args import SECONDS, SEED, names, number, parse_options, seed_list, speed_list, viewer_flags
+
+REPEATS = number(int, 1, 100, what="a whole number of runs from 1 to 100")
 from ._scenes import serve
 
 
 def add_cycle(sub) -> None:
     p = sub.add_parser("cycle", help="approach + retreat as executable trajectories, against the 10 s cycle")
-    p.add_argument("--planner", action="append", default=[], help="planner(s), comma-separated (default: rrt_connect)")
+    p.add_argument("--planner", action="append", default=[],
+                   help="planner(s), comma-separated (default: rrt_connect_native, the compiled RRT-Connect)")
     p.add_argument("--approach", default="harvest_approach", help="approach scenario")
     p.add_argument("--retreat", default="harvest_retreat", help="retreat scenario (carrying the fruit)")
     p.add_argument("--time-limit", type=SECONDS, default=10.0, help="planning budget per leg [s]")
     p.add_argument("--seed", type=SEED, default=0, help="random seed")
+    p.add_argument("--repeats", type=REPEATS, default=3,
+                   help="plan each cycle this many times: the verdict against 10 s is their range's (default 3)")
     p.add_argument("--retreat-scale", type=number(float, MIN_SPEED_SCALE, 1.0, what=f"a fraction in [{MIN_SPEED_SCALE:g}, 1]"),
                    help="velocity/acceleration scale with the fruit (default: the retreat scenario's speed_scale)")
     p.add_argument("--plot-dir", type=Path, help="write joint position/velocity figures here (default: none)")
@@ -80,7 +85,10 @@ def shared_seed_expected(command):
 
 @shared_seed_expected
 def cmd_cycle(args: argparse.Namespace) -> int:
+    import numpy as np
+
     from .._context import same_robot
+    from ..benchmark._summary import cycle_verdict
     from ..harvest import LegsCycle, plan_leg
     from .._scenario import load_scenario
     from ..pipeline import Problem
@@ -91,7 +99,7 @@ def cmd_cycle(args: argparse.Namespace) -> int:
                                 f"({approach.robot.name}, {retreat.robot.name}); a cycle needs one robot")
     if args.plot_dir:
         writable_folder(args.plot_dir, "--plot-dir")
-    planners = names(args.planner, "--planner") or ["rrt_connect"]
+    planners = names(args.planner, "--planner") or ["rrt_connect_native"]
     retreat_scale = args.retreat_scale if args.retreat_scale is not None else retreat.speed_scale
     from ..harvest import CYCLE_BUDGET_S as budget
 
@@ -102,25 +110,38 @@ def cmd_cycle(args: argparse.Namespace) -> int:
           f"seed {args.seed}, planning limit {args.time_limit} s")
     print(f"cycle = motion (both trajectories; the same on any computer) + cut and release ({fixed:g} s, assumed)\n"
           f"        + computation (planning and trajectory computation as measured here; the robot waits for it)")
-    header = (f"{'planner':12s} {'smoothed':8s} {'approach [s]':>12s} {'retreat [s]':>11s} {'cut+rel. [s]':>12s} "
-              f"{'planning [s]':>12s} {'trajectory [s]':>14s} {'cycle [s]':>9s} {'vs ' + format(budget, 'g') + ' s':>7s} "
-              f"{'compute':>7s}")
-    print("(approach, retreat: motion; planning, trajectory: computation; compute: its share of the cycle)")
+    header = (f"{'planner':18s} {'smoothed':8s} {'approach [s]':>12s} {'retreat [s]':>11s} {'cut+rel. [s]':>12s} "
+              f"{'planning [s]':>12s} {'trajectory [s]':>14s} {'cycle [s]':>9s} {'range [s]':>11s} "
+              f"{'vs ' + format(budget, 'g') + ' s':>9s} {'compute':>7s}")
+    print(f"(approach, retreat: motion; planning, trajectory: computation; medians of {args.repeats} "
+          f"run{'s' if args.repeats != 1 else ''} of each, the same seed; range: their cycles' lowest and highest, "
+          f"and the verdict the range's: within or over where all of it is, undecided where it holds {budget:g} s; "
+          "compute: its share of the cycle)")
     print(header)
     for planner in planners:
         for smooth in (False, True):
-            legs = [plan_leg("approach", Problem(approach.context(), approach.start, approach.goal, args.time_limit,
-                                                 args.seed), planner, smooth=smooth),
-                    plan_leg("retreat", Problem(retreat.context().replace(speed_scale=retreat_scale), retreat.start,
-                                                retreat.goal, args.time_limit, args.seed), planner, smooth=smooth)]
-            if not all(leg.success for leg in legs):
-                failed = "; ".join(leg.message for leg in legs if not leg.success)
-                print(f"{planner:12s} {'yes' if smooth else 'no':8s} failed: {failed}")
+            runs, failed = [], ""
+            for _ in range(args.repeats):
+                legs = [plan_leg("approach", Problem(approach.context(), approach.start, approach.goal,
+                                                     args.time_limit, args.seed), planner, smooth=smooth),
+                        plan_leg("retreat", Problem(retreat.context().replace(speed_scale=retreat_scale),
+                                                    retreat.start, retreat.goal, args.time_limit, args.seed),
+                                 planner, smooth=smooth)]
+                if not all(leg.success for leg in legs):
+                    failed = "; ".join(leg.message for leg in legs if not leg.success)
+                    break
+                runs.append((legs, LegsCycle.of(legs, fixed)))
+            if failed:
+                print(f"{planner:18s} {'yes' if smooth else 'no':8s} failed: {failed}")
                 continue
-            c = LegsCycle.of(legs, fixed)
-            print(f"{planner:12s} {'yes' if smooth else 'no':8s} {legs[0].duration_s:12.3f} {legs[1].duration_s:11.3f} "
-                  f"{fixed:12.2f} {c.planning_s:12.3f} {c.trajectory_compute_s:14.3f} {c.total_s:9.2f} "
-                  f"{'within' if c.total_s <= budget else 'OVER':>7s} {100 * c.compute_share:5.0f} %")
+            totals = [c.total_s for _, c in runs]
+            legs, c = runs[int(np.argsort(totals)[(len(totals) - 1) // 2])]  # the median run (its legs are plotted)
+            median = lambda f: float(np.median([f(*run) for run in runs]))  # noqa: E731
+            verdict = cycle_verdict(min(totals), max(totals), budget)
+            print(f"{planner:18s} {'yes' if smooth else 'no':8s} {median(lambda l, _: l[0].duration_s):12.3f} "
+                  f"{median(lambda l, _: l[1].duration_s):11.3f} {fixed:12.2f} {median(lambda _, k: k.planning_s):12.3f} "
+                  f"{median(lambda _, k: k.trajectory_compute_s):14.3f} {float(np.median(totals)):9.2f} "
+                  f"{min(totals):5.2f}-{max(totals):5.2f} {verdict:>9s} {100 * c.compute_share:5.0f} %")
             if args.plot_dir:
                 from ..trajectory import plot_trajectory
 

@@ -56,6 +56,32 @@ def _public_logger_names(record: logging.LogRecord) -> bool:
     return True
 
 
+def _show_progress_notes() -> None:
+    """The library's notes on long one-time work (`harvestbench._warm.progress`: a kernel compile, a
+    sphere fit) on stderr at every verbosity, as plain lines."""
+    from .._warm import progress
+
+    if not any(isinstance(h, _StderrNow) for h in progress.handlers):
+        handler = _StderrNow()
+        handler.setFormatter(logging.Formatter("%(message)s"))
+        progress.addHandler(handler)
+    progress.setLevel(logging.INFO)
+    progress.propagate = False
+
+
+class _StderrNow(logging.StreamHandler):
+    """A handler that writes to whatever `sys.stderr` is when a record comes (main may run many times
+    in one process, each with its own stderr)."""
+
+    @property
+    def stream(self):
+        return sys.stderr
+
+    @stream.setter
+    def stream(self, value) -> None:  # (StreamHandler sets it once; the property answers sys.stderr)
+        pass
+
+
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     handler = logging.StreamHandler()
@@ -66,6 +92,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.verbose < 2:
         for chatty in ("toppra", "matplotlib", "numba", "distributed"):
             logging.getLogger(chatty).setLevel(logging.WARNING)
+    _show_progress_notes()
     previous = _terminate_as_interrupt()
     try:
         return args.func(args)

@@ -14,7 +14,8 @@ from ._args import OUTPUT_DIR, SECONDS, SECONDS_OR_ZERO, SEED, HelpFormatter, nu
 def add_plan(sub) -> None:
     p = sub.add_parser("plan", help="plan one scenario with one planner and print the result")
     p.add_argument("scenario", help="scenario file or shipped scenario name")
-    p.add_argument("--planner", default="astar", help="registered planner name (see `harvestbench planners`)")
+    p.add_argument("--planner", default="rrt_connect_native",
+                   help="registered planner name (see `harvestbench planners`; default: the compiled RRT-Connect)")
     p.add_argument("--option", action="append", default=[], metavar="KEY=VALUE", help="planner option (repeatable)")
     p.add_argument("--time-limit", type=SECONDS, default=10.0, help="planning time budget [s]")
     p.add_argument("--seed", type=SEED, default=0, help="random seed")

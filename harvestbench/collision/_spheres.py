@@ -28,6 +28,7 @@ from numba import njit
 
 from .._geometry import Mesh
 from .._limits import MAX_FIT_PIECES
+from .._warm import progress
 
 #: default bulge of a sphere out of its mesh [m] and most spheres per mesh (a robot's config can set
 #: them: `sphere_fit: {excess_m, max_per_mesh}`). On the MotionBenchMaker-format test problems
@@ -327,6 +328,8 @@ def fit_spheres(mesh: Mesh, excess_m: float = SPHERE_EXCESS_M,
         if found is not None:
             _CACHE[key] = found
             return found
+    progress.info("fitting spheres to a mesh of %d triangles for the fast backend (its first use: seconds to a "
+                  "minute or more; kept on disk afterwards)", len(mesh.triangles))
     centres, radii = _fit(mesh, float(excess_m), int(max_spheres))
     _CACHE[key] = (centres, radii)
     if stored is not None:

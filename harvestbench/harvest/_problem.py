@@ -22,6 +22,7 @@ from .._limits import MAX_PADDING_M, MAX_SEED, MAX_TIME_LIMIT_S, MIN_SPEED_SCALE
 from ..collision import BACKENDS, DEFAULT_BACKEND, MotionResolution
 from ..planners import planner_entry
 from .._robot import Robot
+from .._warm import warm_up
 from ._fruit import Fruit, approach_direction
 from ._ik import IKResult, solve_ik
 from ._row import GreenhouseRow, RowFruit
@@ -233,6 +234,7 @@ def prepare_pick(robot: Robot, row: GreenhouseRow, item: RowFruit, settings: Cyc
                                  speed_scale=s.carry_scale),
     }
     rng = np.random.default_rng(s.seed)
+    warm_up()  # the process's one-time costs are not the first fruit's IK
     t0 = time.perf_counter()
 
     def problem(outcome: HarvestOutcome, reason: str, **found: Any) -> PickProblem:

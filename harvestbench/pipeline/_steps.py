@@ -21,6 +21,7 @@ import numpy as np
 
 from .._errors import InputError
 from .._limits import MAX_TIME_LIMIT_S, require
+from .._warm import warm_up
 from ..planners import Planner, make_planner, simplify_path
 from ..planners._result import distinct_waypoints
 from ..trajectory import time_parametrize
@@ -122,6 +123,7 @@ def solve(problem: Problem, planner: str | Planner, steps: Sequence[Step] = (), 
     elif getattr(planner, "context", problem.context) is not problem.context:
         raise InputError("solve: the planner was made for another context than the problem's; make it with "
                          "make_planner(name, problem.context) or pass its name")
+    warm_up()  # the process's one-time costs (imports, compiled kernels): before any clock, once
     context = problem.context
     context.validation  # built before the clocks, as `plan` itself does
     checks0 = context.planning.check_time_s  # a reused context has counted earlier checks

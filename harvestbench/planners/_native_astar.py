@@ -38,7 +38,7 @@ from ._result import PlanStatus
 def fresh_cache() -> None:
     """Before this module's first compile in a process: its cached kernels go where the collision
     kernels they are compiled with are newer (numba checks only this file)."""
-    drop_stale_cache_once(__file__, K.__file__)
+    drop_stale_cache_once(__file__, K.__file__, what="the compiled A*'s kernels")
 
 
 RAN_OUT, SOLVED, NO_SOLUTION, GROW_TABLE, GROW_HEAP, GROW_LOG = 0, 1, 2, 3, 4, 5

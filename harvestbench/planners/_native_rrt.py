@@ -43,7 +43,7 @@ from ._result import PlanStatus
 def fresh_cache() -> None:
     """Before this module's first compile in a process: its cached kernels go where a collision kernel
     they are compiled with is newer (numba checks only this file)."""
-    drop_stale_cache_once(__file__, K.__file__, B.__file__, R.__file__)
+    drop_stale_cache_once(__file__, K.__file__, B.__file__, R.__file__, what="the compiled planners' kernels")
 
 
 #: tree capacity of a first batch (doubled whenever a tree fills)

@@ -16,6 +16,7 @@ from ..collision import CollisionChecker
 from .._context import PlanningContext, as_context
 from .._errors import InputError
 from .._limits import MAX_TIME_LIMIT_S, require
+from .._warm import warm_up
 from ._ompl_adapter import OmplProblem, forward_ompl_log, note_random_use, ompl_modules, seed_process
 from ._result import path_length
 
@@ -56,6 +57,10 @@ def simplify_path(context: PlanningContext | CollisionChecker, path: np.ndarray,
     path = ctx.planning.configurations(path, "simplify_path: path")
     require("simplify_path: time_limit_s", time_limit_s, high=MAX_TIME_LIMIT_S, positive=True, unit="s")
     raw = path_length(path)
+    warm_up()  # once per process; and the shortcut checker made once per context: neither is this call's time
+    ctx.shortcut
+    if method != "native":
+        ompl_modules()
     t0 = time.perf_counter()
     if len(path) < 3:  # nothing to shortcut; still only a valid path is called re-validated
         return SimplifiedPath(path.copy(), raw, raw, time.perf_counter() - t0, 0, bool(len(path)) and

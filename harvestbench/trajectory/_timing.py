@@ -31,6 +31,7 @@ from .._context import PlanningContext, as_context
 from .._errors import InputError
 from .._fields import real_array
 from .._limits import MAX_TIME_LIMIT_S, MIN_SPEED_SCALE, require
+from .._warm import warm_up
 from ..planners._result import distinct_waypoints, path_length
 from .._robot import Robot
 from ._trajectory import Trajectory, TrajectoryStatus
@@ -169,8 +170,11 @@ def time_parametrize(context: PlanningContext | Robot, path: np.ndarray, checker
     It only parametrises: to shortcut a path first, run `harvestbench.solve`'s `Smooth` step (or
     `simplify_path`) before it.
     """
-    t0 = time.perf_counter()
+    warm_up()  # importing toppra (1-3 s, once per process) is not this call's computation
     ctx = None if isinstance(context, Robot) and checker is None else as_context(context, checker, "time_parametrize")
+    if ctx is not None:
+        ctx.validation  # made (once per context) before the clock, as `solve` does
+    t0 = time.perf_counter()
     robot = context if ctx is None else ctx.robot
     default_scale = 1.0 if ctx is None else ctx.speed_scale
     velocity_scale = default_scale if velocity_scale is None else velocity_scale

@@ -164,7 +164,7 @@ def trial_content(run_dir: str | Path, trial_id: str | None = None) -> ViewConte
     'SCENARIO|PLANNER_LABEL|SEED' (None: the run's only trial, or an error that lists the ids). A path
     of an unsolved trial (approximate, failing re-validation) is shown, and said to be no solution."""
     from ..benchmark._families import ScenarioResolver, reference_name
-    from ..benchmark._store import META_FILE, RunStore
+    from ..benchmark._store import META_FILE, RunStore, changed_scenarios
     from ..benchmark._summary import measured
     from ..trajectory import time_parametrize
 
@@ -182,9 +182,15 @@ def trial_content(run_dir: str | Path, trial_id: str | None = None) -> ViewConte
         scenario = ScenarioResolver().resolve(ref)
     except HarvestBenchError as exc:
         raise HarvestBenchError(f"{run_dir}: the run's scenario '{ref}' ({META_FILE}, spec.scenarios; a relative "
-                                f"file is read from the current folder) cannot be loaded: {exc}") from None
+                                f"file, in runs before files were stored resolved, is read from the current folder) "
+                                f"cannot be loaded: {exc}") from None
     ctx = scenario.context(backend=row.get("backend") or "fast")
-    notes = [f"run **{Path(run_dir).name}**, trial {trial_id}",
+    edited = ref in changed_scenarios(meta)
+    if edited:
+        log.warning("%s: the scenario file %s changed since the run (its bytes are not those the run read): the "
+                    "replay shows the file as it is now", run_dir, ref)
+    notes = [f"run **{Path(run_dir).name}**, trial {trial_id}"
+             + (f" (its scenario file {Path(ref).name} has changed since the run: shown as it is now)" if edited else ""),
              f"{row['planner_label']}: {row['status']} in {measured(row.get('planning_time_s')):.3g} s"
              + (f" - {row['message']}" if row.get("message") and not row.get("success") else "")]
     segment = _rest(scenario.robot, scenario.start, scenario.attached, "start")
