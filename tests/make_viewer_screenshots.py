@@ -33,7 +33,7 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     out.mkdir(parents=True, exist_ok=True)
     approach = scenario_content("harvest_approach", seed=0, time_limit_s=60)
-    row = row_content(simulate_row(hb.load_robot("rv_e2_slide"), generate_row(0, 3.2), CycleSettings(seed=0)))
+    row = row_content(simulate_row(hb.load_robot("rv_e2_slide"), generate_row(0, 6.4), CycleSettings(seed=0)))
     with sync_playwright() as p:
         browser = p.chromium.launch(executable_path=chromium_path(), args=CHROMIUM_FLAGS)
         for name, content, t in (("approach", approach, 1.2), ("row", row, 0.0)):  # the row: its fruits in place

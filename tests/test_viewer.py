@@ -109,10 +109,17 @@ def test_a_gif_shows_the_motion_frame_by_frame(tmp_path):
     with Image.open(out) as gif:
         assert gif.n_frames == 4 and gif.size == (320, 240)
         assert abs(gif.info["duration"] - 1000 * content.clips[0].duration / 3) <= 10  # real time (GIF: 10 ms steps)
-        robot = []
+        robot, drawn = [], np.zeros((240, 320), dtype=bool)
         for k in range(gif.n_frames):
             gif.seek(k)
-            robot.append(hue_mask(np.asarray(gif.convert("RGB")), ROBOT_COLOUR, hue_tol_deg=8))
+            image = np.asarray(gif.convert("RGB"))
+            robot.append(hue_mask(image, ROBOT_COLOUR, hue_tol_deg=8))
+            drawn |= np.any(image < 250, axis=2)
+    # the frames are filled (the scene once sat in a corner, half the picture empty): along one side the
+    # drawing spans at least 85 % of the frame (below its title line), along the other at least half
+    rows, cols = np.flatnonzero(drawn[20:].any(axis=1)), np.flatnonzero(drawn.any(axis=0))
+    spans = sorted([(rows[-1] - rows[0]) / 220, (cols[-1] - cols[0]) / 320])
+    assert spans[1] >= 0.85 and spans[0] >= 0.5, spans
     assert all(m.sum() > 100 for m in robot)  # the robot is drawn in every frame ...
     assert all((a != b).sum() > 150 for a, b in zip(robot, robot[1:]))  # ... and it moves between frames
     still = ViewContent("still", content.robot, content.scene,

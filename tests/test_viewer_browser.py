@@ -116,6 +116,10 @@ def test_an_exported_page_plays_without_a_server_or_network(browser, approach, t
     refused = _network_guard(page)
     page.goto(out.resolve().as_uri())
     assert _centred(wait_for(lambda: _drawn(page), "the robot and the crop"))
+    # the live page's info (its GUI panel is not recorded): scenario, planner, seed, the motion's duration
+    info = page.locator("#harvestbench-info")
+    info.wait_for(timeout=60_000)
+    assert approach.title in info.inner_text() and f"motion {approach.clips[0].duration:.2f} s" in info.inner_text()
     _timeline_button(page).click()  # pause the playback
     time_field = page.locator("input.mantine-NumberInput-input").first
 

@@ -103,7 +103,7 @@ def _panel_grid(trials: pd.DataFrame, panels: list, height: float, title: str):
     n = len(panels)
     columns = min(n, PANEL_COLUMNS)
     rows = -(-n // columns)
-    fig = new_figure(figsize=(4.5 * columns, height * rows + 0.6))
+    fig = new_figure(figsize=(4.5 * columns, height * rows + 0.3))
     axes = fig.subplots(rows, columns, squeeze=False).ravel()
     for ax in axes[n:]:
         ax.set_visible(False)
@@ -114,8 +114,8 @@ def _panel_grid(trials: pd.DataFrame, panels: list, height: float, title: str):
 
 
 def _below_title(fig) -> tuple[float, float, float, float]:
-    """The layout rectangle (figure fractions) of a grid's panels: all but the title's 0.45 in at the top."""
-    return 0.0, 0.0, 1.0, 1.0 - 0.45 / float(fig.get_size_inches()[1])
+    """The layout rectangle (figure fractions) of a grid's panels: all but the title's 0.35 in at the top."""
+    return 0.0, 0.0, 1.0, 1.0 - 0.35 / float(fig.get_size_inches()[1])
 
 
 def _figures(trials: pd.DataFrame, folder: Path) -> list[Path]:
