@@ -245,6 +245,10 @@ class Fields:
     def has(self, key: str) -> bool:
         return key in self._data
 
+    def peek(self, key: str, default: Any = None) -> Any:
+        """The raw value of `key` without reading it (it is still to be read, checked and finished)."""
+        return self._data.get(key, default)
+
     def raw(self, key: str, default: Any = _MISSING) -> Any:
         if key not in self._data:
             if default is _MISSING:

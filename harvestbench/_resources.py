@@ -52,7 +52,8 @@ def erd_robots() -> dict[str, tuple[Path, Path | None]]:
     found: dict[str, tuple[Path, Path | None]] = {}
     for share in cmeel_share_dirs():
         for urdf in sorted((share / "example-robot-data" / "robots").glob("*/*/*.urdf")):
-            srdfs = [urdf.parents[1] / "srdf" / f"{stem}.srdf" for stem in (urdf.stem, urdf.stem.removesuffix("_robot"))]
+            stems = (urdf.stem, urdf.stem.removesuffix("_robot"))
+            srdfs = [urdf.parents[1] / "srdf" / f"{stem}.srdf" for stem in stems]
             entry = (urdf, next((s for s in srdfs if s.is_file()), None))
             found.setdefault(f"{urdf.parents[1].name}/{urdf.stem}", entry)
             found.setdefault(urdf.stem, entry)

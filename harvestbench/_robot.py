@@ -605,8 +605,9 @@ def _locate_config(name_or_path: str | Path) -> tuple[Path | None, Path | None]:
     if isinstance(name_or_path, str) and name_or_path.startswith("package://"):
         found = resolve_package_url(name_or_path)  # (a Path would fold its '//' into '/')
         if found is None:
+            shares = ", ".join(map(str, cmeel_share_dirs())) or "no share folder"
             raise RobotModelError(f"{short(name_or_path, 300)}: not a file of any installed package (the installed "
-                                  f"packages' files are under {', '.join(map(str, cmeel_share_dirs())) or 'no share folder'})")
+                                  f"packages' files are under {shares})")
         name_or_path = found
     path = Path(name_or_path)
     if path.suffix.lower() == ".urdf":
@@ -664,8 +665,8 @@ def _erd_robot(name: str, base_pose: np.ndarray | None, overrides: dict[str, flo
         raise RobotModelError(f"robot '{ERD_PREFIX}{short(name, 100)}': example-robot-data has no robot of that name "
                               f"({'its robots: ' + ', '.join(known) if known else 'is example-robot-data installed?'})")
     if overrides:
-        raise RobotModelError(f"robot '{ERD_PREFIX}{name}': locked_joints {sorted(overrides)}: a robot without a config "
-                              "locks no joint (write a config.yaml that names the URDF, see the README)")
+        raise RobotModelError(f"robot '{ERD_PREFIX}{name}': locked_joints {sorted(overrides)}: a robot without a "
+                              "config locks no joint (write a config.yaml that names the URDF, see the README)")
     urdf, srdf = found
     allowed = _srdf_disabled_pairs(srdf) if srdf is not None else set()
     robot = _build(urdf, None, {}, allowed, name=urdf.stem, base_pose=base_pose, source=str(urdf))

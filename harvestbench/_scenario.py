@@ -16,7 +16,7 @@ import numpy as np
 from ._context import PlanningContext
 from ._fields import Fields, describe, is_regular_file, load_yaml_mapping, short
 from .collision import DEFAULT_BACKEND, CollisionChecker, MotionResolution
-from ._errors import RobotModelError, ScenarioError
+from ._errors import InputError, RobotModelError, ScenarioError
 from ._geometry import SHAPE_NAMES, Box, Capsule, Cylinder, Shape, Sphere, pose
 from ._limits import (MAX_ANGLE_RAD, MAX_ANGLE_STEP_RAD, MAX_COORDINATE_M, MAX_DISTANCE_STEP_M, MAX_NAME_CHARS,
                       MAX_OBSTACLES, MAX_PADDING_M, MAX_SIZE_M, MAX_TEXT_CHARS, MIN_ANGLE_STEP_RAD,
@@ -35,7 +35,9 @@ class Scenario:
     `solvable`), for tests and reports. `speed_scale` (0, 1] scales the velocity and acceleration
     limits of this motion's trajectory (a retreat carrying fruit moves slower). `padding_m` is the
     clearance every planner keeps: its checker grows the obstacles by it, while re-validation checks
-    the exact geometry at a finer resolution.
+    the exact geometry at a finer resolution. `truth`: where `scene` is what a camera perceived
+    (`harvestbench.perception.perceive`), the true scene, in which a benchmark trial re-checks the
+    returned path; `truth_solvable` whether a planner solved the problem in it.
     """
 
     name: str
@@ -52,6 +54,8 @@ class Scenario:
     assumptions: dict[str, str] = field(default_factory=dict)
     speed_scale: float = 1.0
     padding_m: float = 0.0
+    truth: Scene | None = None
+    truth_solvable: bool | None = None
 
     def context(self, backend: str = DEFAULT_BACKEND, *, with_attached: bool = True) -> PlanningContext:
         """A new `PlanningContext` of this problem: its robot, scene, carried object (unless told not
@@ -130,6 +134,14 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
         of = Fields(item, path, f"obstacles[{i}]", ScenarioError)
         obstacle_name = of.string("name", max_chars=MAX_NAME_CHARS)
         kind = of.string("kind", choices=OBSTACLE_KINDS)
+        if of.peek("shape") == CLOUD_SHAPE:  # a point cloud: the boxes of its occupied voxels
+            cloud = _cloud_fields(of, path)
+            of.finish()
+            try:
+                obstacles.extend(cloud.obstacles(obstacle_name, kind))
+            except InputError as exc:
+                of.fail(of.path("voxel_m"), str(exc))
+            continue
         shape = _shape_fields(of)
         T = _pose_fields(of)
         of.finish()
@@ -218,8 +230,43 @@ def _configuration(f: Fields, key: str, robot: Robot, units: str, named: dict[st
     return q
 
 
+#: an obstacle's `shape` that names a point cloud (`_cloud_fields`)
+CLOUD_SHAPE = "point_cloud"
+#: inline points of a scenario's cloud at most (larger clouds: a PLY file)
+MAX_INLINE_POINTS = 10_000
+
+
+def _cloud_fields(f: Fields, scenario_path: Path) -> "PointCloud":
+    """A `PointCloud` obstacle: `file` (a PLY file, relative to the scenario's folder) or `points`
+    (inline [x, y, z] lists, at most `MAX_INLINE_POINTS`), `point_radius_m`, `voxel_m`, and the pose
+    (xyz, rpy) of the cloud's frame."""
+    from .perception import PointCloud, read_ply
+
+    f.string("shape", choices=(CLOUD_SHAPE,))
+    if f.has("file") == f.has("points"):
+        f.fail(f.path("file"), "expected the cloud's points: a PLY file (file) or a list of [x, y, z] (points), "
+                               "one of the two")
+    if f.has("file"):
+        cloud_file = scenario_path.parent / f.string("file", max_chars=4096)
+        try:
+            points = read_ply(cloud_file)
+        except InputError as exc:
+            f.fail(f.path("file"), str(exc))
+    else:
+        items = f.items("points", max_items=MAX_INLINE_POINTS)
+        points = np.array([f.check_vector(p, f.path(f"points[{k}]"), length=3, low=-MAX_COORDINATE_M,
+                                          high=MAX_COORDINATE_M, unit="m") for k, p in enumerate(items)]).reshape(-1, 3)
+    radius = f.number("point_radius_m", default=0.005, low=MIN_SIZE_M, high=1.0, unit="m")
+    voxel = f.number("voxel_m", low=MIN_SIZE_M, high=10.0, unit="m") if f.has("voxel_m") else None
+    T = _pose_fields(f)
+    try:
+        return PointCloud(points, radius, voxel, T)
+    except InputError as exc:
+        f.fail(f.path("points" if f.has("points") else "file"), str(exc))
+
+
 def _shape_fields(f: Fields) -> Shape:
-    kind = f.string("shape", choices=SHAPE_NAMES)
+    kind = f.string("shape", choices=SHAPE_NAMES + (CLOUD_SHAPE,))
     size = dict(low=MIN_SIZE_M, high=MAX_SIZE_M, unit="m")
     if kind == "box":
         return Box(tuple(f.vector("size", length=3, **size)))

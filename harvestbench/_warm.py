@@ -51,7 +51,8 @@ def warm_up() -> float:
     from ._scene import Scene
     from .collision._fast import FastWorld
 
-    FastWorld(load_robot("planar_2r"), Scene(), None)  # every kernel, compiled or loaded (the packed world's types are any robot's)
+    # every kernel, compiled or loaded: the packed world's types are any robot's
+    FastWorld(load_robot("planar_2r"), Scene(), None)
     _warm = True
     elapsed = time.perf_counter() - t0
     log.debug("process warmed up in %.2f s", elapsed)

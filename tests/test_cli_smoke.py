@@ -53,8 +53,12 @@ def test_plan(tmp_path, capsys):
 def test_cycle(tmp_path, capsys):
     assert main(["cycle", "--time-limit", "5", "--plot-dir", str(tmp_path)]) == 0
     out = capsys.readouterr().out
-    rows = [line for line in out.splitlines() if line.startswith("rrt_connect ")]
-    assert len(rows) == 2 and "cut+rel." in out and all(("within" in r) != ("OVER" in r) for r in rows)
+    rows = [line.split() for line in out.splitlines() if line.startswith("rrt_connect_native ")]  # the default
+    assert len(rows) == 2 and "cut+rel." in out and "range [s]" in out
+    for row in rows:  # the verdict is the range's: lowest <= median <= highest
+        low, high = (float(x) for x in "".join(row[8:-3]).split("-"))
+        assert low <= float(row[7]) <= high and row[-3] == ("within" if high <= 10 else "over" if low > 10 else
+                                                            "undecided"), row
     figures = sorted(tmp_path.glob("trajectory_*.png"))
     assert len(figures) == 4
     for f in figures:

@@ -18,8 +18,11 @@ requestNNNN.yaml pair of PROBLEM (FOLDER-NNNN) in FOLDER, imported for ROBOT wit
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 from dataclasses import dataclass
+
+import numpy as np
 from functools import lru_cache
 from pathlib import Path
 
@@ -31,6 +34,7 @@ log = logging.getLogger(__name__)
 
 ROW_PREFIX = "row:"
 MOVEIT_PREFIX = "moveit:"
+PERCEIVED_PREFIX = "perceived:"
 DEFAULT_LEGS = ("approach", "retreat")
 
 @dataclass(frozen=True)
@@ -74,7 +78,26 @@ class MoveItReference:
         return self.problem.rsplit("-", 1)[1]
 
 
-FamilyReference = RowReference | MoveItReference
+@dataclass(frozen=True)
+class PerceivedReference:
+    """A perceived version of a scenario: ``perceived:BASE:NOISE_M:PADDING_M:SEED`` (BASE: its table
+    name; NOISE_M: the depth noise at 1 m; SEED: the noise's). Built by its spec's family only."""
+
+    base: str
+    noise_m: float
+    padding_m: float
+    seed: int
+
+    def __str__(self) -> str:
+        return f"{PERCEIVED_PREFIX}{self.base}:{self.noise_m!r}:{self.padding_m!r}:{self.seed}"
+
+    @property
+    def name(self) -> str:
+        """The table name: BASE-n<noise>-p<padding>-s<seed>."""
+        return f"{self.base}-n{self.noise_m:g}-p{self.padding_m:g}-s{self.seed}"
+
+
+FamilyReference = RowReference | MoveItReference | PerceivedReference
 
 
 def parse_reference(ref: str) -> FamilyReference | None:
@@ -89,6 +112,12 @@ def parse_reference(ref: str) -> FamilyReference | None:
         except (ValueError, IndexError):
             raise HarvestBenchError(f"{ref}: expected moveit:ROBOT:PADDING_M:FOLDER-NNNN:FOLDER") from None
         return reference
+    if ref.startswith(PERCEIVED_PREFIX):
+        try:
+            base, noise, padding, seed = ref[len(PERCEIVED_PREFIX):].rsplit(":", 3)
+            return PerceivedReference(base, float(noise), float(padding), int(seed))
+        except ValueError:
+            raise HarvestBenchError(f"{ref}: expected perceived:BASE:NOISE_M:PADDING_M:SEED") from None
     if ref.startswith(ROW_PREFIX):
         try:
             seed_text, length_text, fruit_name, leg = ref[len(ROW_PREFIX):].split(":")
@@ -107,7 +136,7 @@ def row_reference(seed: int, length_m: float, fruit: str, leg: str) -> str:
 
 def is_family_reference(ref: str) -> bool:
     """Whether `ref` names a generated or imported family member rather than a scenario file."""
-    return ref.startswith((ROW_PREFIX, MOVEIT_PREFIX))
+    return ref.startswith((ROW_PREFIX, MOVEIT_PREFIX, PERCEIVED_PREFIX))
 
 
 def moveit_reference(robot: str, padding_m: float, problem: str, folder: Path) -> str:
@@ -138,6 +167,9 @@ class ScenarioResolver:
         if not is_family_reference(ref):
             return load_scenario(ref)
         scenario = self.resolved(ref)
+        if scenario is None and ref.startswith(PERCEIVED_PREFIX):
+            raise HarvestBenchError(f"{ref}: a perceived scene is made by its spec's family (the camera, the noise), "
+                                    "not from its name: read the spec again to rebuild it")
         if scenario is None and ref.startswith(MOVEIT_PREFIX):
             raise HarvestBenchError(f"{ref}: this MoveIt problem does not import: {self._refused.get(ref, '')}")
         if scenario is None:
@@ -150,6 +182,8 @@ class ScenarioResolver:
         """The scenario of a family reference (built once), or None if its fruit cannot be picked or its
         MoveIt problem does not import."""
         if ref not in self._resolved:
+            if ref.startswith(PERCEIVED_PREFIX):
+                return None
             if ref.startswith(MOVEIT_PREFIX):
                 self._resolved[ref] = self._moveit_problem(ref)
             else:
@@ -194,6 +228,37 @@ class ScenarioResolver:
             if problem.notes:
                 notes[problem.name] = problem.notes
         return refs, skipped, notes
+
+    def perceived_family(self, base: str, cameras: list, noises_m: list[float], paddings_m: list[float],
+                         seeds: int, *, exponent: float = 2.0, dropout: float = 0.0, known_kinds=None,
+                         point_radius_m: float = 0.005, voxel_m: float | None = 0.02, name: str | None = None,
+                         truth_planner: str = "rrt_connect_native", truth_limit_s: float = 5.0) -> list[str]:
+        """References of `base` (a scenario file or name) as `cameras` perceive it, for every noise level
+        (`DepthNoise.sigma_at_1m_m` [m]), padding [m] and noise seed 0 .. seeds - 1, built here (the
+        camera captures once a noise level and seed), named after `name` (default: the scenario's).
+        Whether the true problem is solvable (for the rows' 'refused, feasible in truth') is
+        `truth_planner`'s answer on it in `truth_limit_s`."""
+        from ..perception import DepthNoise, PointCloud
+        from ..perception._perceived import KNOWN_KINDS, perceived_scenario
+        from ..planners import make_planner
+
+        truth = load_scenario(base)
+        solved = make_planner(truth_planner, truth.context()).plan(truth.start, truth.goal,
+                                                                   time_limit_s=truth_limit_s, seed=0).success
+        truth = dataclasses.replace(truth, truth_solvable=solved)
+        known = KNOWN_KINDS if known_kinds is None else tuple(known_kinds)
+        unknown = np.array([k for k, o in enumerate(truth.scene) if o.kind not in known], dtype=np.int64)
+        refs = []
+        for noise in noises_m:
+            for seed in range(seeds):
+                points = [camera.capture(truth.scene, DepthNoise(noise, exponent, dropout, seed + k)).points(unknown)
+                          for k, camera in enumerate(cameras)]  # (as `perceive`: camera k's noise seed + k)
+                cloud = PointCloud(np.concatenate(points), point_radius_m, voxel_m)
+                for padding in paddings_m:
+                    r = PerceivedReference(name or truth.name, float(noise), float(padding), seed)
+                    self._resolved[str(r)] = perceived_scenario(truth, cloud, padding, known, r.name)
+                    refs.append(str(r))
+        return refs
 
     def _moveit_problem(self, ref: str) -> Scenario | None:
         from .._moveit import import_moveit

@@ -13,8 +13,9 @@ from .._render import new_figure, save_figure
 from ._arena import build_database, write_logs
 from ._store import RunStore
 from ._stats import ALPHA, pairwise_comparisons, wilson_interval
-from ._summary import (CYCLE_NOTES, FAMILY_NOTES, family_table, format_table, harvest_cycle_table, has_families,
-                       markdown_table, normalized, scenario_family, seed_warning, sig3, summarize, with_censored_times)
+from ._summary import (CYCLE_NOTES, FAMILY_NOTES, PERCEIVED_NOTES, family_table, format_table, harvest_cycle_table,
+                       has_families, markdown_table, normalized, padding_needed, perceived_table, scenario_family,
+                       seed_warning, sig3, summarize, with_censored_times)
 
 log = logging.getLogger(__name__)
 
@@ -87,30 +88,75 @@ MAX_PANELS = 16
 PANEL_COLUMNS = 4
 
 
-def figure_panels(trials: pd.DataFrame) -> list[tuple[str, pd.DataFrame]]:
+def figure_panels(trials: pd.DataFrame) -> tuple[list[tuple[str, pd.DataFrame]], int]:
     """(title, trials) of each panel: a scenario, or where families hold several (`has_families`) a
-    family's problems pooled, in the trials' order; at most `MAX_PANELS`."""
-    key = trials["scenario"].map(scenario_family) if has_families(trials) else trials["scenario"]
+    family's problems pooled, in the trials' order, at most `MAX_PANELS`; and how many there would be."""
+    pooled = has_families(trials)
+    key = trials["scenario"].map(scenario_family) if pooled else trials["scenario"]
     groups = list(dict.fromkeys(key))
-    titles = [f"{g} ({trials.loc[key == g, 'scenario'].nunique()} problems)" if has_families(trials) else g
+    panels = [(f"{g} ({trials.loc[key == g, 'scenario'].nunique()} problems)" if pooled else g, trials[key == g])
               for g in groups[:MAX_PANELS]]
-    return [(title, trials[key == g]) for title, g in zip(titles, groups[:MAX_PANELS])]
+    return panels, len(groups)
 
 
-def _panel_grid(trials: pd.DataFrame, panels: list, height: float, title: str):
-    """A figure of len(panels) axes, `PANEL_COLUMNS` a row, each 4.5 in wide and `height` tall; the
-    unused axes hidden; the title says where panels were left out."""
-    n = len(panels)
+def _panel_grid(n: int, of: int, height: float, title: str):
+    """A figure of `n` axes (of `of` panels there would be), `PANEL_COLUMNS` a row, each 4.5 in wide
+    and `height` tall; the unused axes hidden; the title says where panels were left out."""
     columns = min(n, PANEL_COLUMNS)
     rows = -(-n // columns)
     fig = new_figure(figsize=(4.5 * columns, height * rows + 0.3))
     axes = fig.subplots(rows, columns, squeeze=False).ravel()
     for ax in axes[n:]:
         ax.set_visible(False)
-    groups = trials["scenario"].map(scenario_family).nunique() if has_families(trials) else trials["scenario"].nunique()
-    left_out = f" (the first {n} of {groups} panels)" if groups > n else ""
-    fig.suptitle(title + left_out)
+    fig.suptitle(title + (f" (the first {n} of {of} panels)" if of > n else ""))
     return fig, axes[:n]
+
+
+def _perceived_figure(table: pd.DataFrame, out: Path) -> Path:
+    """True-collision rate (over the plans found, Wilson whiskers) and success against padding: a colour
+    per noise level, a marker per planner (each planner a little apart on the padding axis, so that
+    equal results stay visible), a pair of panels per base scenario, one legend under them."""
+    bases = list(dict.fromkeys(table["scenario"]))
+    noises = sorted(table["noise at 1 m [m]"].unique())
+    planners = list(dict.fromkeys(table["planner"]))
+    colours = [f"C{k % 10}" for k in range(len(noises))]
+    markers = "osD^vP*X"
+    step = 1000 * float(np.diff(sorted(table["padding [m]"].unique())).min()) if table["padding [m]"].nunique() > 1 else 1.0
+    fig = new_figure(figsize=(11.0, 3.8 * len(bases) + 1.2))
+    axes = fig.subplots(len(bases), 2, squeeze=False)
+    for (ax_rate, ax_success), base in zip(axes, bases):
+        data = table[table["scenario"] == base]
+        for (noise, label), d in data.groupby(["noise at 1 m [m]", "planner"], sort=True):
+            d = d.sort_values("padding [m]")
+            k = planners.index(label)
+            offset = step * 0.12 * (k - (len(planners) - 1) / 2)
+            style = dict(color=colours[noises.index(noise)], marker=markers[k % len(markers)], ms=5, lw=1.2)
+            found = d[d["solved"] > 0]  # (no plan found: no rate)
+            rate = 100 * found["true-collision rate"]
+            whiskers = [np.clip(rate - 100 * found["rate low"], 0, None), np.clip(100 * found["rate high"] - rate, 0, None)]
+            ax_rate.errorbar(1000 * found["padding [m]"] + offset, rate, yerr=whiskers, capsize=2, **style)
+            ax_success.plot(1000 * d["padding [m]"] + offset, 100 * d["solved"] / d["runs"], **style)
+        ax_rate.axhline(1.0, color="#d62728", lw=0.8, ls="--")
+        ax_rate.set_title(f"{base}: plans that collide in the true scene", fontsize=10)
+        ax_rate.set_ylabel("true-collision rate [%]")
+        ax_rate.set_ylim(-3, 103)
+        ax_success.set_title(f"{base}: problems solved on the perceived scene", fontsize=10)
+        ax_success.set_ylabel("success [%]")
+        ax_success.set_ylim(-3, 103)
+        for ax in (ax_rate, ax_success):
+            ax.set_xlabel("padding of what was seen [mm]")
+            ax.grid(alpha=0.3)
+    from matplotlib.lines import Line2D
+
+    handles = [Line2D([], [], color=c, lw=2, label=f"noise {1000 * n:g} mm at 1 m") for c, n in zip(colours, noises)]
+    handles += [Line2D([], [], color="grey", marker=markers[k % len(markers)], ls="", label=p)
+                for k, p in enumerate(planners)]
+    fig.legend(handles=handles, loc="lower center", ncol=min(len(handles), 4), fontsize=8, frameon=False)
+    fig.suptitle("planning on a camera's cloud, executing in the true scene (whiskers: 95 % Wilson interval; "
+                 "dashed: 1 %)", fontsize=10)
+    legend_rows = -(-len(handles) // 4)
+    return save_figure(fig, out, rect=(0.0, (0.25 * legend_rows + 0.1) / float(fig.get_size_inches()[1]), 1.0,
+                                       1.0 - 0.35 / float(fig.get_size_inches()[1])))
 
 
 def _below_title(fig) -> tuple[float, float, float, float]:
@@ -123,9 +169,9 @@ def _figures(trials: pd.DataFrame, folder: Path) -> list[Path]:
     family (`figure_panels`), in a grid."""
     files = []
     labels = list(dict.fromkeys(trials["planner_label"]))
-    panels = figure_panels(trials)
+    panels, of = figure_panels(trials)
 
-    fig, axes = _panel_grid(trials, panels, 4.4, "planning time per planner and scenario (log scale; box: solved runs)")
+    fig, axes = _panel_grid(len(panels), of, 4.4, "planning time per planner and scenario (log scale; box: solved runs)")
     for ax, (scenario, data) in zip(axes, panels):
         for k, label in enumerate(labels):
             d = data[data["planner_label"] == label]
@@ -155,7 +201,7 @@ def _figures(trials: pd.DataFrame, folder: Path) -> list[Path]:
             ax.legend(fontsize=7, loc="center right")
     files.append(save_figure(fig, folder / "planning_time.png", rect=_below_title(fig)))
 
-    fig, axes = _panel_grid(trials, panels, 4.0, "success rate per planner and scenario (solved/runs on each bar; "
+    fig, axes = _panel_grid(len(panels), of, 4.0, "success rate per planner and scenario (solved/runs on each bar; "
                             "whiskers: 95 % Wilson interval)")
     for ax, (scenario, data) in zip(axes, panels):
         for k, label in enumerate(labels):
@@ -181,7 +227,7 @@ def _figures(trials: pd.DataFrame, folder: Path) -> list[Path]:
         ax.grid(alpha=0.3, axis="y")
     files.append(save_figure(fig, folder / "success_rate.png", rect=_below_title(fig)))
 
-    fig, axes = _panel_grid(trials, panels, 4.0, "runs solved within a planning time")
+    fig, axes = _panel_grid(len(panels), of, 4.0, "runs solved within a planning time")
     for ax, (scenario, data) in zip(axes, panels):
         tmax = float(data["time_limit_s"].max())
         grid = np.logspace(-4, np.log10(tmax), 300)
@@ -286,11 +332,24 @@ def build_report(run_dir: str | Path, figures: bool = True, arena: bool = True) 
     markdown = format_table(summary)
     grouped = has_families(trials)
     if grouped:
-        families = (f"Per family:\n\n{markdown_table(family_table(trials))}\n\n{FAMILY_NOTES}")
+        families = f"Per family:\n\n{markdown_table(family_table(trials))}\n\n{FAMILY_NOTES}"
         markdown = f"{families}\n\nPer problem:\n\n{markdown}"
     if warning:
         markdown = f"**{warning}**\n\n{markdown}"
         log.warning("%s: %s", store.folder, warning)
+    perceived = perceived_table(trials)
+    if not perceived.empty:
+        shown = perceived.assign(**{"true-collision rate": [
+            f"{100 * r:.1f} % [{100 * lo:.0f}-{100 * hi:.0f}%]" if not pd.isna(r) else "-"
+            for r, lo, hi in zip(perceived["true-collision rate"], perceived["rate low"], perceived["rate high"])]})
+        shown = shown.drop(columns=["rate low", "rate high"])
+        shown["true clearance [m]"] = shown["true clearance [m]"].map(sig3)
+        shown["motion [s]"] = shown["motion [s]"].map(sig3)
+        needed = padding_needed(perceived)
+        needed["rate high there"] = ["-" if pd.isna(x) else f"{100 * x:.1f} %" for x in needed["rate high there"]]
+        markdown += ("\n\nPerceived scenes (planned on a camera's cloud, re-checked in the true scene):\n\n"
+                     + markdown_table(shown) + "\n\n" + PERCEIVED_NOTES
+                     + "\n\nPadding for at most 1 % true collisions:\n\n" + markdown_table(needed))
     cycle = harvest_cycle_table(summary, trials=trials)
     if not cycle.empty:
         markdown += ("\n\nHarvest cycle (approach + retreat, medians of the solved trials):\n\n"
@@ -310,12 +369,17 @@ def build_report(run_dir: str | Path, figures: bool = True, arena: bool = True) 
     summary.to_csv(folder / "summary.csv", index=False)
     (folder / "summary.tex").write_text(_latex(summary) if not summary.empty else "")
     files += [folder / "summary.md", folder / "summary.csv", folder / "summary.tex"]
+    if not perceived.empty:
+        perceived.to_csv(folder / "perceived.csv", index=False)
+        files.append(folder / "perceived.csv")
     if not pairs.empty:
         (folder / "pairwise.md").write_text(pairs_table + "\n")
         pairs.to_csv(folder / "pairwise.csv", index=False)
         files += [folder / "pairwise.md", folder / "pairwise.csv"]
     if not trials.empty and figures:
         files += _figures(timed, folder)
+    if not perceived.empty and figures:
+        files.append(_perceived_figure(perceived, folder / "perceived.png"))
     if not trials.empty and arena:
         logs = write_logs(trials, meta, folder / "arena")
         files += logs + [build_database(logs, folder / "arena" / "benchmark.db")]

@@ -1,8 +1,9 @@
 """Imported once by the trial forkserver (see `_runner`), before it forks any trial process.
 
-It imports what every trial needs (harvestbench, OMPL, pinocchio) and warms the process up (toppra, the
-compiled collision kernels: `harvestbench._warm.warm_up`), so that a trial process starts warm. It must not touch OMPL's random source or
-its output handler: every trial process seeds OMPL and opens its own log itself.
+It imports what every trial needs (harvestbench, OMPL, pinocchio) and warms the process up (toppra,
+the compiled collision kernels: `harvestbench._warm.warm_up`), so that a trial process starts warm. It
+must not touch OMPL's random source or its output handler: every trial process seeds OMPL and opens
+its own log itself.
 """
 
 import logging

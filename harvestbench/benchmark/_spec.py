@@ -232,9 +232,9 @@ def _families(items: list[Any], where: Fields, resolver: ScenarioResolver) -> tu
     refs, described, total_length = [], [], 0.0
     for i, item in enumerate(items):
         ff = Fields(item, where.source, where.path(f"families[{i}]"), BenchSpecError)
-        kind = ff.string("type", choices=("greenhouse_row", "moveit"))
-        if kind == "moveit":
-            members, entry = _moveit_family(ff, where, resolver)
+        kind = ff.string("type", choices=("greenhouse_row", "moveit", "perceived"))
+        if kind in ("moveit", "perceived"):
+            members, entry = (_moveit_family if kind == "moveit" else _perceived_family)(ff, where, resolver)
             refs += members
             described.append(entry)
             continue
@@ -283,6 +283,75 @@ def _moveit_family(ff: Fields, where: Fields, resolver: ScenarioResolver) -> tup
     if count is not None:  # absent means all (a null would not read back)
         entry["count"] = count
     return members, {**entry, "members": members, "skipped": skipped, "notes": notes}
+
+
+#: the members of one perceived family at most (noise levels x paddings x noise seeds)
+MAX_PERCEIVED_MEMBERS = 2000
+
+
+def _camera_fields(cf: Fields) -> "DepthCamera":
+    from ..perception import DepthCamera
+
+    coordinate = dict(length=3, low=-1000.0, high=1000.0, unit="m")
+    eye, target = cf.vector("eye", **coordinate), cf.vector("target", **coordinate)
+    settings = {"width_px": cf.integer("width_px", default=160, low=1, high=4000),
+                "height_px": cf.integer("height_px", default=120, low=1, high=4000),
+                "fov_deg": cf.number("fov_deg", default=70.0, low=1.0, high=170.0, unit="deg"),
+                "min_range_m": cf.number("min_range_m", default=0.1, low=0.0, high=100.0, unit="m"),
+                "max_range_m": cf.number("max_range_m", default=3.0, positive=True, high=100.0, unit="m")}
+    cf.finish()
+    try:
+        return DepthCamera.looking_at(eye, target, **settings)
+    except HarvestBenchError as exc:
+        cf.fail(cf.where, str(exc))
+
+
+def _perceived_family(ff: Fields, where: Fields, resolver: ScenarioResolver) -> tuple[list[str], dict[str, Any]]:
+    """`{type: perceived, base: SCENARIO, name: NAME, cameras: [{eye, target, width_px, height_px, fov_deg,
+    min_range_m, max_range_m}], noise_m: [...], exponent: 2, dropout: 0, padding_m: [...], noise_seeds: N,
+    known_kinds: [...], point_radius_m, voxel_m}`: the scenario (relative to the spec file) planned on
+    what the cameras see of it, at every noise level (depth error at 1 m [m]), padding and noise seed,
+    its members named after NAME (default: the scenario's); each trial's path re-checked in the true
+    scene (`perception.truth_columns`)."""
+    from .._scene import OBSTACLE_KINDS
+    from ..perception._perceived import KNOWN_KINDS
+
+    base_text = ff.string("base", max_chars=4096)
+    label = ff.string("name", max_chars=MAX_NAME_CHARS) if ff.has("name") else None
+    camera_items = ff.items("cameras", max_items=16)
+    cameras = [_camera_fields(Fields(item, where.source, ff.path(f"cameras[{k}]"), BenchSpecError))
+               for k, item in enumerate(camera_items)]
+    if not cameras:
+        ff.fail(ff.path("cameras"), "expected at least one camera")
+    numbers = lambda key, default, high: [ff.check_number(v, ff.path(f"{key}[{k}]"), low=0.0, high=high, unit="m")  # noqa: E731
+                                          for k, v in enumerate(ff.items(key, default=default, max_items=100))]
+    noises, paddings = numbers("noise_m", [0.0], 1.0), numbers("padding_m", [0.0], MAX_PADDING_M)
+    exponent = ff.number("exponent", default=2.0, low=0.0, high=4.0)
+    dropout = ff.number("dropout", default=0.0, low=0.0, high=1.0)
+    seeds = ff.integer("noise_seeds", default=1, low=1, high=1000)
+    known = ff.items("known_kinds", default=list(KNOWN_KINDS), max_items=len(OBSTACLE_KINDS))
+    for k, kind in enumerate(known):
+        if kind not in OBSTACLE_KINDS:
+            ff.fail(ff.path(f"known_kinds[{k}]"), f"expected one of {', '.join(OBSTACLE_KINDS)}, got {describe(kind)}")
+    radius = ff.number("point_radius_m", default=0.005, low=1e-4, high=1.0, unit="m")
+    voxel = ff.number("voxel_m", default=0.02, low=1e-4, high=10.0, unit="m")
+    ff.finish()
+    if len(noises) * len(paddings) * seeds > MAX_PERCEIVED_MEMBERS:
+        ff.fail(ff.where, f"{len(noises)} noise levels x {len(paddings)} paddings x {seeds} seeds is more than "
+                          f"{MAX_PERCEIVED_MEMBERS} perceived scenes")
+    base = Path(base_text)
+    if not base.is_absolute() and Path(where.source).is_file() and (Path(where.source).parent / base).is_file():
+        base = Path(where.source).parent / base
+    try:
+        members = resolver.perceived_family(str(base), cameras, noises, paddings, seeds, exponent=exponent,
+                                            dropout=dropout, known_kinds=tuple(known), point_radius_m=radius,
+                                            voxel_m=voxel, name=label)
+    except HarvestBenchError as exc:
+        raise BenchSpecError(f"{where.source}: field '{ff.where}': {exc}") from None
+    entry = {"type": "perceived", "base": base_text, **({"name": label} if label else {}), "noise_m": noises, "exponent": exponent, "dropout": dropout,
+             "padding_m": paddings, "noise_seeds": seeds, "known_kinds": list(known), "point_radius_m": radius,
+             "voxel_m": voxel, "cameras": camera_items}
+    return members, {**entry, "members": members}
 
 
 #: plugin files already run in this process, by resolved path (a file registers its planners once)

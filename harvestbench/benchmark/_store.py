@@ -140,8 +140,7 @@ def provenance(spec: BenchSpec) -> dict[str, Any]:
     """What `meta.json` records: the spec and its fingerprint, the fingerprint of each scenario file,
     versions, git commit, host, CPU, time."""
     return {"spec": spec.to_dict(), "fingerprint": spec.fingerprint(), "scenario_files": scenario_fingerprints(spec),
-            "versions": _versions(),
-            "git_commit": _git_commit(), "host": socket.gethostname(), "cpu": _cpu(), "cpu_count": os.cpu_count(),
+            "versions": _versions(), "git_commit": _git_commit(), "host": socket.gethostname(), "cpu": _cpu(), "cpu_count": os.cpu_count(),
             "python": platform.python_version(), "platform": platform.platform(),
             "started": time.strftime("%Y-%m-%d %H:%M:%S %z")}
 
@@ -255,9 +254,10 @@ class RunStore:
                                         "resume it with the same spec or use a new folder")
             edited = changed_scenarios(meta)
             if edited:
-                raise HarvestBenchError(f"{self.folder}: scenario file(s) changed since the run started (their bytes are not "
-                                        f"those it read): {', '.join(short(e, 200) for e in edited[:5])}; the rows would "
-                                        "mix two versions of a scenario. Restore them or use a new folder")
+                files = ", ".join(short(e, 200) for e in edited[:5])
+                raise HarvestBenchError(f"{self.folder}: scenario file(s) changed since the run started (their bytes "
+                                        f"are not those it read): {files}; the rows would mix two versions of a "
+                                        "scenario. Restore them or use a new folder")
             self.torn = self.repair_torn_line()
             meta.setdefault("resumed", []).append(time.strftime("%Y-%m-%d %H:%M:%S %z"))
             self._write_meta(meta)

@@ -150,16 +150,15 @@ def sig3(value: float, scale: float = 1.0) -> str:
     return f"{v:.{digits}f}"
 
 
+#: the notes' sentence on the motion column (left out with the column, where no run has a trajectory)
+_MOTION_NOTE = "motion [s]: median trajectory duration of the solved runs. "
 #: what the default table's columns mean and how failures enter them (printed under the table)
 TABLE_NOTES = (
     f"success: solved/runs [{LEVEL:.0%} Wilson interval]. planning [ms]: median over all runs, a failed run counted "
     f"at its time limit [{LEVEL:.0%} bootstrap interval of the median]. states: median states "
     "checked. path [rad, m]: median joint-space length of the solved paths (rad for revolute, m for prismatic joints). "
-    "motion [s]: median trajectory duration of the solved runs. -: no solved run. Details (statuses, quartiles, "
-    "solve, re-validation and leg times) are in summary.csv.")
-#: the notes' sentence on the motion column (left out with the column, where no run has a trajectory)
-_MOTION_NOTE = "motion [s]: median trajectory duration of the solved runs. "
-assert _MOTION_NOTE in TABLE_NOTES
+    f"{_MOTION_NOTE}-: no solved run. Details (statuses, quartiles, solve, re-validation and leg times) are in "
+    "summary.csv.")
 
 
 def format_table(summary: pd.DataFrame) -> str:
@@ -188,9 +187,9 @@ def format_table(summary: pd.DataFrame) -> str:
                 for sc, pl, st, ok, n in zip(summary["scenario"], summary["planner_label"], summary["statuses"],
                                              summary["solved"], summary["runs"]) if ok < n]  # the failed runs only
     notes = TABLE_NOTES if "motion [s]" in view else TABLE_NOTES.replace(_MOTION_NOTE, "")
-    notes += (" best cost, first -> final: anytime runs (an optimising planner with its whole budget), "
-              "median path length at its first and its last record (best_cost.png)" if "best_cost_final_median" in summary
-              else "")
+    if "best_cost_final_median" in summary:
+        notes += (" best cost, first -> final: anytime runs (an optimising planner with its whole budget), median "
+                  "path length at its first and its last record (best_cost.png)")
     notes += ("\n\nFailures:\n" + "\n".join(failures) if failures else "")
     return f"{table}\n\n{notes}"
 
@@ -324,3 +323,56 @@ def family_table(trials: pd.DataFrame) -> pd.DataFrame:
 FAMILY_NOTES = (f"A family: a MoveIt folder's problems (FOLDER-NNNN) or a row's legs; a scenario of its own is its own "
                 f"family. success: solved/runs [{LEVEL:.0%} Wilson interval]; planning: wall time of the solved runs. "
                 "Every problem's own row is in summary.md and summary.csv.")
+
+
+def perceived_table(trials: pd.DataFrame) -> pd.DataFrame:
+    """The perceived-scene trials (rows with `perceived_outcome`) per base scenario, noise level,
+    padding and planner: runs, plans found on the perceived scene, those that collide in the true one
+    (count, rate over the plans found, its Wilson interval), refusals of problems the truth allows, and
+    the median true clearance and motion (trajectory duration) of the plans found [m, s]. Empty without
+    such trials."""
+    if trials.empty or "perceived_outcome" not in trials:
+        return pd.DataFrame()
+    df = trials[trials["perceived_outcome"].notna()]
+    rows = []
+    keys = ["perceived_base", "perceived_noise_m", "perceived_padding_m", "planner_label"]
+    for (base, noise, padding, label), d in df.groupby(keys, sort=True):
+        solved = d[d["success"].astype(bool)]
+        collided = int((solved["true_collision"] == True).sum())  # noqa: E712
+        low, high = wilson_interval(collided, len(solved))
+        rows.append({"scenario": base, "noise at 1 m [m]": noise, "padding [m]": padding, "planner": label,
+                     "runs": len(d), "solved": len(solved), "collide in truth": collided,
+                     "true-collision rate": collided / len(solved) if len(solved) else np.nan,
+                     "rate low": low, "rate high": high,
+                     "refused, feasible in truth": int((d["perceived_outcome"] == "refused, feasible in truth").sum()),
+                     "true clearance [m]": float(pd.to_numeric(solved["true_clearance_m"], errors="coerce").median())
+                     if len(solved) else np.nan,
+                     "motion [s]": float(pd.to_numeric(solved.get("trajectory_duration_s"), errors="coerce").median())
+                     if len(solved) and "trajectory_duration_s" in solved else np.nan})
+    return pd.DataFrame(rows)
+
+
+def padding_needed(table: pd.DataFrame, rate: float = 0.01) -> pd.DataFrame:
+    """Per scenario, noise level and planner of a `perceived_table`: the smallest padding [m] from which
+    on every padding that found plans has an observed true-collision rate of at most `rate` (NaN:
+    none), the Wilson upper bound of the rate there, and the success (solved / runs) it costs."""
+    rows = []
+    for (base, noise, label), d in table.groupby(["scenario", "noise at 1 m [m]", "planner"], sort=True):
+        d = d[d["solved"] > 0].sort_values("padding [m]")  # (a padding that found no plan has no rate)
+        ok = d["true-collision rate"] <= rate
+        tail = ok[::-1].cumprod()[::-1].astype(bool)  # this padding and every larger one within the rate
+        first = d[tail].head(1)
+        rows.append({"scenario": base, "noise at 1 m [m]": noise, "planner": label,
+                     "padding needed [m]": float(first["padding [m]"].iloc[0]) if len(first) else np.nan,
+                     "rate high there": float(first["rate high"].iloc[0]) if len(first) else np.nan,
+                     "success there": f"{int(first['solved'].iloc[0])}/{int(first['runs'].iloc[0])}" if len(first) else "-"})
+    return pd.DataFrame(rows)
+
+
+#: how the perceived-scene table counts (printed under it)
+PERCEIVED_NOTES = (f"noise: the depth error's standard deviation at 1 m (growing with the square of range); padding: "
+                   "the clearance kept from the seen cloud's boxes. true-collision rate: of the plans found on the "
+                   f"perceived scene, those whose path or trajectory touches a true obstacle [{LEVEL:.0%} Wilson "
+                   "interval]; refused, feasible in truth: no plan on the perceived scene (an endpoint inside what "
+                   "was seen, a timeout) where the true problem has one; true clearance: median of the plans' "
+                   "smallest distance to the true obstacles; motion: median trajectory duration of the plans.")

@@ -14,7 +14,7 @@ from typing import Any
 
 from ..collision import DEFAULT_BACKEND
 from .._limits import DEFAULT_MEMORY_MB
-from ._families import ScenarioResolver, reference_name
+from ._families import PerceivedReference, ScenarioResolver, parse_reference, reference_name
 from ..pipeline import Problem, post_planning_steps, solve
 
 
@@ -94,7 +94,18 @@ def run_trial(spec: TrialSpec, resolver: ScenarioResolver | None = None) -> dict
     scenario = (ScenarioResolver() if resolver is None else resolver).resolve(spec.scenario)
     problem = Problem.of_scenario(scenario, spec.backend, spec.time_limit_s, spec.seed)
     steps = post_planning_steps(spec.simplify_s, spec.smooth, spec.trajectory)
-    row.update(solve(problem, spec.planner, steps, options=spec.options).record())
+    solution = solve(problem, spec.planner, steps, options=spec.options)
+    row.update(solution.record())
+    if scenario.truth is not None:  # planned on a perceived scene: what the plan does in the true one
+        from ..perception._perceived import truth_columns
+
+        trajectory = solution.trajectory
+        row.update(truth_columns(scenario, solution.path if solution.success else None,
+                                 None if trajectory is None else trajectory.positions, solution.success))
+        reference = parse_reference(spec.scenario)
+        if isinstance(reference, PerceivedReference):
+            row.update(perceived_noise_m=reference.noise_m, perceived_padding_m=reference.padding_m,
+                       perceived_seed=reference.seed, perceived_base=reference.base)
     row["wall_time_s"] = time.perf_counter() - t0
     row["host"] = platform.node()
     return row

@@ -136,12 +136,13 @@ def cmd_cycle(args: argparse.Namespace) -> int:
                 continue
             totals = [c.total_s for _, c in runs]
             legs, c = runs[int(np.argsort(totals)[(len(totals) - 1) // 2])]  # the median run (its legs are plotted)
-            median = lambda f: float(np.median([f(*run) for run in runs]))  # noqa: E731
+            approach_s, retreat_s = (float(np.median([r[0][k].duration_s for r in runs])) for k in (0, 1))
+            planning_s, trajectory_s = (float(np.median([getattr(r[1], f) for r in runs]))
+                                        for f in ("planning_s", "trajectory_compute_s"))
             verdict = cycle_verdict(min(totals), max(totals), budget)
-            print(f"{planner:18s} {'yes' if smooth else 'no':8s} {median(lambda l, _: l[0].duration_s):12.3f} "
-                  f"{median(lambda l, _: l[1].duration_s):11.3f} {fixed:12.2f} {median(lambda _, k: k.planning_s):12.3f} "
-                  f"{median(lambda _, k: k.trajectory_compute_s):14.3f} {float(np.median(totals)):9.2f} "
-                  f"{min(totals):5.2f}-{max(totals):5.2f} {verdict:>9s} {100 * c.compute_share:5.0f} %")
+            print(f"{planner:18s} {'yes' if smooth else 'no':8s} {approach_s:12.3f} {retreat_s:11.3f} {fixed:12.2f} "
+                  f"{planning_s:12.3f} {trajectory_s:14.3f} {float(np.median(totals)):9.2f} "
+                  f"{f'{min(totals):.2f}-{max(totals):.2f}':>11s} {verdict:>9s} {100 * c.compute_share:5.0f} %")
             if args.plot_dir:
                 from ..trajectory import plot_trajectory
 

@@ -189,8 +189,8 @@ def trial_content(run_dir: str | Path, trial_id: str | None = None) -> ViewConte
     if edited:
         log.warning("%s: the scenario file %s changed since the run (its bytes are not those the run read): the "
                     "replay shows the file as it is now", run_dir, ref)
-    notes = [f"run **{Path(run_dir).name}**, trial {trial_id}"
-             + (f" (its scenario file {Path(ref).name} has changed since the run: shown as it is now)" if edited else ""),
+    changed = f" (its scenario file {Path(ref).name} has changed since the run: shown as it is now)" if edited else ""
+    notes = [f"run **{Path(run_dir).name}**, trial {trial_id}{changed}",
              f"{row['planner_label']}: {row['status']} in {measured(row.get('planning_time_s')):.3g} s"
              + (f" - {row['message']}" if row.get("message") and not row.get("success") else "")]
     segment = _rest(scenario.robot, scenario.start, scenario.attached, "start")

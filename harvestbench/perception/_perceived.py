@@ -1,0 +1,93 @@
+"""Plan on what the robot sees, execute in the true scene: a perceived scenario (the known obstacles
+as they are, the others as a camera's noisy cloud) and what its plan does in the truth.
+
+The 2003 study's warning: a path optimal on an inaccurate world model cuts corners, "resulting in small
+distances between robot and obstacle", and collisions the plan did not account for. `perceive` makes
+the model; `truth_columns` measures the warning on one plan.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import Any, Sequence
+
+import numpy as np
+
+from .._context import PlanningContext
+from .._errors import InputError
+from .._scenario import Scenario
+from .._scene import Scene
+from ._camera import DepthCamera, DepthNoise
+
+#: the obstacle kinds a perceived scene keeps exactly by default: the robot's own vehicle, the rails and
+#: the crate are known; the crop (stems, leaves, fruit) and the rest are seen
+KNOWN_KINDS = ("vehicle", "pipe", "crate", "floor", "camera")
+#: states per joint-space unit at which a plan's path is re-checked in the truth (clearance, contact)
+TRUTH_STEP = 0.02
+
+#: how a perceived trial ended, as its row's `perceived_outcome` says
+OUTCOMES = ("solved", "solved, collides in truth", "refused, feasible in truth", "refused, infeasible in truth")
+
+
+def perceive(truth: Scenario, cameras: DepthCamera | Sequence[DepthCamera], noise: DepthNoise | None = None, *,
+             padding_m: float = 0.0, known_kinds: Sequence[str] = KNOWN_KINDS, point_radius_m: float = 0.005,
+             voxel_m: float | None = 0.02, name: str | None = None) -> Scenario:
+    """`truth` as its robot would plan it: obstacles of `known_kinds` as they are, every other one only
+    as far as `cameras` see it (ray-cast in the whole true scene, so known obstacles occlude too, with
+    `noise`; each camera's noise seeded by `noise.seed` + its index) as the boxes of the cloud's voxels
+    (`PointCloud.obstacles`, named seen/K), grown by `padding_m` [m]: the clearance kept from what was
+    seen (the known obstacles keep the scenario's own padding). The result keeps `truth.scene` as its
+    `truth`."""
+    cameras = [cameras] if isinstance(cameras, DepthCamera) else list(cameras)
+    if not cameras:
+        raise InputError("perceive: give at least one camera")
+    unknown = np.array([k for k, o in enumerate(truth.scene) if o.kind not in known_kinds], dtype=np.int64)
+    points = []
+    for k, camera in enumerate(cameras):
+        camera_noise = None if noise is None else dataclasses.replace(noise, seed=noise.seed + k)
+        points.append(camera.capture(truth.scene, camera_noise).points(only=unknown))
+    from ._cloud import PointCloud
+
+    cloud = PointCloud(np.concatenate(points) if points else np.empty((0, 3)), point_radius_m, voxel_m)
+    return perceived_scenario(truth, cloud, padding_m, known_kinds, name)
+
+
+def perceived_scenario(truth: Scenario, cloud: "PointCloud", padding_m: float = 0.0,
+                       known_kinds: Sequence[str] = KNOWN_KINDS, name: str | None = None) -> Scenario:
+    """`truth` with its obstacles of `known_kinds` as they are and the rest replaced by `cloud`'s boxes
+    grown by `padding_m` [m] (`perceive` without the camera: one capture, several paddings)."""
+    known = [o for o in truth.scene if o.kind in known_kinds]
+    scene = Scene(known + cloud.obstacles("seen", "other", grow_m=padding_m))
+    return dataclasses.replace(truth, name=name or f"{truth.name}-perceived", path=None, scene=scene, truth=truth.scene)
+
+
+def truth_columns(scenario: Scenario, path: np.ndarray | None, trajectory_positions: np.ndarray | None,
+                  success: bool) -> dict[str, Any]:
+    """What a plan on the perceived `scenario` does in its truth (`scenario.truth`), as row columns:
+    true_collision (the path, densified at `TRUTH_STEP`, or the trajectory's samples touch a true
+    obstacle; None: no path), true_first_contact (the first such state's contact, in words),
+    true_clearance_m (the smallest distance of the densified path's states to the true obstacles; 0 in
+    contact), true_start_valid / true_goal_valid, and perceived_outcome (one of `OUTCOMES`)."""
+    if scenario.truth is None:
+        raise InputError(f"scenario '{scenario.name}' has no true scene to re-check in")
+    from ..trajectory import densify
+
+    fcl = PlanningContext(scenario.robot, scenario.truth, scenario.attached, resolution=scenario.resolution,
+                          backend="fcl").planning
+    row: dict[str, Any] = {"true_collision": None, "true_first_contact": "", "true_clearance_m": None,
+                           "true_start_valid": bool(fcl.is_valid(scenario.start)),
+                           "true_goal_valid": bool(fcl.is_valid(scenario.goal))}
+    if success and path is not None and len(path):
+        states = densify(np.asarray(path, dtype=float), TRUTH_STEP)
+        if trajectory_positions is not None and len(trajectory_positions):
+            states = np.vstack([states, np.asarray(trajectory_positions, dtype=float)])
+        valid = fcl.is_valid_batch(states)
+        row["true_collision"] = bool(not valid.all())
+        if not valid.all():
+            row["true_first_contact"] = fcl.explain(states[int(np.argmin(valid))])[:300]
+        row["true_clearance_m"] = float(min(fcl.clearance(q) for q in states[::max(1, len(states) // 200)]))
+    if success:
+        row["perceived_outcome"] = OUTCOMES[1] if row["true_collision"] else OUTCOMES[0]
+    else:
+        row["perceived_outcome"] = OUTCOMES[2] if scenario.truth_solvable else OUTCOMES[3]
+    return row
