@@ -468,3 +468,30 @@ def test_a_second_copy_of_the_c_kernel_chooses_its_own_variant(tmp_path):
         assert R.vector_lanes() == 2
     finally:
         R.use_vector_lanes(0)
+
+
+@pytest.mark.skipif(not R.AVAILABLE, reason="the C block kernel is not built")
+def test_the_c_kernel_reads_the_grid_of_a_scene_of_many_statics_with_the_same_verdicts(first_problems):
+    """Above `GRID_STATICS` statics (a camera's cloud as boxes: about 2,000) the C kernel takes each group's
+    candidates from the grid cells of its lanes' centres: every variant gives the one-at-a-time kernel's
+    verdict on 20,000 seeded states, and the motions the checker's."""
+    from harvestbench.perception import DepthCamera, DepthNoise, PointCloud
+
+    truth = hb.load_scenario("harvest_approach")
+    camera = DepthCamera.looking_at([0.3, -1.5, 1.2], [0.6, 0.4, 1.0], width_px=400, height_px=300)
+    points = camera.capture(truth.scene, DepthNoise(0.002, seed=1)).points()
+    points = points - points.mean(axis=0) + np.array([0.6, 0.0, 0.6])  # in front of the Panda
+    robot = first_problems["table_pick_panda"].robot
+    checker = hb.PlanningContext(robot, hb.Scene(PointCloud(points, 0.005, 0.02).obstacles("seen")),
+                                 backend="fast").planning
+    assert len(checker.scene) > 1000 and checker._fast.rake is not None
+    Q = np.ascontiguousarray(robot.random_configurations(20_000, np.random.default_rng(0)))
+    one = np.zeros(len(Q), dtype=np.bool_)
+    K.check_states(Q, False, one, *checker.compiled_world)
+    assert 0.05 < one.mean() < 0.95
+    for lanes in c_variants():
+        assert np.array_equal(checker._fast.rake.states(Q), one), lanes
+    ends = robot.random_configurations(300, np.random.default_rng(1))
+    for a, b in zip(Q[:300], ends):
+        valid, _ = checker._fast.rake.motion(a, b, np.ascontiguousarray(checker.joint_steps, dtype=float))
+        assert valid == checker.is_motion_valid(a, b)

@@ -3,8 +3,9 @@
  *
  * Same verdicts as the numba kernels (`_kernels.validity_into`, `_block.block_validity`) for worlds
  * whose moving shapes are all spheres (`_block.sphere_world`): joint limits, each link's spheres
- * against the static boxes, spheres, capsules and cylinders, and the checked pairs of links. The
- * kernel itself is `_rake_body.h`, compiled here once per instruction set with vectors of that set's
+ * against the static boxes, spheres, capsules and cylinders (all of them culled a vector at a time, or,
+ * above GRID_STATICS, the ones the statics' grid lists for the lanes' cells), and the checked pairs of
+ * links. The kernel itself is `_rake_body.h`, compiled here once per instruction set with vectors of that set's
  * width (AVX-512: 8 lanes, AVX2: 4, otherwise 2); the variant is chosen once when the library loads
  * (`hb_vector_lanes` says which).
  *
@@ -29,20 +30,25 @@
 #define LANES 8
 /* bump with every change of the layout (enum field, enum size) or of the functions' signatures;
  * `_rake.LAYOUT_VERSION` must match, else the library is not used */
-#define LAYOUT_VERSION 3
+#define LAYOUT_VERSION 4
 
 enum field {
     /* float fields (offsets into F) */
     F_LOWER, F_UPPER, F_PLACEMENTS, F_AXES, F_BASE, F_Q_SCALE, F_Q_OFFSET, F_G_CENTER, F_G_RADIUS, F_M_CENTER,
-    F_M_RADIUS, F_S_DIMS, F_S_POSE, F_S_LO, F_S_HI, F_S_MID, F_S_HALF,
+    F_M_RADIUS, F_S_DIMS, F_S_POSE, F_S_LO, F_S_HI, F_S_MID, F_S_HALF, F_GRID,
     /* int fields (offsets into I) */
-    I_PARENTS, I_KINDS, I_QIDX, I_G_JOINT, I_GROUP_START, I_M_JOINT, I_S_KIND, I_PAIRS,
+    I_PARENTS, I_KINDS, I_QIDX, I_G_JOINT, I_GROUP_START, I_M_JOINT, I_S_KIND, I_PAIRS, I_GRID_DIMS, I_CELL_START,
+    I_CELL_ITEMS,
     NFIELDS
 };
 enum size { S_DOF = NFIELDS, S_JOINTS, S_GROUPS, S_SPHERES, S_STATICS, S_PAIRS, NHEADER };
 
 enum { BOX = 0, SPHERE = 1, CAPSULE = 2, CYLINDER = 3 };
 enum { REVOLUTE = 1, PRISMATIC = 2 };
+
+/* statics above which a group's candidates come from the grid cells of its lanes' centres (at most
+ * this many, the culls test every static a vector at a time) */
+#define GRID_STATICS 64
 
 /* the most joints of a configuration (`_rake.MAX_C_DOF`) */
 #define MAX_DOF 64
@@ -60,7 +66,9 @@ typedef struct {
     int64_t S8;  /* S rounded up to a multiple of 8: the row length of s_lo and s_hi (3 x S8, axis by axis) */
     const double *lower, *upper, *placements, *axes, *base, *q_scale, *q_offset, *g_center, *g_radius, *m_center,
         *m_radius, *s_dims, *s_pose, *s_lo, *s_hi, *s_mid, *s_half;
+    const double *grid;  /* the statics' broadphase grid (`_fast.static_grid`): origin xyz, cell edge */
     const int64_t *parents, *kinds, *qidx, *g_joint, *group_start, *m_joint, *s_kind, *pairs;
+    const int64_t *grid_dims, *cell_start, *cell_items;  /* cells per axis; each cell's statics */
 } World;
 
 static void unpack(const double *F, const int64_t *I, World *w) {
@@ -72,10 +80,11 @@ static void unpack(const double *F, const int64_t *I, World *w) {
     w->g_center = F + I[F_G_CENTER]; w->g_radius = F + I[F_G_RADIUS]; w->m_center = F + I[F_M_CENTER];
     w->m_radius = F + I[F_M_RADIUS]; w->s_dims = F + I[F_S_DIMS]; w->s_pose = F + I[F_S_POSE];
     w->s_lo = F + I[F_S_LO]; w->s_hi = F + I[F_S_HI]; w->s_mid = F + I[F_S_MID];
-    w->s_half = F + I[F_S_HALF];
+    w->s_half = F + I[F_S_HALF]; w->grid = F + I[F_GRID];
     w->parents = I + I[I_PARENTS]; w->kinds = I + I[I_KINDS]; w->qidx = I + I[I_QIDX]; w->g_joint = I + I[I_G_JOINT];
     w->group_start = I + I[I_GROUP_START]; w->m_joint = I + I[I_M_JOINT]; w->s_kind = I + I[I_S_KIND];
-    w->pairs = I + I[I_PAIRS];
+    w->pairs = I + I[I_PAIRS]; w->grid_dims = I + I[I_GRID_DIMS]; w->cell_start = I + I[I_CELL_START];
+    w->cell_items = I + I[I_CELL_ITEMS];
 }
 
 /* the work array's vectors, aligned to the widest vector */
@@ -147,7 +156,7 @@ int64_t hb_vector_lanes(void) { return lanes_impl; }
 /* doubles of work array a call needs */
 int64_t hb_work_size(const int64_t *I) {
     return 8 + (I[S_JOINTS] * 12 + I[S_GROUPS] * 3 + I[S_SPHERES] * 3) * 8 + (I[S_GROUPS] + 7) / 8 + 1
-           + 2 * I[S_SPHERES] + 1;
+           + 2 * I[S_SPHERES] + 1 + (I[S_STATICS] + 63) / 64 + I[S_STATICS] + 1;
 }
 
 /* validity of the n states Q (n x dof) into out; the count of valid ones */

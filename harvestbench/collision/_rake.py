@@ -27,12 +27,12 @@ log = logging.getLogger(__name__)
 SPHERE_WORLD = (
     ("lower", "F"), ("upper", "F"), ("placements", "F"), ("axes", "F"), ("base", "F"), ("q_scale", "F"),
     ("q_offset", "F"), ("g_center", "F"), ("g_radius", "F"), ("m_center", "F"), ("m_radius", "F"), ("s_dims", "F"),
-    ("s_pose", "F"), ("s_lo", "F"), ("s_hi", "F"), ("s_mid", "F"), ("s_half", "F"),
+    ("s_pose", "F"), ("s_lo", "F"), ("s_hi", "F"), ("s_mid", "F"), ("s_half", "F"), ("grid", "F"),
     ("parents", "I"), ("kinds", "I"), ("qidx", "I"), ("g_joint", "I"), ("group_start", "I"), ("m_joint", "I"),
-    ("s_kind", "I"), ("pairs", "I"),
+    ("s_kind", "I"), ("pairs", "I"), ("grid_dims", "I"), ("cell_start", "I"), ("cell_items", "I"),
 )
 #: `LAYOUT_VERSION` of `_rake.c`: a library built from another layout is not used
-LAYOUT_VERSION = 3
+LAYOUT_VERSION = 4
 #: [m] the statics' boxes widened by this in the kernel's culling tests: any sphere the exact test could
 #: find in contact passes the culls whatever their rounding (about 1e-15 m here)
 CULL_MARGIN_M = 1e-9
@@ -62,7 +62,8 @@ def sphere_world_fields(arrays: dict) -> dict[str, np.ndarray]:
         "s_mid": (arrays["s_lo"] + arrays["s_hi"]) / 2, "s_half": (arrays["s_hi"] - arrays["s_lo"]) / 2 + CULL_MARGIN_M,
         "parents": arrays["parents"], "kinds": arrays["kinds"], "qidx": arrays["qidx"],
         "g_joint": arrays["g_joint"], "group_start": arrays["group_start"], "m_joint": arrays["m_joint"],
-        "s_kind": arrays["s_kind"], "pairs": arrays["pairs"],
+        "s_kind": arrays["s_kind"], "pairs": arrays["pairs"], "grid": arrays["grid"], "grid_dims": arrays["grid_dims"],
+        "cell_start": arrays["cell_start"], "cell_items": arrays["cell_items"],
     }
 
 

@@ -265,6 +265,29 @@ INLINE vm K(spheres_meet)(const vd *restrict X, double r, const vd *restrict Y, 
     return K(vle_in)(live, dx * dx + dy * dy + dz * dz, (vd){0} + (r + q) * (r + q));
 }
 
+/* Group g (its bounding sphere X, rg in every lane) against static s: the lanes whose sphere meets the
+ * static's box (its half sizes widened by `_rake.CULL_MARGIN_M`: the largest of the distances beyond
+ * the half sizes), then the exact test, then the group's spheres; the lanes with a contact leave
+ * `alive`. Returns 0 at a contact where `first_contact` (a motion's verdict needs no more), else 1. */
+INLINE int K(group_meets_static)(const World *w, int64_t g, int64_t s, const vd *X, double rg, vm *alive,
+                                 const vd *T, vd *SC, unsigned char *placed, int first_contact) {
+    const double *mid = w->s_mid + 3 * s, *half = w->s_half + 3 * s;
+    const vd beyond = K(vmax2)(K(vmax2)(K(vabs)(X[0] - mid[0]) - half[0], K(vabs)(X[1] - mid[1]) - half[1]),
+                               K(vabs)(X[2] - mid[2]) - half[2]);
+    vm near = K(vle_in)(*alive, beyond, (vd){0} + rg);
+    if (!K(vany)(near)) return 1;
+    near = K(sphere_touches_static)(w, s, X, rg, near);
+    if (!K(vany)(near)) return 1;
+    K(place_group)(w, T, SC, placed, g);
+    for (int64_t m = w->group_start[g]; m < w->group_start[g + 1]; m++) {
+        const vm hit = K(sphere_touches_static)(w, s, SC + 3 * m, w->m_radius[m], near);
+        if (first_contact && K(vany)(hit)) return 0;
+        *alive = K(vmandnot)(*alive, hit);
+        near = K(vmandnot)(near, hit);
+    }
+    return 1;
+}
+
 /* Validity of VW states Qv (Qv[i]: joint i of every lane; lanes past `lanes` are ignored) into `alive`
  * (-1 valid, 0 not); returns 1 when every one of the `lanes` states is valid. With `first_contact`,
  * returns 0 at the first contact found in any lane, `alive` then incomplete (a motion's verdict needs
@@ -278,6 +301,8 @@ INLINE int64_t K(lanes_validity)(const World *wp, vd *restrict Qv, int64_t lanes
     unsigned char *placed = (unsigned char *)(SC + w.M * 3);        /* G */
     int64_t *list_a = (int64_t *)(placed + ((w.G + 7) / 8) * 8);   /* the largest group */
     int64_t *list_b = list_a + w.M;
+    uint64_t *seen = (uint64_t *)(list_b + w.M);         /* S bits: statics already a candidate of the group */
+    int64_t *candidates = (int64_t *)(seen + (w.S + 63) / 64);  /* S */
     vm alive = K(vfirst)(lanes);
     for (int64_t i = 0; i < w.dof; i++)  /* NaN: outside */
         alive &= K(vge)(Qv[i], (vd){0} + w.lower[i]) & K(vle)(Qv[i], (vd){0} + w.upper[i]);
@@ -293,38 +318,49 @@ INLINE int64_t K(lanes_validity)(const World *wp, vd *restrict Qv, int64_t lanes
         for (int64_t g = 0; g < w.G; g++) {
             const vd *X = GC + 3 * g;
             const double rg = w.g_radius[g];
-            /* the box of the group's sphere over the live lanes: a static outside it meets no lane;
-             * VW statics tested at a time (their corners axis by axis, padded with statics that meet
-             * nothing) */
-            vd box_lo[3], box_hi[3];
-            for (int i = 0; i < 3; i++) {
-                box_lo[i] = (vd){0} + (K(vmin)(K(vselect)(alive, X[i], (vd){0} + INFINITY)) - rg);
-                box_hi[i] = (vd){0} + (K(vmax)(K(vselect)(alive, X[i], (vd){0} - INFINITY)) + rg);
-            }
-            for (int64_t s0 = 0; s0 < w.S; s0 += VW) {
-                vm overlap = K(vfirst)(VW);
-                for (int i = 0; i < 3; i++)
-                    overlap &= K(vle)(box_lo[i], *(const vdu *)(w.s_hi + i * w.S8 + s0))
-                               & K(vge)(box_hi[i], *(const vdu *)(w.s_lo + i * w.S8 + s0));
-                for (unsigned bits = K(vbits)(overlap); bits; bits &= bits - 1) {
-                    const int64_t s = s0 + __builtin_ctz(bits);
-                    /* the lanes whose group sphere meets the static's box (its half sizes widened by
-                     * `_rake.CULL_MARGIN_M`): the largest of the distances beyond the half sizes */
-                    const double *mid = w.s_mid + 3 * s, *half = w.s_half + 3 * s;
-                    const vd beyond = K(vmax2)(K(vmax2)(K(vabs)(X[0] - mid[0]) - half[0],
-                                                        K(vabs)(X[1] - mid[1]) - half[1]),
-                                               K(vabs)(X[2] - mid[2]) - half[2]);
-                    vm near = K(vle_in)(alive, beyond, (vd){0} + rg);
-                    if (!K(vany)(near)) continue;
-                    near = K(sphere_touches_static)(&w, s, X, rg, near);
-                    if (!K(vany)(near)) continue;
-                    K(place_group)(&w, T, SC, placed, g);
-                    for (int64_t m = w.group_start[g]; m < w.group_start[g + 1]; m++) {
-                        const vm hit = K(sphere_touches_static)(&w, s, SC + 3 * m, w.m_radius[m], near);
-                        if (first_contact && K(vany)(hit)) return 0;
-                        alive = K(vmandnot)(alive, hit);
-                        near = K(vmandnot)(near, hit);
+            if (w.S > GRID_STATICS) {
+                /* the candidates: the statics of the grid cells of the live lanes' centres (a cell lists
+                 * every static a group's sphere centred in it can reach, as the numba kernels read it),
+                 * each once, in the order found */
+                for (int64_t k = 0; k < (w.S + 63) / 64; k++) seen[k] = 0;
+                int64_t found = 0;
+                for (int l = 0; l < VW; l++) {
+                    if (!K(vlane)(alive, l)) continue;
+                    const double fx = (X[0][l] - w.grid[0]) / w.grid[3], fy = (X[1][l] - w.grid[1]) / w.grid[3],
+                                 fz = (X[2][l] - w.grid[2]) / w.grid[3];
+                    if (!(fx >= 0.0 && fx < (double)w.grid_dims[0] && fy >= 0.0 && fy < (double)w.grid_dims[1]
+                          && fz >= 0.0 && fz < (double)w.grid_dims[2]))
+                        continue;  /* outside the grid: no static within reach */
+                    const int64_t cell = ((int64_t)fx * w.grid_dims[1] + (int64_t)fy) * w.grid_dims[2] + (int64_t)fz;
+                    for (int64_t e = w.cell_start[cell]; e < w.cell_start[cell + 1]; e++) {
+                        const int64_t s = w.cell_items[e];
+                        if (!((seen[s >> 6] >> (s & 63)) & 1)) {
+                            seen[s >> 6] |= (uint64_t)1 << (s & 63);
+                            candidates[found++] = s;
+                        }
                     }
+                }
+                for (int64_t k = 0; k < found; k++)
+                    if (!K(group_meets_static)(&w, g, candidates[k], X, rg, &alive, T, SC, placed, first_contact))
+                        return 0;
+            } else {
+                /* the box of the group's sphere over the live lanes: a static outside it meets no lane;
+                 * VW statics tested at a time (their corners axis by axis, padded with statics that meet
+                 * nothing) */
+                vd box_lo[3], box_hi[3];
+                for (int i = 0; i < 3; i++) {
+                    box_lo[i] = (vd){0} + (K(vmin)(K(vselect)(alive, X[i], (vd){0} + INFINITY)) - rg);
+                    box_hi[i] = (vd){0} + (K(vmax)(K(vselect)(alive, X[i], (vd){0} - INFINITY)) + rg);
+                }
+                for (int64_t s0 = 0; s0 < w.S; s0 += VW) {
+                    vm overlap = K(vfirst)(VW);
+                    for (int i = 0; i < 3; i++)
+                        overlap &= K(vle)(box_lo[i], *(const vdu *)(w.s_hi + i * w.S8 + s0))
+                                   & K(vge)(box_hi[i], *(const vdu *)(w.s_lo + i * w.S8 + s0));
+                    for (unsigned bits = K(vbits)(overlap); bits; bits &= bits - 1)
+                        if (!K(group_meets_static)(&w, g, s0 + __builtin_ctz(bits), X, rg, &alive, T, SC, placed,
+                                                   first_contact))
+                            return 0;
                 }
             }
             if (!K(vany)(alive)) break;
