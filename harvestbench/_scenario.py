@@ -37,7 +37,8 @@ class Scenario:
     clearance every planner keeps: its checker grows the obstacles by it, while re-validation checks
     the exact geometry at a finer resolution. `truth`: where `scene` is what a camera perceived
     (`harvestbench.perception.perceive`), the true scene, in which a benchmark trial re-checks the
-    returned path; `truth_solvable` whether a planner solved the problem in it.
+    returned path; `truth_solvable` whether a planner solved the problem in it; `seen_points` (N, 3)
+    [m, world] the camera's returns that `scene` holds as boxes (for pictures).
     """
 
     name: str
@@ -56,6 +57,7 @@ class Scenario:
     padding_m: float = 0.0
     truth: Scene | None = None
     truth_solvable: bool | None = None
+    seen_points: np.ndarray | None = None
 
     def context(self, backend: str = DEFAULT_BACKEND, *, with_attached: bool = True) -> PlanningContext:
         """A new `PlanningContext` of this problem: its robot, scene, carried object (unless told not

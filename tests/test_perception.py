@@ -188,6 +188,11 @@ def test_the_report_of_a_perceived_run_has_its_table_figure_and_padding_answer(t
     assert (table.loc[table["padding [m]"] == 0.03, "solved"] == 0).all()  # 3 cm more: the goal is inside what was seen
     needed = padding_needed(table).set_index("noise at 1 m [m]")
     assert needed.loc[0.0, "padding needed [m]"] == 0.0 and needed.loc[0.0, "success there"] == "2/2"
+    from harvestbench.viewer._content import trial_content
+
+    solved = next(r for r in rows if r["success"])  # `view` of a trial: its family builds the perceived scene again
+    content = trial_content(tmp_path / "run", solved["trial_id"])
+    assert content.truth is not None and len(content.points) > 100 and "camera saw" in content.notes[-1]
 
 
 def test_a_perceived_problem_is_rebuilt_by_its_spec_only():

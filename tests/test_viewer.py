@@ -243,3 +243,26 @@ def test_hb_view_serves_or_writes_what_it_is_given(tmp_path):
         assert isinstance(viewer, Viewer) and viewer.content.clips[0].duration == 0  # not planned: at rest
     finally:
         viewer.stop()
+
+
+@pytest.mark.slow
+def test_a_perceived_scene_is_shown_with_its_truth_and_the_cameras_points():
+    """A scenario planned on a camera's cloud: the viewer draws the true obstacles see-through beside the
+    seen boxes, and the camera's returns as points; both can be hidden."""
+    from harvestbench.perception import DepthCamera, DepthNoise, perceive
+    from harvestbench.viewer import Viewer
+
+    truth = hb.load_scenario("paper_2dof")
+    seen = perceive(truth, DepthCamera.looking_at([0.1, -1.0, 0.4], [0.1, 0.55, 0.0], width_px=120, height_px=90),
+                    DepthNoise(0.005, seed=0))
+    content = scenario_content(seen, "rrt_connect_native", time_limit_s=GENEROUS_LIMIT_S)
+    assert content.truth is truth.scene and content.points.shape[1] == 3 and len(content.points) > 100
+    assert "planned on what a camera saw" in content.notes[-1]
+    with Viewer(content, port=free_port()) as viewer:
+        view = viewer.view
+        assert len(view.truth_nodes) == len(truth.scene) and view.points_node is not None
+        assert all(n.visible for n in view.truth_nodes) and viewer.show_truth.value and viewer.show_points.value
+        viewer.show_truth.value = False
+        viewer.show_points.value = False
+        viewer._apply_visibility()
+        assert not any(n.visible for n in view.truth_nodes) and not view.points_node.visible

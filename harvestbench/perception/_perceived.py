@@ -58,7 +58,8 @@ def perceived_scenario(truth: Scenario, cloud: "PointCloud", padding_m: float = 
     grown by `padding_m` [m] (`perceive` without the camera: one capture, several paddings)."""
     known = [o for o in truth.scene if o.kind in known_kinds]
     scene = Scene(known + cloud.obstacles("seen", "other", grow_m=padding_m))
-    return dataclasses.replace(truth, name=name or f"{truth.name}-perceived", path=None, scene=scene, truth=truth.scene)
+    return dataclasses.replace(truth, name=name or f"{truth.name}-perceived", path=None, scene=scene, truth=truth.scene,
+                               seen_points=cloud.in_world())
 
 
 def truth_columns(scenario: Scenario, path: np.ndarray | None, trajectory_positions: np.ndarray | None,

@@ -98,7 +98,8 @@ class Clip:
 class ViewContent:
     """Everything a viewer shows: `robot` and `scene` (static obstacles), the `clips` to choose from,
     `colours` that override an obstacle's kind colour by its name (fruits by outcome), a `title` and
-    `notes` (markdown lines)."""
+    `notes` (markdown lines); for a perceived scene, the `truth` (drawn see-through) and the camera's
+    `points` (N, 3) [m] that `scene` holds as boxes."""
 
     title: str
     robot: Robot
@@ -106,6 +107,13 @@ class ViewContent:
     clips: tuple[Clip, ...]
     colours: dict[str, str] = field(default_factory=dict)
     notes: tuple[str, ...] = ()
+    truth: Scene | None = None
+    points: np.ndarray | None = None
+
+
+def _perceived_note(s: Scenario) -> str:
+    points = 0 if s.seen_points is None else len(s.seen_points)
+    return f"planned on what a camera saw ({points:,} points, as boxes); the true scene see-through"
 
 
 def _contacts(checker, start: np.ndarray, goal: np.ndarray) -> tuple[tuple[str, Contact], ...]:
@@ -153,8 +161,10 @@ def scenario_content(scenario: Scenario | str | Path, planner: str | None = "rrt
             path = solution.path
             segment, note = _trajectory_segment("motion", s.robot, trajectory, path, s.attached)
             notes.append(note or f"trajectory {trajectory.duration:.2f} s ({trajectory.method})")
+    if s.truth is not None:
+        notes.append(_perceived_note(s))
     clip = Clip(s.name, (segment,), s.start, s.goal, contacts=contacts, info=notes[-1])
-    return ViewContent(s.name, s.robot, s.scene, (clip,), notes=tuple(notes))
+    return ViewContent(s.name, s.robot, s.scene, (clip,), notes=tuple(notes), truth=s.truth, points=s.seen_points)
 
 
 def trial_content(run_dir: str | Path, trial_id: str | None = None) -> ViewContent:
@@ -163,7 +173,7 @@ def trial_content(run_dir: str | Path, trial_id: str | None = None) -> ViewConte
     followed (the row's `trajectory_path` where the trial smoothed, else its `path`). `trial_id` is
     'SCENARIO|PLANNER_LABEL|SEED' (None: the run's only trial, or an error that lists the ids). A path
     of an unsolved trial (approximate, failing re-validation) is shown, and said to be no solution."""
-    from ..benchmark._families import ScenarioResolver, reference_name
+    from ..benchmark._families import PERCEIVED_PREFIX, ScenarioResolver, reference_name
     from ..benchmark._store import META_FILE, RunStore, changed_scenarios
     from ..benchmark._summary import measured
     from ..trajectory import time_parametrize
@@ -179,7 +189,17 @@ def trial_content(run_dir: str | Path, trial_id: str | None = None) -> ViewConte
     refs = [ref for ref in meta.get("spec", {}).get("scenarios", []) if reference_name(ref) == row["scenario"]]
     ref = refs[0] if refs else row["scenario"]
     try:
-        scenario = ScenarioResolver().resolve(ref)
+        resolver = ScenarioResolver()
+        if ref.startswith(PERCEIVED_PREFIX):  # made by its spec's family: that family builds it again
+            from ..benchmark._spec import spec_from_mapping
+
+            family = next((f for f in meta.get("spec", {}).get("families", []) if ref in f.get("members", ())), None)
+            if family is None:
+                raise HarvestBenchError("no family of the run's spec made it")
+            family = {k: v for k, v in family.items() if k not in ("members", "skipped", "notes")}
+            resolver = spec_from_mapping({"name": "view", "families": [family], "planners": ["astar"], "runs": 1},
+                                         source=str(Path(run_dir) / META_FILE)).resolver
+        scenario = resolver.resolve(ref)
     except HarvestBenchError as exc:
         raise HarvestBenchError(f"{run_dir}: the run's scenario '{ref}' ({META_FILE}, spec.scenarios; a relative "
                                 f"file, in runs before files were stored resolved, is read from the current folder) "
@@ -212,10 +232,12 @@ def trial_content(run_dir: str | Path, trial_id: str | None = None) -> ViewConte
                             f"{measured(row.get('trajectory_duration_s')):.2f} s; its run predates storing the "
                             "smoothed path)")
         notes.append(note or f"trajectory {trajectory.duration:.2f} s (re-parametrised from the path it followed)")
+    if scenario.truth is not None:
+        notes.append(_perceived_note(scenario))
     contacts = _contacts(ctx.planning, scenario.start, scenario.goal)
     clip = Clip(trial_id, (segment,), scenario.start, scenario.goal, contacts=contacts, info=notes[-1])
     return ViewContent(f"{row['scenario']} - {row['planner_label']} seed {row['seed']}", scenario.robot,
-                       scenario.scene, (clip,), notes=tuple(notes))
+                       scenario.scene, (clip,), notes=tuple(notes), truth=scenario.truth, points=scenario.seen_points)
 
 
 def _smoothed(spec: dict, label: str) -> bool:

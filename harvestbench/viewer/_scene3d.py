@@ -25,6 +25,8 @@ START_COLOUR = "#1f6fd1"   # blue ghost
 GOAL_COLOUR = "#8e44ad"    # purple ghost
 PATH_COLOUR = "#d6336c"    # the tool point's path
 CONTACT_COLOUR = "#ff1744"  # what touches at an invalid start or goal
+SEEN_COLOUR = "#00a8a8"     # a camera's returns (a perceived scene's points)
+TRUTH_OPACITY = 0.35        # a perceived scene's true obstacles, see-through
 GHOST_OPACITY = 0.25
 #: obstacle kinds of the robot's own surroundings (the camera looks past them, at the rest)
 OWN_KINDS = ("floor", "pipe", "vehicle", "camera", "crate", "post")
@@ -100,6 +102,11 @@ class SceneView:
         scene = server.scene
         scene.set_up_direction("+z")
         self.obstacle_nodes = {o.name: self._add_obstacle(f"/scene/{_node_name(o.name)}", o) for o in content.scene}
+        # a perceived scene: the true obstacles see-through, and what the camera returned
+        self.truth_nodes = [self._add_obstacle(f"/truth/{_node_name(o.name)}", o, opacity=TRUTH_OPACITY)
+                            for o in (content.truth or ())]
+        self.points_node = None if content.points is None or not len(content.points) else scene.add_point_cloud(
+            "/seen/points", np.asarray(content.points, dtype=np.float32), rgb(SEEN_COLOUR), point_size=0.008)
         colour = rgb(ROBOT_COLOUR)
         self.collision_nodes = [scene.add_mesh_simple(f"/robot/collision/{i}", *triangles(g.shape), color=colour,
                                                       visible=collision)
@@ -111,11 +118,12 @@ class SceneView:
         self.select(0)
 
     # ----------------------------------------------------------------- building
-    def _add_obstacle(self, name: str, o: Obstacle, colour: str | None = None):
+    def _add_obstacle(self, name: str, o: Obstacle, colour: str | None = None, opacity: float | None = None):
         colour = colour or self.content.colours.get(o.name) or KIND_COLOURS.get(o.kind, KIND_COLOURS["other"])
         wxyz, position = wxyz_position(o.pose)
         return self.server.scene.add_mesh_simple(name, *triangles(o.shape), color=rgb(colour), wxyz=wxyz,
-                                                 position=position, flat_shading=isinstance(o.shape, Box))
+                                                 position=position, flat_shading=isinstance(o.shape, Box),
+                                                 opacity=opacity)
 
     def _frame_camera(self) -> None:
         """Point the initial camera at the robot's motion (its start and goal postures and the tool
@@ -218,9 +226,12 @@ class SceneView:
             self._attached_node.wxyz, self._attached_node.position = wxyz_position(tcp @ attached.pose)
 
     def set_visibility(self, *, collision: bool | None = None, visual: bool | None = None,
-                       ghosts: bool | None = None, path: bool | None = None) -> None:
+                       ghosts: bool | None = None, path: bool | None = None, truth: bool | None = None,
+                       points: bool | None = None) -> None:
         """Show or hide parts of the picture (None leaves a part as it is)."""
-        for nodes, on in ((self.collision_nodes, collision), (self.visual_nodes, visual)):
+        seen = [self.points_node] if self.points_node is not None else []
+        for nodes, on in ((self.collision_nodes, collision), (self.visual_nodes, visual), (self.truth_nodes, truth),
+                          (seen, points)):
             if on is not None:
                 for node in nodes:
                     node.visible = on

@@ -115,7 +115,11 @@ class Viewer:
                                                 hint=None if has_visual else "start the viewer with visual meshes on")
             self.show_ghosts = gui.add_checkbox("start and goal", True)
             self.show_path = gui.add_checkbox("tool path", True)
-        for box in (self.show_collision, self.show_visual, self.show_ghosts, self.show_path):
+            perceived = self.content.truth is not None
+            self.show_truth = gui.add_checkbox("true scene", perceived, disabled=not perceived)
+            self.show_points = gui.add_checkbox("camera points", perceived, disabled=self.content.points is None)
+        for box in (self.show_collision, self.show_visual, self.show_ghosts, self.show_path, self.show_truth,
+                    self.show_points):
             box.on_update(lambda _: self._apply_visibility())
         with gui.add_folder("joints"):
             self.joints = gui.add_markdown(joint_table(self.view.clip.segments[0].robot, self.view.clip.start))
@@ -126,7 +130,8 @@ class Viewer:
     def _apply_visibility(self) -> None:
         with self._lock:
             self.view.set_visibility(collision=self.show_collision.value, visual=self.show_visual.value,
-                                     ghosts=self.show_ghosts.value, path=self.show_path.value)
+                                     ghosts=self.show_ghosts.value, path=self.show_path.value,
+                                     truth=self.show_truth.value, points=self.show_points.value)
 
     # ----------------------------------------------------------------- control
     def select(self, index: int) -> None:
