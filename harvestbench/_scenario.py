@@ -131,7 +131,7 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
     start = _configuration(f, "start", robot, units, configurations)
     goal = _configuration(f, "goal", robot, units, configurations)
 
-    obstacles = []
+    obstacles, first_of = [], {}  # first_of: each obstacle name -> the index of its entry in the file
     for i, item in enumerate(f.items("obstacles", default=[], max_items=MAX_OBSTACLES)):
         of = Fields(item, path, f"obstacles[{i}]", ScenarioError)
         obstacle_name = of.string("name", max_chars=MAX_NAME_CHARS)
@@ -140,18 +140,23 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
             cloud = _cloud_fields(of, path)
             of.finish()
             try:
-                obstacles.extend(cloud.obstacles(obstacle_name, kind))
+                made = cloud.obstacles(obstacle_name, kind)
             except InputError as exc:
                 of.fail(of.path("voxel_m"), str(exc))
-            continue
-        shape = _shape_fields(of)
-        T = _pose_fields(of)
-        of.finish()
-        obstacles.append(Obstacle(obstacle_name, kind, shape, T))
-    names = [o.name for o in obstacles]
-    for i, n in enumerate(names):
-        if n in names[:i]:
-            f.fail(f"obstacles[{i}].name", f"expected unique obstacle names; '{n}' is used twice")
+            if len(obstacles) + len(made) > MAX_OBSTACLES:
+                of.fail(of.path("voxel_m"), f"its {len(made):,} boxes make {len(obstacles) + len(made):,} obstacles, "
+                                            f"more than a scene's {MAX_OBSTACLES:,}: give a larger voxel_m")
+        else:
+            shape = _shape_fields(of)
+            T = _pose_fields(of)
+            of.finish()
+            made = [Obstacle(obstacle_name, kind, shape, T)]
+        for o in made:
+            if o.name in first_of:
+                f.fail(f"obstacles[{i}].name", f"expected unique obstacle names; '{short(o.name, 100)}' is used "
+                                               f"twice (first by obstacles[{first_of[o.name]}])")
+            first_of[o.name] = i
+        obstacles += made
 
     attached = None
     if f.has("attached"):
@@ -268,7 +273,7 @@ def _cloud_fields(f: Fields, scenario_path: Path) -> "PointCloud":
 
 
 def _shape_fields(f: Fields) -> Shape:
-    kind = f.string("shape", choices=SHAPE_NAMES + (CLOUD_SHAPE,))
+    kind = f.string("shape", choices=SHAPE_NAMES)
     size = dict(low=MIN_SIZE_M, high=MAX_SIZE_M, unit="m")
     if kind == "box":
         return Box(tuple(f.vector("size", length=3, **size)))

@@ -14,6 +14,7 @@ the command line shows its INFO records at every verbosity.
 from __future__ import annotations
 
 import logging
+import threading
 import time
 
 log = logging.getLogger(__name__)
@@ -21,6 +22,7 @@ log = logging.getLogger(__name__)
 progress = logging.getLogger("harvestbench.progress")
 
 _warm = False
+_lock = threading.Lock()  # (threads that solve at once warm up once)
 
 
 def warm_up() -> float:
@@ -30,6 +32,14 @@ def warm_up() -> float:
     global _warm
     if _warm:
         return 0.0
+    with _lock:
+        if _warm:
+            return 0.0
+        return _warm_up()
+
+
+def _warm_up() -> float:
+    global _warm
     t0 = time.perf_counter()
     from ._numba_cache import has_cache
     from .collision import _kernels

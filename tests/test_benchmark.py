@@ -356,6 +356,11 @@ def test_the_time_left_leaves_out_the_start_up_that_only_the_first_trial_paid(mo
     assert bar.remaining_s(102.0) == pytest.approx(2.0)  # 1 s a trial since the first, 2 to go (not 68)
     lines = out.getvalue().splitlines()
     assert "estimating" in lines[0] and "~   2 s left" in lines[2]
+    clock = iter([0.0, 100.0, 100.1, 101.0, 102.0])  # two workers: both first trials paid the start
+    bar = _run.Progress(6, io.StringIO(), workers=2)
+    for row in rows + rows[:1]:
+        bar(row)
+    assert bar.remaining_s(102.0) == pytest.approx(1.9 / 2 * 2)  # from the trials after the first two
 
 
 def test_a_run_stores_its_scenario_files_resolved_and_notices_an_edited_one(tmp_path, monkeypatch):

@@ -246,7 +246,7 @@ def test_a_planner_the_caller_replaced_is_the_one_its_trials_run(tmp_path):
     assert planner_entry("astar").builtin
 
 
-def test_a_first_compile_is_announced_on_the_progress_logger(tmp_path, caplog, monkeypatch):
+def test_a_first_compile_is_announced_on_the_progress_logger(tmp_path, caplog):
     """Before a compiled module's first compile in a process, a note says that it compiles where numba
     has nothing cached for it (the CLI shows these notes at every verbosity), and none where it has."""
     import logging
@@ -254,7 +254,7 @@ def test_a_first_compile_is_announced_on_the_progress_logger(tmp_path, caplog, m
     from harvestbench._numba_cache import drop_stale_cache_once, has_cache
     from harvestbench._warm import progress
 
-    monkeypatch.setattr(progress, "propagate", True)  # (the CLI's main, run by earlier tests, has its own handler)
+    assert progress.propagate and not progress.handlers  # (the CLI's main puts its handler back off)
     module = tmp_path / "kernels_of_mine.py"
     module.write_text("x = 1\n")
     assert not has_cache(str(module))

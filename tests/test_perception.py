@@ -1,6 +1,9 @@
 """What the robot sees (issue 29, first part): point clouds as obstacles on both backends, PLY files, and
 a simulated depth camera with seeded noise."""
 
+import dataclasses
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -180,8 +183,12 @@ def test_the_report_of_a_perceived_run_has_its_table_figure_and_padding_answer(t
     for row in rows:
         store.append(row)
     store.unlock()
+    import json
+
+    recorded = json.loads((tmp_path / "run" / "meta.json").read_text())["scenario_files"]
+    assert [Path(p).name for p in recorded] == ["paper_2dof.yaml"]  # the family's base: an edit is noticed
     report = build_report(tmp_path / "run", arena=False)
-    assert "Perceived scenes" in report.markdown and "Padding for at most 1 % true collisions" in report.markdown
+    assert "Perceived scenes" in report.markdown and "observed true-collision rate is at most 1 %" in report.brief
     assert (tmp_path / "run" / "perceived.png").stat().st_size > 10_000
     table = perceived_table(pd.DataFrame(rows))
     assert len(table) == 4 and list(table["runs"]) == [2, 2, 2, 2]
@@ -200,3 +207,39 @@ def test_a_perceived_problem_is_rebuilt_by_its_spec_only():
 
     with pytest.raises(hb.HarvestBenchError, match="made by its spec's family"):
         ScenarioResolver().resolve("perceived:paper_2dof:0.0:0.0:0")
+
+
+def test_the_truth_is_rechecked_at_the_revalidation_resolution_joint_by_joint():
+    """A plan's segment is cut so that no joint moves more than its re-validation step: a thin true
+    obstacle between two coarse samples is found, and its contact named (the clearance then 0)."""
+    from harvestbench.perception import perceived_scenario, truth_columns
+    from harvestbench.perception._perceived import states_along
+
+    truth = hb.load_scenario("paper_2dof")
+    wall = hb.Obstacle("thin", "stem", hb.Box((0.003, 0.4, 0.4)), hb.pose([0.62, 0.0, 0.0]))
+    scene = hb.Scene([wall])
+    truth = dataclasses.replace(truth, scene=scene)
+    seen = perceived_scenario(truth, PointCloud(np.empty((0, 3))), 0.0)  # nothing seen
+    a, b = np.array([-0.3, 0.0]), np.array([0.3, 0.0])  # the tool (0.86 m out) sweeps through the wall
+    steps = np.asarray(seen.context(backend="fcl").validation.joint_steps)
+    states = states_along(np.array([a, b]), steps)
+    assert np.all(np.abs(np.diff(states, axis=0)) <= steps + 1e-12) and np.allclose(states[[0, -1]], [a, b])
+    row = truth_columns(seen, np.array([a, b]), None, True)
+    assert row["true_collision"] and "thin" in row["true_first_contact"] and row["true_clearance_m"] == 0.0
+    assert row["perceived_outcome"] == "solved, collides in truth"
+    refused = truth_columns(seen, None, None, False)
+    assert refused["perceived_outcome"] == "refused, truth unknown" and refused["true_collision"] is None
+
+
+def test_a_cloud_is_no_attached_object_and_errors_name_the_files_entries(tmp_path):
+    body = ("robot: planar_2r\nstart: [0, 0]\ngoal: [1.0, 0.5]\nobstacles:\n"
+            "  - {name: a, kind: leaf, shape: point_cloud, points: [[0.5, 0.5, 0.0]]}\n"
+            "  - {name: b, kind: leaf, shape: box, size: [0.1, 0.1, 0.1], xyz: [0.5, -0.5, 0]}\n"
+            "  - {name: a/0, kind: leaf, shape: box, size: [0.1, 0.1, 0.1], xyz: [-0.5, 0.5, 0]}\n")
+    (tmp_path / "s.yaml").write_text(body)
+    with pytest.raises(ScenarioError, match=r"obstacles\[2\]\.name.*'a/0' is used twice \(first by obstacles\[0\]\)"):
+        hb.load_scenario(tmp_path / "s.yaml")
+    held = body.split("  - {name: b")[0] + "attached: {name: f, shape: point_cloud, radius: 0.02, length: 0.05}\n"
+    (tmp_path / "s.yaml").write_text(held)
+    with pytest.raises(ScenarioError, match=r"attached\.shape.*point_cloud"):
+        hb.load_scenario(tmp_path / "s.yaml")

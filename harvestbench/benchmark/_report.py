@@ -329,14 +329,17 @@ def build_report(run_dir: str | Path, figures: bool = True, arena: bool = True) 
     warnings = [w for w in (unreadable_warning(store), seed_warning(trials)) if w]
     warning = " ".join(warnings)
     folder = store.folder
-    markdown = format_table(summary)
-    grouped = has_families(trials)
-    if grouped:
+    # the tables: `markdown` (summary.md) and `brief` (the terminal's: where families make the table per
+    # problem long, the table per family in its place), the same sections after it
+    markdown = brief = format_table(summary)
+    if has_families(trials):
         families = f"Per family:\n\n{markdown_table(family_table(trials))}\n\n{FAMILY_NOTES}"
         markdown = f"{families}\n\nPer problem:\n\n{markdown}"
+        brief = f"{families}\n\n(every problem's own row: summary.md)"
     if warning:
-        markdown = f"**{warning}**\n\n{markdown}"
+        markdown, brief = f"**{warning}**\n\n{markdown}", f"**{warning}**\n\n{brief}"
         log.warning("%s: %s", store.folder, warning)
+    sections = ""
     perceived = perceived_table(trials)
     if not perceived.empty:
         shown = perceived.assign(**{"true-collision rate": [
@@ -347,22 +350,22 @@ def build_report(run_dir: str | Path, figures: bool = True, arena: bool = True) 
         shown["motion [s]"] = shown["motion [s]"].map(sig3)
         needed = padding_needed(perceived)
         needed["rate high there"] = ["-" if pd.isna(x) else f"{100 * x:.1f} %" for x in needed["rate high there"]]
-        markdown += ("\n\nPerceived scenes (planned on a camera's cloud, re-checked in the true scene):\n\n"
+        sections += ("\n\nPerceived scenes (planned on a camera's cloud, re-checked in the true scene):\n\n"
                      + markdown_table(shown) + "\n\n" + PERCEIVED_NOTES
-                     + "\n\nPadding for at most 1 % true collisions:\n\n" + markdown_table(needed))
+                     + "\n\nPadding from which the observed true-collision rate is at most 1 % (the plans there and "
+                       "the rate's Wilson upper bound: a few plans cannot show 1 %):\n\n" + markdown_table(needed))
     cycle = harvest_cycle_table(summary, trials=trials)
     if not cycle.empty:
-        markdown += ("\n\nHarvest cycle (approach + retreat, medians of the solved trials):\n\n"
+        sections += ("\n\nHarvest cycle (approach + retreat, medians of the solved trials):\n\n"
                      + markdown_table(cycle) + "\n\n" + CYCLE_NOTES)
     timed = with_censored_times(trials) if not trials.empty else trials
     pairs = pairwise_comparisons(timed) if not trials.empty else pd.DataFrame()
     pairs_table = pairwise_markdown(pairs) if not pairs.empty else ""
     if not pairs.empty:
         called = int((pairs["p_value"] < ALPHA).sum())
-        markdown += (f"\n\nPairwise (planning time, failures at the limit; two-sided Mann-Whitney, p < {ALPHA:g} "
-                     f"uncorrected): {called} of {len(pairs)} pairs differ")
-        markdown += "; every pair in pairwise.md."
-    markdown = _wrap(markdown)
+        sections += (f"\n\nPairwise (planning time, failures at the limit; two-sided Mann-Whitney, p < {ALPHA:g} "
+                     f"uncorrected): {called} of {len(pairs)} pairs differ; every pair in pairwise.md.")
+    markdown, brief = _wrap(markdown + sections), _wrap(brief + sections)
     files = []
     pairs_section = f"\n\n{pairs_table}" if pairs_table and len(pairs) <= 60 else ""
     (folder / "summary.md").write_text(_wrap(run_heading(meta, folder)) + "\n\n" + markdown + pairs_section + "\n")
@@ -384,5 +387,4 @@ def build_report(run_dir: str | Path, figures: bool = True, arena: bool = True) 
         logs = write_logs(trials, meta, folder / "arena")
         files += logs + [build_database(logs, folder / "arena" / "benchmark.db")]
     log.info("report of %s: %d trials", folder, len(trials))
-    brief = markdown.split("\n\nPer problem:\n\n")[0] if grouped else markdown
     return Report(trials, summary, markdown, files, warning, brief)

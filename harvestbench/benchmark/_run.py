@@ -20,29 +20,30 @@ log = logging.getLogger(__name__)
 
 class Progress:
     """One self-overwriting status line: trials done, successes, elapsed and remaining time. The
-    remaining time is estimated from the trials after the first: the first one's time holds the start of
-    the trial processes (imports, loading the kernels), which the others do not pay."""
+    remaining time is estimated from the trials after the first `workers` (one a worker): theirs holds
+    the start of the trial processes (imports, loading the kernels), which the later ones do not pay."""
 
-    def __init__(self, total: int, stream: TextIO | None = None):
+    def __init__(self, total: int, stream: TextIO | None = None, workers: int = 1):
         self.total, self.done, self.solved = total, 0, 0
         self.started = time.perf_counter()
-        self.first_done: float | None = None
+        self.warm = max(1, min(int(workers), total))  # completions that paid a worker's start
+        self.warm_done: float | None = None  # when the last of them ended
         self.stream = stream
 
     def remaining_s(self, now: float) -> float | None:
-        """The estimated seconds left (None: not known before a second trial ends)."""
+        """The estimated seconds left (None: not known before a trial after the first `workers` ends)."""
         if self.done >= self.total:
             return 0.0
-        if self.first_done is None or self.done < 2:
+        if self.warm_done is None or self.done <= self.warm:
             return None
-        return (now - self.first_done) / (self.done - 1) * (self.total - self.done)
+        return (now - self.warm_done) / (self.done - self.warm) * (self.total - self.done)
 
     def __call__(self, row: dict) -> None:
         self.done += 1
         self.solved += bool(row.get("success"))
         now = time.perf_counter()
-        if self.first_done is None:
-            self.first_done = now
+        if self.done == self.warm:
+            self.warm_done = now
         if self.stream is None:
             return
         elapsed = now - self.started
@@ -121,7 +122,7 @@ def _run_started(spec: BenchSpec, store: RunStore, done: set[str], workers: int 
             progress.write(f"resuming: {len(done)} of {len(spec.trials())} trials done, {len(todo)} to run "
                            f"({len(crashed)} of them crashed before and run again){torn}{unreadable}\n")
     load_compiled_planners(sorted({t.planner for t in todo}), progress)
-    bar = Progress(len(todo), progress)
+    bar = Progress(len(todo), progress, workers=workers or spec.workers)
 
     def on_row(row: dict) -> None:
         store.append(row)

@@ -29,7 +29,7 @@ from ..collision import BACKENDS, DEFAULT_BACKEND
 from ..planners._options import build_options
 from ..planners._registry import planner_entry
 from .._scenario import load_scenario, resolve_scenario_path
-from ._families import DEFAULT_LEGS, ScenarioResolver, reference_name
+from ._families import DEFAULT_LEGS, ScenarioResolver, is_family_reference, reference_name
 from ._trial import TrialSpec
 
 
@@ -132,9 +132,12 @@ class BenchSpec:
         return spec_from_mapping(data, source, resolver=self.resolver)
 
     def fingerprint(self) -> str:
-        """A hash of what determines the trials (not `workers`): resuming needs the same one."""
+        """A hash of what determines the trials (not `workers`; scenario files by their table names, so
+        that a moved checkout or run folder resumes: their contents are `RunStore`'s fingerprints):
+        resuming needs the same one."""
         d = self.to_dict()
         d.pop("workers")
+        d["scenarios"] = [s if is_family_reference(s) else reference_name(s) for s in d["scenarios"]]
         return hashlib.sha256(json.dumps(d, sort_keys=True, default=str).encode()).hexdigest()[:16]
 
 
@@ -326,6 +329,9 @@ def _perceived_family(ff: Fields, where: Fields, resolver: ScenarioResolver) -> 
     numbers = lambda key, default, high: [ff.check_number(v, ff.path(f"{key}[{k}]"), low=0.0, high=high, unit="m")  # noqa: E731
                                           for k, v in enumerate(ff.items(key, default=default, max_items=100))]
     noises, paddings = numbers("noise_m", [0.0], 1.0), numbers("padding_m", [0.0], MAX_PADDING_M)
+    for key, values in (("noise_m", noises), ("padding_m", paddings)):
+        if not values:
+            ff.fail(ff.path(key), "expected at least one value")
     exponent = ff.number("exponent", default=2.0, low=0.0, high=4.0)
     dropout = ff.number("dropout", default=0.0, low=0.0, high=1.0)
     seeds = ff.integer("noise_seeds", default=1, low=1, high=1000)
@@ -347,10 +353,11 @@ def _perceived_family(ff: Fields, where: Fields, resolver: ScenarioResolver) -> 
                                             dropout=dropout, known_kinds=tuple(known), point_radius_m=radius,
                                             voxel_m=voxel, name=label)
     except HarvestBenchError as exc:
-        raise BenchSpecError(f"{where.source}: field '{ff.where}': {exc}") from None
-    entry = {"type": "perceived", "base": base_text, **({"name": label} if label else {}), "noise_m": noises, "exponent": exponent, "dropout": dropout,
-             "padding_m": paddings, "noise_seeds": seeds, "known_kinds": list(known), "point_radius_m": radius,
-             "voxel_m": voxel, "cameras": camera_items}
+        raise BenchSpecError(f"{where.source}: field '{ff.path('base')}': {exc}") from None
+    stored = str(base.resolve()) if base.is_file() else base_text  # (a file: wherever the run is read from)
+    entry = {"type": "perceived", "base": stored, **({"name": label} if label else {}), "noise_m": noises,
+             "exponent": exponent, "dropout": dropout, "padding_m": paddings, "noise_seeds": seeds,
+             "known_kinds": list(known), "point_radius_m": radius, "voxel_m": voxel, "cameras": camera_items}
     return members, {**entry, "members": members}
 
 

@@ -116,14 +116,23 @@ def file_fingerprint(path: str | Path) -> str | None:
 
 
 def scenario_fingerprints(spec: BenchSpec) -> dict[str, str]:
-    """{scenario file: `file_fingerprint`} of the spec's scenarios that are files (family members are
-    made from the spec's own fields, which its fingerprint covers)."""
+    """{scenario file: `file_fingerprint`} of the spec's scenarios that are files and of its perceived
+    families' base scenarios (a row family is made from the spec's own fields, which its fingerprint
+    covers; a MoveIt folder's files and a scenario's PLY clouds are not fingerprinted)."""
+    from .._scenario import resolve_scenario_path
+
+    files = [ref for ref in spec.scenarios if parse_reference(ref) is None]
+    for family in spec.families:
+        if family.get("type") == "perceived":
+            try:
+                files.append(str(resolve_scenario_path(family["base"])))
+            except HarvestBenchError:  # (its spec was read: the file has gone since)
+                pass
     out = {}
-    for ref in spec.scenarios:
-        if parse_reference(ref) is None and is_regular_file(Path(ref)):
-            found = file_fingerprint(ref)
-            if found is not None:
-                out[ref] = found
+    for ref in files:
+        found = file_fingerprint(ref) if is_regular_file(Path(ref)) else None
+        if found is not None:
+            out[ref] = found
     return out
 
 

@@ -207,11 +207,14 @@ def seed_warning(trials: pd.DataFrame) -> str:
             "fresh process).")
 
 
-def cycle_verdict(low: float, high: float, budget_s: float = CYCLE_BUDGET_S) -> str:
+def cycle_verdict(low: float, high: float, budget_s: float = CYCLE_BUDGET_S, runs: int | None = None) -> str:
     """'within' where the whole interval [low, high] of a cycle [s] is within the budget, 'over' where
-    all of it is over, 'undecided' where it straddles the budget ('-': no interval)."""
+    all of it is over, 'undecided' where it straddles the budget or comes from fewer than 2 `runs`
+    (one run has no spread); '-': no interval."""
     if pd.isna(low) or pd.isna(high):
         return "-"
+    if runs is not None and runs < 2:
+        return "undecided"
     return "within" if high <= budget_s else "over" if low > budget_s else "undecided"
 
 
@@ -256,9 +259,10 @@ def harvest_cycle_table(summary: pd.DataFrame, approach: str = "harvest_approach
                "cycle [s]": sig3(total)}
         verdict = cycle_verdict(total, total)
         if trials is not None:
-            low, high = bootstrap_median_interval(seed_cycles(trials, label, approach, retreat, fixed))
+            cycles = seed_cycles(trials, label, approach, retreat, fixed)
+            low, high = bootstrap_median_interval(cycles)
             row[f"cycle {100 * LEVEL:.0f} % interval [s]"] = "-" if pd.isna(low) else f"{sig3(low)}-{sig3(high)}"
-            verdict = cycle_verdict(low, high)
+            verdict = cycle_verdict(low, high, runs=len(cycles))
         row[f"vs {CYCLE_BUDGET_S:g} s"] = verdict
         row["compute share"] = "-" if pd.isna(total) else f"{100 * computation / total:.0f} %"
         rows.append(row)
@@ -276,14 +280,19 @@ CYCLE_NOTES = (f"cycle = motion + cut + release + compute (planning, simplificat
 
 _MEMBER = re.compile(r"^(?P<family>.+)-\d{4}$")          # a MoveIt problem: FOLDER-NNNN
 _ROW_MEMBER = re.compile(r"^row\d+-.+-(?P<leg>[a-z]+)$")  # a row's problem: row<seed>-<fruit>-<leg>
+_PERCEIVED_MEMBER = re.compile(r"^(?P<base>.+)-n(?P<noise>[^-]+)-p(?P<padding>[^-]+)-s\d+$")  # BASE-n<>-p<>-s<seed>
 
 
 def scenario_family(name: str) -> str:
     """The family a scenario's table name belongs to: FOLDER for a MoveIt problem FOLDER-NNNN,
-    'rows: LEG' for a generated row's problems, else the scenario itself."""
+    'rows: LEG' for a generated row's problems, 'BASE noise N padding P' for a perceived scene's noise
+    seeds, else the scenario itself."""
     row = _ROW_MEMBER.match(name)
     if row:
         return f"rows: {row.group('leg')}"
+    seen = _PERCEIVED_MEMBER.match(name)
+    if seen:
+        return f"{seen.group('base')} noise {seen.group('noise')} padding {seen.group('padding')}"
     member = _MEMBER.match(name)
     return member.group("family") if member else name
 
@@ -326,14 +335,14 @@ FAMILY_NOTES = (f"A family: a MoveIt folder's problems (FOLDER-NNNN) or a row's 
 
 
 def perceived_table(trials: pd.DataFrame) -> pd.DataFrame:
-    """The perceived-scene trials (rows with `perceived_outcome`) per base scenario, noise level,
-    padding and planner: runs, plans found on the perceived scene, those that collide in the true one
-    (count, rate over the plans found, its Wilson interval), refusals of problems the truth allows, and
-    the median true clearance and motion (trajectory duration) of the plans found [m, s]. Empty without
-    such trials."""
-    if trials.empty or "perceived_outcome" not in trials:
+    """The perceived-scene trials (rows with `perceived_base`: a trial that crashed counts as a run) per base
+    scenario, noise level, padding and planner: runs, plans found on the perceived scene, those that
+    collide in the true one (count, rate over the plans found, its Wilson interval), refusals of problems
+    the truth allows, and the median true clearance and motion (trajectory duration) of the plans found
+    [m, s]. Empty without such trials."""
+    if trials.empty or "perceived_base" not in trials:
         return pd.DataFrame()
-    df = trials[trials["perceived_outcome"].notna()]
+    df = trials[trials["perceived_base"].notna()]
     rows = []
     keys = ["perceived_base", "perceived_noise_m", "perceived_padding_m", "planner_label"]
     for (base, noise, padding, label), d in df.groupby(keys, sort=True):
@@ -364,15 +373,18 @@ def padding_needed(table: pd.DataFrame, rate: float = 0.01) -> pd.DataFrame:
         first = d[tail].head(1)
         rows.append({"scenario": base, "noise at 1 m [m]": noise, "planner": label,
                      "padding needed [m]": float(first["padding [m]"].iloc[0]) if len(first) else np.nan,
+                     "plans there": int(first["solved"].iloc[0]) if len(first) else 0,
                      "rate high there": float(first["rate high"].iloc[0]) if len(first) else np.nan,
                      "success there": f"{int(first['solved'].iloc[0])}/{int(first['runs'].iloc[0])}" if len(first) else "-"})
     return pd.DataFrame(rows)
 
 
 #: how the perceived-scene table counts (printed under it)
-PERCEIVED_NOTES = (f"noise: the depth error's standard deviation at 1 m (growing with the square of range); padding: "
-                   "the clearance kept from the seen cloud's boxes. true-collision rate: of the plans found on the "
-                   f"perceived scene, those whose path or trajectory touches a true obstacle [{LEVEL:.0%} Wilson "
-                   "interval]; refused, feasible in truth: no plan on the perceived scene (an endpoint inside what "
-                   "was seen, a timeout) where the true problem has one; true clearance: median of the plans' "
-                   "smallest distance to the true obstacles; motion: median trajectory duration of the plans.")
+PERCEIVED_NOTES = (f"noise: the depth error's standard deviation at 1 m (growing with range to the family's exponent, "
+                   "2 by default); padding: the clearance kept from the seen cloud's boxes, on top of the scenario's "
+                   "own padding. true-collision rate: of the plans found on the perceived scene, those whose path (at "
+                   "the re-validation resolution) or trajectory touches a true obstacle "
+                   f"[{LEVEL:.0%} Wilson interval]; refused, feasible in truth: no plan on the perceived scene (an "
+                   "endpoint inside what was seen, a timeout) where the compiled RRT-Connect solved the true problem "
+                   "(5 s); true clearance: median of the plans' smallest distance to the true obstacles; motion: "
+                   "median trajectory duration of the plans.")

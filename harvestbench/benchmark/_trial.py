@@ -67,8 +67,13 @@ def trial_key(scenario_name: str, planner_label: str, seed: int) -> str:
 
 
 def base_row(spec: TrialSpec) -> dict[str, Any]:
-    """The columns a row has whatever happens to the trial."""
-    return {
+    """The columns a row has whatever happens to the trial (a perceived family's member: its noise,
+    padding and seed too, so that a trial that crashes still counts)."""
+    reference = parse_reference(spec.scenario)
+    perceived = {} if not isinstance(reference, PerceivedReference) else {
+        "perceived_base": reference.base, "perceived_noise_m": reference.noise_m,
+        "perceived_padding_m": reference.padding_m, "perceived_seed": reference.seed}
+    return perceived | {
         "trial_id": spec.trial_id, "scenario": spec.scenario_name, "planner_label": spec.planner_label,
         "planner": spec.planner, "options": json.dumps(spec.options, sort_keys=True), "seed": spec.seed,
         "time_limit_s": spec.time_limit_s, "status": None, "success": False, "planning_time_s": None,
@@ -102,10 +107,6 @@ def run_trial(spec: TrialSpec, resolver: ScenarioResolver | None = None) -> dict
         trajectory = solution.trajectory
         row.update(truth_columns(scenario, solution.path if solution.success else None,
                                  None if trajectory is None else trajectory.positions, solution.success))
-        reference = parse_reference(spec.scenario)
-        if isinstance(reference, PerceivedReference):
-            row.update(perceived_noise_m=reference.noise_m, perceived_padding_m=reference.padding_m,
-                       perceived_seed=reference.seed, perceived_base=reference.base)
     row["wall_time_s"] = time.perf_counter() - t0
     row["host"] = platform.node()
     return row

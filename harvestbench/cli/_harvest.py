@@ -12,9 +12,9 @@ from .._errors import HarvestBenchError
 from .._paths import writable_folder
 from .._limits import MAX_ROW_LENGTH_M, MIN_SPEED_SCALE
 from ._args import SECONDS, SEED, names, number, parse_options, seed_list, speed_list, viewer_flags
+from ._scenes import serve
 
 REPEATS = number(int, 1, 100, what="a whole number of runs from 1 to 100")
-from ._scenes import serve
 
 
 def add_cycle(sub) -> None:
@@ -114,9 +114,10 @@ def cmd_cycle(args: argparse.Namespace) -> int:
               f"{'planning [s]':>12s} {'trajectory [s]':>14s} {'cycle [s]':>9s} {'range [s]':>11s} "
               f"{'vs ' + format(budget, 'g') + ' s':>9s} {'compute':>7s}")
     print(f"(approach, retreat: motion; planning, trajectory: computation; medians of {args.repeats} "
-          f"run{'s' if args.repeats != 1 else ''} of each, the same seed; range: their cycles' lowest and highest, "
-          f"and the verdict the range's: within or over where all of it is, undecided where it holds {budget:g} s; "
-          "compute: its share of the cycle)")
+          f"run{'s' if args.repeats != 1 else ''} of each, the same seed; range: their cycles' lowest and highest "
+          f"(timing noise, and the motions where the planner is not seed-reproducible in one process), and the "
+          f"verdict the range's: within or over where all of it is, undecided where it holds {budget:g} s or from "
+          "one run; compute: its share of the median run's cycle)")
     print(header)
     for planner in planners:
         for smooth in (False, True):
@@ -139,7 +140,7 @@ def cmd_cycle(args: argparse.Namespace) -> int:
             approach_s, retreat_s = (float(np.median([r[0][k].duration_s for r in runs])) for k in (0, 1))
             planning_s, trajectory_s = (float(np.median([getattr(r[1], f) for r in runs]))
                                         for f in ("planning_s", "trajectory_compute_s"))
-            verdict = cycle_verdict(min(totals), max(totals), budget)
+            verdict = cycle_verdict(min(totals), max(totals), budget, runs=len(totals))
             print(f"{planner:18s} {'yes' if smooth else 'no':8s} {approach_s:12.3f} {retreat_s:11.3f} {fixed:12.2f} "
                   f"{planning_s:12.3f} {trajectory_s:14.3f} {float(np.median(totals)):9.2f} "
                   f"{f'{min(totals):.2f}-{max(totals):.2f}':>11s} {verdict:>9s} {100 * c.compute_share:5.0f} %")

@@ -56,17 +56,25 @@ def _public_logger_names(record: logging.LogRecord) -> bool:
     return True
 
 
-def _show_progress_notes() -> None:
+def _show_progress_notes():
     """The library's notes on long one-time work (`harvestbench._warm.progress`: a kernel compile, a
-    sphere fit) on stderr at every verbosity, as plain lines."""
+    sphere fit) on stderr at every verbosity, as plain lines, while the command runs; returns what puts
+    the logger back as it was (a program that calls `main` keeps its own logging)."""
     from .._warm import progress
 
-    if not any(isinstance(h, _StderrNow) for h in progress.handlers):
-        handler = _StderrNow()
-        handler.setFormatter(logging.Formatter("%(message)s"))
-        progress.addHandler(handler)
+    handler = _StderrNow()
+    handler.setFormatter(logging.Formatter("%(message)s"))
+    level, propagate = progress.level, progress.propagate
+    progress.addHandler(handler)
     progress.setLevel(logging.INFO)
     progress.propagate = False
+
+    def restore() -> None:
+        progress.removeHandler(handler)
+        progress.setLevel(level)
+        progress.propagate = propagate
+
+    return restore
 
 
 class _StderrNow(logging.StreamHandler):
@@ -92,7 +100,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.verbose < 2:
         for chatty in ("toppra", "matplotlib", "numba", "distributed"):
             logging.getLogger(chatty).setLevel(logging.WARNING)
-    _show_progress_notes()
+    shown = _show_progress_notes()
     previous = _terminate_as_interrupt()
     try:
         return args.func(args)
@@ -113,6 +121,7 @@ def main(argv: list[str] | None = None) -> int:
     finally:
         if previous is not None:
             signal.signal(signal.SIGTERM, previous)
+        shown()
 
 
 def _terminate_as_interrupt():

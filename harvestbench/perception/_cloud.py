@@ -9,7 +9,7 @@ import numpy as np
 
 from .._errors import InputError
 from .._geometry import Box, checked_pose
-from .._limits import MAX_COORDINATE_M, MAX_OBSTACLES, MIN_SIZE_M, require
+from .._limits import MAX_COORDINATE_M, MAX_OBSTACLES, MAX_SIZE_M, MIN_SIZE_M, require
 from .._scene import Obstacle
 
 #: the most points a cloud holds (a 1280 x 720 depth image is 0.9 M)
@@ -98,16 +98,36 @@ class PointCloud:
         if len(centres) > MAX_OBSTACLES:
             raise InputError(f"point cloud '{name}': {len(centres):,} boxes at voxel {self.voxel_edge_m:g} m, more than "
                              f"a scene's {MAX_OBSTACLES:,} obstacles: give a larger voxel_m")
+        if not len(centres):
+            return []
+        # checked here for all boxes at once (an Obstacle checks its own pose and sizes, ~0.2 ms each): the
+        # rotation is the cloud's (checked), the sizes at least twice the radius, the positions bounded
+        positions = centres @ self.pose[:3, :3].T + self.pose[:3, 3]
+        if np.abs(positions).max() > MAX_COORDINATE_M or sizes.max() > MAX_SIZE_M:
+            raise InputError(f"point cloud '{name}': its boxes must lie within {MAX_COORDINATE_M:g} m of the origin "
+                             f"and be at most {MAX_SIZE_M:g} m")
+        Obstacle("probe", kind, Box(tuple(float(x) for x in sizes[0])), self.pose)  # the kind, as any obstacle's
         out = []
-        for k, (c, s) in enumerate(zip(centres, sizes)):
+        for k, (p, s) in enumerate(zip(positions, sizes)):
             T = self.pose.copy()
-            T[:3, 3] = self.pose[:3, :3] @ c + self.pose[:3, 3]
-            out.append(Obstacle(f"{name}/{k}", kind, Box(tuple(float(x) for x in s)), T))
+            T[:3, 3] = p
+            T.setflags(write=False)
+            out.append(_checked_already(Obstacle, name=f"{name}/{k}", kind=kind,
+                                        shape=_checked_already(Box, size=(float(s[0]), float(s[1]), float(s[2]))),
+                                        pose=T))
         return out
 
     def in_world(self) -> np.ndarray:
         """The points (N, 3) in the world [m]."""
         return self.points @ self.pose[:3, :3].T + self.pose[:3, 3]
+
+
+def _checked_already(cls, **fields):
+    """An instance of the frozen dataclass `cls` with `fields` whose checks the caller made for many at once."""
+    made = object.__new__(cls)
+    for key, value in fields.items():
+        object.__setattr__(made, key, value)
+    return made
 
 
 def write_ply(points: np.ndarray, out: str | Path, *, binary: bool = True) -> Path:

@@ -22,11 +22,13 @@ from ._camera import DepthCamera, DepthNoise
 #: the obstacle kinds a perceived scene keeps exactly by default: the robot's own vehicle, the rails and
 #: the crate are known; the crop (stems, leaves, fruit) and the rest are seen
 KNOWN_KINDS = ("vehicle", "pipe", "crate", "floor", "camera")
-#: states per joint-space unit at which a plan's path is re-checked in the truth (clearance, contact)
-TRUTH_STEP = 0.02
+#: the most states of a plan whose distance to the true obstacles is measured (evenly spaced over the
+#: checked ones; python-fcl's distance query is about a millisecond a state)
+CLEARANCE_STATES = 400
 
 #: how a perceived trial ended, as its row's `perceived_outcome` says
-OUTCOMES = ("solved", "solved, collides in truth", "refused, feasible in truth", "refused, infeasible in truth")
+OUTCOMES = ("solved", "solved, collides in truth", "refused, feasible in truth", "refused, infeasible in truth",
+            "refused, truth unknown")
 
 
 def perceive(truth: Scenario, cameras: DepthCamera | Sequence[DepthCamera], noise: DepthNoise | None = None, *,
@@ -36,8 +38,8 @@ def perceive(truth: Scenario, cameras: DepthCamera | Sequence[DepthCamera], nois
     as far as `cameras` see it (ray-cast in the whole true scene, so known obstacles occlude too, with
     `noise`; each camera's noise seeded by `noise.seed` + its index) as the boxes of the cloud's voxels
     (`PointCloud.obstacles`, named seen/K), grown by `padding_m` [m]: the clearance kept from what was
-    seen (the known obstacles keep the scenario's own padding). The result keeps `truth.scene` as its
-    `truth`."""
+    seen, on top of the scenario's own `padding_m`, which the planner keeps from every obstacle (5 mm in
+    the shipped scenes). The result keeps `truth.scene` as its `truth`."""
     cameras = [cameras] if isinstance(cameras, DepthCamera) else list(cameras)
     if not cameras:
         raise InputError("perceive: give at least one camera")
@@ -55,40 +57,57 @@ def perceive(truth: Scenario, cameras: DepthCamera | Sequence[DepthCamera], nois
 def perceived_scenario(truth: Scenario, cloud: "PointCloud", padding_m: float = 0.0,
                        known_kinds: Sequence[str] = KNOWN_KINDS, name: str | None = None) -> Scenario:
     """`truth` with its obstacles of `known_kinds` as they are and the rest replaced by `cloud`'s boxes
-    grown by `padding_m` [m] (`perceive` without the camera: one capture, several paddings)."""
+    grown by `padding_m` [m] on top of the scenario's own padding (`perceive` without the camera: one
+    capture, several paddings)."""
     known = [o for o in truth.scene if o.kind in known_kinds]
     scene = Scene(known + cloud.obstacles("seen", "other", grow_m=padding_m))
     return dataclasses.replace(truth, name=name or f"{truth.name}-perceived", path=None, scene=scene, truth=truth.scene,
                                seen_points=cloud.in_world())
 
 
+def states_along(path: np.ndarray, steps: np.ndarray) -> np.ndarray:
+    """The states (K, dof) of `path` (N, dof) with every segment cut so that no joint moves more than its
+    step (`steps` (dof,) [rad | m]) between two of them, the waypoints included."""
+    path = np.asarray(path, dtype=float)
+    out = [path[:1]]
+    for a, b in zip(path[:-1], path[1:]):
+        n = max(1, int(np.ceil(np.max(np.abs(b - a) / steps) - 1e-9)))
+        out.append(a + np.linspace(0.0, 1.0, n + 1)[1:, None] * (b - a))
+    return np.vstack(out)
+
+
 def truth_columns(scenario: Scenario, path: np.ndarray | None, trajectory_positions: np.ndarray | None,
                   success: bool) -> dict[str, Any]:
     """What a plan on the perceived `scenario` does in its truth (`scenario.truth`), as row columns:
-    true_collision (the path, densified at `TRUTH_STEP`, or the trajectory's samples touch a true
-    obstacle; None: no path), true_first_contact (the first such state's contact, in words),
-    true_clearance_m (the smallest distance of the densified path's states to the true obstacles; 0 in
-    contact), true_start_valid / true_goal_valid, and perceived_outcome (one of `OUTCOMES`)."""
+    true_collision (a state of the path at the re-validation resolution, 4x the planning one per
+    joint, or a sample of the trajectory touches a true obstacle, python-fcl; None: no path),
+    true_first_contact (the first such state's contact, in words), true_clearance_m (the smallest
+    distance of those states to the true obstacles, over at most `CLEARANCE_STATES` of them evenly
+    spaced; 0 in contact), true_start_valid / true_goal_valid, and perceived_outcome (one of `OUTCOMES`;
+    a refusal's truth is `scenario.truth_solvable`, unknown where that is None)."""
     if scenario.truth is None:
         raise InputError(f"scenario '{scenario.name}' has no true scene to re-check in")
-    from ..trajectory import densify
-
-    fcl = PlanningContext(scenario.robot, scenario.truth, scenario.attached, resolution=scenario.resolution,
-                          backend="fcl").planning
+    context = PlanningContext(scenario.robot, scenario.truth, scenario.attached, resolution=scenario.resolution,
+                              backend="fcl")
+    fcl = context.validation
     row: dict[str, Any] = {"true_collision": None, "true_first_contact": "", "true_clearance_m": None,
                            "true_start_valid": bool(fcl.is_valid(scenario.start)),
                            "true_goal_valid": bool(fcl.is_valid(scenario.goal))}
     if success and path is not None and len(path):
-        states = densify(np.asarray(path, dtype=float), TRUTH_STEP)
+        states = states_along(path, np.asarray(fcl.joint_steps, dtype=float))
         if trajectory_positions is not None and len(trajectory_positions):
             states = np.vstack([states, np.asarray(trajectory_positions, dtype=float)])
         valid = fcl.is_valid_batch(states)
         row["true_collision"] = bool(not valid.all())
         if not valid.all():
             row["true_first_contact"] = fcl.explain(states[int(np.argmin(valid))])[:300]
-        row["true_clearance_m"] = float(min(fcl.clearance(q) for q in states[::max(1, len(states) // 200)]))
+            row["true_clearance_m"] = 0.0
+        else:
+            picked = np.unique(np.linspace(0, len(states) - 1, min(len(states), CLEARANCE_STATES)).astype(int))
+            measured = states[picked]
+            row["true_clearance_m"] = float(min(fcl.clearance(q) for q in measured))
     if success:
         row["perceived_outcome"] = OUTCOMES[1] if row["true_collision"] else OUTCOMES[0]
     else:
-        row["perceived_outcome"] = OUTCOMES[2] if scenario.truth_solvable else OUTCOMES[3]
+        row["perceived_outcome"] = {True: OUTCOMES[2], False: OUTCOMES[3]}.get(scenario.truth_solvable, OUTCOMES[4])
     return row

@@ -173,7 +173,7 @@ def trial_content(run_dir: str | Path, trial_id: str | None = None) -> ViewConte
     followed (the row's `trajectory_path` where the trial smoothed, else its `path`). `trial_id` is
     'SCENARIO|PLANNER_LABEL|SEED' (None: the run's only trial, or an error that lists the ids). A path
     of an unsolved trial (approximate, failing re-validation) is shown, and said to be no solution."""
-    from ..benchmark._families import PERCEIVED_PREFIX, ScenarioResolver, reference_name
+    from ..benchmark._families import PERCEIVED_PREFIX, ScenarioResolver, parse_reference, reference_name
     from ..benchmark._store import META_FILE, RunStore, changed_scenarios
     from ..benchmark._summary import measured
     from ..trajectory import time_parametrize
@@ -197,6 +197,8 @@ def trial_content(run_dir: str | Path, trial_id: str | None = None) -> ViewConte
             if family is None:
                 raise HarvestBenchError("no family of the run's spec made it")
             family = {k: v for k, v in family.items() if k not in ("members", "skipped", "notes")}
+            reference = parse_reference(ref)  # only its own noise level and padding (and the seeds up to its)
+            family.update(noise_m=[reference.noise_m], padding_m=[reference.padding_m], noise_seeds=reference.seed + 1)
             resolver = spec_from_mapping({"name": "view", "families": [family], "planners": ["astar"], "runs": 1},
                                          source=str(Path(run_dir) / META_FILE)).resolver
         scenario = resolver.resolve(ref)

@@ -4,6 +4,7 @@ frames, for papers and READMEs)."""
 
 from __future__ import annotations
 
+import io
 import logging
 import math
 from pathlib import Path
@@ -76,8 +77,8 @@ def _with_info_panel(html: str, info: str) -> str:
     panel = ('<div id="harvestbench-info" style="position:fixed;top:8px;left:50%;transform:translateX(-50%);'
              'z-index:1000;padding:4px 10px;background:rgba(255,255,255,0.85);border-radius:4px;'
              f'font:13px sans-serif;color:#222;pointer-events:none">{markup.escape(info)}</div>')
-    end = html.rindex("</body>")
-    return html[:end] + panel + html[end:]
+    end = html.rfind("</body>")
+    return html + panel if end < 0 else html[:end] + panel + html[end:]
 
 
 def export_gif(content: ViewContent, out: str | Path, *, clip: int = 0, fps: float = 8.0,
@@ -105,7 +106,7 @@ def export_gif(content: ViewContent, out: str | Path, *, clip: int = 0, fps: flo
         parts.append((_robot_parts(segment.robot, q, segment.attached), c.picked(segment)))
     lo, hi = _view_box([p for p, _ in parts])
     tool = c.tool_path()
-    drawn = []
+    drawn, union = [], None
     dpi = 90
     for (robot, picked), t in zip(parts, times):
         fig = new_figure(figsize=(2 * size_px[0] / dpi, 2 * size_px[1] / dpi), dpi=dpi)
@@ -124,22 +125,25 @@ def export_gif(content: ViewContent, out: str | Path, *, clip: int = 0, fps: flo
         fig.subplots_adjust(0, 0, 1, 1)
         canvas = FigureCanvasAgg(fig)
         canvas.draw()
-        drawn.append(np.asarray(canvas.buffer_rgba())[..., :3].copy())
-    images = [_framed(image, _drawn_box(drawn), size_px, f"{c.label}   t = {t:.2f} s / {duration:.2f} s")
-              for image, t in zip(drawn, times)]
+        pixels = np.asarray(canvas.buffer_rgba())[..., :3]
+        mask = np.any(pixels < 250, axis=2)
+        union = mask if union is None else union | mask
+        encoded = io.BytesIO()  # (kept as PNG until the crop is known: 120 raw frames at 2x are 0.5 GB)
+        Image.fromarray(pixels).save(encoded, format="PNG", compress_level=1)
+        drawn.append(encoded.getvalue())
+    box = _drawn_box(union)
+    images = [_framed(np.asarray(Image.open(io.BytesIO(png)).convert("RGB")), box, size_px,
+                      f"{c.label}   t = {t:.2f} s / {duration:.2f} s") for png, t in zip(drawn, times)]
     frame_ms = int(round(1000 * duration / (frames - 1))) if duration > 0 else int(1000 / fps)  # real time
     images[0].save(out, save_all=True, append_images=images[1:], duration=frame_ms, loop=0, optimize=True)
     log.info("wrote %s (%d frames)", out, len(images))
     return out
 
 
-def _drawn_box(images: list[np.ndarray], margin_px: int = 12) -> tuple[int, int, int, int]:
-    """(top, bottom, left, right) pixel bounds of what any of the frames (H, W, 3) draws (not white),
-    widened by `margin_px`; the whole frame where none draws anything."""
-    height, width = images[0].shape[:2]
-    drawn = np.zeros((height, width), dtype=bool)
-    for image in images:
-        drawn |= np.any(image < 250, axis=2)
+def _drawn_box(drawn: np.ndarray, margin_px: int = 12) -> tuple[int, int, int, int]:
+    """(top, bottom, left, right) pixel bounds of the drawn (not white) pixels `drawn` (H, W) of all the
+    frames, widened by `margin_px`; the whole frame where nothing is drawn."""
+    height, width = drawn.shape
     rows, cols = np.flatnonzero(drawn.any(axis=1)), np.flatnonzero(drawn.any(axis=0))
     if not len(rows):
         return 0, height, 0, width
@@ -159,6 +163,9 @@ def _framed(image: np.ndarray, box: tuple[int, int, int, int], size_px: tuple[in
     crop = crop.resize((max(1, int(crop.width * scale)), max(1, int(crop.height * scale))), Image.LANCZOS)
     frame = Image.new("RGB", size_px, "white")
     frame.paste(crop, ((size_px[0] - crop.width) // 2, title_px + 4 + (size_px[1] - title_px - 4 - crop.height) // 2))
-    font = ImageFont.load_default(size=int(title_px * 0.8))
+    try:
+        font = ImageFont.load_default(size=int(title_px * 0.8))
+    except TypeError:  # Pillow before 10.1: its one bitmap font
+        font = ImageFont.load_default()
     ImageDraw.Draw(frame).text((size_px[0] // 2, 2), title, fill="black", font=font, anchor="ma")
     return frame.quantize(colors=128)
