@@ -244,10 +244,10 @@ MAX_INLINE_POINTS = 10_000
 
 
 def _cloud_fields(f: Fields, scenario_path: Path) -> "PointCloud":
-    """A `PointCloud` obstacle: `file` (a PLY file, relative to the scenario's folder) or `points`
+    """A `PointCloud` obstacle: `file` (a PLY or PCD file, relative to the scenario's folder) or `points`
     (inline [x, y, z] lists, at most `MAX_INLINE_POINTS`), `point_radius_m`, `voxel_m`, and the pose
     (xyz, rpy) of the cloud's frame."""
-    from .perception import PointCloud, read_ply
+    from .perception import PointCloud, read_cloud
 
     f.string("shape", choices=(CLOUD_SHAPE,))
     if f.has("file") == f.has("points"):
@@ -256,7 +256,7 @@ def _cloud_fields(f: Fields, scenario_path: Path) -> "PointCloud":
     if f.has("file"):
         cloud_file = scenario_path.parent / f.string("file", max_chars=4096)
         try:
-            points = read_ply(cloud_file)
+            points = read_cloud(cloud_file)
         except InputError as exc:
             f.fail(f.path("file"), str(exc))
     else:

@@ -243,3 +243,30 @@ def test_a_cloud_is_no_attached_object_and_errors_name_the_files_entries(tmp_pat
     (tmp_path / "s.yaml").write_text(held)
     with pytest.raises(ScenarioError, match=r"attached\.shape.*point_cloud"):
         hb.load_scenario(tmp_path / "s.yaml")
+
+
+def test_a_cloud_reads_from_pcd_as_pcl_writes_it(tmp_path):
+    """PCD (PCL's format): a round trip, binary and ascii; PCL's usual float32 x y z rgb of an organised
+    cloud (NaN where a pixel returned nothing: dropped); binary_compressed and other files refused by
+    name; a scenario's cloud from a .pcd file."""
+    from harvestbench.perception import read_cloud, read_pcd, write_pcd
+
+    points = np.random.default_rng(0).normal(size=(500, 3))
+    for binary in (True, False):
+        assert np.array_equal(read_pcd(write_pcd(points, tmp_path / f"c{binary}.pcd", binary=binary)), points)
+    organised = np.zeros(4, dtype=[("x", "<f4"), ("y", "<f4"), ("z", "<f4"), ("rgb", "<f4")])
+    organised["x"], organised["y"], organised["z"] = [0.5, np.nan, 1.0, 2.0], [0.1, np.nan, 0.2, 0.3], [1, np.nan, 2, 3]
+    header = ("VERSION .7\nFIELDS x y z rgb\nSIZE 4 4 4 4\nTYPE F F F F\nCOUNT 1 1 1 1\nWIDTH 2\nHEIGHT 2\n"
+              "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 4\nDATA binary\n")
+    (tmp_path / "pcl.pcd").write_bytes(header.encode() + organised.tobytes())
+    got = read_cloud(tmp_path / "pcl.pcd")
+    assert got.shape == (3, 3) and np.allclose(got[:, 0], [0.5, 1.0, 2.0])
+    (tmp_path / "z.pcd").write_bytes(header.replace("binary", "binary_compressed").encode() + b"\0" * 64)
+    with pytest.raises(InputError, match=r"z.pcd: .*binary_compressed is not read"):
+        read_pcd(tmp_path / "z.pcd")
+    with pytest.raises(InputError, match=r"cloud.xyz: expected a point cloud file ending .ply or .pcd"):
+        read_cloud(tmp_path / "cloud.xyz")
+    write_pcd(points * 0.05 + [0.7, 0.0, 0.0], tmp_path / "plant.pcd")
+    (tmp_path / "s.yaml").write_text("robot: planar_2r\nstart: [0, 0]\ngoal: [1.0, 0.5]\nobstacles:\n"
+                                     "  - {name: scan, kind: stem, shape: point_cloud, file: plant.pcd}\n")
+    assert hb.load_scenario(tmp_path / "s.yaml").scene["scan/0"].kind == "stem"

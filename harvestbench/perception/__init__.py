@@ -1,4 +1,4 @@
-"""What the robot sees: point clouds as obstacles (`PointCloud`, PLY files) and a simulated depth
+"""What the robot sees: point clouds as obstacles (`PointCloud`, PLY and PCD files) and a simulated depth
 camera (`DepthCamera`, seeded `DepthNoise`) that ray-casts a true scene into a depth image and a cloud.
 
 A cloud enters a scene as the boxes of its occupied voxels (`PointCloud.obstacles`, each grown by the
@@ -7,8 +7,8 @@ python-fcl and the fast kernels agree on a cloud as on any scene, and no point's
 """
 
 from ._camera import DepthCamera, DepthImage, DepthNoise
-from ._cloud import PointCloud, read_ply, write_ply
+from ._cloud import PointCloud, read_cloud, read_pcd, read_ply, write_pcd, write_ply
 from ._perceived import KNOWN_KINDS, OUTCOMES, perceive, perceived_scenario, truth_columns
 
 __all__ = ["DepthCamera", "DepthImage", "DepthNoise", "KNOWN_KINDS", "OUTCOMES", "perceive", "perceived_scenario",
-           "PointCloud", "read_ply", "truth_columns", "write_ply"]
+           "PointCloud", "read_cloud", "read_pcd", "read_ply", "truth_columns", "write_pcd", "write_ply"]

@@ -160,3 +160,97 @@ def read_ply(path: str | Path) -> np.ndarray:
         raise InputError(f"{path}: not a PLY file of vertices with x, y and z ({type(exc).__name__}: "
                          f"{str(exc)[:200]})") from None
     return points
+
+
+#: PCD field types: TYPE letter and SIZE in bytes -> numpy dtype
+_PCD_TYPES = {("F", 4): "<f4", ("F", 8): "<f8", ("I", 1): "<i1", ("I", 2): "<i2", ("I", 4): "<i4", ("I", 8): "<i8",
+              ("U", 1): "<u1", ("U", 2): "<u2", ("U", 4): "<u4", ("U", 8): "<u8"}
+
+
+def write_pcd(points: np.ndarray, out: str | Path, *, binary: bool = True) -> Path:
+    """Write points (N, 3) [m] as a PCL .pcd file `out` (fields x y z as float64, DATA binary or ascii);
+    returns it."""
+    points = np.ascontiguousarray(points, dtype="<f8")
+    if points.ndim != 2 or points.shape[1] != 3:
+        raise InputError(f"write_pcd: points must be an (N, 3) array, got shape {points.shape}")
+    header = (f"# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS x y z\nSIZE 8 8 8\nTYPE F F F\n"
+              f"COUNT 1 1 1\nWIDTH {len(points)}\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS {len(points)}\n"
+              f"DATA {'binary' if binary else 'ascii'}\n")
+    out = Path(out)
+    with open(out, "wb") as f:
+        f.write(header.encode("ascii"))
+        if binary:
+            f.write(points.tobytes())
+        else:
+            f.write("".join(f"{x!r} {y!r} {z!r}\n" for x, y, z in points.tolist()).encode("ascii"))
+    return out
+
+
+def read_pcd(path: str | Path) -> np.ndarray:
+    """The x, y, z (N, 3) [m] of the PCL .pcd file `path` (DATA ascii or binary, any other fields
+    ignored, points with a non-finite coordinate, as organised clouds have, dropped); an error that
+    names the file where it is not one (or is binary_compressed: convert it with pcl_convert_pcd_ascii_binary)."""
+    path = Path(path)
+    try:
+        raw = path.read_bytes()
+    except FileNotFoundError:
+        raise InputError(f"{path}: point cloud file does not exist") from None
+    except OSError as exc:
+        raise InputError(f"{path}: cannot be read ({exc.strerror})") from None
+
+    def bad(why: str) -> InputError:
+        return InputError(f"{path}: not a PCD file of x, y and z ({why})")
+
+    header, at = {}, 0
+    while "DATA" not in header:
+        end = raw.find(b"\n", at)
+        if end < 0 or at > 65536:
+            raise bad("no DATA line in its header")
+        line = raw[at:end].decode("ascii", errors="replace").strip()
+        at = end + 1
+        if line and not line.startswith("#"):
+            key, _, value = line.partition(" ")
+            header[key.upper()] = value.split()
+    try:
+        names = header["FIELDS"]
+        sizes, types = [int(s) for s in header["SIZE"]], header["TYPE"]
+        counts = [int(c) for c in header.get("COUNT", ["1"] * len(names))]
+        n = int(header["POINTS"][0]) if "POINTS" in header else int(header["WIDTH"][0]) * int(header["HEIGHT"][0])
+        kind = header["DATA"][0].lower()
+    except (KeyError, IndexError, ValueError):
+        raise bad("its header lacks FIELDS, SIZE, TYPE or POINTS") from None
+    if not {"x", "y", "z"} <= set(names) or not len(names) == len(sizes) == len(types) == len(counts):
+        raise bad(f"fields {names}")
+    if n < 0 or n > MAX_CLOUD_POINTS:
+        raise bad(f"{n} points, at most {MAX_CLOUD_POINTS:,} are read")
+    if kind == "binary_compressed":
+        raise bad("DATA binary_compressed is not read: convert it with pcl_convert_pcd_ascii_binary")
+    try:
+        dtype = np.dtype([(name if c == 1 else f"{name}_{k}", _PCD_TYPES[(t.upper(), s)])
+                          for name, s, t, c in zip(names, sizes, types, counts) for k in range(c)])
+        if kind == "binary":
+            data = np.frombuffer(raw, dtype=dtype, count=n, offset=at)
+            xyz = np.stack([data[a].astype(float) for a in ("x", "y", "z")], axis=1)
+        elif kind == "ascii":
+            table = np.loadtxt(raw[at:].decode("ascii").splitlines(), ndmin=2)
+            columns = [dtype.names.index(a) for a in ("x", "y", "z")]
+            xyz = table[:n, columns].astype(float)
+            if len(xyz) != n:
+                raise ValueError(f"{len(xyz)} rows for {n} points")
+        else:
+            raise bad(f"DATA {kind}")
+    except InputError:
+        raise
+    except (KeyError, ValueError, TypeError) as exc:
+        raise bad(f"{type(exc).__name__}: {str(exc)[:200]}") from None
+    return xyz[np.all(np.isfinite(xyz), axis=1)]
+
+
+def read_cloud(path: str | Path) -> np.ndarray:
+    """The points (N, 3) [m] of a .ply or .pcd file (`read_ply`, `read_pcd`)."""
+    suffix = Path(path).suffix.lower()
+    if suffix == ".pcd":
+        return read_pcd(path)
+    if suffix == ".ply":
+        return read_ply(path)
+    raise InputError(f"{path}: expected a point cloud file ending .ply or .pcd")
