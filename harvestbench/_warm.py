@@ -3,9 +3,9 @@
 The first use of a stage in a process costs more than its later uses: importing toppra (and the
 matplotlib it imports) takes 1-3 s, OMPL 30 ms, loading the fast backend's compiled kernels from
 numba's disk cache about 0.3 s (compiling them, the first run after an install, minutes). `warm_up`
-pays these once per process, so that the first timed planning, simplification, trajectory or IK costs what the later
-ones cost; `solve`, `time_parametrize`, `prepare_pick` and the benchmark's trial server call it
-before their clocks start.
+pays these once per process, so that the first timed planning, simplification, trajectory or IK
+costs what the later ones cost; `solve`, `time_parametrize`, `simplify_path`, `prepare_pick` and the
+benchmark's trial server call it before their clocks start.
 
 `progress` is the logger of notes about long one-time work (a compile, a sphere fit of a new mesh);
 the command line shows its INFO records at every verbosity.

@@ -21,8 +21,6 @@ from __future__ import annotations
 import dataclasses
 import logging
 from dataclasses import dataclass
-
-import numpy as np
 from functools import lru_cache
 from pathlib import Path
 
@@ -238,8 +236,8 @@ class ScenarioResolver:
         camera captures once a noise level and seed), named after `name` (default: the scenario's).
         Whether the true problem is solvable (for the rows' 'refused, feasible in truth') is
         `truth_planner`'s answer on it in `truth_limit_s`."""
-        from ..perception import DepthNoise, PointCloud
-        from ..perception._perceived import KNOWN_KINDS, perceived_scenario
+        from ..perception import DepthNoise
+        from ..perception._perceived import KNOWN_KINDS, perceived_scenario, seen_cloud
         from ..planners import make_planner
 
         truth = load_scenario(base)
@@ -247,13 +245,11 @@ class ScenarioResolver:
                                                                    time_limit_s=truth_limit_s, seed=0).success
         truth = dataclasses.replace(truth, truth_solvable=solved)
         known = KNOWN_KINDS if known_kinds is None else tuple(known_kinds)
-        unknown = np.array([k for k, o in enumerate(truth.scene) if o.kind not in known], dtype=np.int64)
         refs = []
         for noise in noises_m:
             for seed in range(seeds):
-                points = [camera.capture(truth.scene, DepthNoise(noise, exponent, dropout, seed + k)).points(unknown)
-                          for k, camera in enumerate(cameras)]  # (as `perceive`: camera k's noise seed + k)
-                cloud = PointCloud(np.concatenate(points), point_radius_m, voxel_m)
+                cloud = seen_cloud(truth.scene, cameras, DepthNoise(noise, exponent, dropout, seed), known,
+                                   point_radius_m, voxel_m)  # captured once, grown by each padding below
                 for padding in paddings_m:
                     r = PerceivedReference(name or truth.name, float(noise), float(padding), seed)
                     self._resolved[str(r)] = perceived_scenario(truth, cloud, padding, known, r.name)

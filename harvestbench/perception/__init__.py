@@ -8,7 +8,8 @@ python-fcl and the fast kernels agree on a cloud as on any scene, and no point's
 
 from ._camera import DepthCamera, DepthImage, DepthNoise
 from ._cloud import PointCloud, read_cloud, read_pcd, read_ply, write_pcd, write_ply
-from ._perceived import KNOWN_KINDS, OUTCOMES, perceive, perceived_scenario, truth_columns
+from ._perceived import KNOWN_KINDS, OUTCOMES, perceive, perceived_scenario, seen_cloud, truth_columns
 
 __all__ = ["DepthCamera", "DepthImage", "DepthNoise", "KNOWN_KINDS", "OUTCOMES", "perceive", "perceived_scenario",
-           "PointCloud", "read_cloud", "read_pcd", "read_ply", "truth_columns", "write_pcd", "write_ply"]
+           "PointCloud", "read_cloud", "read_pcd", "read_ply", "seen_cloud", "truth_columns", "write_pcd",
+           "write_ply"]

@@ -10,7 +10,7 @@ import numpy as np
 from .._errors import InputError
 from .._geometry import Box, checked_pose
 from .._limits import MAX_COORDINATE_M, MAX_OBSTACLES, MAX_SIZE_M, MIN_SIZE_M, require
-from .._scene import Obstacle
+from .._scene import OBSTACLE_KINDS, Obstacle
 
 #: the most points a cloud holds (a 1280 x 720 depth image is 0.9 M)
 MAX_CLOUD_POINTS = 5_000_000
@@ -106,7 +106,8 @@ class PointCloud:
         if np.abs(positions).max() > MAX_COORDINATE_M or sizes.max() > MAX_SIZE_M:
             raise InputError(f"point cloud '{name}': its boxes must lie within {MAX_COORDINATE_M:g} m of the origin "
                              f"and be at most {MAX_SIZE_M:g} m")
-        Obstacle("probe", kind, Box(tuple(float(x) for x in sizes[0])), self.pose)  # the kind, as any obstacle's
+        if kind not in OBSTACLE_KINDS:
+            raise InputError(f"point cloud '{name}': kind '{kind}' is not one of {', '.join(OBSTACLE_KINDS)}")
         out = []
         for k, (p, s) in enumerate(zip(positions, sizes)):
             T = self.pose.copy()

@@ -40,18 +40,24 @@ def perceive(truth: Scenario, cameras: DepthCamera | Sequence[DepthCamera], nois
     (`PointCloud.obstacles`, named seen/K), grown by `padding_m` [m]: the clearance kept from what was
     seen, on top of the scenario's own `padding_m`, which the planner keeps from every obstacle (5 mm in
     the shipped scenes). The result keeps `truth.scene` as its `truth`."""
+    cloud = seen_cloud(truth.scene, cameras, noise, known_kinds, point_radius_m, voxel_m)
+    return perceived_scenario(truth, cloud, padding_m, known_kinds, name)
+
+
+def seen_cloud(scene: Scene, cameras: DepthCamera | Sequence[DepthCamera], noise: DepthNoise | None = None,
+               known_kinds: Sequence[str] = KNOWN_KINDS, point_radius_m: float = 0.005,
+               voxel_m: float | None = 0.02) -> "PointCloud":
+    """What `cameras` return of the obstacles of `scene` not of `known_kinds` (ray-cast in the whole
+    scene: the known ones occlude too), camera k's noise seeded by `noise.seed` + k, as one cloud."""
+    from ._cloud import PointCloud
+
     cameras = [cameras] if isinstance(cameras, DepthCamera) else list(cameras)
     if not cameras:
         raise InputError("perceive: give at least one camera")
-    unknown = np.array([k for k, o in enumerate(truth.scene) if o.kind not in known_kinds], dtype=np.int64)
-    points = []
-    for k, camera in enumerate(cameras):
-        camera_noise = None if noise is None else dataclasses.replace(noise, seed=noise.seed + k)
-        points.append(camera.capture(truth.scene, camera_noise).points(only=unknown))
-    from ._cloud import PointCloud
-
-    cloud = PointCloud(np.concatenate(points) if points else np.empty((0, 3)), point_radius_m, voxel_m)
-    return perceived_scenario(truth, cloud, padding_m, known_kinds, name)
+    unknown = np.array([k for k, o in enumerate(scene) if o.kind not in known_kinds], dtype=np.int64)
+    points = [camera.capture(scene, None if noise is None else dataclasses.replace(noise, seed=noise.seed + k))
+              .points(only=unknown) for k, camera in enumerate(cameras)]
+    return PointCloud(np.concatenate(points), point_radius_m, voxel_m)
 
 
 def perceived_scenario(truth: Scenario, cloud: "PointCloud", padding_m: float = 0.0,
