@@ -7,9 +7,11 @@ cone `[height, radius]`) and a `moveit_msgs/MotionPlanRequest` YAML (`start_stat
 and positions, `goal_constraints[0].joint_constraints`, `group_name`). Joints are matched by name.
 Every departure from the files is said, per problem: a joint of the request the robot does not
 have is ignored and noted; a robot joint the request does not give, a value outside the limits, a
-pose goal, mesh or plane geometry, an octomap with data, an attached object or an unknown frame
-refuse the problem with the reason; a cone becomes the cylinder around it (conservative) and is
-noted. Vectors may be mappings ({x, y, z}) or lists ([x, y, z], as robowflex writes them for
+pose goal, mesh or plane geometry, an attached object or an unknown frame refuse the problem with
+the reason; a cone becomes the cylinder around it (conservative) and is noted. An octomap
+(`world.octomap`, sensed occupancy: an OctoMap OcTree, binary or full) is imported as obstacles, its
+finest voxels as a point cloud's boxes and its coarser leaves one box each (`perception._octomap`),
+and noted. Vectors may be mappings ({x, y, z}) or lists ([x, y, z], as robowflex writes them for
 MotionBenchMaker); an all-zero quaternion is the identity, as in MoveIt.
 
 Message fields that harvestbench does not use are ignored (MoveIt's messages carry many).
@@ -54,6 +56,9 @@ OBJECT_FIELDS = frozenset({"id", "header", "type", "pose", "primitives", "primit
 SCENE_FIELDS = frozenset({"name", "robot_state", "robot_model_name", "fixed_frame_transforms", "allowed_collision_matrix",
                           "link_padding", "link_scale", "object_colors", "world", "is_diff"})
 WORLD_FIELDS = frozenset({"collision_objects", "octomap"})
+#: the fields of an octomap_msgs/OctomapWithPose and of its Octomap
+OCTOMAP_FIELDS = frozenset({"header", "origin", "octomap"})
+OCTREE_FIELDS = frozenset({"header", "binary", "id", "resolution", "data"})
 REQUEST_FIELDS = frozenset({"workspace_parameters", "start_state", "goal_constraints", "path_constraints",
                             "trajectory_constraints", "reference_trajectories", "pipeline_id", "planner_id", "group_name",
                             "num_planning_attempts", "allowed_planning_time", "max_velocity_scaling_factor",
@@ -219,11 +224,7 @@ def read_planning_scene(path: str | Path, robot: Robot) -> tuple[list[Obstacle],
     if world is not None:
         _known_fields(world, data["world"], WORLD_FIELDS, "PlanningSceneWorld")
     if world is not None and world.has("octomap"):
-        octomap = world.raw("octomap")
-        inner = octomap.get("octomap", {}) if isinstance(octomap, dict) else {}
-        if isinstance(inner, dict) and inner.get("data"):
-            world.fail(world.path("octomap"), "an octomap (sensed occupancy) is not imported: its obstacles would be "
-                                              "missing")
+        obstacles += _octomap(world, data["world"]["octomap"], robot, base, root_frames, notes)
     for i, item in enumerate(world.items("collision_objects", default=[], max_items=MAX_OBSTACLES) if world else []):
         of = Fields(item, path, f"world.collision_objects[{i}]", MoveItImportError)
         _known_fields(of, item, OBJECT_FIELDS, "CollisionObject")
@@ -272,6 +273,48 @@ def read_planning_scene(path: str | Path, robot: Robot) -> tuple[list[Obstacle],
         if count > 1:
             raise MoveItImportError(f"{path}: collision object id '{n}' is used {count} times")
     return obstacles, base, notes
+
+
+def _octomap(world: Fields, raw: Any, robot: Robot, base: np.ndarray | None, root_frames: tuple[str, ...],
+             notes: list[str]) -> list[Obstacle]:
+    """The obstacles of the scene's `world.octomap` (an octomap_msgs/OctomapWithPose) in the world frame."""
+    from .perception._octomap import octomap_obstacles
+
+    of = world.mapping("octomap")
+    _known_fields(of, raw, OCTOMAP_FIELDS, "OctomapWithPose")
+    frame = str(of.mapping("header").raw("frame_id", "")) if of.has("header") else ""
+    if frame not in root_frames:
+        of.fail(of.path("header.frame_id"), f"expected the world frame or the robot's root '{robot.link_names[0]}', "
+                                            f"got {short(frame)!r}")
+    origin = _pose(of, "origin")
+    if frame == robot.link_names[0] and frame not in WORLD_FRAMES:
+        origin = (robot.base_pose if base is None else base) @ origin
+    if not of.has("octomap"):
+        return []
+    tree = of.mapping("octomap")
+    _known_fields(tree, raw.get("octomap"), OCTREE_FIELDS, "Octomap")
+    binary = tree.raw("binary", False)
+    if not isinstance(binary, bool):
+        tree.fail(tree.path("binary"), f"expected true or false, got {short(binary)!r}")
+    tree_id = tree.string("id", "OcTree")
+    data = tree.items("data", default=[])
+    if not data:
+        return []
+    if not binary and tree_id != "OcTree":
+        tree.fail(tree.path("id"), f"a full (binary: false) tree is read as an OcTree, got {short(tree_id)!r} (write it "
+                                   "binary: its occupancy alone)")
+    resolution = tree.number("resolution", low=MIN_SIZE_M, high=10.0, unit="m")
+    values = np.asarray(data)
+    if values.dtype.kind not in "iu" or values.ndim != 1 or values.min() < -128 or values.max() > 255:
+        tree.fail(tree.path("data"), "expected a list of bytes (integers in [-128, 255])")
+    try:
+        obstacles = octomap_obstacles((values & 0xFF).astype(np.uint8).tobytes(), binary, resolution,
+                                      checked_pose(origin, "octomap"), name="octomap")
+    except HarvestBenchError as exc:
+        tree.fail(tree.path("data"), str(exc))
+    notes.append(f"world.octomap: {len(values):,} bytes of {'binary ' if binary else ''}{tree_id} at {resolution:g} m "
+                 f"imported as {len(obstacles):,} boxes (its occupied voxels)")
+    return obstacles
 
 
 def _transform(tf: Fields) -> np.ndarray:

@@ -316,6 +316,9 @@ def _cli(argv, capsys):
 @pytest.mark.parametrize("argv, message", [
     (["harvest-row", "--seeds", "0,1,0"], r"seed 0 is listed twice"),
     (["harvest-row", "--seeds", "0-3,2"], r"seed 2 is listed twice"),
+    (["harvest-row", "--camera-noise", "-1"], r"--camera-noise.*lengths in \[0, 0.2\] m"),
+    (["harvest-row", "--camera-padding", "0,0"], r"--camera-padding.*listed twice"),
+    (["harvest-row", "--leaves", "2.5"], r"--leaves"),
     (["plan", "paper_2dof", "--time-limit", "0"], r"--time-limit.*positive"),
     (["plan", "paper_2dof", "--time-limit", "-1"], r"--time-limit.*positive"),
     (["plan", "paper_2dof", "--time-limit", "nan"], r"--time-limit.*positive"),
@@ -348,6 +351,16 @@ def test_bad_flags_are_errors_not_tracebacks(argv, message, capsys):
 ])
 def test_bad_planner_options_are_errors_that_name_them(argv, message, capsys, tmp_path):
     code, _, err = _cli(argv + (["--out", str(tmp_path / "run")] if argv[0] == "bench" else []), capsys)
+    assert code == 2 and __import__("re").search(message, err), err
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["harvest-row", "--camera", "--waterfall"], r"--camera takes --seeds"),
+    (["harvest-row", "--leaves", "2", "--waterfall"], r"--leaves runs with one row or --camera"),
+    (["harvest-row", "--camera", "--view"], r"--view does not show a row planned on the camera"),
+])
+def test_flags_that_do_not_go_together_are_errors_that_say_why(argv, message, capsys):
+    code, _, err = _cli(argv, capsys)
     assert code == 2 and __import__("re").search(message, err), err
 
 

@@ -14,6 +14,7 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 import harvestbench as hb
@@ -390,6 +391,29 @@ def test_a_run_stores_its_scenario_files_resolved_and_notices_an_edited_one(tmp_
     assert "arm.yaml has changed since the run" in trial_content(tmp_path / "run").notes[0]
     with pytest.raises(hb.HarvestBenchError, match=r"scenario file\(s\) changed since the run started.*arm.yaml"):
         RunStore(tmp_path / "run").start(spec, resume=True)
+
+
+def test_a_runs_fingerprints_cover_a_scenarios_cloud_file_and_moveit_members_files(tmp_path):
+    """What a run's problems are read from is fingerprinted: a scenario's PLY cloud (edited: noticed) and
+    each MoveIt member's scene and request files."""
+    from harvestbench.benchmark._store import changed_scenarios, scenario_fingerprints
+    from harvestbench.perception import write_ply
+
+    write_ply(np.array([[0.5, 0.4, 0.0], [0.52, 0.4, 0.0]]), tmp_path / "cloud.ply")
+    shipped = (Path(hb.__file__).resolve().parents[1] / "scenarios" / "paper_2dof.yaml").read_text()
+    (tmp_path / "arm.yaml").write_text(shipped.replace("name: paper_2dof", "name: arm").replace(
+        "obstacles:\n", "obstacles:\n  - {name: seen, kind: other, shape: point_cloud, file: cloud.ply}\n", 1))
+    mbm = Path(__file__).parent / "data" / "mbm" / "table"
+    (tmp_path / "spec.yaml").write_text(f"name: mine\nscenarios: [arm.yaml]\nplanners: [rrt_connect_native]\nruns: 1\n"
+                                        f"families: [{{type: moveit, dir: {mbm}, robot: panda, count: 2}}]\n")
+    spec = load_spec(tmp_path / "spec.yaml")
+    assert any(o.name.startswith("seen/") for o in spec.resolver.resolve(spec.scenarios[0]).scene)
+    recorded = scenario_fingerprints(spec)
+    assert {Path(p).name for p in recorded} == {"arm.yaml", "cloud.ply", "scene0001.yaml", "request0001.yaml",
+                                                "scene0002.yaml", "request0002.yaml"}
+    assert changed_scenarios({"scenario_files": recorded}) == []
+    write_ply(np.array([[0.5, 0.4, 0.0]]), tmp_path / "cloud.ply")
+    assert [Path(p).name for p in changed_scenarios({"scenario_files": recorded})] == ["cloud.ply"]
 
 
 def _many_scenario_run(folder, names: list[str]) -> None:

@@ -78,6 +78,16 @@ def test_harvest_row(tmp_path, capsys):
     assert_figure(tmp_path / "pick_cycle.png", 1000, 700)
 
 
+def test_harvest_row_on_the_cameras_view(tmp_path, capsys):
+    """`harvest-row --camera`: the row planned on what the vehicle's camera saw, moved in the true row."""
+    assert main(["harvest-row", "--seed", "5", "--length", "1.6", "--camera", "--out", str(tmp_path)]) == 0
+    out = capsys.readouterr().out
+    fruits = pd.read_csv(tmp_path / "fruits_seen.csv")
+    assert list(fruits["fruit"]) == ["fruit_2", "fruit_3"] and fruits["detected"].all()
+    truly = int((fruits["true_outcome"] == "harvested").sum())
+    assert f"in the true row: {truly} of 2 harvested" in out and "2 of 2 fruits detected" in out
+
+
 @pytest.mark.slow
 def test_paper_fig7(tmp_path, capsys):
     assert main(["paper", "fig7", "--out", str(tmp_path)]) == 0

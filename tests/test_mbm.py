@@ -470,21 +470,41 @@ def test_a_second_copy_of_the_c_kernel_chooses_its_own_variant(tmp_path):
         R.use_vector_lanes(0)
 
 
-@pytest.mark.skipif(not R.AVAILABLE, reason="the C block kernel is not built")
-def test_the_c_kernel_reads_the_grid_of_a_scene_of_many_statics_with_the_same_verdicts(first_problems):
-    """Above `GRID_STATICS` statics (a camera's cloud as boxes: about 2,000) the C kernel takes each group's
-    candidates from the grid cells of its lanes' centres: every variant gives the one-at-a-time kernel's
-    verdict on 20,000 seeded states, and the motions the checker's."""
+def _cloud_and_shapes(robot, seed: int = 0) -> hb.Scene:
+    """A camera's cloud (about 2,000 boxes) in front of the Panda, with 40 seeded spheres, capsules,
+    cylinders and turned boxes among its boxes: every kind of static, aligned and not."""
     from harvestbench.perception import DepthCamera, DepthNoise, PointCloud
 
     truth = hb.load_scenario("harvest_approach")
     camera = DepthCamera.looking_at([0.3, -1.5, 1.2], [0.6, 0.4, 1.0], width_px=400, height_px=300)
     points = camera.capture(truth.scene, DepthNoise(0.002, seed=1)).points()
     points = points - points.mean(axis=0) + np.array([0.6, 0.0, 0.6])  # in front of the Panda
+    rng = np.random.default_rng(seed)
+    shapes = []
+    for k in range(40):
+        T = np.eye(4)
+        T[:3, :3] = np.linalg.qr(rng.normal(size=(3, 3)))[0]
+        if np.linalg.det(T[:3, :3]) < 0:
+            T[:3, 0] *= -1
+        T[:3, 3] = rng.uniform([0.2, -0.6, 0.1], [0.9, 0.6, 1.0])
+        a, b = rng.uniform(0.01, 0.06, size=2)
+        shape = (hb.Sphere(radius=a), hb.Capsule(radius=a, length=2 * b), hb.Cylinder(radius=a, length=2 * b),
+                 hb.Box(size=(a, b, a + b)))[k % 4]
+        shapes.append(hb.Obstacle(name=f"shape{k}", kind="other", shape=shape, pose=T))
+    return hb.Scene(PointCloud(points, 0.005, 0.02).obstacles("seen") + shapes)
+
+
+@pytest.mark.skipif(not R.AVAILABLE, reason="the C block kernel is not built")
+def test_the_c_kernels_distance_fields_give_the_same_verdicts_as_the_exact_tests(first_problems):
+    """Above `FIELD_STATICS` statics (a camera's cloud as boxes, with spheres, capsules, cylinders and
+    turned boxes) the C kernel decides by its distance fields where their bounds decide and tests the
+    near grid's statics otherwise: every variant gives the one-at-a-time kernel's verdict on 20,000
+    seeded states, and the motions the checker's."""
     robot = first_problems["table_pick_panda"].robot
-    checker = hb.PlanningContext(robot, hb.Scene(PointCloud(points, 0.005, 0.02).obstacles("seen")),
-                                 backend="fast").planning
+    checker = hb.PlanningContext(robot, _cloud_and_shapes(robot), backend="fast").planning
     assert len(checker.scene) > 1000 and checker._fast.rake is not None
+    fields, _ = R.unpack_sphere_world(checker._fast.rake.F, checker._fast.rake.I)
+    assert fields["field_dims"].prod() > 0 and fields["group_field_dims"].prod() > 0
     Q = np.ascontiguousarray(robot.random_configurations(20_000, np.random.default_rng(0)))
     one = np.zeros(len(Q), dtype=np.bool_)
     K.check_states(Q, False, one, *checker.compiled_world)
@@ -495,3 +515,43 @@ def test_the_c_kernel_reads_the_grid_of_a_scene_of_many_statics_with_the_same_ve
     for a, b in zip(Q[:300], ends):
         valid, _ = checker._fast.rake.motion(a, b, np.ascontiguousarray(checker.joint_steps, dtype=float))
         assert valid == checker.is_motion_valid(a, b)
+
+
+def _distance_to(obstacle: hb.Obstacle, p: np.ndarray) -> np.ndarray:
+    """The distance [m] (0 inside) from points p (N, 3) to an obstacle's solid, written out here apart
+    from the kernels' own."""
+    T = np.asarray(obstacle.pose)
+    x = (p - T[:3, 3]) @ T[:3, :3]
+    shape = obstacle.shape
+    if isinstance(shape, hb.Box):
+        return np.linalg.norm(np.maximum(np.abs(x) - np.asarray(shape.size) / 2, 0.0), axis=1)
+    if isinstance(shape, hb.Sphere):
+        return np.maximum(np.linalg.norm(x, axis=1) - shape.radius, 0.0)
+    along = np.maximum(np.abs(x[:, 2]) - shape.length / 2, 0.0)
+    if isinstance(shape, hb.Capsule):
+        return np.maximum(np.hypot(np.hypot(x[:, 0], x[:, 1]), along) - shape.radius, 0.0)
+    return np.hypot(np.maximum(np.hypot(x[:, 0], x[:, 1]) - shape.radius, 0.0), along)
+
+
+@pytest.mark.skipif(not R.AVAILABLE, reason="the C block kernel is not built")
+def test_the_distance_fields_hold_each_cell_centres_distance_to_the_nearest_static(first_problems):
+    """Each field's cell holds the distance from its centre to the nearest static (computed here apart
+    from the kernel), or the cap where none is nearer: checked on 3,000 seeded cells of each field,
+    near and far."""
+    robot = first_problems["table_pick_panda"].robot
+    scene = _cloud_and_shapes(robot)
+    world = hb.PlanningContext(robot, scene, backend="fast").planning._fast.rake
+    fields, _ = R.unpack_sphere_world(world.F, world.I)
+    rng = np.random.default_rng(2)
+    for name in ("field", "group_field"):
+        origin, h, half_diagonal, cap = fields[name][:3], *fields[name][3:]
+        dims = fields[f"{name}_dims"]
+        values = fields[f"{name}_d"].view(np.float32)[:dims.prod()].reshape(dims)
+        assert np.isclose(half_diagonal, h * np.sqrt(3) / 2)
+        near = np.argwhere(values < cap)
+        cells = np.vstack([near[rng.choice(len(near), 2000)], rng.integers(0, dims, size=(1000, 3))])
+        centres = origin + (cells + 0.5) * h
+        truth = np.min([_distance_to(o, centres) for o in scene], axis=0)
+        got = values[tuple(cells.T)].astype(float)
+        assert np.allclose(got, np.minimum(truth, cap), atol=1e-6), name
+        assert (truth < cap).sum() > 1000  # most cells near a static

@@ -210,7 +210,8 @@ def test_the_import_and_export_commands(tmp_path, capsys):
 
 def test_motionbenchmaker_s_list_vectors_zero_quaternions_and_octomaps(tmp_path):
     """robowflex (MotionBenchMaker's writer) stores positions and orientations as lists; an unset
-    quaternion (all zeros) is the identity in MoveIt; an octomap with data would lose obstacles."""
+    quaternion (all zeros) is the identity in MoveIt; an octomap whose data do not make a tree is refused
+    by name, not dropped."""
     def as_lists(scene):
         for obj in scene["world"]["collision_objects"]:
             for key in ("pose",):
@@ -228,8 +229,73 @@ def test_motionbenchmaker_s_list_vectors_zero_quaternions_and_octomaps(tmp_path)
     # the shelf's object pose has no rotation, so the zero quaternion changes nothing
     for x, y in zip(plain.scene, listed.scenario.scene):
         assert np.abs(x.pose - y.pose).max() < 1e-12
-    octo = import_moveit(*_problem(tmp_path, lambda s: s["world"].update(octomap={"octomap": {"data": [1, 2]}})), robot)
-    assert octo.scenario is None and "octomap" in octo.refused
+    octo = import_moveit(*_problem(tmp_path, lambda s: s["world"].update(
+        octomap={"octomap": {"data": [1, 2], "resolution": 0.02}})), robot)
+    assert octo.scenario is None and "world.octomap.octomap.data" in octo.refused and "ends inside a node" in octo.refused
+
+
+def _full_octree(leaves: dict) -> bytes:
+    """OctoMap's full serialisation (a node: float32 log-odds, a byte of its children) of the tree
+    whose leaves are {(depth, lower key x, y, z): log-odds}, written here apart from the reader."""
+    import struct
+
+    def below(depth, low):
+        edge = 1 << (16 - depth)
+        return {k: v for k, v in leaves.items() if k[0] > depth and all(low[i] <= k[1 + i] < low[i] + edge for i in range(3))}
+
+    def node(depth, low):
+        if (depth, *low) in leaves:
+            return struct.pack("<f", leaves[(depth, *low)]) + bytes([0])
+        half = 1 << (16 - depth - 1)
+        children = [(i, tuple(low[a] + half * ((i >> a) & 1) for a in range(3))) for i in range(8)]
+        children = [(i, c) for i, c in children if below(depth, low) and ((depth + 1, *c) in leaves or below(depth + 1, c))]
+        out = struct.pack("<f", 1.0) + bytes([sum(1 << i for i, _ in children)])
+        return out + b"".join(node(depth + 1, c) for _, c in children)
+
+    return node(0, (0, 0, 0))
+
+
+def test_octomap_trees_read_back_their_occupied_leaves_binary_and_full():
+    from harvestbench.perception._octomap import binary_octree, occupied_leaves
+
+    rng = np.random.default_rng(4)
+    keys = np.unique(rng.integers(32700, 32800, size=(300, 3)), axis=0)
+    lows, edges = occupied_leaves(binary_octree(keys), binary=True)
+    assert np.array_equal(np.unique(lows, axis=0), keys) and (edges == 1).all()
+    base = (32768, 32768, 32768)
+    leaves = {(16, *base): 2.0, (16, 32768, 32768, 32769): -1.0,        # an occupied and a free voxel
+              (15, 32770, 32768, 32768): 0.5, (14, 32764, 32764, 32764): 0.3}  # pruned: 2 and 4 voxels an edge
+    lows, edges = occupied_leaves(_full_octree(leaves), binary=False)
+    got = {(tuple(l), int(e)) for l, e in zip(lows, edges)}
+    assert got == {(base, 1), ((32770, 32768, 32768), 2), ((32764, 32764, 32764), 4)}
+    with pytest.raises(hb.InputError, match="bytes after"):
+        occupied_leaves(binary_octree(keys) + b"\x00", binary=True)
+
+
+def test_a_moveit_scene_s_octomap_imports_as_obstacles_of_its_voxels(tmp_path):
+    """Sensed occupancy (an OcTree of 2 cm voxels: a wall and a pruned block, placed by the octomap's
+    origin) becomes obstacles: each voxel's centre lies in one, a point between voxels in none, and a
+    state of the arm reaching into the wall is in collision."""
+    from harvestbench.perception._octomap import binary_octree
+
+    res = 0.02
+    wall = np.array([(x, y, z) for x in range(4) for y in range(-10, 10) for z in range(0, 25)]) + 32768
+    data = [int(b) - 256 if b > 127 else int(b) for b in binary_octree(wall)]  # int8, as ROS writes them
+    origin = {"position": [0.45, 0.0, 0.2], "orientation": [0.0, 0.0, 0.0, 1.0]}
+    octomap = {"header": {"frame_id": "world"}, "origin": origin,
+               "octomap": {"binary": True, "id": "OcTree", "resolution": res, "data": data}}
+    robot = hb.load_robot("panda")
+    imported = import_moveit(*_problem(tmp_path, lambda s: s["world"].update(octomap=octomap)), robot)
+    assert imported.scenario is not None, imported.refused
+    boxes = [o for o in imported.scenario.scene if o.name.startswith("octomap/")]
+    assert 0 < len(boxes) < len(wall) and any("world.octomap" in n for n in imported.notes)
+    lo = np.array([o.pose[:3, 3] - np.asarray(o.shape.size) / 2 for o in boxes])
+    hi = np.array([o.pose[:3, 3] + np.asarray(o.shape.size) / 2 for o in boxes])
+    centres = (wall - 32768 + 0.5) * res + [0.45, 0.0, 0.2]
+    inside = lambda p: np.any(np.all((p[:, None] >= lo - 1e-9) & (p[:, None] <= hi + 1e-9), axis=2), axis=1)
+    assert inside(centres).all()
+    assert not inside(centres + [4 * res, 0, 0]).any()  # a voxel's width beyond the wall's back: free
+    assert abs(sum(np.prod(o.shape.size) for o in boxes) - len(wall) * res ** 3) < 1e-9  # exactly the voxels
 
 
 @pytest.mark.slow

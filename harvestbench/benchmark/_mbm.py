@@ -85,7 +85,9 @@ def seeded_motions(robot: Robot, starts: np.ndarray, seed: int, length: float = 
 
 
 def block_speed(name: str, checker, samples: int = 100_000, seed: int = 0, repeats: int = 3) -> BlockSpeed:
-    """`BlockSpeed` of a fast-backend checker: medians of `repeats` passes, CPU time (process time)."""
+    """`BlockSpeed` of a fast-backend checker: medians of `repeats` passes, CPU time of the calling thread
+    (the kernels run on it; a process clock would also count other threads, such as OpenBLAS's, which
+    spin on a core for a while after numpy's matrix products: measured 0.97 against 0.69 us a state)."""
     from ..collision import _block as B
     from ..collision import _kernels as K
     from ..collision import _rake as R
@@ -101,16 +103,16 @@ def block_speed(name: str, checker, samples: int = 100_000, seed: int = 0, repea
     t_one, t_block, t_c = [], [], []
     c_verdict = one
     for _ in range(repeats):
-        t0 = time.process_time()
+        t0 = time.thread_time()
         K.check_states(Q, False, one, F, I)
-        t1 = time.process_time()
+        t1 = time.thread_time()
         B.check_states_block(Q, block, F, I)
-        t2 = time.process_time()
+        t2 = time.thread_time()
         if ran_c:
             c_verdict = c_world.states(Q)
         t_one.append(t1 - t0)
         t_block.append(t2 - t1)
-        t_c.append(time.process_time() - t2)
+        t_c.append(time.thread_time() - t2)
     motion_us, motion_valid = float("nan"), float("nan")
     if ran_c:
         ends, step = seeded_motions(robot, Q, seed), np.ascontiguousarray(checker.joint_steps, dtype=float)
@@ -119,9 +121,9 @@ def block_speed(name: str, checker, samples: int = 100_000, seed: int = 0, repea
         t_motion = []
         for _ in range(repeats):
             counts = np.zeros(2, dtype=np.int64)
-            t0 = time.process_time()
+            t0 = time.thread_time()
             valid = R.motions_c(c_world.F, c_world.I, Q, ends, step, counts, work)
-            t_motion.append((time.process_time() - t0) / max(1, int(counts[0])))
+            t_motion.append((time.thread_time() - t0) / max(1, int(counts[0])))
         motion_us, motion_valid = 1e6 * float(np.median(t_motion)), valid / samples
     return BlockSpeed(name, len(checker.scene), samples, float(one.mean()), 1e6 * float(np.median(t_one)) / samples,
                       1e6 * float(np.median(t_block)) / samples, int(np.count_nonzero(one != block)),

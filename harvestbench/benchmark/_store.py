@@ -24,7 +24,7 @@ from .._errors import HarvestBenchError
 from .._fields import is_regular_file, short
 from .._paths import writable_folder
 from ..planners import PlanStatus
-from ._families import parse_reference, reference_name
+from ._families import MoveItReference, parse_reference, reference_name
 from ._spec import BenchSpec
 from ._trial import trial_key
 
@@ -116,24 +116,48 @@ def file_fingerprint(path: str | Path) -> str | None:
 
 
 def scenario_fingerprints(spec: BenchSpec) -> dict[str, str]:
-    """{scenario file: `file_fingerprint`} of the spec's scenarios that are files and of its perceived
-    families' base scenarios (a row family is made from the spec's own fields, which its fingerprint
-    covers; a MoveIt folder's files and a scenario's PLY clouds are not fingerprinted)."""
+    """{file: `file_fingerprint`} of what the spec's problems are read from: its scenarios that are
+    files and its perceived families' base scenarios, the point-cloud files (PLY, PCD) these name, and
+    each MoveIt member's scene and request files (a row family is made from the spec's own fields,
+    which its fingerprint covers)."""
     from .._scenario import resolve_scenario_path
 
-    files = [ref for ref in spec.scenarios if parse_reference(ref) is None]
+    files = []
+    for ref in spec.scenarios:
+        member = parse_reference(ref)
+        if member is None:
+            files.append(ref)
+        elif isinstance(member, MoveItReference):
+            files += [str(member.folder / f"{what}{member.number}.yaml") for what in ("scene", "request")]
     for family in spec.families:
         if family.get("type") == "perceived":
             try:
                 files.append(str(resolve_scenario_path(family["base"])))
             except HarvestBenchError:  # (its spec was read: the file has gone since)
                 pass
+    files += [cloud for ref in list(files) for cloud in cloud_files(Path(ref))]
     out = {}
     for ref in files:
         found = file_fingerprint(ref) if is_regular_file(Path(ref)) else None
         if found is not None:
             out[ref] = found
     return out
+
+
+def cloud_files(scenario: Path) -> list[str]:
+    """The point-cloud files (`shape: point_cloud` with `file:`, relative to its folder) a scenario file
+    names; none where it is not a readable scenario mapping (its own fingerprint says it changed)."""
+    import yaml
+
+    if scenario.suffix.lower() not in (".yaml", ".yml") or not is_regular_file(scenario):
+        return []
+    try:
+        data = yaml.safe_load(scenario.read_text())
+    except (OSError, UnicodeDecodeError, yaml.YAMLError):
+        return []
+    obstacles = data.get("obstacles") if isinstance(data, dict) else None
+    return [str(scenario.parent / o["file"]) for o in obstacles or []
+            if isinstance(o, dict) and o.get("shape") == "point_cloud" and isinstance(o.get("file"), str)]
 
 
 def changed_scenarios(meta: dict[str, Any]) -> list[str]:

@@ -61,6 +61,21 @@ def speed_list(text: str) -> list[float]:
     return speeds
 
 
+def length_list(high: float):
+    """An argparse type: '0,0.005,0.01' as a list of lengths in [0, high] metres, each once."""
+    def parse(text: str) -> list[float]:
+        try:
+            values = [float(t) for t in text.split(",") if t.strip()]
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected lengths in metres like 0,0.005,0.01, got {text!r}"[:160]) from None
+        if not values or not all(0.0 <= v <= high for v in values):
+            raise argparse.ArgumentTypeError(f"expected lengths in [0, {high:g}] m like 0,0.005,0.01, got {text!r}"[:160])
+        if len(set(values)) != len(values):
+            raise argparse.ArgumentTypeError(f"a value is listed twice in {text!r}"[:160])
+        return values
+    return parse
+
+
 def seed_list(text: str) -> list[int]:
     """'0-9' or '0,3,5' (or both, '0-4,7') as a list of seeds."""
     seeds: list[int] = []

@@ -11,7 +11,8 @@ from pathlib import Path
 from .._errors import HarvestBenchError
 from .._paths import writable_folder
 from .._limits import MAX_ROW_LENGTH_M, MIN_SPEED_SCALE
-from ._args import SECONDS, SEED, names, number, parse_options, seed_list, speed_list, viewer_flags
+from ._args import (SECONDS, SEED, length_list, names, number, parse_options, progress_printer, seed_list,
+                    speed_list, viewer_flags)
 from ._scenes import serve
 
 REPEATS = number(int, 1, 100, what="a whole number of runs from 1 to 100")
@@ -65,6 +66,24 @@ def add_harvest_row(sub) -> None:
                    "fruits.csv, breakdown.png; --waterfall: waterfall.png) (default: no files)")
     p.add_argument("--view", action="store_true", help="then show the row in the browser: fruits coloured by outcome, "
                    "any fruit's pick cycle replayed")
+    p.add_argument("--leaves", type=number(int, 0, 20, what="an integer in [0, 20]"), default=0, metavar="N",
+                   help="N more leaves per stem in the fruit zone (a row not yet de-leafed; the stems and fruits "
+                        "stay those of the seed)")
+    p.add_argument("--camera", action="store_true",
+                   help="plan on what the vehicle's camera sees at each stop (fruits localised from its noisy "
+                        "cloud, stems and leaves as the cloud's boxes), then move every harvested fruit's legs in "
+                        "the true row: true collisions, grasps that miss, fruits not detected")
+    p.add_argument("--camera-noise", type=length_list(0.2), default=[0.005], metavar="M[,M...]",
+                   help="with --camera: depth noise at 1 m [m], growing with the square of the range (several, or "
+                        "--seeds: a table over rows, noises and paddings)")
+    p.add_argument("--camera-padding", type=length_list(0.5), default=[0.0], metavar="M[,M...]",
+                   help="with --camera: clearance kept from what was seen [m], on top of the cycle's 5 mm (several: "
+                        "as --camera-noise)")
+    p.add_argument("--look-after-cut", action="store_true",
+                   help="with --camera: the camera looks again once a fruit is cut, and the retreat and the way home "
+                        "are planned on that view (what the fruit hid is seen then)")
+    p.add_argument("--camera-dropout", type=number(float, 0.0, 0.9, what="a fraction in [0, 0.9]"), default=0.0,
+                   metavar="F", help="with --camera: fraction of pixels without a return")
     viewer_flags(p)
     p.set_defaults(func=cmd_harvest_row)
 
@@ -178,10 +197,23 @@ def cmd_harvest_row(args: argparse.Namespace) -> int:
     if args.seeds is not None or args.waterfall:
         if args.view:
             raise HarvestBenchError("--view shows one row: leave out --seeds and --waterfall (or view a row with --seed)")
+        if args.camera and args.seeds is not None and not args.waterfall and not args.speed_sweep:
+            return _harvest_camera_rows(args, settings)
+        if args.camera or args.leaves:
+            raise HarvestBenchError("--camera takes --seeds (a table over rows), not --waterfall or --speed-sweep; "
+                                    "--leaves runs with one row or --camera")
         return _harvest_rows(args, settings)
-    row = generate_row(args.seed, length_m=args.length)
-    print(f"row seed {args.seed}: {args.length} m, {len(row.fruits)} fruits, {len(row.stops)} vehicle stops; "
+    row = generate_row(args.seed, length_m=args.length, fruit_zone_leaves=args.leaves)
+    print(f"row seed {args.seed}: {args.length} m, {len(row.fruits)} fruits, {len(row.stops)} vehicle stops"
+          f"{f', {args.leaves} more leaves a stem in the fruit zone' if args.leaves else ''}; "
           f"planner {args.planner}, {args.time_limit} s per leg")
+    if args.camera:
+        if args.view:
+            raise HarvestBenchError("--view does not show a row planned on the camera's view yet: leave out --view")
+        if len(args.camera_noise) > 1 or len(args.camera_padding) > 1:
+            args.seeds = [args.seed]
+            return _harvest_camera_rows(args, settings)
+        return _harvest_row_seen(args, row, settings)
 
     def progress(i, n, pick):  # one line, rewritten in place on a terminal (the table below has the details)
         if args.verbose:  # beside the log: a line a fruit
@@ -236,6 +268,90 @@ def cmd_harvest_row(args: argparse.Namespace) -> int:
 
         return serve(row_content(result), args)
     return 0
+
+
+def _harvest_row_seen(args: argparse.Namespace, row, settings) -> int:
+    """harvest-row --camera: the row planned on the vehicle camera's view, then moved in the true row."""
+    import numpy as np
+
+    from ..harvest import ROW_ROBOT, simulate_row
+    from ..harvest._seen import check_in_truth, perceive_row, truth_table
+    from ..perception import DepthNoise
+    from .._robot import load_robot
+
+    noise = DepthNoise(args.camera_noise[0], dropout=args.camera_dropout, seed=args.seed)
+    seen = perceive_row(row, noise, padding_m=args.camera_padding[0], look_after_cut=args.look_after_cut)
+    missed = len(seen.missed)
+    print(f"the vehicle's camera at {len(seen.views)} stops: {len(seen.fruits)} of {len(row.fruits)} fruits detected "
+          f"({missed} with fewer than {seen.settings['min_returns']} returns), {args.camera_noise[0] * 1000:g} mm depth "
+          f"noise at 1 m, {args.camera_dropout:.0%} dropout, {args.camera_padding[0] * 1000:g} mm padding on what was seen"
+          f"{', looking again after each cut' if args.look_after_cut else ''}",
+          flush=True)
+    robot = load_robot(ROW_ROBOT)
+    result = simulate_row(robot, seen, settings)
+    truths = check_in_truth(result, robot)
+    table = truth_table(result, truths)
+    cycle = {p.fruit: p.cycle_time_s for p in result.picks}
+    table["cycle_time_s"] = [cycle.get(name) for name in table["fruit"]]
+    for column in ("grasp_error_across_m", "grasp_error_along_m"):
+        table[column.replace("_m", "_mm")] = (table.pop(column) * 1000).round(1)
+    print(table.drop(columns=["true_first_contact"]).round(3).to_markdown(index=False))
+    contacts = table[table["true_first_contact"] != ""]
+    for name, contact in zip(contacts["fruit"], contacts["true_first_contact"]):
+        print(f"  {name}: {contact}")
+    outcome = table["true_outcome"].value_counts()
+    harvested = [p for p in result.picks if next(t for t in truths if t.fruit == p.fruit).outcome == "harvested"]
+    median = np.median([p.cycle_time_s for p in harvested]) if harvested else float("nan")
+    print(f"\nin the true row: {outcome.get('harvested', 0)} of {len(row.fruits)} harvested (planned: "
+          f"{sum(p.success for p in result.picks)}), {outcome.get('collides in truth', 0)} collide, "
+          f"{outcome.get('grasp misses the fruit', 0)} grasps miss the fruit, {outcome.get('not detected', 0)} not detected; "
+          f"median cycle of the truly harvested {median:.1f} s")
+    if args.out:
+        out = Path(args.out)
+        out.mkdir(parents=True, exist_ok=True)
+        table.to_csv(out / "fruits_seen.csv", index=False)
+        print(f"wrote {out / 'fruits_seen.csv'}")
+    return 0
+
+
+def _harvest_camera_rows(args: argparse.Namespace, settings) -> int:
+    """harvest-row --camera over rows (--seeds), noises and paddings: the table of what sensing error costs."""
+    from ..harvest import ROW_ROBOT
+    from ..harvest._seen import camera_rows, camera_summary
+    from .._robot import load_robot
+
+    seeds = args.seeds
+    print(f"rows {_seed_text(seeds)} ({args.length} m{f', {args.leaves} more leaves a stem' if args.leaves else ''}) "
+          f"on the vehicle camera's view: noise {', '.join(f'{n * 1000:g}' for n in args.camera_noise)} mm at 1 m x "
+          f"padding {', '.join(f'{p * 1000:g}' for p in args.camera_padding)} mm, planner {args.planner}"
+          f"{', looking again after each cut' if args.look_after_cut else ''}", flush=True)
+    progress = progress_printer("rows")
+    rows = camera_rows(load_robot(ROW_ROBOT), seeds, args.length, args.camera_noise, args.camera_padding, settings,
+                       args.leaves, args.camera_dropout, args.look_after_cut, progress)
+    table = camera_summary(rows)
+    print("| noise at 1 m [mm] | padding [mm] | fruits | detected | planned harvested | truly harvested | collide in "
+          "truth (95 % interval) | grasps that miss | median cycle, truly harvested [s] |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for r in table.itertuples():
+        rate = "-" if r.planned_harvested == 0 else (f"{r.collide_in_truth} ({100 * r.collision_rate:.0f} %, "
+                                                     f"{100 * r.collision_rate_low:.0f}-{100 * r.collision_rate_high:.0f} %)")
+        print(f"| {1000 * r.noise_at_1m_m:g} | {1000 * r.padding_m:g} | {r.fruits} | {r.detected} | {r.planned_harvested} "
+              f"| {r.truly_harvested} | {rate} | {r.grasps_missed} | "
+              f"{'-' if r.median_cycle_s != r.median_cycle_s else f'{r.median_cycle_s:.1f}'} |")
+    if args.out:
+        out = Path(args.out)
+        out.mkdir(parents=True, exist_ok=True)
+        rows.to_csv(out / "fruits_seen.csv", index=False)
+        table.to_csv(out / "camera_summary.csv", index=False)
+        print(f"wrote {out / 'fruits_seen.csv'} and {out / 'camera_summary.csv'}")
+    return 0
+
+
+def _seed_text(seeds: list[int]) -> str:
+    """'0-4' for a run of seeds, else '0, 3, 5'."""
+    if len(seeds) > 1 and seeds == list(range(seeds[0], seeds[-1] + 1)):
+        return f"{seeds[0]}-{seeds[-1]}"
+    return ", ".join(map(str, seeds))
 
 
 def _harvest_rows(args: argparse.Namespace, settings) -> int:

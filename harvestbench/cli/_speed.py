@@ -30,6 +30,9 @@ def add_speed(sub) -> None:
     p.add_argument("--astar-limit", type=SECONDS, default=10.0, help="A* budget on paper_6dof [s]")
     p.add_argument("--block-samples", type=COUNT, default=100_000, help="seeded states per scene of the block table")
     p.add_argument("--blocks", action="store_true", help="print only the block table")
+    p.add_argument("--clouds", action="store_true",
+                   help="print only the table of point-cloud scenes (each MBM scene and the harvest row as three "
+                        "depth cameras see them: 10^5 points)")
     p.set_defaults(func=cmd_speed)
 
 
@@ -51,6 +54,9 @@ def add_check_agreement(sub) -> None:
     p.add_argument("--mbm-problems", type=number(int, 0, 100, what="0 to 100 problems"), default=1, metavar="N",
                    help="also the MotionBenchMaker scenes (sphere model vs meshes), near the goals of their first N "
                         "problems (0: skip them)")
+    p.add_argument("--clouds", action="store_true",
+                   help="only the point-cloud scenes of `speed --clouds` (each MBM scene and the harvest row as three "
+                        "depth cameras see them), uniform states")
     p.set_defaults(func=cmd_check_agreement)
 
 
@@ -83,6 +89,15 @@ def cmd_check_speed(args: argparse.Namespace) -> int:
 def cmd_speed(args: argparse.Namespace) -> int:
     from ..benchmark._speed import block_speeds, format_blocks, format_speed, speed_report
 
+    if args.clouds:
+        from ..benchmark._clouds import cloud_speeds, format_cloud_speeds
+
+        samples = min(args.block_samples, 20_000)
+        print(f"CPU time per state against point clouds, {samples:,} seeded uniform states a scene, on "
+              f"{platform.processor() or platform.machine()} ({os.cpu_count()} cores, load {os.getloadavg()[0]:.1f})",
+              flush=True)
+        print(format_cloud_speeds(cloud_speeds(samples)))
+        return 0
     print(f"CPU time per state, the block kernel and the one-at-a-time kernel, {args.block_samples:,} seeded uniform "
           f"states a scene, on {platform.processor() or platform.machine()} ({os.cpu_count()} cores, load "
           f"{os.getloadavg()[0]:.1f})", flush=True)
@@ -123,6 +138,8 @@ def cmd_check_agreement(args: argparse.Namespace) -> int:
     from ..collision._throughput import compare_backends
     from .._scenario import load_scenario
 
+    if args.clouds:
+        return _cloud_agreement(args)
     print(f"fast backend against python-fcl, {args.samples} seeded configurations per scenario and sampling "
           f"(seed {args.seed}): uniform in the joint limits, and normal (0.05 rad / m) around the goal")
     print("| scenario | sampling | agree | misses | false positives | false-positive rate | invalid |")
@@ -146,6 +163,33 @@ def cmd_check_agreement(args: argparse.Namespace) -> int:
         for r in mbm_agreement(args.samples, args.seed, args.mbm_problems):
             for label, a in (("uniform", r.uniform), ("near the goals", r.near_goals)):
                 print(_agreement_row(r.scene, label, a))
+    return 1 if worst else 0
+
+
+def _cloud_agreement(args: argparse.Namespace) -> int:
+    """`check-agreement --clouds`: the cloud scenes, uniform states; the exit status counts the misses of
+    robots checked with the same shapes on both backends (not a sphere model's approximation)."""
+    from .._context import PlanningContext
+    from ..benchmark._clouds import harvest_cloud_scene, mbm_cloud_scenes
+    from ..collision._throughput import compare_backends
+
+    print(f"fast backend against python-fcl on point-cloud scenes, {args.samples} seeded configurations uniform in "
+          f"the joint limits per scene (seed {args.seed})")
+    print("| scene | sampling | agree | misses | false positives | false-positive rate | invalid |")
+    print("|---|---|---|---|---|---|---|")
+    worst = 0
+    for cloud in [*mbm_cloud_scenes(args.seed), harvest_cloud_scene(args.seed)]:
+        checker = PlanningContext(cloud.robot, cloud.scene, backend="fast").planning
+        a = compare_backends(checker, samples=args.samples, seed=args.seed)
+        modelled = cloud.robot.sphere_model is not None
+        if not modelled:
+            worst = max(worst, a["misses"])
+        label = f"{cloud.name} ({cloud.robot.name}{': sphere model vs meshes' if modelled else ''}), " \
+                f"{cloud.points:,} points, {len(cloud.scene):,} boxes"
+        print(_agreement_row(label, "uniform", a), flush=True)
+    print("(a sphere model's misses are its approximation of the meshes, as on MBM's own scenes (`check-agreement`): "
+          "reported, not counted in the exit status; the harvest robot is checked as the same primitives on both "
+          "backends, so its misses count)")
     return 1 if worst else 0
 
 

@@ -4,8 +4,9 @@
  * Same verdicts as the numba kernels (`_kernels.validity_into`, `_block.block_validity`) for worlds
  * whose moving shapes are all spheres (`_block.sphere_world`): joint limits, each link's spheres
  * against the static boxes, spheres, capsules and cylinders (all of them culled a vector at a time, or,
- * above GRID_STATICS, the ones the statics' grid lists for the lanes' cells), and the checked pairs of
- * links. The kernel itself is `_rake_body.h`, compiled here once per instruction set with vectors of that set's
+ * in a world with a distance field (`_rake.FIELD_STATICS`: a scene of many statics, as a point cloud's
+ * boxes), decided by the field where its bounds decide and otherwise against the statics its near grid
+ * lists for the sphere's cell), and the checked pairs of links. The kernel itself is `_rake_body.h`, compiled here once per instruction set with vectors of that set's
  * width (AVX-512: 8 lanes, AVX2: 4, otherwise 2); the variant is chosen once when the library loads
  * (`hb_vector_lanes` says which).
  *
@@ -30,15 +31,16 @@
 #define LANES 8
 /* bump with every change of the layout (enum field, enum size) or of the functions' signatures;
  * `_rake.LAYOUT_VERSION` must match, else the library is not used */
-#define LAYOUT_VERSION 4
+#define LAYOUT_VERSION 5
 
 enum field {
     /* float fields (offsets into F) */
     F_LOWER, F_UPPER, F_PLACEMENTS, F_AXES, F_BASE, F_Q_SCALE, F_Q_OFFSET, F_G_CENTER, F_G_RADIUS, F_M_CENTER,
-    F_M_RADIUS, F_S_DIMS, F_S_POSE, F_S_LO, F_S_HI, F_S_MID, F_S_HALF, F_GRID,
+    F_M_RADIUS, F_S_DIMS, F_S_POSE, F_S_LO, F_S_HI, F_S_MID, F_S_HALF, F_FIELD, F_FIELD_D, F_GROUP_FIELD, F_GROUP_FIELD_D,
+    F_NEAR_GRID,
     /* int fields (offsets into I) */
-    I_PARENTS, I_KINDS, I_QIDX, I_G_JOINT, I_GROUP_START, I_M_JOINT, I_S_KIND, I_PAIRS, I_GRID_DIMS, I_CELL_START,
-    I_CELL_ITEMS,
+    I_PARENTS, I_KINDS, I_QIDX, I_G_JOINT, I_GROUP_START, I_M_JOINT, I_S_KIND, I_PAIRS, I_FIELD_DIMS,
+    I_GROUP_FIELD_DIMS, I_NEAR_GRID_DIMS, I_NEAR_START, I_NEAR_ITEMS,
     NFIELDS
 };
 enum size { S_DOF = NFIELDS, S_JOINTS, S_GROUPS, S_SPHERES, S_STATICS, S_PAIRS, NHEADER };
@@ -46,9 +48,9 @@ enum size { S_DOF = NFIELDS, S_JOINTS, S_GROUPS, S_SPHERES, S_STATICS, S_PAIRS, 
 enum { BOX = 0, SPHERE = 1, CAPSULE = 2, CYLINDER = 3 };
 enum { REVOLUTE = 1, PRISMATIC = 2 };
 
-/* statics above which a group's candidates come from the grid cells of its lanes' centres (at most
- * this many, the culls test every static a vector at a time) */
-#define GRID_STATICS 64
+/* [m] the margin of the distance field's decisions: far above its float32 rounding (about 1e-8 m at its
+ * cap) and the kernel's own (about 1e-15 m), so that a decision by the field is the exact tests' */
+#define FIELD_EPS 1e-6
 
 /* the most joints of a configuration (`_rake.MAX_C_DOF`) */
 #define MAX_DOF 64
@@ -61,14 +63,26 @@ enum { REVOLUTE = 1, PRISMATIC = 2 };
 #include <immintrin.h>
 #endif
 
+/* A distance field (`_rake.distance_field`): at = origin xyz, cell edge h, half its diagonal, cap [m];
+ * cell (i, j, k) (index (i * dims[1] + j) * dims[2] + k) holds, as float32, the distance from its centre
+ * to the nearest static (0 inside one), or the cap where none is nearer; dims[0] == 0: none. */
+typedef struct {
+    const double *at;
+    float *d;  /* written only by hb_fill_field */
+    const int64_t *dims;
+} Field;
+
 typedef struct {
     int64_t dof, J, G, M, S, P;
     int64_t S8;  /* S rounded up to a multiple of 8: the row length of s_lo and s_hi (3 x S8, axis by axis) */
     const double *lower, *upper, *placements, *axes, *base, *q_scale, *q_offset, *g_center, *g_radius, *m_center,
         *m_radius, *s_dims, *s_pose, *s_lo, *s_hi, *s_mid, *s_half;
-    const double *grid;  /* the statics' broadphase grid (`_fast.static_grid`): origin xyz, cell edge */
+    /* the distance fields for the spheres and for the groups' bounding spheres (`Field`) */
+    Field field, group_field;
+    /* the near grid (`_fast.static_grid` for the largest sphere): origin xyz, cell edge; each cell's statics */
+    const double *near_grid;
     const int64_t *parents, *kinds, *qidx, *g_joint, *group_start, *m_joint, *s_kind, *pairs;
-    const int64_t *grid_dims, *cell_start, *cell_items;  /* cells per axis; each cell's statics */
+    const int64_t *near_grid_dims, *near_start, *near_items;
 } World;
 
 static void unpack(const double *F, const int64_t *I, World *w) {
@@ -80,11 +94,108 @@ static void unpack(const double *F, const int64_t *I, World *w) {
     w->g_center = F + I[F_G_CENTER]; w->g_radius = F + I[F_G_RADIUS]; w->m_center = F + I[F_M_CENTER];
     w->m_radius = F + I[F_M_RADIUS]; w->s_dims = F + I[F_S_DIMS]; w->s_pose = F + I[F_S_POSE];
     w->s_lo = F + I[F_S_LO]; w->s_hi = F + I[F_S_HI]; w->s_mid = F + I[F_S_MID];
-    w->s_half = F + I[F_S_HALF]; w->grid = F + I[F_GRID];
+    w->s_half = F + I[F_S_HALF]; w->near_grid = F + I[F_NEAR_GRID];
+    w->field = (Field){F + I[F_FIELD], (float *)(F + I[F_FIELD_D]), I + I[I_FIELD_DIMS]};
+    w->group_field = (Field){F + I[F_GROUP_FIELD], (float *)(F + I[F_GROUP_FIELD_D]), I + I[I_GROUP_FIELD_DIMS]};
     w->parents = I + I[I_PARENTS]; w->kinds = I + I[I_KINDS]; w->qidx = I + I[I_QIDX]; w->g_joint = I + I[I_G_JOINT];
     w->group_start = I + I[I_GROUP_START]; w->m_joint = I + I[I_M_JOINT]; w->s_kind = I + I[I_S_KIND];
-    w->pairs = I + I[I_PAIRS]; w->grid_dims = I + I[I_GRID_DIMS]; w->cell_start = I + I[I_CELL_START];
-    w->cell_items = I + I[I_CELL_ITEMS];
+    w->pairs = I + I[I_PAIRS]; w->near_grid_dims = I + I[I_NEAR_GRID_DIMS];
+    w->near_start = I + I[I_NEAR_START]; w->near_items = I + I[I_NEAR_ITEMS];
+}
+
+/* the distance [m] from the point p (world) to static s (0 inside it): the quantity whose comparison
+ * with a sphere's radius is `sphere_touches_static`'s test, for every kind */
+static double static_distance(const World *w, int64_t s, const double *p) {
+    const double *P = w->s_pose + 12 * s, *D = w->s_dims + 3 * s;
+    const double dx = p[0] - P[3], dy = p[1] - P[7], dz = p[2] - P[11];
+    const double x = dx * P[0] + dy * P[4] + dz * P[8];
+    const double y = dx * P[1] + dy * P[5] + dz * P[9];
+    const double z = dx * P[2] + dy * P[6] + dz * P[10];
+    double d;
+    switch (w->s_kind[s]) {
+    case BOX: {
+        const double ex = fmax(fabs(x) - D[0], 0.0), ey = fmax(fabs(y) - D[1], 0.0), ez = fmax(fabs(z) - D[2], 0.0);
+        d = sqrt(ex * ex + ey * ey + ez * ez);
+        break;
+    }
+    case SPHERE: d = sqrt(x * x + y * y + z * z) - D[0]; break;
+    case CAPSULE: {
+        const double ez = fmax(fabs(z) - D[1], 0.0);
+        d = sqrt(x * x + y * y + ez * ez) - D[0];
+        break;
+    }
+    default: {
+        const double er = fmax(sqrt(x * x + y * y) - D[0], 0.0), ez = fmax(fabs(z) - D[1], 0.0);
+        d = sqrt(er * er + ez * ez);
+    }
+    }
+    return d > 0.0 ? d : 0.0;
+}
+
+/* Fill the field f of world w: each cell centre's distance to the nearest static, the cap where none is
+ * within it. Each static visits the cells within the cap of its box (s_mid, s_half); an axis-aligned
+ * box's distance is separable (per-axis excesses, summed in squares). */
+static void fill_field(const World *w, const Field *f) {
+    const int64_t dims[3] = {f->dims[0], f->dims[1], f->dims[2]};
+    const double h = f->at[3], cap = f->at[5];
+    const int64_t cells = dims[0] * dims[1] * dims[2];
+    for (int64_t c = 0; c < cells; c++) f->d[c] = (float)cap;
+    for (int64_t s = 0; s < w->S; s++) {
+        int64_t first[3], last[3];
+        for (int i = 0; i < 3; i++) {
+            const double lo = w->s_mid[3 * s + i] - w->s_half[3 * s + i] - cap;
+            const double hi = w->s_mid[3 * s + i] + w->s_half[3 * s + i] + cap;
+            first[i] = (int64_t)floor((lo - f->at[i]) / h - 0.5);
+            last[i] = (int64_t)ceil((hi - f->at[i]) / h - 0.5);
+            if (first[i] < 0) first[i] = 0;
+            if (last[i] > dims[i] - 1) last[i] = dims[i] - 1;
+        }
+        const double *P = w->s_pose + 12 * s;
+        const int aligned = w->s_kind[s] == BOX && P[0] == 1.0 && P[5] == 1.0 && P[10] == 1.0 && P[1] == 0.0
+                            && P[2] == 0.0 && P[4] == 0.0 && P[6] == 0.0 && P[8] == 0.0 && P[9] == 0.0;
+        if (aligned) {
+            const double *D = w->s_dims + 3 * s;
+            for (int64_t i = first[0]; i <= last[0]; i++) {
+                const double ex = fmax(fabs(f->at[0] + ((double)i + 0.5) * h - P[3]) - D[0], 0.0);
+                for (int64_t j = first[1]; j <= last[1]; j++) {
+                    const double ey = fmax(fabs(f->at[1] + ((double)j + 0.5) * h - P[7]) - D[1], 0.0);
+                    const double exy = ex * ex + ey * ey;
+                    if (exy >= cap * cap) continue;
+                    float *row = f->d + (i * dims[1] + j) * dims[2];
+                    for (int64_t k = first[2]; k <= last[2]; k++) {
+                        const double ez = fmax(fabs(f->at[2] + ((double)k + 0.5) * h - P[11]) - D[2], 0.0);
+                        const double d2 = exy + ez * ez, now = (double)row[k];
+                        if (d2 < now * now) row[k] = (float)sqrt(d2);
+                    }
+                }
+            }
+            continue;
+        }
+        double p[3];
+        for (int64_t i = first[0]; i <= last[0]; i++) {
+            p[0] = f->at[0] + ((double)i + 0.5) * h;
+            for (int64_t j = first[1]; j <= last[1]; j++) {
+                p[1] = f->at[1] + ((double)j + 0.5) * h;
+                float *row = f->d + (i * dims[1] + j) * dims[2];
+                for (int64_t k = first[2]; k <= last[2]; k++) {
+                    p[2] = f->at[2] + ((double)k + 0.5) * h;
+                    const double d = static_distance(w, s, p);
+                    if (d < (double)row[k]) row[k] = (float)d;
+                }
+            }
+        }
+    }
+}
+
+/* Fill the world's distance fields (F's field_d and group_field_d, written in place). Returns 0, -1
+ * where the world has none. */
+int64_t hb_fill_field(double *F, const int64_t *I) {
+    World w;
+    unpack(F, I, &w);
+    if (w.field.dims[0] <= 0 || w.group_field.dims[0] <= 0) return -1;
+    fill_field(&w, &w.field);
+    fill_field(&w, &w.group_field);
+    return 0;
 }
 
 /* the work array's vectors, aligned to the widest vector */

@@ -27,12 +27,23 @@ log = logging.getLogger(__name__)
 SPHERE_WORLD = (
     ("lower", "F"), ("upper", "F"), ("placements", "F"), ("axes", "F"), ("base", "F"), ("q_scale", "F"),
     ("q_offset", "F"), ("g_center", "F"), ("g_radius", "F"), ("m_center", "F"), ("m_radius", "F"), ("s_dims", "F"),
-    ("s_pose", "F"), ("s_lo", "F"), ("s_hi", "F"), ("s_mid", "F"), ("s_half", "F"), ("grid", "F"),
+    ("s_pose", "F"), ("s_lo", "F"), ("s_hi", "F"), ("s_mid", "F"), ("s_half", "F"), ("field", "F"),
+    ("field_d", "F"), ("group_field", "F"), ("group_field_d", "F"), ("near_grid", "F"),
     ("parents", "I"), ("kinds", "I"), ("qidx", "I"), ("g_joint", "I"), ("group_start", "I"), ("m_joint", "I"),
-    ("s_kind", "I"), ("pairs", "I"), ("grid_dims", "I"), ("cell_start", "I"), ("cell_items", "I"),
+    ("s_kind", "I"), ("pairs", "I"), ("field_dims", "I"), ("group_field_dims", "I"),
+    ("near_grid_dims", "I"), ("near_start", "I"),
+    ("near_items", "I"),
 )
 #: `LAYOUT_VERSION` of `_rake.c`: a library built from another layout is not used
-LAYOUT_VERSION = 4
+LAYOUT_VERSION = 5
+#: statics above which the C world has distance fields and a near grid (at most this many, the kernel
+#: culls every static a vector at a time)
+FIELD_STATICS = 64
+#: the spheres' distance field: cells of at least this edge [m], at most this many (float32: 16 MiB);
+#: the groups' field has cells `GROUP_FIELD_CELLS` times as large
+FIELD_MIN_CELL_M = 0.008
+MAX_FIELD_CELLS = 1 << 22
+GROUP_FIELD_CELLS = 3.0
 #: [m] the statics' boxes widened by this in the kernel's culling tests: any sphere the exact test could
 #: find in contact passes the culls whatever their rounding (about 1e-15 m here)
 CULL_MARGIN_M = 1e-9
@@ -50,8 +61,48 @@ def by_axis(corners: np.ndarray, pad: float) -> np.ndarray:
     return padded
 
 
+def distance_field(lo: np.ndarray, hi: np.ndarray, reach: float, cell_m: float) -> tuple[np.ndarray, np.ndarray]:
+    """The layout of a distance field of statics with boxes lo, hi (S, 3) for spheres of radius at most
+    `reach` [m]: (field (6,) = origin xyz, cell edge h, half the cell's diagonal, cap [m]; cells per
+    axis (3,)). The cap is `reach` + a cell's diagonal + 1 mm, so that a sphere centred anywhere in a
+    cell whose value is the cap (no static nearer) is free; the grid spans the boxes grown by the cap
+    and a cell. Cells are `cell_m`, coarser where there would be more than `MAX_FIELD_CELLS`. The values
+    are filled by the library (`hb_fill_field`): each cell only by the statics within the cap, so a small
+    cap (the spheres' radius, not the groups') is what keeps the fill fast."""
+    h = cell_m
+    while True:
+        half_diagonal = h * np.sqrt(3.0) / 2
+        cap = reach + 2 * half_diagonal + 1e-3
+        origin, top = lo.min(axis=0) - cap - h, hi.max(axis=0) + cap + h
+        dims = np.maximum(np.ceil((top - origin) / h).astype(np.int64), 1)
+        if np.prod(dims) <= MAX_FIELD_CELLS:
+            return np.array([*origin, h, half_diagonal, cap]), dims
+        h *= 1.1
+
+
 def sphere_world_fields(arrays: dict) -> dict[str, np.ndarray]:
-    """The C kernel's fields from a fast world's arrays (`_fast.FastWorld.arrays`, a sphere world)."""
+    """The C kernel's fields from a fast world's arrays (`_fast.FastWorld.arrays`, a sphere world); a
+    world of more than `FIELD_STATICS` statics gets the layout of two distance fields (`distance_field`:
+    the spheres', the groups'; zeros, filled by `SphereWorldC`) and a near grid (`_fast.static_grid` for
+    the largest sphere)."""
+    from ._fast import static_grid
+
+    lo, hi = arrays["s_lo"], arrays["s_hi"]
+    none = np.array([0.0, 0.0, 0.0, 1.0, 0.0, 0.0]), np.zeros(3, dtype=np.int64), np.zeros(0)
+    fields = {}
+    if len(lo) > FIELD_STATICS:
+        radius = float(arrays["m_dims"][:, 0].max())
+        for name, reach, cell in (("field", radius, FIELD_MIN_CELL_M),
+                                  ("group_field", float(arrays["g_radius"].max()), GROUP_FIELD_CELLS * FIELD_MIN_CELL_M)):
+            layout, dims = distance_field(lo, hi, reach, cell)
+            # float32 values, two to a float64
+            fields.update({name: layout, f"{name}_dims": dims, f"{name}_d": np.zeros(-(-int(np.prod(dims)) // 2))})
+        near = static_grid(lo, hi, radius)
+    else:
+        for name in ("field", "group_field"):
+            fields.update({name: none[0], f"{name}_dims": none[1], f"{name}_d": none[2]})
+        near = np.array([0.0, 0.0, 0.0, 1.0]), np.zeros(3, dtype=np.int64), np.zeros(1, dtype=np.int64), \
+            np.zeros(0, dtype=np.int64)
     return {
         "lower": arrays["lower"], "upper": arrays["upper"], "placements": arrays["placements"], "axes": arrays["axes"],
         "base": arrays["base"], "q_scale": arrays["q_scale"], "q_offset": arrays["q_offset"],
@@ -62,8 +113,8 @@ def sphere_world_fields(arrays: dict) -> dict[str, np.ndarray]:
         "s_mid": (arrays["s_lo"] + arrays["s_hi"]) / 2, "s_half": (arrays["s_hi"] - arrays["s_lo"]) / 2 + CULL_MARGIN_M,
         "parents": arrays["parents"], "kinds": arrays["kinds"], "qidx": arrays["qidx"],
         "g_joint": arrays["g_joint"], "group_start": arrays["group_start"], "m_joint": arrays["m_joint"],
-        "s_kind": arrays["s_kind"], "pairs": arrays["pairs"], "grid": arrays["grid"], "grid_dims": arrays["grid_dims"],
-        "cell_start": arrays["cell_start"], "cell_items": arrays["cell_items"],
+        "s_kind": arrays["s_kind"], "pairs": arrays["pairs"], **fields, "near_grid": near[0], "near_grid_dims": near[1],
+        "near_start": near[2], "near_items": near[3],
     }
 
 
@@ -168,6 +219,8 @@ def _bind() -> ctypes.CDLL | None:
     library.hb_use_lanes.argtypes = [ctypes.c_int64]
     library.hb_use_lanes.restype = ctypes.c_int64
     library.hb_vector_lanes.restype = ctypes.c_int64
+    library.hb_fill_field.argtypes = [vp, vp]
+    library.hb_fill_field.restype = ctypes.c_int64
     library.hb_use_lanes(0)  # the widest variant this machine runs (its constructor does so too, where it runs)
     return library
 
@@ -237,6 +290,8 @@ class SphereWorldC:
 
     def __init__(self, arrays: dict):
         self.F, self.I = pack_sphere_world(sphere_world_fields(arrays))
+        if LIBRARY is not None:
+            LIBRARY.hb_fill_field(self.F.ctypes.data, self.I.ctypes.data)
         size = int(work_size(self.I))
         #: whether the library is there (else the calls answer -1 and callers use the numba block kernel)
         self.available = size >= 0

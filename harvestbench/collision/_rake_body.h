@@ -251,6 +251,66 @@ INLINE vm K(sphere_touches_static)(const World *w, int64_t s, const vd *restrict
     return K(vle_in)(live, d2, (vd){0} + lim);
 }
 
+/* the value of the distance field `field` at the cell of each lane's point X; its cap outside it */
+INLINE vd K(field_at)(const Field *field, const vd *restrict X) {
+    const double *f = field->at;
+    const double per_cell = 1.0 / f[3];
+    const int64_t nx = field->dims[0], ny = field->dims[1], nz = field->dims[2];
+    const vd fx = (X[0] - f[0]) * per_cell, fy = (X[1] - f[1]) * per_cell, fz = (X[2] - f[2]) * per_cell;
+    vd out;
+    for (int l = 0; l < VW; l++) {
+        if (fx[l] >= 0.0 && fx[l] < (double)nx && fy[l] >= 0.0 && fy[l] < (double)ny && fz[l] >= 0.0
+            && fz[l] < (double)nz)
+            out[l] = (double)field->d[((int64_t)fx[l] * ny + (int64_t)fy[l]) * nz + (int64_t)fz[l]];
+        else
+            out[l] = f[5];
+    }
+    return out;
+}
+
+/* The lanes of `lanes` whose sphere (X, r) touches a static that the near grid lists for the cell of
+ * its centre (every static such a sphere can reach) leave `alive`; each candidate once, culled by its box
+ * first. seen (S bits, all clear) and candidates (S) are work space, left clear. Returns 0 at a contact
+ * where `first_contact`, else 1. */
+INLINE int K(sphere_meets_near_statics)(const World *w, const vd *restrict X, double r, vm lanes, vm *alive,
+                                        uint64_t *seen, int64_t *candidates, int first_contact) {
+    const double *grid = w->near_grid;
+    const int64_t *dims = w->near_grid_dims;
+    int64_t found = 0;
+    for (int l = 0; l < VW; l++) {
+        if (!K(vlane)(lanes, l)) continue;
+        const double fx = (X[0][l] - grid[0]) / grid[3], fy = (X[1][l] - grid[1]) / grid[3],
+                     fz = (X[2][l] - grid[2]) / grid[3];
+        if (!(fx >= 0.0 && fx < (double)dims[0] && fy >= 0.0 && fy < (double)dims[1] && fz >= 0.0
+              && fz < (double)dims[2]))
+            continue;  /* outside the grid: no static within reach */
+        const int64_t cell = ((int64_t)fx * dims[1] + (int64_t)fy) * dims[2] + (int64_t)fz;
+        for (int64_t e = w->near_start[cell]; e < w->near_start[cell + 1]; e++) {
+            const int64_t s = w->near_items[e];
+            if (!((seen[s >> 6] >> (s & 63)) & 1)) {
+                seen[s >> 6] |= (uint64_t)1 << (s & 63);
+                candidates[found++] = s;
+            }
+        }
+    }
+    int verdict = 1;
+    for (int64_t k = 0; k < found; k++) {
+        const int64_t s = candidates[k];
+        seen[s >> 6] = 0;
+        if (!verdict || !K(vany)(lanes)) continue;
+        const double *mid = w->s_mid + 3 * s, *half = w->s_half + 3 * s;
+        const vd beyond = K(vmax2)(K(vmax2)(K(vabs)(X[0] - mid[0]) - half[0], K(vabs)(X[1] - mid[1]) - half[1]),
+                                   K(vabs)(X[2] - mid[2]) - half[2]);
+        vm near = K(vle_in)(lanes, beyond, (vd){0} + r);
+        if (!K(vany)(near)) continue;
+        const vm hit = K(sphere_touches_static)(w, s, X, r, near);
+        if (first_contact && K(vany)(hit)) verdict = 0;
+        *alive = K(vmandnot)(*alive, hit);
+        lanes = K(vmandnot)(lanes, hit);
+    }
+    return verdict;
+}
+
 /* the spheres of group g placed in every lane (once per vector of lanes) */
 INLINE void K(place_group)(const World *w, const vd *T, vd *SC, unsigned char *placed, int64_t g) {
     if (placed[g]) return;
@@ -301,8 +361,10 @@ INLINE int64_t K(lanes_validity)(const World *wp, vd *restrict Qv, int64_t lanes
     unsigned char *placed = (unsigned char *)(SC + w.M * 3);        /* G */
     int64_t *list_a = (int64_t *)(placed + ((w.G + 7) / 8) * 8);   /* the largest group */
     int64_t *list_b = list_a + w.M;
-    uint64_t *seen = (uint64_t *)(list_b + w.M);         /* S bits: statics already a candidate of the group */
+    uint64_t *seen = (uint64_t *)(list_b + w.M);         /* S bits: statics already a candidate of a sphere */
     int64_t *candidates = (int64_t *)(seen + (w.S + 63) / 64);  /* S */
+    if (w.field.dims[0] > 0)
+        for (int64_t k = 0; k < (w.S + 63) / 64; k++) seen[k] = 0;  /* kept clear by each use */
     vm alive = K(vfirst)(lanes);
     for (int64_t i = 0; i < w.dof; i++)  /* NaN: outside */
         alive &= K(vge)(Qv[i], (vd){0} + w.lower[i]) & K(vle)(Qv[i], (vd){0} + w.upper[i]);
@@ -318,31 +380,30 @@ INLINE int64_t K(lanes_validity)(const World *wp, vd *restrict Qv, int64_t lanes
         for (int64_t g = 0; g < w.G; g++) {
             const vd *X = GC + 3 * g;
             const double rg = w.g_radius[g];
-            if (w.S > GRID_STATICS) {
-                /* the candidates: the statics of the grid cells of the live lanes' centres (a cell lists
-                 * every static a group's sphere centred in it can reach, as the numba kernels read it),
-                 * each once, in the order found */
-                for (int64_t k = 0; k < (w.S + 63) / 64; k++) seen[k] = 0;
-                int64_t found = 0;
-                for (int l = 0; l < VW; l++) {
-                    if (!K(vlane)(alive, l)) continue;
-                    const double fx = (X[0][l] - w.grid[0]) / w.grid[3], fy = (X[1][l] - w.grid[1]) / w.grid[3],
-                                 fz = (X[2][l] - w.grid[2]) / w.grid[3];
-                    if (!(fx >= 0.0 && fx < (double)w.grid_dims[0] && fy >= 0.0 && fy < (double)w.grid_dims[1]
-                          && fz >= 0.0 && fz < (double)w.grid_dims[2]))
-                        continue;  /* outside the grid: no static within reach */
-                    const int64_t cell = ((int64_t)fx * w.grid_dims[1] + (int64_t)fy) * w.grid_dims[2] + (int64_t)fz;
-                    for (int64_t e = w.cell_start[cell]; e < w.cell_start[cell + 1]; e++) {
-                        const int64_t s = w.cell_items[e];
-                        if (!((seen[s >> 6] >> (s & 63)) & 1)) {
-                            seen[s >> 6] |= (uint64_t)1 << (s & 63);
-                            candidates[found++] = s;
-                        }
+            if (w.field.dims[0] > 0) {
+                /* the group field decides the group's lanes far from every static, then the field each
+                 * sphere's lanes surely in contact or surely not; the rest against the statics of the near
+                 * grid */
+                vm need = K(vle_in)(alive, K(field_at)(&w.group_field, X) - w.group_field.at[4],
+                                    (vd){0} + (rg + FIELD_EPS));
+                if (!K(vany)(need)) continue;
+                K(place_group)(&w, T, SC, placed, g);
+                for (int64_t m = w.group_start[g]; m < w.group_start[g + 1]; m++) {
+                    const double r = w.m_radius[m];
+                    const vd d = K(field_at)(&w.field, SC + 3 * m), hd = (vd){0} + w.field.at[4];
+                    const vm hit = K(vle_in)(need, d + hd, (vd){0} + (r - FIELD_EPS));
+                    if (first_contact && K(vany)(hit)) return 0;
+                    alive = K(vmandnot)(alive, hit);
+                    need = K(vmandnot)(need, hit);
+                    const vm unsure = K(vle_in)(need, d - hd, (vd){0} + (r + FIELD_EPS));
+                    if (K(vany)(unsure)) {
+                        if (!K(sphere_meets_near_statics)(&w, SC + 3 * m, r, unsure, &alive, seen, candidates,
+                                                          first_contact))
+                            return 0;
+                        need &= alive;
                     }
+                    if (!K(vany)(need)) break;
                 }
-                for (int64_t k = 0; k < found; k++)
-                    if (!K(group_meets_static)(&w, g, candidates[k], X, rg, &alive, T, SC, placed, first_contact))
-                        return 0;
             } else {
                 /* the box of the group's sphere over the live lanes: a static outside it meets no lane;
                  * VW statics tested at a time (their corners axis by axis, padded with statics that meet

@@ -153,7 +153,9 @@ class PickProblem:
 
     robot : placed at the fruit's vehicle stop. contexts : 'full' (the target fruit is an obstacle),
     'touch' (the gripper may touch the target), 'carrying' (the fruit held by the gripper, at the
-    carry speed scale). configurations : home, pregrasp, grasp (the end of the tracked line), drop.
+    carry speed scale), 'released' (the way home; the scene after the cut where the row has one of
+    its own, `GreenhouseRow.scene_after_cut`, else 'touch' itself). configurations : home, pregrasp,
+    grasp (the end of the tracked line), drop.
     grasp_line : (K, dof) the IK-tracked straight final approach. outcome / reason : `HarvestOutcome.READY`,
     or why not (UNREACHABLE, COLLIDING, NO_DROP_POSE, PLANNING_FAILED) with a sentence.
     ik_time_s : time spent on IK and line tracking.
@@ -184,7 +186,7 @@ class PickProblem:
             "approach": ("full", c["start"], c["pregrasp"]),
             "grasp": ("touch", c["pregrasp"], c["grasp"]),
             "retreat": ("carrying", c["grasp"], c["drop"]),
-            "home": ("touch", c["drop"], c["home"]),
+            "home": ("released", c["drop"], c["home"]),
         }
         if name not in legs:
             raise InputError(f"unknown leg '{name}'; the legs are {', '.join(LEGS)}")
@@ -225,13 +227,16 @@ def prepare_pick(robot: Robot, row: GreenhouseRow, item: RowFruit, settings: Cyc
     home = robot.home if home is None else np.asarray(home, dtype=float)
     start = home if start is None else np.asarray(start, dtype=float)
     touch_scene = row.scene_at(item.stop, without=(fruit.name,))
+    after_cut = row.scene_after_cut(item.stop, fruit.name)  # (None: the touch scene without the fruit)
     base = PlanningContext(robot, row.scene_at(item.stop), resolution=s.resolution, padding_m=s.padding_m,
                            backend=s.backend)
+    touch = base.replace(scene=touch_scene)
     contexts = {
         "full": base,                                          # the target is an obstacle too
-        "touch": base.replace(scene=touch_scene),              # the gripper may touch the target
-        "carrying": base.replace(scene=touch_scene, attached=fruit.held(robot.tool_links),
-                                 speed_scale=s.carry_scale),
+        "touch": touch,                                        # the gripper may touch the target
+        "carrying": base.replace(scene=touch_scene if after_cut is None else after_cut,
+                                 attached=fruit.held(robot.tool_links), speed_scale=s.carry_scale),
+        "released": touch if after_cut is None else base.replace(scene=after_cut),
     }
     rng = np.random.default_rng(s.seed)
     warm_up()  # the process's one-time costs are not the first fruit's IK

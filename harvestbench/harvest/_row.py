@@ -70,6 +70,11 @@ class GreenhouseRow:
         vehicle = [Obstacle(o.name, o.kind, o.shape, T @ o.pose) for o in VEHICLE_PARTS]
         return Scene([o for o in self.crop if o.name not in without] + vehicle)
 
+    def scene_after_cut(self, stop: int, fruit: str) -> Scene | None:
+        """The scene the arm moves in once `fruit` is cut at `stop`, where it differs from `scene_at(stop,
+        without=(fruit,))`; None here (a row known exactly: the cut only takes the fruit away)."""
+        return None
+
     def drop_pose(self, stop: int) -> np.ndarray:
         """World tool pose (4, 4) over the crate at `stop`."""
         return self.vehicle_pose(stop) @ CRATE_DROP_POSE
@@ -77,12 +82,15 @@ class GreenhouseRow:
 
 def generate_row(seed: int, length_m: float = 3.2, stop_spacing_m: float = 0.8,
                  stem_spacing_m: tuple[float, float] = (0.3, 0.7), fruit_probability: float = 0.6,
-                 category_weights: tuple[float, float, float] = (0.55, 0.30, 0.15)) -> GreenhouseRow:
+                 category_weights: tuple[float, float, float] = (0.55, 0.30, 0.15),
+                 fruit_zone_leaves: int = 0) -> GreenhouseRow:
     """A seeded row `length_m` long along x (from x = 0).
 
     Each stem bears a fruit with `fruit_probability`; a fruit is 'easy' (on the path side of its stem),
     'behind_stem' (on the far side, close behind it) or 'unreachable' (hanging high above the
-    arm's reach, or deep in the row), drawn with `category_weights`.
+    arm's reach, or deep in the row), drawn with `category_weights`. `fruit_zone_leaves` more leaves per
+    stem hang in the fruit zone (a row not yet de-leafed: clutter and occlusion for a camera), drawn from
+    a random stream of their own, so the stems and fruits are those of the same seed without them.
     """
     require("generate_row: seed", seed, 0, MAX_SEED, integer=True)
     require("generate_row: length_m", length_m, high=MAX_ROW_LENGTH_M, positive=True, unit="m")
@@ -93,6 +101,7 @@ def generate_row(seed: int, length_m: float = 3.2, stop_spacing_m: float = 0.8,
         raise InputError(f"generate_row: stem_spacing_m must be (low, high) with 0.05 <= low <= high <= 10 m, "
                          f"got {stem_spacing_m!r}"[:200])
     require("generate_row: fruit_probability", fruit_probability, 0.0, 1.0)
+    require("generate_row: fruit_zone_leaves", fruit_zone_leaves, 0, 20, integer=True)
     if not isinstance(category_weights, (tuple, list)) or len(category_weights) != 3 or any(require("generate_row: category_weights", w, 0.0) < 0
                                          for w in category_weights) or sum(category_weights) <= 0:
         raise InputError(f"generate_row: category_weights must be three weights >= 0 with a positive sum, "
@@ -139,6 +148,32 @@ def generate_row(seed: int, length_m: float = 3.2, stop_spacing_m: float = 0.8,
         crop.append(fruit.obstacle())
         stop = int(np.argmin(np.abs(stops - fruit.peduncle[0])))
         fruits.append(RowFruit(fruit, category, stop))
+    crop += _fruit_zone_leaves(np.random.default_rng([seed, 2]), stems_x, crop, fruit_zone_leaves)
     params = {"length_m": length_m, "stop_spacing_m": stop_spacing_m, "stem_spacing_m": stem_spacing_m,
-              "fruit_probability": fruit_probability, "category_weights": category_weights}
+              "fruit_probability": fruit_probability, "category_weights": category_weights,
+              "fruit_zone_leaves": fruit_zone_leaves}
     return GreenhouseRow(seed, length_m, tuple(crop), tuple(fruits), stops, params)
+
+
+#: a fruit-zone leaf: blade length and width [m] and thickness (the canopy's), its stalk's reach from the
+#: stem [m] (assumptions in the domain notes' range: a cucumber leaf is 0.2-0.3 m across)
+ZONE_LEAF_SIZE_M = ((0.16, 0.26), (0.14, 0.22), 0.004)
+ZONE_LEAF_REACH_M = (0.08, 0.16)
+
+
+def _fruit_zone_leaves(rng: np.random.Generator, stems_x: list[float], crop: list[Obstacle],
+                       per_stem: int) -> list[Obstacle]:
+    """`per_stem` leaves on each stem between the fruit zone's bottom and 1.7 m, on a stalk toward a
+    random side (the path's, the row's or along it), the blade tilted down as they hang."""
+    stems = {o.name: o for o in crop if o.kind == "stem"}
+    out = []
+    for i, sx in enumerate(stems_x):
+        sy = float(stems[f"stem_{i + 1}"].pose[1, 3])
+        for k in range(per_stem):
+            heading = rng.uniform(-np.pi, np.pi)
+            reach = rng.uniform(*ZONE_LEAF_REACH_M)
+            centre = [sx + reach * np.cos(heading), sy + reach * np.sin(heading), rng.uniform(FRUIT_ZONE_M[0] + 0.3, 1.7)]
+            size = (float(rng.uniform(*ZONE_LEAF_SIZE_M[0])), float(rng.uniform(*ZONE_LEAF_SIZE_M[1])), ZONE_LEAF_SIZE_M[2])
+            out.append(Obstacle(f"leaf_{i + 1}_zone_{k + 1}", "leaf", Box(size),
+                                pose(centre, [rng.uniform(-0.3, 0.3), rng.uniform(0.3, 0.9), heading])))
+    return out
