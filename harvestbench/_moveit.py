@@ -282,31 +282,31 @@ def _octomap(world: Fields, raw: Any, robot: Robot, base: np.ndarray | None, roo
 
     of = world.mapping("octomap")
     _known_fields(of, raw, OCTOMAP_FIELDS, "OctomapWithPose")
-    frame = str(of.mapping("header").raw("frame_id", "")) if of.has("header") else ""
+    header = of.mapping("header") if of.has("header") else None
+    tree = of.mapping("octomap") if of.has("octomap") else None
+    if tree is not None:
+        _known_fields(tree, raw.get("octomap"), OCTREE_FIELDS, "Octomap")
+    data = tree.items("data", default=[]) if tree is not None else []
+    if not data:  # an empty octomap, in whatever frame: nothing sensed
+        return []
+    frame = str(header.raw("frame_id", "")) if header is not None else ""
     if frame not in root_frames:
         of.fail(of.path("header.frame_id"), f"expected the world frame or the robot's root '{robot.link_names[0]}', "
                                             f"got {short(frame)!r}")
     origin = _pose(of, "origin")
     if frame == robot.link_names[0] and frame not in WORLD_FRAMES:
         origin = (robot.base_pose if base is None else base) @ origin
-    if not of.has("octomap"):
-        return []
-    tree = of.mapping("octomap")
-    _known_fields(tree, raw.get("octomap"), OCTREE_FIELDS, "Octomap")
     binary = tree.raw("binary", False)
     if not isinstance(binary, bool):
         tree.fail(tree.path("binary"), f"expected true or false, got {short(binary)!r}")
     tree_id = tree.string("id", "OcTree")
-    data = tree.items("data", default=[])
-    if not data:
-        return []
     if not binary and tree_id != "OcTree":
         tree.fail(tree.path("id"), f"a full (binary: false) tree is read as an OcTree, got {short(tree_id)!r} (write it "
                                    "binary: its occupancy alone)")
     resolution = tree.number("resolution", low=MIN_SIZE_M, high=10.0, unit="m")
-    values = np.asarray(data)
-    if values.dtype.kind not in "iu" or values.ndim != 1 or values.min() < -128 or values.max() > 255:
+    if not all(isinstance(v, int) and not isinstance(v, bool) and -128 <= v <= 255 for v in data):
         tree.fail(tree.path("data"), "expected a list of bytes (integers in [-128, 255])")
+    values = np.asarray(data, dtype=np.int64)
     try:
         obstacles = octomap_obstacles((values & 0xFF).astype(np.uint8).tobytes(), binary, resolution,
                                       checked_pose(origin, "octomap"), name="octomap")

@@ -356,8 +356,10 @@ def test_bad_planner_options_are_errors_that_name_them(argv, message, capsys, tm
 
 @pytest.mark.parametrize("argv, message", [
     (["harvest-row", "--camera", "--waterfall"], r"--camera takes --seeds"),
-    (["harvest-row", "--leaves", "2", "--waterfall"], r"--leaves runs with one row or --camera"),
+    (["harvest-row", "--leaves", "2", "--waterfall"], r"--leaves runs with one row, or with --camera"),
     (["harvest-row", "--camera", "--view"], r"--view does not show a row planned on the camera"),
+    (["harvest-row", "--look-after-cut", "--camera-noise", "0.01"], r"--camera-noise, --look-after-cut: with --camera only"),
+    (["harvest-row", "--leaves", "2", "--seeds", "0-1"], r"--leaves runs with one row, or with --camera"),
 ])
 def test_flags_that_do_not_go_together_are_errors_that_say_why(argv, message, capsys):
     code, _, err = _cli(argv, capsys)

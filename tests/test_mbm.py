@@ -512,9 +512,11 @@ def test_the_c_kernels_distance_fields_give_the_same_verdicts_as_the_exact_tests
     for lanes in c_variants():
         assert np.array_equal(checker._fast.rake.states(Q), one), lanes
     ends = robot.random_configurations(300, np.random.default_rng(1))
-    for a, b in zip(Q[:300], ends):
-        valid, _ = checker._fast.rake.motion(a, b, np.ascontiguousarray(checker.joint_steps, dtype=float))
-        assert valid == checker.is_motion_valid(a, b)
+    expected = [checker.is_motion_valid(a, b) for a, b in zip(Q[:300], ends)]
+    assert 0 < sum(expected) < 300
+    step = np.ascontiguousarray(checker.joint_steps, dtype=float)
+    for lanes in c_variants():
+        assert [checker._fast.rake.motion(a, b, step)[0] for a, b in zip(Q[:300], ends)] == expected, lanes
 
 
 def _distance_to(obstacle: hb.Obstacle, p: np.ndarray) -> np.ndarray:
@@ -548,10 +550,31 @@ def test_the_distance_fields_hold_each_cell_centres_distance_to_the_nearest_stat
         dims = fields[f"{name}_dims"]
         values = fields[f"{name}_d"].view(np.float32)[:dims.prod()].reshape(dims)
         assert np.isclose(half_diagonal, h * np.sqrt(3) / 2)
-        near = np.argwhere(values < cap)
+        near = np.argwhere(values < cap - 1e-6)
         cells = np.vstack([near[rng.choice(len(near), 2000)], rng.integers(0, dims, size=(1000, 3))])
         centres = origin + (cells + 0.5) * h
         truth = np.min([_distance_to(o, centres) for o in scene], axis=0)
         got = values[tuple(cells.T)].astype(float)
         assert np.allclose(got, np.minimum(truth, cap), atol=1e-6), name
         assert (truth < cap).sum() > 1000  # most cells near a static
+
+
+@pytest.mark.skipif(not R.AVAILABLE, reason="the C block kernel is not built")
+def test_the_cloud_table_reports_a_cameras_cloud_of_an_mbm_scene(first_problems):
+    """`speed --clouds`' table: an MBM scene as the three cameras see it (a small image here) becomes a
+    cloud's boxes above `FIELD_STATICS`, whose row has the points, boxes and the C kernel's verdicts
+    the same as the one-at-a-time kernel's."""
+    from harvestbench.benchmark._clouds import CloudSpeed, format_cloud_speeds, seen_by_cameras
+    from harvestbench.benchmark._mbm import block_speed
+
+    scenario = first_problems["cage_panda"]
+    cloud = seen_by_cameras("cage_panda", scenario.robot, scenario.scene, px=120)
+    assert cloud.points > 5000 and len(cloud.scene) > R.FIELD_STATICS
+    assert all(o.name.startswith("seen/") for o in cloud.scene)  # nothing of the truth kept
+    checker = hb.PlanningContext(cloud.robot, cloud.scene, backend="fast").planning
+    speed = block_speed(cloud.name, checker, samples=2000, repeats=1)
+    assert speed.c_disagreements == 0 and 0.05 < speed.valid_fraction < 0.99
+    table = format_cloud_speeds([CloudSpeed(cloud, speed, 0.1, repeats=1)])
+    row = table.splitlines()[2]
+    assert row.startswith("| cage_panda (panda_mbm) |") and f"| {cloud.points:,} | {len(cloud.scene):,} |" in row
+    assert "| 0 of 2,000 |" in row and "medians of 1 pass;" in table

@@ -255,6 +255,25 @@ def _full_octree(leaves: dict) -> bytes:
     return node(0, (0, 0, 0))
 
 
+def _in_box(o: hb.Obstacle, p: np.ndarray) -> bool:
+    """Whether the point p (3,) lies in the box obstacle o (its pose turned or not)."""
+    local = (p - o.pose[:3, 3]) @ o.pose[:3, :3]
+    return bool(np.all(np.abs(local) <= np.asarray(o.shape.size) / 2 + 1e-9))
+
+
+def test_octomaps_without_data_import_nothing_and_malformed_data_is_refused_by_name(tmp_path):
+    robot = hb.load_robot("panda")
+    empty = {"header": {"frame_id": "odom_combined"}, "octomap": {"binary": True, "resolution": 0.02, "data": []}}
+    plain = import_moveit(*_problem(tmp_path, lambda s: s["world"].update(octomap=empty)), robot)
+    assert plain.scenario is not None, plain.refused
+    for data, message in (([1, [2, 3]], "expected a list of bytes"), ([1, 300], "expected a list of bytes"),
+                          ([0, 0, 0], "bytes after")):
+        bad = {"header": {"frame_id": "world"}, "octomap": {"binary": True, "resolution": 0.02, "data": data}}
+        refused = import_moveit(*_problem(tmp_path, lambda s: s["world"].update(octomap=bad)), robot)
+        assert refused.scenario is None and "world.octomap.octomap.data" in refused.refused, refused.refused
+        assert message in refused.refused
+
+
 def test_octomap_trees_read_back_their_occupied_leaves_binary_and_full():
     from harvestbench.perception._octomap import binary_octree, occupied_leaves
 
@@ -270,19 +289,25 @@ def test_octomap_trees_read_back_their_occupied_leaves_binary_and_full():
     assert got == {(base, 1), ((32770, 32768, 32768), 2), ((32764, 32764, 32764), 4)}
     with pytest.raises(hb.InputError, match="bytes after"):
         occupied_leaves(binary_octree(keys) + b"\x00", binary=True)
+    # written by hand: the root's child 0 inner, child 1 a free leaf, child 2 an occupied leaf (a pruned
+    # eighth of the tree); child 0's child 3 an occupied leaf (a pruned 64th)
+    lows, edges = occupied_leaves(bytes([0b00100111, 0, 0b10000000, 0]), binary=True)
+    assert {(tuple(l), int(e)) for l, e in zip(lows, edges)} == {((0, 32768, 0), 32768), ((16384, 16384, 0), 16384)}
 
 
-def test_a_moveit_scene_s_octomap_imports_as_obstacles_of_its_voxels(tmp_path):
-    """Sensed occupancy (an OcTree of 2 cm voxels: a wall and a pruned block, placed by the octomap's
-    origin) becomes obstacles: each voxel's centre lies in one, a point between voxels in none, and a
-    state of the arm reaching into the wall is in collision."""
+@pytest.mark.parametrize("frame, turned", [("world", False), ("world", True), ("panda_link0", True)])
+def test_a_moveit_scene_s_octomap_imports_as_obstacles_of_its_voxels(tmp_path, frame, turned):
+    """Sensed occupancy (an OcTree of 2 cm voxels, a wall, placed by the octomap's origin, turned or not,
+    in the world or the robot's root frame) becomes obstacles of exactly its voxels: each voxel's centre
+    lies in one, a point a wall's depth behind it in none."""
     from harvestbench.perception._octomap import binary_octree
 
     res = 0.02
     wall = np.array([(x, y, z) for x in range(4) for y in range(-10, 10) for z in range(0, 25)]) + 32768
     data = [int(b) - 256 if b > 127 else int(b) for b in binary_octree(wall)]  # int8, as ROS writes them
-    origin = {"position": [0.45, 0.0, 0.2], "orientation": [0.0, 0.0, 0.0, 1.0]}
-    octomap = {"header": {"frame_id": "world"}, "origin": origin,
+    quaternion = [0.0, 0.0, float(np.sin(0.35)), float(np.cos(0.35))] if turned else [0.0, 0.0, 0.0, 1.0]
+    origin = {"position": [0.45, 0.0, 0.2], "orientation": quaternion}
+    octomap = {"header": {"frame_id": frame}, "origin": origin,
                "octomap": {"binary": True, "id": "OcTree", "resolution": res, "data": data}}
     robot = hb.load_robot("panda")
     imported = import_moveit(*_problem(tmp_path, lambda s: s["world"].update(octomap=octomap)), robot)
@@ -291,10 +316,14 @@ def test_a_moveit_scene_s_octomap_imports_as_obstacles_of_its_voxels(tmp_path):
     assert 0 < len(boxes) < len(wall) and any("world.octomap" in n for n in imported.notes)
     lo = np.array([o.pose[:3, 3] - np.asarray(o.shape.size) / 2 for o in boxes])
     hi = np.array([o.pose[:3, 3] + np.asarray(o.shape.size) / 2 for o in boxes])
-    centres = (wall - 32768 + 0.5) * res + [0.45, 0.0, 0.2]
-    inside = lambda p: np.any(np.all((p[:, None] >= lo - 1e-9) & (p[:, None] <= hi + 1e-9), axis=2), axis=1)
-    assert inside(centres).all()
-    assert not inside(centres + [4 * res, 0, 0]).any()  # a voxel's width beyond the wall's back: free
+    T = hb.pose([0.45, 0.0, 0.2], [0.0, 0.0, 0.7 if turned else 0.0])
+    if frame != "world":  # the robot's root frame stands at the robot's base
+        T = imported.scenario.robot.base_pose @ T
+    local = (wall - 32768 + 0.5) * res
+    inside = lambda p: any(_in_box(o, p) for o in boxes)
+    for q in local[::7]:  # each voxel's centre (every 7th), and a wall's depth behind it
+        assert inside(T[:3, :3] @ q + T[:3, 3])
+        assert not inside(T[:3, :3] @ (q + [4 * res, 0, 0]) + T[:3, 3])
     assert abs(sum(np.prod(o.shape.size) for o in boxes) - len(wall) * res ** 3) < 1e-9  # exactly the voxels
 
 

@@ -119,16 +119,21 @@ def test_the_camera_table_has_a_row_per_fruit_noise_and_padding_and_adds_up(robo
     calls = []
     rows = camera_rows(robot, [ROW_SEED], ROW_LENGTH_M, [0.0, 0.02], [0.0, 0.01], CycleSettings(),
                        progress=lambda i, n: calls.append((i, n)))
+    again = camera_rows(robot, [ROW_SEED], ROW_LENGTH_M, [0.0, 0.02], [0.0, 0.01], CycleSettings())
+    assert rows.drop(columns=["cycle_time_s"]).equals(again.drop(columns=["cycle_time_s"]))  # seeded: the same
     assert calls[-1] == (4, 4) and len(rows) == 4 * 2  # 2 noises x 2 paddings x 2 fruits
     assert set(map(tuple, rows[["noise_at_1m_m", "padding_m"]].drop_duplicates().values)) == \
         {(0.0, 0.0), (0.0, 0.01), (0.02, 0.0), (0.02, 0.01)}
     table = camera_summary(rows)
     assert len(table) == 4 and (table["fruits"] == 2).all()
-    assert (table["truly_harvested"] + table["collide_in_truth"] + table["grasps_missed"] <= table["planned_harvested"]).all()
+    assert (table["truly_harvested"] + table["collide_in_truth"] + table["grasps_missed"] == table["planned_harvested"]).all()
     for r in table.itertuples():
         cell = rows[(rows["noise_at_1m_m"] == r.noise_at_1m_m) & (rows["padding_m"] == r.padding_m)]
         assert r.truly_harvested == (cell["true_outcome"] == "harvested").sum()
-        assert r.collision_rate_low <= r.collision_rate <= r.collision_rate_high
+        if r.planned_harvested:
+            assert r.collision_rate_low <= r.collision_rate <= r.collision_rate_high
+        else:  # nothing planned: no rate
+            assert np.isnan(r.collision_rate) and np.isnan(r.median_cycle_s)
 
 
 def test_looking_again_after_the_cut_sees_the_stem_the_fruit_hid(robot):
@@ -148,3 +153,36 @@ def test_looking_again_after_the_cut_sees_the_stem_the_fruit_hid(robot):
     assert outcomes[False].outcome == "collides in truth" and "retreat" in outcomes[False].first_contact
     assert "stem" in outcomes[False].first_contact
     assert outcomes[True].outcome == "harvested"
+
+
+def test_the_retreat_carries_the_true_fruit_where_the_gripper_closed_on_the_estimate():
+    """The gripper closes on the estimate's grasp point: the true fruit (its own size) hangs in it with
+    its axis through the tool (the fingers centre it) and its height where it really is."""
+    from harvestbench.harvest._fruit import approach_direction
+    from harvestbench.harvest._seen import carried_in_truth
+
+    truth = Fruit("f", np.array([0.50, 0.60, 1.30]), length=0.31, diameter=0.046)
+    estimate = Fruit("f", np.array([0.503, 0.598, 1.315]), length=0.27, diameter=0.038)
+    held = carried_in_truth(estimate, truth, ("gripper",))
+    assert held.shape.length == truth.length and held.shape.radius == truth.diameter / 2
+    tool = estimate.grasp_pose(approach_direction(0.0))
+    centre = (tool @ held.pose)[:3, 3]
+    assert np.allclose(centre[:2], estimate.peduncle[:2]) and centre[2] == pytest.approx(truth.centre[2], abs=1e-12)
+
+
+def test_the_returns_of_a_fruit_too_little_seen_stay_in_the_cloud(row):
+    """A fruit with fewer returns than a detector needs is not localised, but what the camera saw of it
+    is an obstacle still (the cloud's boxes)."""
+    strict = perceive_row(row, min_returns=10**6)  # no fruit is detected
+    assert not strict.fruits
+    for stop, view in strict.views.items():
+        truth = row.scene_at(stop)
+        image = vehicle_camera(row, stop).capture(truth)
+        fruit_points = image.points(only=np.array([k for k, o in enumerate(truth) if o.kind == "fruit"]))
+        assert len(fruit_points) > 0
+        boxes = [o for o in strict.scene_at(stop) if o.name.startswith("seen/")]
+        lo = np.array([o.pose[:3, 3] - np.asarray(o.shape.size) / 2 for o in boxes])
+        hi = np.array([o.pose[:3, 3] + np.asarray(o.shape.size) / 2 for o in boxes])
+        inside = np.any(np.all((fruit_points[:, None] >= lo - 1e-9) & (fruit_points[:, None] <= hi + 1e-9), axis=2),
+                        axis=1)
+        assert inside.all()

@@ -86,7 +86,8 @@ class CloudSpeed:
 
     cloud: CloudScene
     speed: object  # _mbm.BlockSpeed
-    world_s: float  # [s] CPU time of the fast world (kernel arrays, distance fields, grids)
+    world_s: float  # [s] CPU time of the fast world (kernel arrays, distance fields, grids), this thread's
+    repeats: int = 3  # passes of the timed checks (medians)
 
 
 def cloud_speeds(samples: int = 20_000, seed: int = 0, repeats: int = 3) -> list[CloudSpeed]:
@@ -96,11 +97,11 @@ def cloud_speeds(samples: int = 20_000, seed: int = 0, repeats: int = 3) -> list
 
     out = []
     for cloud in [*mbm_cloud_scenes(seed), harvest_cloud_scene(seed)]:
-        t0 = time.process_time()
+        t0 = time.thread_time()
         checker = PlanningContext(cloud.robot, cloud.scene, backend="fast").planning
         checker._fast  # the kernels' world built here, not in the first timed call
-        world_s = time.process_time() - t0
-        out.append(CloudSpeed(cloud, block_speed(cloud.name, checker, samples, seed, repeats), world_s))
+        world_s = time.thread_time() - t0
+        out.append(CloudSpeed(cloud, block_speed(cloud.name, checker, samples, seed, repeats), world_s, repeats))
     return out
 
 
@@ -117,12 +118,13 @@ def format_cloud_speeds(rows: list[CloudSpeed]) -> str:
         motion = f"{s.c_motion_us:.3f}" if ran_c else "-"
         lines.append(f"| {r.cloud.name} ({r.cloud.robot.name}) | {r.cloud.points:,} | {len(r.cloud.scene):,} | "
                      f"{r.cloud.cloud_s:.2f} | {r.world_s:.2f} | {100 * s.valid_fraction:.1f} % | "
-                     f"{s.one_at_a_time_us:.3f} | {c} | {rate} | {s.c_disagreements if ran_c else '-'} of "
-                     f"{s.states:,} | {motion} |")
+                     f"{s.one_at_a_time_us:.3f} | {c} | {rate} | "
+                     f"{f'{s.c_disagreements} of {s.states:,}' if ran_c else '-'} | {motion} |")
+    repeats = rows[0].repeats if rows else 3
     return "\n".join(lines) + (
         f"\n\n(each scene as {len(CAMERA_AZIMUTHS_RAD)} depth cameras of {CLOUD_CAMERA_PX} x {CLOUD_CAMERA_PX} pixels "
         f"around it see it, {1000 * CLOUD_NOISE_AT_1M_M:g} mm noise at 1 m, seeded; points of "
         f"{1000 * CLOUD_POINT_RADIUS_M:g} mm, voxels of {100 * CLOUD_VOXEL_M:g} cm; 'cloud': casting and boxes, "
         "wall time; 'world': the kernels' arrays with the C kernel's distance fields, CPU time; states seeded uniform "
-        "in the joint limits, CPU time, medians of 3 passes, one thread; '-': not a sphere-model robot, which the C "
+        f"in the joint limits, CPU time of the calling thread, medians of {repeats} pass{'es' if repeats != 1 else ''}; '-': not a sphere-model robot, which the C "
         "kernel does not serve)")

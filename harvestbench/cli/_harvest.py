@@ -194,14 +194,21 @@ def cmd_harvest_row(args: argparse.Namespace) -> int:
         settings = all_options(settings)
     if args.speed_sweep and args.seeds is None:
         raise HarvestBenchError("--speed-sweep: give the rows with --seeds (e.g. --seeds 0-9)")
+    camera_flags = [flag for flag, given in (("--camera-noise", args.camera_noise != [0.005]),
+                                             ("--camera-padding", args.camera_padding != [0.0]),
+                                             ("--camera-dropout", args.camera_dropout != 0.0),
+                                             ("--look-after-cut", args.look_after_cut)) if given]
+    if camera_flags and not args.camera:
+        raise HarvestBenchError(f"{', '.join(camera_flags)}: with --camera only (the row is otherwise known exactly)")
     if args.seeds is not None or args.waterfall:
         if args.view:
             raise HarvestBenchError("--view shows one row: leave out --seeds and --waterfall (or view a row with --seed)")
         if args.camera and args.seeds is not None and not args.waterfall and not args.speed_sweep:
             return _harvest_camera_rows(args, settings)
-        if args.camera or args.leaves:
-            raise HarvestBenchError("--camera takes --seeds (a table over rows), not --waterfall or --speed-sweep; "
-                                    "--leaves runs with one row or --camera")
+        if args.camera:
+            raise HarvestBenchError("--camera takes --seeds (a table over rows), not --waterfall or --speed-sweep")
+        if args.leaves:
+            raise HarvestBenchError("--leaves runs with one row, or with --camera (and --seeds)")
         return _harvest_rows(args, settings)
     row = generate_row(args.seed, length_m=args.length, fruit_zone_leaves=args.leaves)
     print(f"row seed {args.seed}: {args.length} m, {len(row.fruits)} fruits, {len(row.stops)} vehicle stops"
@@ -307,11 +314,16 @@ def _harvest_row_seen(args: argparse.Namespace, row, settings) -> int:
           f"{outcome.get('grasp misses the fruit', 0)} grasps miss the fruit, {outcome.get('not detected', 0)} not detected; "
           f"median cycle of the truly harvested {median:.1f} s")
     if args.out:
-        out = Path(args.out)
-        out.mkdir(parents=True, exist_ok=True)
-        table.to_csv(out / "fruits_seen.csv", index=False)
-        print(f"wrote {out / 'fruits_seen.csv'}")
+        _write_tables(Path(args.out), {"fruits_seen.csv": table})
     return 0
+
+
+def _write_tables(folder: Path, tables: dict) -> None:
+    """Each {file name: DataFrame} as a CSV file in `folder` (made where missing), said on stdout."""
+    folder.mkdir(parents=True, exist_ok=True)
+    for name, table in tables.items():
+        table.to_csv(folder / name, index=False)
+        print(f"wrote {folder / name}")
 
 
 def _harvest_camera_rows(args: argparse.Namespace, settings) -> int:
@@ -339,11 +351,7 @@ def _harvest_camera_rows(args: argparse.Namespace, settings) -> int:
               f"| {r.truly_harvested} | {rate} | {r.grasps_missed} | "
               f"{'-' if r.median_cycle_s != r.median_cycle_s else f'{r.median_cycle_s:.1f}'} |")
     if args.out:
-        out = Path(args.out)
-        out.mkdir(parents=True, exist_ok=True)
-        rows.to_csv(out / "fruits_seen.csv", index=False)
-        table.to_csv(out / "camera_summary.csv", index=False)
-        print(f"wrote {out / 'fruits_seen.csv'} and {out / 'camera_summary.csv'}")
+        _write_tables(Path(args.out), {"fruits_seen.csv": rows, "camera_summary.csv": table})
     return 0
 
 

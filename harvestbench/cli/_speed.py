@@ -28,7 +28,8 @@ def add_speed(sub) -> None:
     p.add_argument("--runs", type=number(int, 1, MAX_RUNS, what="a positive integer"), default=20,
                    help="seeded runs per measure")
     p.add_argument("--astar-limit", type=SECONDS, default=10.0, help="A* budget on paper_6dof [s]")
-    p.add_argument("--block-samples", type=COUNT, default=100_000, help="seeded states per scene of the block table")
+    p.add_argument("--block-samples", type=COUNT, default=100_000,
+                   help="seeded states per scene of the block table (of the cloud table: at most 20,000)")
     p.add_argument("--blocks", action="store_true", help="print only the block table")
     p.add_argument("--clouds", action="store_true",
                    help="print only the table of point-cloud scenes (each MBM scene and the harvest row as three "

@@ -30,9 +30,8 @@ SPHERE_WORLD = (
     ("s_pose", "F"), ("s_lo", "F"), ("s_hi", "F"), ("s_mid", "F"), ("s_half", "F"), ("field", "F"),
     ("field_d", "F"), ("group_field", "F"), ("group_field_d", "F"), ("near_grid", "F"),
     ("parents", "I"), ("kinds", "I"), ("qidx", "I"), ("g_joint", "I"), ("group_start", "I"), ("m_joint", "I"),
-    ("s_kind", "I"), ("pairs", "I"), ("field_dims", "I"), ("group_field_dims", "I"),
-    ("near_grid_dims", "I"), ("near_start", "I"),
-    ("near_items", "I"),
+    ("s_kind", "I"), ("pairs", "I"), ("field_dims", "I"), ("group_field_dims", "I"), ("near_grid_dims", "I"),
+    ("near_start", "I"), ("near_items", "I"),
 )
 #: `LAYOUT_VERSION` of `_rake.c`: a library built from another layout is not used
 LAYOUT_VERSION = 5
@@ -76,6 +75,10 @@ def distance_field(lo: np.ndarray, hi: np.ndarray, reach: float, cell_m: float) 
         origin, top = lo.min(axis=0) - cap - h, hi.max(axis=0) + cap + h
         dims = np.maximum(np.ceil((top - origin) / h).astype(np.int64), 1)
         if np.prod(dims) <= MAX_FIELD_CELLS:
+            if h > cell_m:
+                log.info("distance field of %d statics over %.1f x %.1f x %.1f m: cells of %.1f mm, not %.1f (at most "
+                         "%d cells; a wider band goes to the exact tests)", len(lo), *(top - origin), 1000 * h,
+                         1000 * cell_m, MAX_FIELD_CELLS)
             return np.array([*origin, h, half_diagonal, cap]), dims
         h *= 1.1
 

@@ -163,8 +163,9 @@ ZONE_LEAF_REACH_M = (0.08, 0.16)
 
 def _fruit_zone_leaves(rng: np.random.Generator, stems_x: list[float], crop: list[Obstacle],
                        per_stem: int) -> list[Obstacle]:
-    """`per_stem` leaves on each stem between the fruit zone's bottom and 1.7 m, on a stalk toward a
-    random side (the path's, the row's or along it), the blade tilted down as they hang."""
+    """`per_stem` leaves on each stem at 0.8-1.7 m (0.3 m above the fruit zone's bottom, up to the top of
+    the reachable fruits' band), on a stalk toward a random side (the path's, the row's or along it), the
+    blade tilted down as they hang."""
     stems = {o.name: o for o in crop if o.kind == "stem"}
     out = []
     for i, sx in enumerate(stems_x):

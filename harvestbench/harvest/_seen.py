@@ -6,7 +6,7 @@ true row (`perception.DepthCamera`, seeded `DepthNoise`). The known obstacles (v
 stay exact; the stems and leaves become the cloud's boxes; each fruit the camera returns enough pixels
 of is localised from its own noisy points (a detector's labels are taken as given: every pixel knows
 the obstacle it hit) and enters the scene as that estimate; a fruit with too few returns (hidden by
-stems, leaves or other fruits) is missed. The cycle then plans on this perceived row
+stems, leaves or other fruits) is missed for picking, its returns staying in the cloud. The cycle then plans on this perceived row
 (`simulate_row`), and `check_in_truth` moves each harvested fruit's legs in the true row: a leg that
 touches a true obstacle, or a grasp too far from the true fruit to close on it, is what the camera's
 error cost.
@@ -58,23 +58,27 @@ def vehicle_camera(row: GreenhouseRow, stop: int, px: tuple[int, int] = CAMERA_P
 
 
 def localise_fruit(name: str, points: np.ndarray, eye: np.ndarray) -> Fruit:
-    """A hanging fruit estimated from its returns `points` (K, 3) [m] seen from `eye` (3,): its top
-    (the peduncle) at the returns' 95th percentile of height (robust to depth noise: on three 6.4 m rows
-    the highest return is 8.5 / 17.9 / 39.1 mm off the true top at 5 / 10 / 20 mm noise at 1 m, the
-    95th percentile 3.3 / 5.2 / 7.9 mm, medians), its length down to the 5th percentile and its diameter
-    across the view (5th to 95th percentile), both within the cucumber's ranges, and its axis behind
-    the visible surface's centroid by pi / 4 of the radius (the mean depth of a cylinder's visible half
-    as a camera samples it)."""
+    """A hanging fruit estimated from its returns `points` (K, 3) [m] seen from `eye` (3,).
+
+    Its top (the peduncle) at the returns' 95th percentile of height (robust to depth noise: on three
+    6.4 m rows the highest return is 8.5 / 17.9 / 39.1 mm off the true top at 5 / 10 / 20 mm noise at
+    1 m, the 95th percentile 3.3 / 5.2 / 7.9 mm, medians); its length and diameter the 5th-95th
+    percentile spans of height and of the across-view coordinate divided by 0.9 (the pixels sample the
+    fruit's outline about evenly, so the span holds 90 % of it; on four 6.4 m rows, medians +7.5 mm
+    and -1.0 mm at 0 mm noise, +23.6 and -1.1 mm at 20 mm: the span over 0.9 errs long, the safe side
+    for an obstacle and a load), within the cucumber's ranges; its axis behind the visible surface's
+    centroid by pi / 4 of the radius (the mean depth of a cylinder's visible half as a camera samples
+    it)."""
     points = np.asarray(points, dtype=float)
     centroid = points.mean(axis=0)
     view = centroid[:2] - np.asarray(eye, dtype=float)[:2]
     view /= max(np.linalg.norm(view), 1e-9)
     across = np.array([-view[1], view[0]])
-    width = np.subtract(*np.percentile(points[:, :2] @ across, [95, 5]))
+    width = np.subtract(*np.percentile(points[:, :2] @ across, [95, 5])) / 0.9
     diameter = float(np.clip(width, *FRUIT_DIAMETER_RANGE_M))
     axis_xy = centroid[:2] + view * (np.pi / 4) * diameter / 2
     bottom, top = (float(v) for v in np.percentile(points[:, 2], [5, 95]))
-    length = float(np.clip(top - bottom, *FRUIT_LENGTH_RANGE_M))
+    length = float(np.clip((top - bottom) / 0.9, *FRUIT_LENGTH_RANGE_M))
     return Fruit(name, np.array([axis_xy[0], axis_xy[1], top]), length=round(length, 4), diameter=round(diameter, 4))
 
 
@@ -111,8 +115,9 @@ class PerceivedRow(GreenhouseRow):
 
     def scene_after_cut(self, stop: int, fruit: str) -> Scene | None:
         """With `settings['look_after_cut']`: the camera's view at `stop` once `fruit` is cut (the true
-        row without it: what it hid is seen now), for the retreat and the way home; else None (the view
-        before the cut, without the fruit)."""
+        row without that fruit: what it hid is seen now; fruits cut before it stay, as the cycle keeps
+        them), for the retreat and the way home; else None (the view before the cut, without the
+        fruit). The second look's time is not charged to the cycle."""
         if not self.settings.get("look_after_cut"):
             return None
         if (stop, fruit) not in self.after_cut:
@@ -124,6 +129,8 @@ class PerceivedRow(GreenhouseRow):
     @property
     def missed(self) -> list[RowFruit]:
         """The true row's fruits that were not detected at the stop that serves them."""
+        if self.truth is None:
+            return []
         found = {item.fruit.name for item in self.fruits}
         return [item for item in self.truth.fruits if item.fruit.name not in found]
 
@@ -132,10 +139,11 @@ def perceive_row(row: GreenhouseRow, noise: DepthNoise | None = None, padding_m:
                  point_radius_m: float = 0.005, voxel_m: float = 0.02, px: tuple[int, int] = CAMERA_PX,
                  fov_deg: float = CAMERA_FOV_DEG, min_returns: int = MIN_FRUIT_RETURNS,
                  look_after_cut: bool = False) -> PerceivedRow:
-    """`row` as the vehicle's camera sees it at each stop that serves a fruit (`vehicle_camera`; stop
-    k's noise seeded by `noise.seed` + k): the stems' and leaves' returns as a cloud's boxes grown by
-    `padding_m` [m] (on top of the cycle's own padding), each fruit with at least `min_returns` returns
-    localised (`localise_fruit`) and, where it is not the stop's to pick, an obstacle as estimated.
+    """`row` as the vehicle's camera sees it at each stop that serves a fruit (`vehicle_camera`; each
+    stop's noise seeded by `noise.seed` and the stop): each fruit with at least `min_returns` returns
+    localised (`localise_fruit`) and an obstacle as estimated (the stop's own ones to pick), every other
+    return of the crop (stems, leaves, fruits too little seen to localise) a cloud's boxes grown by
+    `padding_m` [m] (on top of the cycle's own padding).
     `look_after_cut`: the camera looks again once a fruit is cut, and the retreat and the way home are
     planned on that view (`PerceivedRow.scene_after_cut`)."""
     require("perceive_row: padding_m", padding_m, 0.0, 0.5, unit="m")
@@ -158,13 +166,14 @@ def perceive_row(row: GreenhouseRow, noise: DepthNoise | None = None, padding_m:
 def _view(row: GreenhouseRow, stop: int, settings: dict[str, Any], seed_offset: int = 0,
           without: tuple[str, ...] = ()) -> StopView:
     """What the vehicle's camera sees of the true `row` (less the obstacles named in `without`) at `stop`
-    with `perceive_row`'s `settings`, its noise seeded by the noise seed + stop + `seed_offset`."""
+    with `perceive_row`'s `settings`, its noise seeded by (the noise seed, stop, `seed_offset`) mixed
+    (`numpy.random.SeedSequence`: rows seeded 0, 1, ... share no stop's noise)."""
     truth = row.scene_at(stop, without=without)
     camera = vehicle_camera(row, stop, tuple(settings["camera_px"]), settings["fov_deg"])
     noise = None
     if settings["noise_seed"] is not None:
-        noise = DepthNoise(settings["noise_at_1m_m"], settings["exponent"], settings["dropout"],
-                           settings["noise_seed"] + stop + seed_offset)
+        mixed = int(np.random.SeedSequence([settings["noise_seed"], stop, seed_offset]).generate_state(1)[0])
+        noise = DepthNoise(settings["noise_at_1m_m"], settings["exponent"], settings["dropout"], mixed)
     image = camera.capture(truth, noise)
     names = np.array([o.name for o in truth])
     kinds = np.array([o.kind for o in truth])
@@ -177,7 +186,8 @@ def _view(row: GreenhouseRow, stop: int, settings: dict[str, Any], seed_offset: 
             fruits[name] = localise_fruit(name, image.points(only=np.array([k])), camera.pose[:3, 3])
         else:
             missed[name] = returns
-    crop = np.flatnonzero(~np.isin(kinds, [*KNOWN_KINDS, "fruit"]))
+    # the rest of the crop as seen: stems, leaves and the fruits too little seen to localise
+    crop = np.flatnonzero(~np.isin(kinds, KNOWN_KINDS) & ~np.isin(names, list(fruits)))
     points = image.points(only=crop)
     seen = (PointCloud(points, settings["point_radius_m"], settings["voxel_m"])
             .obstacles("seen", "other", grow_m=settings["padding_m"]) if len(points) else [])
@@ -205,13 +215,24 @@ def grasp_error(estimate: Fruit, truth: Fruit) -> tuple[float, float]:
     return float(np.hypot(*(a[:2] - b[:2]))), float(abs(a[2] - b[2]))
 
 
+def carried_in_truth(estimate: Fruit, truth: Fruit, touch_links: tuple[str, ...]):
+    """The true fruit as the gripper holds it after closing on `estimate`: `truth.held` (its own size),
+    moved along the fruit's axis (the tool's x, pointing down it) by how far the estimated top is above
+    the true one; across, the closing fingers centre it."""
+    held = truth.held(touch_links)
+    T = held.pose.copy()
+    T[0, 3] += float(estimate.peduncle[2] - truth.peduncle[2])
+    return dataclasses.replace(held, pose=T)
+
+
 def check_in_truth(result: RowResult, robot) -> list[TruthOfPick]:
     """Each pick of `result` (planned on a `PerceivedRow`) moved in the true row with python-fcl: every
     leg's checked path at the re-validation resolution and its trajectory's samples against the true
-    scene of that leg (the true target an obstacle on the approach; not on the grasp, the retreat, which
-    carries the fruit as estimated, and the way home; the fruits truly harvested before it gone); a
-    harvested pick whose grasp is not within `GRASP_CAPTURE_M` / `GRASP_CAPTURE_ALONG_M` of the true
-    fruit misses it."""
+    scene of that leg (the true target an obstacle on the approach; not on the grasp, the retreat and
+    the way home; the fruits truly harvested before it gone). The retreat carries the true fruit (its
+    own length and diameter), centred across by the fingers and held along its axis where the gripper
+    closed (`carried_in_truth`), where the grasp was within `GRASP_CAPTURE_M` / `GRASP_CAPTURE_ALONG_M`
+    of the true fruit; a grasp farther off misses it (the retreat then carries nothing)."""
     row = result.row
     if not isinstance(row, PerceivedRow) or row.truth is None:
         raise InputError("check_in_truth: the result of a row planned on perception (perceive_row) is needed")
@@ -224,12 +245,15 @@ def check_in_truth(result: RowResult, robot) -> list[TruthOfPick]:
             out.append(TruthOfPick(pick.fruit, str(pick.outcome), "", error))
             continue
         base = robot.with_base_pose(row.truth.vehicle_pose(item.stop))
+        captured = error[0] <= GRASP_CAPTURE_M and error[1] <= GRASP_CAPTURE_ALONG_M
         contact = ""
         for leg in pick.legs:
             without = tuple(gone) + (() if leg.name == "approach" else (pick.fruit,))
             truth = row.truth.scene_at(item.stop, without=without)
-            context = PlanningContext(base, truth, leg.context.attached, resolution=leg.context.resolution,
-                                      backend="fcl")
+            attached = leg.context.attached
+            if attached is not None:
+                attached = carried_in_truth(item.fruit, true_item.fruit, attached.touch_links) if captured else None
+            context = PlanningContext(base, truth, attached, resolution=leg.context.resolution, backend="fcl")
             fcl = context.validation
             states = np.vstack([states_along(leg.trajectory.path, np.asarray(fcl.joint_steps, dtype=float)),
                                 leg.trajectory.positions])
@@ -239,7 +263,7 @@ def check_in_truth(result: RowResult, robot) -> list[TruthOfPick]:
                 break
         if contact:
             outcome = "collides in truth"
-        elif error[0] > GRASP_CAPTURE_M or error[1] > GRASP_CAPTURE_ALONG_M:
+        elif not captured:
             outcome = "grasp misses the fruit"
         else:
             outcome = "harvested"
