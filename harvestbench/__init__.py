@@ -10,7 +10,11 @@ subpackages.
 """
 
 import logging
+import time as _time
 from pathlib import Path
+
+#: when this package was first imported (`time.monotonic()`): the start of a `harvestbench` command
+_IMPORTED_AT = _time.monotonic()
 
 from ._numba_cache import ensure_numba_cache, guard_corrupt_caches
 

@@ -54,3 +54,20 @@ def test_plan_defaults_to_the_compiled_rrt_connect(capsys):
     assert main(["plan", "paper_6dof", "--time-limit", "300"]) == 0
     out = capsys.readouterr().out
     assert out.startswith("rrt_connect_native on paper_6dof") and "status          : solved" in out
+
+
+def test_the_whole_commands_time_starts_when_harvestbench_does_not_when_the_shell_line_did():
+    """`bench`'s "the whole command" counts from harvestbench's import: a process that a shell line forked
+    seconds earlier (`(sleep 3; harvestbench ...)` runs it in the subshell's process) does not charge
+    those seconds to the command."""
+    import subprocess
+    import sys
+
+    probe = ("from harvestbench.cli._args import command_age_s; "
+             "stat = open('/proc/self/stat').read().rsplit(')', 1)[1].split(); import os; "
+             "forked = float(open('/proc/uptime').read().split()[0]) - int(stat[19]) / os.sysconf('SC_CLK_TCK'); "
+             "print(command_age_s(), forked)")
+    out = subprocess.run(["bash", "-c", f"sleep 3; exec {sys.executable} -c \"{probe}\""], capture_output=True,
+                         text=True, check=True).stdout.split()
+    age, forked = float(out[0]), float(out[1])
+    assert forked - age > 2.5  # the 3 s of sleep are in the fork's age, not in the command's

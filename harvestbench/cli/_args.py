@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 import argparse
-import os
 import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -165,14 +165,10 @@ def plural(count: int, noun: str) -> str:
     return f"{count:,} {noun}{'' if count == 1 else 's'}"
 
 
-def process_age_s() -> float | None:
-    """Seconds since this process started (interpreter start-up and imports included; from Linux's
-    /proc), None where that cannot be read."""
-    try:
-        with open("/proc/self/stat") as f:
-            start_ticks = int(f.read().rsplit(")", 1)[1].split()[19])  # field 22, starttime
-        with open("/proc/uptime") as f:
-            uptime = float(f.read().split()[0])
-        return max(0.0, uptime - start_ticks / os.sysconf("SC_CLK_TCK"))
-    except (OSError, ValueError, IndexError, AttributeError):
-        return None
+def command_age_s() -> float:
+    """Seconds since harvestbench was imported: the command's start-up (its imports) included, Python's
+    own start (tens of milliseconds) not. (Linux's process start time would be when the process was
+    forked, which for the last command of `bash -c 'a && b'` or a subshell is when the line began.)"""
+    import harvestbench
+
+    return time.monotonic() - harvestbench._IMPORTED_AT

@@ -11,7 +11,7 @@ from .._errors import HarvestBenchError
 from .._paths import writable_folder
 from .._limits import DEFAULT_MEMORY_MB, MAX_MEMORY_MB, MAX_RUNS, MAX_WORKERS, MIN_MEMORY_MB
 from ..collision import BACKENDS, DEFAULT_BACKEND
-from ._args import SECONDS, SECONDS_OR_ZERO, SEED, names, number, parse_options, plural, process_age_s
+from ._args import SECONDS, SECONDS_OR_ZERO, SEED, names, number, parse_options, plural, command_age_s
 
 
 def add_bench(sub) -> None:
@@ -97,8 +97,7 @@ def cmd_bench(args: argparse.Namespace) -> int:
         report = build_report(out)
         _print_report(report)
         print(f"report: {', '.join(str(f) for f in report.files if f.suffix in ('.md', '.png', '.db'))}")
-    age = process_age_s()
-    whole = f"; the whole command {age:.1f} s (start-up and report included)" if age is not None else ""
+    whole = f"; the whole command {command_age_s():.1f} s (start-up and report included)"
     print(f"{plural(len(trials), 'trial')}: {wall:.1f} s of trials on {runs_on}{whole}")
     return 0
 

@@ -11,8 +11,8 @@ from pathlib import Path
 from .._errors import HarvestBenchError
 from .._paths import writable_folder
 from .._limits import MAX_ROW_LENGTH_M, MIN_SPEED_SCALE
-from ._args import (SECONDS, SEED, length_list, names, number, parse_options, progress_printer, seed_list,
-                    speed_list, viewer_flags)
+from ._args import (SECONDS, SEED, length_list, names, number, parse_options, plural, progress_printer,
+                    seed_list, speed_list, viewer_flags)
 from ._scenes import serve
 
 REPEATS = number(int, 1, 100, what="a whole number of runs from 1 to 100")
@@ -73,16 +73,16 @@ def add_harvest_row(sub) -> None:
                    help="plan on what the vehicle's camera sees at each stop (fruits localised from its noisy "
                         "cloud, stems and leaves as the cloud's boxes), then move every harvested fruit's legs in "
                         "the true row: true collisions, grasps that miss, fruits not detected")
-    p.add_argument("--camera-noise", type=length_list(0.2), default=[0.005], metavar="M[,M...]",
+    p.add_argument("--camera-noise", type=length_list(0.2), default="0.005", metavar="M[,M...]",
                    help="with --camera: depth noise at 1 m [m], growing with the square of the range (several, or "
                         "--seeds: a table over rows, noises and paddings)")
-    p.add_argument("--camera-padding", type=length_list(0.5), default=[0.0], metavar="M[,M...]",
+    p.add_argument("--camera-padding", type=length_list(0.5), default="0", metavar="M[,M...]",
                    help="with --camera: clearance kept from what was seen [m], on top of the cycle's 5 mm (several: "
                         "as --camera-noise)")
     p.add_argument("--look-after-cut", action="store_true",
                    help="with --camera: the camera looks again once a fruit is cut, and the retreat and the way home "
                         "are planned on that view (what the fruit hid is seen then)")
-    p.add_argument("--camera-dropout", type=number(float, 0.0, 0.9, what="a fraction in [0, 0.9]"), default=0.0,
+    p.add_argument("--camera-dropout", type=number(float, 0.0, 0.9, what="a fraction"), default=0.0,
                    metavar="F", help="with --camera: fraction of pixels without a return")
     viewer_flags(p)
     p.set_defaults(func=cmd_harvest_row)
@@ -289,7 +289,7 @@ def _harvest_row_seen(args: argparse.Namespace, row, settings) -> int:
     noise = DepthNoise(args.camera_noise[0], dropout=args.camera_dropout, seed=args.seed)
     seen = perceive_row(row, noise, padding_m=args.camera_padding[0], look_after_cut=args.look_after_cut)
     missed = len(seen.missed)
-    print(f"the vehicle's camera at {len(seen.views)} stops: {len(seen.fruits)} of {len(row.fruits)} fruits detected "
+    print(f"the vehicle's camera at {plural(len(seen.views), 'stop')}: {len(seen.fruits)} of {len(row.fruits)} fruits detected "
           f"({missed} with fewer than {seen.settings['min_returns']} returns), {args.camera_noise[0] * 1000:g} mm depth "
           f"noise at 1 m, {args.camera_dropout:.0%} dropout, {args.camera_padding[0] * 1000:g} mm padding on what was seen"
           f"{', looking again after each cut' if args.look_after_cut else ''}",

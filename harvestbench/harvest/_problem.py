@@ -1,9 +1,9 @@
 """The planning problems of one fruit's pick cycle, built in one place for the cycle and the benchmark.
 
 `prepare_pick` places the robot at the fruit's vehicle stop, builds the planning contexts of the
-cycle (the target fruit an obstacle; the gripper allowed to touch it; the fruit carried; the way home), solves
-the IK of the pre-grasp, grasp and crate poses over the approach directions, and tracks the straight
-final approach. `PickProblem.leg(name)` then gives each leg's context, start and goal: the pick
+cycle (the target fruit an obstacle; the gripper allowed to touch it; the fruit carried; the way
+home), solves the IK of the pre-grasp, grasp and crate poses over the approach directions, and tracks
+the straight final approach. `PickProblem.leg(name)` then gives each leg's context, start and goal: the pick
 cycle plans exactly these, and the benchmark's `greenhouse_row` family benchmarks exactly these.
 """
 

@@ -46,6 +46,8 @@ FRUIT_DIAMETER_RANGE_M = (0.035, 0.055)
 #: fingers open about 25 mm wider than the fruit; the cut tolerates 20 mm along the stalk)
 GRASP_CAPTURE_M = 0.012
 GRASP_CAPTURE_ALONG_M = 0.020
+#: the outcome in truth of a fruit whose pick the plan gave up (unreachable, colliding, ...)
+NOT_PICKED = "not picked"
 
 
 def vehicle_camera(row: GreenhouseRow, stop: int, px: tuple[int, int] = CAMERA_PX,
@@ -197,7 +199,8 @@ def _view(row: GreenhouseRow, stop: int, settings: dict[str, Any], seed_offset: 
 @dataclass(frozen=True)
 class TruthOfPick:
     """What one pick planned on the perceived row does in the true row: `outcome` ('harvested', 'collides
-    in truth', 'grasp misses the fruit', or the planned outcome where it was not harvested),
+    in truth', 'grasp misses the fruit', or `NOT_PICKED` where the plan gave it up: the reason is the
+    pick's planned outcome),
     `first_contact` (the first true contact of its legs, in words), `grasp_error_m` (the estimate's
     distance from the true fruit across its axis and along it [m])."""
 
@@ -241,8 +244,8 @@ def check_in_truth(result: RowResult, robot) -> list[TruthOfPick]:
     for pick, item in zip(result.picks, row.fruits):
         true_item = true_fruits[pick.fruit]
         error = grasp_error(item.fruit, true_item.fruit)
-        if not pick.success:
-            out.append(TruthOfPick(pick.fruit, str(pick.outcome), "", error))
+        if not pick.success:  # not picked: nothing moved toward it in the true row
+            out.append(TruthOfPick(pick.fruit, NOT_PICKED, "", error))
             continue
         base = robot.with_base_pose(row.truth.vehicle_pose(item.stop))
         captured = error[0] <= GRASP_CAPTURE_M and error[1] <= GRASP_CAPTURE_ALONG_M

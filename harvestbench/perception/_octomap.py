@@ -86,9 +86,10 @@ def binary_octree(keys: np.ndarray) -> bytes:
     """The binary serialisation (as `occupied_leaves` reads it) of an OcTree whose occupied leaves are
     the finest voxels of `keys` (K, 3) (integers in [0, 2^16)), unpruned: for writing occupancy that
     MoveIt reads, and for tests."""
-    keys = np.unique(np.asarray(keys, dtype=np.int64).reshape(-1, 3), axis=0)
-    if len(keys) and (keys.min() < 0 or keys.max() >= 1 << TREE_DEPTH):
-        raise InputError(f"binary_octree: keys must lie in [0, {1 << TREE_DEPTH})")
+    given = np.asarray(keys, dtype=float).reshape(-1, 3)
+    if len(given) and (not np.all(given == np.round(given)) or given.min() < 0 or given.max() >= 1 << TREE_DEPTH):
+        raise InputError(f"binary_octree: keys must be integers in [0, {1 << TREE_DEPTH})")
+    keys = np.unique(given.astype(np.int64), axis=0)
     out = bytearray()
 
     def node(depth: int, members: np.ndarray) -> None:
