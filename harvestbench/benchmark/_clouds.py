@@ -13,7 +13,7 @@ import numpy as np
 
 from .._robot import Robot
 from .._scene import Scene
-from ..perception import DepthCamera, DepthNoise, PointCloud
+from ..perception import DepthCamera, DepthNoise, seen_cloud
 
 #: the cameras' pixels along each side, their depth noise at 1 m [m], the points' radius and voxel [m]
 CLOUD_CAMERA_PX = 300
@@ -44,16 +44,13 @@ def seen_by_cameras(name: str, robot: Robot, truth: Scene, seed: int = 0, px: in
     not seen), as `perception.perceive` keeps them."""
     t0 = time.perf_counter()
     known = [o for o in truth if o.kind in known_kinds]
-    truth = Scene([o for o in truth if o.kind not in known_kinds])
-    centres = np.array([o.pose[:3, 3] for o in truth])
+    seen = Scene([o for o in truth if o.kind not in known_kinds])  # (the known ones do not occlude here)
+    centres = np.array([o.pose[:3, 3] for o in seen])
     middle = (centres.min(axis=0) + centres.max(axis=0)) / 2
-    points = []
-    for k, azimuth in enumerate(CAMERA_AZIMUTHS_RAD):
-        eye = middle + np.array([CAMERA_DISTANCE_M * np.cos(azimuth), CAMERA_DISTANCE_M * np.sin(azimuth),
-                                 CAMERA_HEIGHT_M])
-        camera = DepthCamera.looking_at(eye, middle, width_px=px, height_px=px)
-        points.append(camera.capture(truth, DepthNoise(CLOUD_NOISE_AT_1M_M, seed=seed + k)).points())
-    cloud = PointCloud(np.concatenate(points), CLOUD_POINT_RADIUS_M, voxel_m)
+    cameras = [DepthCamera.looking_at(middle + np.array([CAMERA_DISTANCE_M * np.cos(a), CAMERA_DISTANCE_M * np.sin(a),
+                                                         CAMERA_HEIGHT_M]), middle, width_px=px, height_px=px)
+               for a in CAMERA_AZIMUTHS_RAD]
+    cloud = seen_cloud(seen, cameras, DepthNoise(CLOUD_NOISE_AT_1M_M, seed=seed), (), CLOUD_POINT_RADIUS_M, voxel_m)
     scene = Scene(known + cloud.obstacles("seen"))
     return CloudScene(name, robot, len(cloud.points), scene, time.perf_counter() - t0)
 

@@ -75,6 +75,11 @@ class MoveItReference:
         """The NNNN of its sceneNNNN.yaml and requestNNNN.yaml."""
         return self.problem.rsplit("-", 1)[1]
 
+    @property
+    def files(self) -> tuple[Path, Path]:
+        """Its scene and request files: FOLDER/sceneNNNN.yaml, FOLDER/requestNNNN.yaml."""
+        return self.folder / f"scene{self.number}.yaml", self.folder / f"request{self.number}.yaml"
+
 
 @dataclass(frozen=True)
 class PerceivedReference:
@@ -261,7 +266,7 @@ class ScenarioResolver:
         from .._robot import load_robot
 
         r = parse_reference(ref)
-        found = import_moveit(r.folder / f"scene{r.number}.yaml", r.folder / f"request{r.number}.yaml",
+        found = import_moveit(*r.files,
                               load_robot(r.robot), r.problem, r.padding_m)
         if found.scenario is None:
             self._refused[ref] = found.refused

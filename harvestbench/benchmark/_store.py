@@ -128,7 +128,7 @@ def scenario_fingerprints(spec: BenchSpec) -> dict[str, str]:
         if member is None:
             files.append(ref)
         elif isinstance(member, MoveItReference):
-            files += [str(member.folder / f"{what}{member.number}.yaml") for what in ("scene", "request")]
+            files += [str(path) for path in member.files]
     for family in spec.families:
         if family.get("type") == "perceived":
             try:

@@ -25,7 +25,7 @@ from .._errors import InputError
 from .._limits import require
 from .._scene import Obstacle, Scene
 from ..perception import KNOWN_KINDS, DepthCamera, DepthNoise, PointCloud
-from ..perception._perceived import states_along
+from ..perception._perceived import plan_states
 from ._cycle import RowResult
 from ._fruit import GRASP_BELOW_PEDUNCLE_M, Fruit
 from ._row import ROW_OFFSET_M, GreenhouseRow, RowFruit
@@ -258,8 +258,7 @@ def check_in_truth(result: RowResult, robot) -> list[TruthOfPick]:
                 attached = carried_in_truth(item.fruit, true_item.fruit, attached.touch_links) if captured else None
             context = PlanningContext(base, truth, attached, resolution=leg.context.resolution, backend="fcl")
             fcl = context.validation
-            states = np.vstack([states_along(leg.trajectory.path, np.asarray(fcl.joint_steps, dtype=float)),
-                                leg.trajectory.positions])
+            states = plan_states(fcl, leg.trajectory.path, leg.trajectory.positions)
             valid = fcl.is_valid_batch(states)
             if not valid.all():
                 contact = f"{leg.name}: {fcl.explain(states[int(np.argmin(valid))])}"[:300]

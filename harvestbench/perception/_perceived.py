@@ -82,6 +82,15 @@ def states_along(path: np.ndarray, steps: np.ndarray) -> np.ndarray:
     return np.vstack(out)
 
 
+def plan_states(checker, path: np.ndarray, trajectory_positions: np.ndarray | None = None) -> np.ndarray:
+    """The states (K, dof) a plan moves through as `checker` checks it: `path` (N, dof) cut at the
+    checker's joint steps (`states_along`), then the trajectory's samples (T, dof) where given."""
+    states = states_along(path, np.asarray(checker.joint_steps, dtype=float))
+    if trajectory_positions is not None and len(trajectory_positions):
+        states = np.vstack([states, np.asarray(trajectory_positions, dtype=float)])
+    return states
+
+
 def truth_columns(scenario: Scenario, path: np.ndarray | None, trajectory_positions: np.ndarray | None,
                   success: bool) -> dict[str, Any]:
     """What a plan on the perceived `scenario` does in its truth (`scenario.truth`), as row columns:
@@ -100,9 +109,7 @@ def truth_columns(scenario: Scenario, path: np.ndarray | None, trajectory_positi
                            "true_start_valid": bool(fcl.is_valid(scenario.start)),
                            "true_goal_valid": bool(fcl.is_valid(scenario.goal))}
     if success and path is not None and len(path):
-        states = states_along(path, np.asarray(fcl.joint_steps, dtype=float))
-        if trajectory_positions is not None and len(trajectory_positions):
-            states = np.vstack([states, np.asarray(trajectory_positions, dtype=float)])
+        states = plan_states(fcl, path, trajectory_positions)
         valid = fcl.is_valid_batch(states)
         row["true_collision"] = bool(not valid.all())
         if not valid.all():
